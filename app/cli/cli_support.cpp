@@ -1,0 +1,71 @@
+#include "cli/cli_support.h"
+
+#include <cstdio>
+
+namespace lookbench::cli {
+
+int fail(const QString& command, const QString& message)
+{
+    std::fprintf(stderr, "lookbench %s: %s\n", qPrintable(command), qPrintable(message));
+    return 1;
+}
+
+std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& command, const QStringList& args,
+                               const QString& description)
+{
+    parser.setApplicationDescription(description);
+    const QCommandLineOption help({"h", "help"}, "Show this help.");
+    parser.addOption(help);
+    QStringList full = args;
+    full.prepend("lookbench " + command);
+    if (!parser.parse(full)) {
+        fail(command, parser.errorText() + " (see 'lookbench " + command + " --help')");
+        return 1;
+    }
+    if (parser.isSet(help)) {
+        std::printf("%s", qPrintable(parser.helpText()));
+        return 0;
+    }
+    return std::nullopt;
+}
+
+std::unique_ptr<HeadlessContext> createContextOrReport(const QString& command)
+{
+    std::string error;
+    auto context = HeadlessContext::create(&error);
+    if (!context)
+        fail(command, QString::fromStdString(error));
+    return context;
+}
+
+std::optional<int> intOption(const QCommandLineParser& parser, const QString& name, int fallback, int min, int max,
+                             const QString& command)
+{
+    if (!parser.isSet(name))
+        return fallback;
+    bool ok = false;
+    const int value = parser.value(name).toInt(&ok);
+    if (!ok || value < min || value > max) {
+        fail(command, QString("--%1 must be an integer in [%2, %3], got '%4'").arg(name).arg(min).arg(max)
+                          .arg(parser.value(name)));
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<double> doubleOption(const QCommandLineParser& parser, const QString& name, double fallback,
+                                   double min, double max, const QString& command)
+{
+    if (!parser.isSet(name))
+        return fallback;
+    bool ok = false;
+    const double value = parser.value(name).toDouble(&ok);
+    if (!ok || !(value >= min && value <= max)) {
+        fail(command, QString("--%1 must be a number in [%2, %3], got '%4'").arg(name).arg(min).arg(max)
+                          .arg(parser.value(name)));
+        return std::nullopt;
+    }
+    return value;
+}
+
+} // namespace lookbench::cli

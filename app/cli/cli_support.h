@@ -1,0 +1,32 @@
+#pragma once
+// Shared pieces of the subcommands: option parsing with --help, error reporting, the GL context.
+
+#include "gl/headless_context.h"
+
+#include <QCommandLineParser>
+#include <QString>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace lookbench::cli {
+
+// Prints "lookbench <command>: <message>" to stderr; returns 1 so callers can `return fail(...)`.
+int fail(const QString& command, const QString& message);
+
+// Parses `args` for `command`. Returns 0 to continue, or the exit status to return at once
+// (0 after --help, 1 after a usage error, which is printed).
+std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& command, const QStringList& args,
+                               const QString& description);
+
+// The headless GL 4.5 context, or nullptr after printing why none could be made.
+std::unique_ptr<HeadlessContext> createContextOrReport(const QString& command);
+
+// Reads an integer option, printing a usage error if it is not an integer in [min, max].
+std::optional<int> intOption(const QCommandLineParser& parser, const QString& name, int fallback, int min, int max,
+                             const QString& command);
+std::optional<double> doubleOption(const QCommandLineParser& parser, const QString& name, double fallback,
+                                   double min, double max, const QString& command);
+
+} // namespace lookbench::cli

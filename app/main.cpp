@@ -1,0 +1,10 @@
+// lookbench: a subcommand runs headless (no display server, no Qt GUI); no subcommand opens the editor.
+#include "cli/cli.h"
+#include "editor/editor_main.h"
+
+int main(int argc, char** argv)
+{
+    if (lookbench::cli::isCliInvocation(argc, argv))
+        return lookbench::cli::run(argc, argv);
+    return lookbench::editor::run(argc, argv);
+}

@@ -1,0 +1,1 @@
+# packaging: install rules and CPack (see issue 8)

@@ -1,0 +1,52 @@
+#include "core/data_paths.h"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+
+fs::path executablePath()
+{
+    std::error_code ec;
+    return fs::read_symlink("/proc/self/exe", ec);
+}
+
+namespace {
+std::vector<fs::path> candidates()
+{
+    std::vector<fs::path> result;
+    if (const char* env = std::getenv("LOOKBENCH_DATA_DIR"); env && *env)
+        result.emplace_back(env);
+    const fs::path exe = executablePath();
+    if (!exe.empty())
+        result.push_back(exe.parent_path().parent_path() / LOOKBENCH_INSTALL_DATADIR);
+    result.emplace_back(LOOKBENCH_SOURCE_RESOURCES);
+    return result;
+}
+} // namespace
+
+fs::path dataDirectory()
+{
+    std::error_code ec;
+    for (const auto& dir : candidates())
+        if (fs::is_directory(dir / "hdri", ec))
+            return dir;
+    return {};
+}
+
+fs::path dataFile(const std::string& relative)
+{
+    std::error_code ec;
+    std::string searched;
+    for (const auto& dir : candidates()) {
+        if (fs::exists(dir / relative, ec))
+            return dir / relative;
+        searched.append(" ").append(dir.string());
+    }
+    throw std::runtime_error("data file " + relative + " not found in:" + searched);
+}
+
+} // namespace lookbench

@@ -1,0 +1,20 @@
+#pragma once
+// Finds Lookbench's data files (HDRIs, OCIO config, presets) without a source tree: first
+// $LOOKBENCH_DATA_DIR, then <prefix>/share/lookbench next to the running binary's <prefix>/bin, then
+// the source tree's resources/ (for a binary run from its build folder).
+
+#include <filesystem>
+#include <string>
+
+namespace lookbench {
+
+// The folder holding resources (it contains hdri/, ocio/, presets/ ...). Empty if none was found.
+std::filesystem::path dataDirectory();
+
+// dataDirectory() / relative; throws std::runtime_error naming every folder searched if missing.
+std::filesystem::path dataFile(const std::string& relative);
+
+// The running executable's path (/proc/self/exe).
+std::filesystem::path executablePath();
+
+} // namespace lookbench

@@ -1,0 +1,60 @@
+#pragma once
+// The material an artist edits: plain values, no GL. The JSON document (material_json.h) reads and
+// writes exactly this; the renderer turns it into uniforms, textures and a shader permutation.
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <string>
+
+namespace lookbench {
+
+enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, Count };
+constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
+
+// How a slot's pixels are interpreted. Colour maps default to sRGB, data maps to Raw (never converted).
+enum class TextureColorSpace { Srgb, Linear, Raw, Ocio };
+
+struct TextureRef {
+    std::string path;                          // absolute, or relative to the material's JSON file
+    TextureColorSpace colorSpace = TextureColorSpace::Raw;
+    std::string ocioColorSpace;                // when colorSpace == Ocio: a colour space of the OCIO config
+    bool empty() const { return path.empty(); }
+};
+
+enum class NormalConvention { OpenGL, DirectX }; // DirectX flips green
+
+struct Material {
+    std::string name = "Default";
+    glm::vec3 baseColor{0.8f, 0.8f, 0.8f};      // linear, multiplies the base colour map
+    float metallic = 0.0f;                      // [0, 1]
+    float roughness = 0.5f;                     // perceptual, [0, 1]; alpha = roughness^2
+    float aoStrength = 1.0f;                    // [0, 1], mixes the ORM red channel in
+    float normalStrength = 1.0f;                // scales the tangent-space XY of the normal map
+    float parallaxScale = 0.05f;                // UV units of depth at height 0
+    int parallaxMinSteps = 8;
+    int parallaxMaxSteps = 48;
+    bool parallaxShadows = false;
+    glm::vec3 emissiveColor{0.0f};              // linear
+    float emissiveStrength = 1.0f;              // multiplies emissiveColor (KHR_materials_emissive_strength)
+    float ior = 1.5f;                           // F0 = ((ior - 1) / (ior + 1))^2 for dielectrics
+    float transmission = 0.0f;                  // [0, 1], refraction through the environment
+    float specularOcclusion = 1.0f;
+    glm::vec2 uvTiling{1.0f, 1.0f};
+    glm::vec2 uvOffset{0.0f, 0.0f};
+    NormalConvention normalConvention = NormalConvention::OpenGL;
+    std::array<TextureRef, kTextureSlotCount> textures{
+        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}, TextureRef{},
+        TextureRef{{}, TextureColorSpace::Srgb, {}}};
+
+    TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
+    const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }
+    bool operator==(const Material&) const = default;
+};
+
+inline bool operator==(const TextureRef& a, const TextureRef& b)
+{
+    return a.path == b.path && a.colorSpace == b.colorSpace && a.ocioColorSpace == b.ocioColorSpace;
+}
+
+} // namespace lookbench

@@ -1,0 +1,42 @@
+# Test layout (one executable per file, found by glob so adding a test touches no shared file):
+#   tests/math/test_*.cpp      pure C++ numerics, no GL
+#   tests/renderer/test_*.cpp  need a GL 4.5 context: they make a headless EGL one, no display server
+#   tests/app/test_*.cpp       Qt Widgets tests, run under Xvfb (xvfb-run -a, QT_QPA_PLATFORM=xcb)
+#   tests/cli/test_*.cpp       run the built `lookbench` binary as a user would
+# Every test is a Qt Test executable; shared helpers live in tests/support/.
+set(CMAKE_AUTOMOC ON)
+file(GLOB LOOKBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(lookbench_test_support STATIC ${LOOKBENCH_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.h)
+target_include_directories(lookbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lookbench_test_support PUBLIC lookbench_renderer Qt6::Test)
+target_compile_definitions(lookbench_test_support PUBLIC
+  LOOKBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LOOKBENCH_BINARY="$<TARGET_FILE:lookbench>")
+
+find_program(XVFB_RUN xvfb-run)
+
+function(lookbench_add_tests group)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/test_*.cpp)
+  foreach(src IN LISTS sources)
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${group}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE lookbench_test_support ${ARGN})
+    if(group STREQUAL "app")
+      add_test(NAME ${target} COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:${target}>)
+      set_tests_properties(${target} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS app)
+    else()
+      add_test(NAME ${target} COMMAND ${target})
+      set_tests_properties(${target} PROPERTIES LABELS ${group})
+    endif()
+    if(group STREQUAL "cli")
+      add_dependencies(${target} lookbench)
+    endif()
+    set_tests_properties(${target} PROPERTIES TIMEOUT 600)
+  endforeach()
+endfunction()
+
+lookbench_add_tests(math)
+lookbench_add_tests(renderer)
+lookbench_add_tests(cli)
+lookbench_add_tests(app lookbench_editor)

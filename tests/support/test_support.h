@@ -1,0 +1,42 @@
+#pragma once
+// Shared helpers of the test executables.
+
+#include "gl/headless_context.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+#include <string>
+
+namespace lookbench::test {
+
+// A current headless GL 4.5 context; aborts the test binary with the reason when none can be made
+// (every machine that runs the suite has Mesa llvmpipe through EGL, so this is a real failure).
+std::unique_ptr<HeadlessContext> requireContext();
+
+struct ProcessResult {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+// Runs the built `lookbench` binary with `args` (no display server), waiting up to `timeoutMs`.
+ProcessResult runLookbench(const QStringList& args, int timeoutMs = 300000);
+
+// A fresh temporary directory for one test, removed when the returned object dies.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    const std::string& path() const { return m_path; }
+    std::string file(const std::string& name) const { return m_path + "/" + name; }
+
+private:
+    std::string m_path;
+};
+
+// The source tree's resources/ and tests/data folders.
+std::string resourcePath(const std::string& relative);
+std::string testDataPath(const std::string& relative);
+
+} // namespace lookbench::test
