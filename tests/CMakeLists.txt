@@ -40,3 +40,13 @@ lookbench_add_tests(math)
 lookbench_add_tests(renderer)
 lookbench_add_tests(cli)
 lookbench_add_tests(app lookbench_editor)
+
+# Google Benchmark targets for the CPU parts (not tests: timing never decides pass or fail here).
+# Run them by hand: build/tests/bench_<name> --benchmark_repetitions=5 --benchmark_report_aggregates_only
+find_package(benchmark REQUIRED)
+file(GLOB LOOKBENCH_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bench_*.cpp)
+foreach(src IN LISTS LOOKBENCH_BENCHMARKS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lookbench_test_support benchmark::benchmark)
+endforeach()

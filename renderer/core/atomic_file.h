@@ -1,0 +1,24 @@
+#pragma once
+// Atomic file replacement: content goes to a temporary file in the same folder, is flushed to disk,
+// then renamed over the target, so a crash leaves either the old file or the new one, never half.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace lookbench {
+
+// Writes `bytes` to `path` atomically. Returns "" or "<path>: <reason>".
+std::string writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+
+// For writers that need a file name (OpenImageIO): calls write(tempPath), which returns "" or an error;
+// on success fsyncs and renames tempPath over `path`, else removes tempPath.
+std::string replaceFileAtomically(const std::filesystem::path& path,
+                                  const std::function<std::string(const std::filesystem::path& tempPath)>& write);
+
+// The temporary name used beside `path` (".<name>.tmp-<pid>-<n><ext>", keeping the extension so
+// format-sniffing writers still work). Exposed for the crash-simulation tests.
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
+
+} // namespace lookbench

@@ -1,0 +1,53 @@
+#pragma once
+// A scene-linear float image (RGB, rows from the TOP as in the file) and HDRI loading through
+// OpenImageIO with sanitising: NaN, Inf and negative values become 0 and are counted; 1- and
+// 2-channel images become grey (the second channel of grey+alpha is dropped); LDR 8/16-bit files
+// (.png, .jpg) are decoded from sRGB to linear; images wider than kMaxHdriWidth are box-downsampled.
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lookbench {
+
+struct HdrImage {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec3> pixels; // width * height, row-major, row 0 = top of the file
+    glm::vec3& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+    const glm::vec3& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+// Widest lat-long image kept as is; wider ones are downsampled by an integer box filter to at most
+// this width (the environment cube is at most 1024 per face, which 4096 x 2048 already over-samples).
+constexpr int kMaxHdriWidth = 8192;
+
+struct HdrLoadReport {
+    std::string path;
+    int fileWidth = 0, fileHeight = 0, fileChannels = 0;
+    std::string fileFormat;        // OIIO's format name, e.g. "openexr"
+    bool decodedFromSrgb = false;  // an 8/16-bit integer file was treated as sRGB-encoded
+    int downsampleFactor = 1;      // 1: kept as is
+    long long nanCount = 0, infCount = 0, negativeCount = 0; // texels (channel values) set to 0
+    float maxValue = 0.0f;         // largest channel value after sanitising
+    std::vector<std::string> notes; // human-readable lines about what was changed
+};
+
+// Loads `path`. On failure returns nullopt and sets *error to "<path>: <reason>".
+std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* report, std::string* error);
+
+// Replaces NaN, Inf and negative channel values by 0, counting them into *report.
+void sanitiseImage(HdrImage& image, HdrLoadReport* report);
+
+// sRGB transfer functions (IEC 61966-2-1).
+float srgbToLinear(float encoded);
+float linearToSrgb(float linear);
+
+// Writes an RGB float OpenEXR (half when `half` is true), with string attributes as metadata.
+// Atomic: written to a temporary file beside `path`, then renamed. Returns "" or "<path>: <reason>".
+std::string writeExr(const std::string& path, int width, int height, const float* rgb, bool half = false,
+                     const std::vector<std::pair<std::string, std::string>>& attributes = {});
+
+} // namespace lookbench

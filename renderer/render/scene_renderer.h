@@ -1,0 +1,69 @@
+#pragma once
+// Draws one SceneDescription into a framebuffer: HDR forward pass (MSAA, resolved) with PBR shading
+// of the sphere / plane / glTF model, skybox and light gizmo, then the display pass (exposure,
+// tonemapper, encoding) into the target. Used by the editor's viewport (inside paintGL), by
+// `lookbench render` and by the tests, always with a current GL 4.5 context.
+//
+// Contract between the renderer and the editor: the editor only calls what is declared here.
+
+#include "gl/shader_library.h"
+#include "ibl/environment_maps.h"
+#include "scene/scene_description.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lookbench {
+
+struct ModelData; // renderer/gltf/model_data.h
+
+// Where a frame goes: a framebuffer (the QOpenGLWidget's defaultFramebufferObject(), or an FBO of
+// the headless tools) and its size in device pixels.
+struct RenderTarget {
+    GLuint framebuffer = 0;
+    int width = 0;
+    int height = 0;
+};
+
+struct FrameStats {
+    double gpuMs = 0.0;            // GL_TIME_ELAPSED of the whole frame (previous frame's, never stalls)
+    int drawCalls = 0;
+    int programsCompiledThisFrame = 0;
+    std::string shaderKey;         // permutation of the main material program, for the UI and tests
+};
+
+class SceneRenderer {
+public:
+    explicit SceneRenderer(ShaderLibrary& shaders);
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    // The baked environment to light with (shared so the editor can keep the old one until a new
+    // bake is ready). nullptr: black environment.
+    void setEnvironment(std::shared_ptr<const EnvironmentMaps> environment);
+    // A loaded glTF model (issue 6); nullptr removes it.
+    void setModel(std::shared_ptr<const ModelData> model);
+
+    // Renders `scene` into `target`. Textures named by the material are loaded (and cached by path
+    // and colour space) on first use; a texture that fails to load is reported by textureErrors()
+    // and treated as absent.
+    void render(const SceneDescription& scene, const RenderTarget& target);
+
+    // The last frame's scene-linear HDR image (after MSAA resolve, before exposure), RGB float,
+    // rows from the TOP; for EXR export and the tests.
+    std::vector<float> readHdrPixels(int* width, int* height) const;
+
+    const FrameStats& lastFrame() const { return m_stats; }
+    std::vector<std::string> takeTextureErrors();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+    FrameStats m_stats;
+};
+
+} // namespace lookbench
