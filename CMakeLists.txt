@@ -14,6 +14,11 @@ option(LOOKBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(LOOKBENCH_BUILD_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ for std::string concatenation at -O2
+# (GCC bug 105329, fixed in 13); they are not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(LOOKBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
