@@ -23,7 +23,10 @@ std::vector<fs::path> candidates()
     const fs::path exe = executablePath();
     if (!exe.empty())
         result.push_back(exe.parent_path().parent_path() / LOOKBENCH_INSTALL_DATADIR);
-    result.emplace_back(LOOKBENCH_SOURCE_RESOURCES);
+    // The package test sets LOOKBENCH_NO_SOURCE_FALLBACK=1 so an unpacked binary cannot silently
+    // read the source tree's resources/ instead of its own share/lookbench.
+    if (const char* off = std::getenv("LOOKBENCH_NO_SOURCE_FALLBACK"); !off || std::string(off) != "1")
+        result.emplace_back(LOOKBENCH_SOURCE_RESOURCES);
     return result;
 }
 } // namespace
