@@ -1,0 +1,401 @@
+#include "material/material_json.h"
+
+#include "core/atomic_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive"};
+constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
+
+// A field that cannot be read: which one ("textures.normal.colorSpace") and why.
+struct FieldError {
+    std::string field;
+    std::string reason;
+};
+
+std::string typeName(const json& value)
+{
+    if (value.is_number_integer())
+        return "an integer";
+    if (value.is_number())
+        return "a number";
+    return std::string("a ") + value.type_name();
+}
+
+// Reads the known keys of one JSON object, erasing each from `rest` so that what is left over is
+// exactly the unknown fields.
+class ObjectReader {
+public:
+    ObjectReader(const json& object, json& rest, std::string prefix)
+        : m_object(object), m_rest(rest), m_prefix(std::move(prefix))
+    {
+    }
+
+    std::string field(const std::string& key) const { return m_prefix + key; }
+
+    const json* take(const std::string& key)
+    {
+        const auto it = m_object.find(key);
+        if (it == m_object.end())
+            return nullptr;
+        m_rest.erase(key);
+        return &*it;
+    }
+
+    void number(const std::string& key, float& out, double min, double max)
+    {
+        if (const json* v = take(key))
+            out = checkedNumber(*v, field(key), min, max);
+    }
+
+    void integer(const std::string& key, int& out, int min, int max)
+    {
+        const json* v = take(key);
+        if (!v)
+            return;
+        if (!v->is_number_integer())
+            throw FieldError{field(key), "expected an integer, got " + typeName(*v)};
+        const auto value = v->get<long long>();
+        if (value < min || value > max)
+            throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                                             "], got " + std::to_string(value)};
+        out = int(value);
+    }
+
+    void boolean(const std::string& key, bool& out)
+    {
+        if (const json* v = take(key)) {
+            if (!v->is_boolean())
+                throw FieldError{field(key), "expected a boolean, got " + typeName(*v)};
+            out = v->get<bool>();
+        }
+    }
+
+    void string(const std::string& key, std::string& out)
+    {
+        if (const json* v = take(key)) {
+            if (!v->is_string())
+                throw FieldError{field(key), "expected a string, got " + typeName(*v)};
+            out = v->get<std::string>();
+        }
+    }
+
+    template <int N>
+    void vector(const std::string& key, glm::vec<N, float>& out, double min, double max)
+    {
+        const json* v = take(key);
+        if (!v)
+            return;
+        if (!v->is_array() || v->size() != size_t(N))
+            throw FieldError{field(key), "expected an array of " + std::to_string(N) + " numbers, got " +
+                                             (v->is_array() ? "an array of " + std::to_string(v->size())
+                                                            : typeName(*v))};
+        for (int i = 0; i < N; ++i)
+            out[i] = checkedNumber((*v)[size_t(i)], field(key) + "[" + std::to_string(i) + "]", min, max);
+    }
+
+private:
+    static float checkedNumber(const json& v, const std::string& name, double min, double max)
+    {
+        if (!v.is_number())
+            throw FieldError{name, "expected a number, got " + typeName(v)};
+        const double value = v.get<double>();
+        if (!std::isfinite(value) || value < min || value > max) {
+            std::ostringstream s;
+            s << "must be in [" << min << ", " << max << "], got " << value;
+            throw FieldError{name, s.str()};
+        }
+        return float(value);
+    }
+
+    const json& m_object;
+    json& m_rest;
+    std::string m_prefix;
+};
+
+TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)
+{
+    for (size_t i = 0; i < std::size(kColorSpaceNames); ++i)
+        if (name == kColorSpaceNames[i])
+            return TextureColorSpace(i);
+    throw FieldError{field, "unknown colour space \"" + name + "\" (expected srgb, linear, raw or ocio)"};
+}
+
+void readTexture(const json& value, json& rest, const std::string& prefix, TextureRef& out, const fs::path& folder)
+{
+    if (!value.is_object())
+        throw FieldError{prefix.substr(0, prefix.size() - 1), "expected an object, got " + typeName(value)};
+    ObjectReader r(value, rest, prefix);
+    std::string path;
+    r.string("path", path);
+    out.path = resolveTexturePath(path, folder);
+    std::string space;
+    r.string("colorSpace", space);
+    if (!space.empty())
+        out.colorSpace = colorSpaceFromName(space, r.field("colorSpace"));
+    r.string("ocioColorSpace", out.ocioColorSpace);
+    if (out.colorSpace == TextureColorSpace::Ocio && out.ocioColorSpace.empty())
+        throw FieldError{r.field("ocioColorSpace"), "required when colorSpace is \"ocio\""};
+}
+
+void readSchemaVersion(const json& root, json& rest)
+{
+    const auto it = root.find("schemaVersion");
+    if (it == root.end())
+        throw FieldError{"schemaVersion", "missing (a Lookbench material file starts with \"schemaVersion\": 1)"};
+    if (!it->is_number_integer())
+        throw FieldError{"schemaVersion", "expected an integer, got " + typeName(*it)};
+    const auto version = it->get<long long>();
+    if (version > kMaterialSchemaVersion)
+        throw FieldError{"schemaVersion", "version " + std::to_string(version) +
+                                              " is newer than this Lookbench reads (up to " +
+                                              std::to_string(kMaterialSchemaVersion) + "); update Lookbench"};
+    if (version < 1)
+        throw FieldError{"schemaVersion", "must be at least 1, got " + std::to_string(version)};
+    rest.erase("schemaVersion");
+}
+
+void readDocument(const json& root, MaterialDocument& doc, const fs::path& folder)
+{
+    if (!root.is_object())
+        throw FieldError{"(document)", "expected a JSON object, got " + typeName(root)};
+    json rest = root;
+    readSchemaVersion(root, rest);
+    Material& m = doc.material;
+    ObjectReader r(root, rest, "");
+    r.string("name", m.name);
+    r.vector<3>("baseColor", m.baseColor, 0.0, 1.0);
+    r.number("metallic", m.metallic, 0.0, 1.0);
+    r.number("roughness", m.roughness, 0.0, 1.0);
+    r.number("aoStrength", m.aoStrength, 0.0, 1.0);
+    r.number("normalStrength", m.normalStrength, 0.0, 8.0);
+    r.number("parallaxScale", m.parallaxScale, 0.0, 0.25);
+    r.integer("parallaxMinSteps", m.parallaxMinSteps, 1, 256);
+    r.integer("parallaxMaxSteps", m.parallaxMaxSteps, 1, 256);
+    if (m.parallaxMaxSteps < m.parallaxMinSteps)
+        throw FieldError{"parallaxMaxSteps", "must be at least parallaxMinSteps (" +
+                                                 std::to_string(m.parallaxMinSteps) + "), got " +
+                                                 std::to_string(m.parallaxMaxSteps)};
+    r.boolean("parallaxShadows", m.parallaxShadows);
+    r.vector<3>("emissiveColor", m.emissiveColor, 0.0, 1.0);
+    r.number("emissiveStrength", m.emissiveStrength, 0.0, 1000.0);
+    r.number("ior", m.ior, 1.0, 4.0);
+    r.number("transmission", m.transmission, 0.0, 1.0);
+    r.number("specularOcclusion", m.specularOcclusion, 0.0, 1.0);
+    r.vector<2>("uvTiling", m.uvTiling, 1e-3, 1000.0);
+    r.vector<2>("uvOffset", m.uvOffset, -1000.0, 1000.0);
+    std::string convention;
+    r.string("normalConvention", convention);
+    if (convention == "directx")
+        m.normalConvention = NormalConvention::DirectX;
+    else if (convention == "opengl")
+        m.normalConvention = NormalConvention::OpenGL;
+    else if (!convention.empty())
+        throw FieldError{"normalConvention", "unknown value \"" + convention + "\" (expected opengl or directx)"};
+
+    if (const json* textures = r.take("textures")) {
+        if (!textures->is_object())
+            throw FieldError{"textures", "expected an object, got " + typeName(*textures)};
+        json texturesRest = *textures;
+        for (size_t i = 0; i < kTextureSlotCount; ++i) {
+            const auto it = textures->find(kSlotNames[i]);
+            if (it == textures->end())
+                continue;
+            json slotRest = *it;
+            readTexture(*it, slotRest, std::string("textures.") + kSlotNames[i] + ".", m.textures[i], folder);
+            if (slotRest.empty())
+                texturesRest.erase(kSlotNames[i]);
+            else
+                texturesRest[kSlotNames[i]] = std::move(slotRest);
+        }
+        if (!texturesRest.empty())
+            rest["textures"] = std::move(texturesRest);
+    }
+    doc.unknownFields = std::move(rest);
+}
+
+// nlohmann reports a byte offset; artists need a line and a column.
+std::string syntaxError(const std::string& text, const json::parse_error& e)
+{
+    const size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    size_t line = 1, lineStart = 0;
+    for (size_t i = 0; i < offset; ++i)
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    std::string reason = e.what();
+    // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+    if (const size_t column = reason.find("column"); column != std::string::npos)
+        if (const size_t colon = reason.find(": ", column); colon != std::string::npos)
+            reason = reason.substr(colon + 2);
+    return "line " + std::to_string(line) + ", column " + std::to_string(offset - lineStart + 1) +
+           ": syntax error: " + reason;
+}
+
+json textureToJson(const TextureRef& t, const json& unknown, const fs::path& folder)
+{
+    json out = unknown.is_object() ? unknown : json::object();
+    std::string path = t.path;
+    if (!path.empty() && fs::path(path).is_absolute()) {
+        const fs::path relative = fs::path(path).lexically_relative(folder);
+        if (!relative.empty())
+            path = relative.generic_string();
+    }
+    out["path"] = path;
+    out["colorSpace"] = colorSpaceName(t.colorSpace);
+    if (t.colorSpace == TextureColorSpace::Ocio || !t.ocioColorSpace.empty())
+        out["ocioColorSpace"] = t.ocioColorSpace;
+    return out;
+}
+
+} // namespace
+
+const char* textureSlotName(TextureSlot slot)
+{
+    return kSlotNames[size_t(slot)];
+}
+
+std::optional<TextureSlot> textureSlotFromName(const std::string& name)
+{
+    for (size_t i = 0; i < kTextureSlotCount; ++i)
+        if (name == kSlotNames[i])
+            return TextureSlot(i);
+    return std::nullopt;
+}
+
+const char* colorSpaceName(TextureColorSpace space)
+{
+    return kColorSpaceNames[size_t(space)];
+}
+
+std::string resolveTexturePath(const std::string& path, const fs::path& folder)
+{
+    if (path.empty())
+        return {};
+    const fs::path p(path);
+    return (p.is_absolute() ? p : fs::absolute(folder) / p).lexically_normal().string();
+}
+
+std::vector<MissingTexture> findMissingTextures(const Material& material)
+{
+    std::vector<MissingTexture> missing;
+    for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        const std::string& path = material.textures[i].path;
+        std::error_code ec;
+        if (!path.empty() && !fs::is_regular_file(path, ec))
+            missing.push_back({TextureSlot(i), path});
+    }
+    return missing;
+}
+
+std::optional<MaterialDocument> parseMaterial(const std::string& text, const fs::path& sourcePath, std::string* error)
+{
+    const fs::path folder = fs::absolute(sourcePath).parent_path();
+    MaterialDocument doc;
+    try {
+        const json root = json::parse(text);
+        readDocument(root, doc, folder);
+    } catch (const json::parse_error& e) {
+        if (error)
+            *error = sourcePath.string() + ": " + syntaxError(text, e);
+        return std::nullopt;
+    } catch (const FieldError& e) {
+        if (error)
+            *error = sourcePath.string() + ": " + e.field + ": " + e.reason;
+        return std::nullopt;
+    }
+    doc.sourcePath = sourcePath;
+    doc.missingTextures = findMissingTextures(doc.material);
+    return doc;
+}
+
+std::optional<MaterialDocument> loadMaterial(const fs::path& path, std::string* error)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        if (error)
+            *error = path.string() + ": " + (fs::exists(path, ec) ? "not a regular file" : "file not found");
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (!in) {
+        if (error)
+            *error = path.string() + ": cannot read the file";
+        return std::nullopt;
+    }
+    return parseMaterial(buffer.str(), path, error);
+}
+
+std::string materialToJson(const MaterialDocument& document, const fs::path& folder)
+{
+    const Material& m = document.material;
+    json out = document.unknownFields.is_object() ? document.unknownFields : json::object();
+    out["schemaVersion"] = kMaterialSchemaVersion;
+    out["name"] = m.name;
+    out["baseColor"] = {m.baseColor.r, m.baseColor.g, m.baseColor.b};
+    out["metallic"] = m.metallic;
+    out["roughness"] = m.roughness;
+    out["aoStrength"] = m.aoStrength;
+    out["normalStrength"] = m.normalStrength;
+    out["parallaxScale"] = m.parallaxScale;
+    out["parallaxMinSteps"] = m.parallaxMinSteps;
+    out["parallaxMaxSteps"] = m.parallaxMaxSteps;
+    out["parallaxShadows"] = m.parallaxShadows;
+    out["emissiveColor"] = {m.emissiveColor.r, m.emissiveColor.g, m.emissiveColor.b};
+    out["emissiveStrength"] = m.emissiveStrength;
+    out["ior"] = m.ior;
+    out["transmission"] = m.transmission;
+    out["specularOcclusion"] = m.specularOcclusion;
+    out["uvTiling"] = {m.uvTiling.x, m.uvTiling.y};
+    out["uvOffset"] = {m.uvOffset.x, m.uvOffset.y};
+    out["normalConvention"] = m.normalConvention == NormalConvention::DirectX ? "directx" : "opengl";
+
+    json textures = out.contains("textures") && out["textures"].is_object() ? out["textures"] : json::object();
+    const fs::path absoluteFolder = fs::absolute(folder).lexically_normal();
+    const Material defaults;
+    for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        if (m.textures[i].empty() && m.textures[i].colorSpace == defaults.textures[i].colorSpace &&
+            m.textures[i].ocioColorSpace.empty())
+            continue; // nothing to say; unknown keys of the slot stay as they were
+        const json unknown = textures.contains(kSlotNames[i]) ? textures[kSlotNames[i]] : json::object();
+        textures[kSlotNames[i]] = textureToJson(m.textures[i], unknown, absoluteFolder);
+    }
+    if (textures.empty())
+        out.erase("textures");
+    else
+        out["textures"] = std::move(textures);
+    return out.dump(2) + "\n";
+}
+
+std::string saveMaterial(const MaterialDocument& document, const fs::path& path, const BeforeRenameHook& beforeRename)
+{
+    const std::string text = materialToJson(document, fs::absolute(path).parent_path());
+    if (!beforeRename)
+        return writeFileAtomically(path, text);
+    return replaceFileAtomically(path, [&](const fs::path& temp) -> std::string {
+        std::string error = writeFileAtomically(temp, text);
+        if (!error.empty())
+            return error;
+        // An exception here must not escape past the temporary file's clean-up.
+        try {
+            return beforeRename(temp);
+        } catch (const std::exception& e) {
+            return std::string("interrupted: ") + e.what();
+        } catch (...) {
+            return "interrupted";
+        }
+    });
+}
+
+} // namespace lookbench
