@@ -45,7 +45,7 @@ struct SceneObjects {
     bool showPlane = false;
     bool showModel = true;          // only if a model is loaded
     Transform sphereTransform{};
-    Transform planeTransform{{0.0f, -1.0f, 0.0f}, {0.0f}, {3.0f, 1.0f, 3.0f}};
+    Transform planeTransform{glm::vec3(0.0f, -1.0f, 0.0f), glm::vec3(0.0f), glm::vec3(3.0f, 1.0f, 3.0f)};
     Transform modelTransform{};
     std::string modelPath;          // glTF / glb, empty for none
     bool applyMaterialToModel = false; // false: the model's own materials
