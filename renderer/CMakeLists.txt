@@ -18,7 +18,7 @@ file(GLOB_RECURSE LOOKBENCH_RENDERER_SOURCES CONFIGURE_DEPENDS
 add_library(lookbench_renderer STATIC ${LOOKBENCH_RENDERER_SOURCES})
 target_link_libraries(lookbench_renderer PUBLIC lookbench_math PkgConfig::EPOXY PkgConfig::EGL
                       PkgConfig::OIIO PkgConfig::OCIO nlohmann_json::nlohmann_json
-                      TinyGLTF::TinyGLTF)
+                      TinyGLTF::TinyGLTF PkgConfig::LIBZIP)
 target_compile_definitions(lookbench_renderer PUBLIC
   LOOKBENCH_VERSION="${PROJECT_VERSION}"
   LOOKBENCH_SOURCE_RESOURCES="${LOOKBENCH_SOURCE_RESOURCES}"
@@ -28,3 +28,16 @@ target_compile_definitions(lookbench_renderer PUBLIC
 file(GLOB_RECURSE LOOKBENCH_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
 embed_files(TARGET lookbench_renderer NAME shaderSource BASE_DIR ${CMAKE_SOURCE_DIR}/shaders
             FILES ${LOOKBENCH_SHADER_FILES})
+# The generated preset library (app/CMakeLists.txt writes it at build time) is a data search root.
+set_property(SOURCE core/data_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS LOOKBENCH_BUILD_DATA="${CMAKE_BINARY_DIR}/data")
+
+# The BRDF LUT is scene-independent: computed once at build time by the CPU reference and embedded.
+add_executable(lookbench_generate_brdf_lut tools/generate_brdf_lut.cpp)
+target_link_libraries(lookbench_generate_brdf_lut PRIVATE lookbench_math)
+find_package(Threads REQUIRED)
+target_link_libraries(lookbench_math PUBLIC Threads::Threads)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/brdf_lut_table.cpp
+                   COMMAND lookbench_generate_brdf_lut ${CMAKE_CURRENT_BINARY_DIR}/brdf_lut_table.cpp
+                   DEPENDS lookbench_generate_brdf_lut
+                   COMMENT "Computing the BRDF LUT (CPU reference, build time)")
+target_sources(lookbench_renderer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/brdf_lut_table.cpp)

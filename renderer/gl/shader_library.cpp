@@ -21,6 +21,26 @@ ShaderLibrary::ShaderLibrary() : m_loader(embeddedShader) {}
 ShaderLibrary::ShaderLibrary(SourceLoader loader) : m_loader(std::move(loader)) {}
 
 namespace {
+// "ibl/../common/x.glsl" -> "common/x.glsl": the embedded table is keyed by normalised paths.
+std::string normalisePath(const std::string& path)
+{
+    std::vector<std::string> parts;
+    std::istringstream in(path);
+    std::string part;
+    while (std::getline(in, part, '/')) {
+        if (part.empty() || part == ".")
+            continue;
+        if (part == ".." && !parts.empty() && parts.back() != "..")
+            parts.pop_back();
+        else
+            parts.push_back(part);
+    }
+    std::string out;
+    for (const auto& p : parts)
+        out += (out.empty() ? "" : "/") + p;
+    return out;
+}
+
 std::string directoryOf(const std::string& path)
 {
     const auto slash = path.rfind('/');
@@ -79,7 +99,7 @@ void ShaderLibrary::appendFile(const std::string& path, Preprocessed& out, std::
         if (std::regex_match(line, m, include)) {
             std::string target = m[1];
             // Paths are relative to the including file's folder, else to shaders/.
-            const std::string local = directoryOf(path) + target;
+            const std::string local = normalisePath(directoryOf(path) + target);
             if (m_loader(local))
                 target = local;
             appendFile(target, out, stack, path, lineNumber);

@@ -1,7 +1,8 @@
 #pragma once
 // The image-based-lighting bake on the GPU (compute shaders): lat-long HDRI -> environment cube with
 // mips -> diffuse irradiance -> GGX-prefiltered specular mips. The BRDF LUT is scene-independent and
-// lives in BrdfLut (computed once, cached). Every pass has a CPU reference in renderer/math.
+// lives in BrdfLut (computed at build time, embedded). Every pass has a CPU reference in renderer/math
+// (ibl_reference.h); renderer/ibl/bake_validation.h measures how far the GPU result landed from it.
 
 #include "gl/shader_library.h"
 #include "ibl/environment_maps.h"
@@ -13,38 +14,54 @@
 namespace lookbench {
 
 enum class IrradianceMethod {
-    SphericalHarmonics, // SH9 projection of the environment, evaluated into the irradiance cube
-    CosineConvolution,  // direct cosine-weighted integration over a low mip of the environment
+    SphericalHarmonics, // SH9 projection of an environment mip, evaluated into the irradiance cube
+    CosineConvolution,  // direct cosine-weighted sum over every texel of a low environment mip
 };
 
 struct BakeSettings {
-    int cubeSize = 256;          // environment cube face edge (mip 0)
-    int prefilterSize = 128;     // prefiltered cube face edge (mip 0, roughness 0)
-    int prefilterLevels = 0;     // 0: log2(prefilterSize) + 1 - 2 (down to 4x4 faces)
+    int cubeSize = 256;          // environment cube face edge (mip 0), a power of two in [8, 2048]
+    int prefilterSize = 256;     // prefiltered cube face edge at roughness 0, power of two <= cubeSize
+    int prefilterLevels = 0;     // 0: down to 4x4 faces, i.e. log2(prefilterSize) - 1
     int prefilterSamples = 64;   // GGX samples per texel (filtered importance sampling)
     int irradianceSize = 32;     // irradiance cube face edge
     IrradianceMethod irradianceMethod = IrradianceMethod::SphericalHarmonics;
-    int irradianceSourceSize = 32; // face edge of the environment mip the cosine convolution reads
+    int irradianceSourceSize = 32; // face edge of the environment mip that SH projection / convolution reads
+    int resolvedPrefilterLevels() const;
 };
 
+// Returns "" or what is wrong with the settings (e.g. "--cube-size must be a power of two").
+std::string validateBakeSettings(const BakeSettings& settings);
+
 struct PassReport {
-    std::string name;        // "environment", "irradiance", "prefilter_3", "brdf_lut"
+    std::string name;        // "environment", "irradiance", "prefilter_3"
     std::string resolution;  // "256x256x6"
     long long samples = 0;   // samples per texel
     double gpuMs = 0.0;      // GL_TIME_ELAPSED
     double maxAbsError = -1; // against the CPU reference; -1 when not measured
     double rmsError = -1;
+    double maxRelError = -1; // |gpu - ref| / max(ref, 1e-3 * mean of the source)
     double roughness = -1;   // prefilter mips only
+    int referenceDirections = 0;
 };
 
 class IblBaker {
 public:
     explicit IblBaker(ShaderLibrary& shaders);
 
-    // Uploads `image` and runs every pass. Per-pass GPU timings go to *reports when given.
+    // Uploads `image` and runs every pass (settings must pass validateBakeSettings). Per-pass GPU
+    // timings go to *reports when given.
     EnvironmentMaps bake(const HdrImage& image, const BakeSettings& settings, std::vector<PassReport>* reports = nullptr);
 
+    // Resamples mip `lod` of a cube map into a width x height lat-long image (GPU, bilinear).
+    HdrImage cubeToLatLong(GLuint cube, int lod, int width, int height);
+
+    // The GPU BRDF LUT pass (the embedded table is its CPU twin): size x size (A, B) in GPU layout.
+    std::vector<float> computeBrdfLutOnGpu(int size, unsigned samples, double* gpuMs = nullptr);
+
 private:
+    void environmentPass(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps);
+    void irradiancePass(const BakeSettings& s, EnvironmentMaps& maps);
+    void prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports);
     ShaderLibrary& m_shaders;
 };
 

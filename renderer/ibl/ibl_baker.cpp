@@ -1,0 +1,277 @@
+#include "ibl/ibl_baker.h"
+
+#include "math/prefilter_samples.h"
+
+#include <cmath>
+#include <memory>
+
+namespace lookbench {
+namespace {
+
+bool isPowerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
+int log2Int(int v)
+{
+    int l = 0;
+    while ((1 << (l + 1)) <= v)
+        ++l;
+    return l;
+}
+int groupsFor(int size) { return (size + 7) / 8; }
+std::string cubeResolution(int size) { return std::to_string(size) + "x" + std::to_string(size) + "x6"; }
+
+gl::Texture createCube(int size, int levels)
+{
+    gl::Texture cube = gl::createTexture(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(cube.id(), levels, GL_RGBA32F, size, size);
+    glTextureParameteri(cube.id(), GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(cube.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(cube.id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(cube.id(), GL_TEXTURE_MAX_LEVEL, levels - 1);
+    return cube;
+}
+
+// Pairs each pass with its timer so results are read only after all passes are queued.
+struct TimedPass {
+    PassReport report;
+    std::unique_ptr<gl::GpuTimer> timer = std::make_unique<gl::GpuTimer>();
+};
+
+} // namespace
+
+int BakeSettings::resolvedPrefilterLevels() const
+{
+    return prefilterLevels > 0 ? prefilterLevels : std::max(1, log2Int(prefilterSize) - 1);
+}
+
+std::string validateBakeSettings(const BakeSettings& s)
+{
+    if (!isPowerOfTwo(s.cubeSize) || s.cubeSize < 8 || s.cubeSize > 2048)
+        return "cube size must be a power of two in [8, 2048], got " + std::to_string(s.cubeSize);
+    if (!isPowerOfTwo(s.prefilterSize) || s.prefilterSize > s.cubeSize || s.prefilterSize < 4)
+        return "prefilter size must be a power of two in [4, cube size], got " + std::to_string(s.prefilterSize);
+    if (s.resolvedPrefilterLevels() > log2Int(s.prefilterSize) + 1)
+        return "too many prefilter levels for a " + std::to_string(s.prefilterSize) + " cube";
+    if (s.prefilterSamples < 1 || s.prefilterSamples > 65536)
+        return "prefilter samples must be in [1, 65536], got " + std::to_string(s.prefilterSamples);
+    if (!isPowerOfTwo(s.irradianceSize) || s.irradianceSize > 256)
+        return "irradiance size must be a power of two <= 256";
+    if (!isPowerOfTwo(s.irradianceSourceSize) || s.irradianceSourceSize > s.cubeSize)
+        return "irradiance source size must be a power of two <= cube size";
+    return {};
+}
+
+IblBaker::IblBaker(ShaderLibrary& shaders) : m_shaders(shaders) {}
+
+void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps)
+{
+    // The source as a mipmapped 2D texture; its mips let the cube read a pre-averaged texel when
+    // the HDRI has many more pixels per cube texel (no aliasing of small bright features).
+    const int sourceLevels = log2Int(std::max(image.width, image.height)) + 1;
+    gl::Texture source = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(source.id(), sourceLevels, GL_RGB32F, image.width, image.height);
+    glTextureSubImage2D(source.id(), 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.pixels.data());
+    glTextureParameteri(source.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(source.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(source.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(source.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    if (sourceLevels > 1)
+        glGenerateTextureMipmap(source.id());
+
+    const int cubeLevels = log2Int(s.cubeSize) + 1;
+    maps.environment = createCube(s.cubeSize, cubeLevels);
+    maps.environmentSize = s.cubeSize;
+    // A cube texel spans about (pi / 2) / size radians; a source pixel 2 pi / width at the equator.
+    const float sourceLod = std::max(0.0f, std::log2(float(image.width) / (4.0f * float(s.cubeSize))));
+    const GLuint program = m_shaders.compute("ibl/equirect_to_cube.comp.glsl");
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_size"), s.cubeSize);
+    glUniform1f(glGetUniformLocation(program, "u_sourceLod"), sourceLod);
+    glBindTextureUnit(0, source.id());
+    glBindImageTexture(0, maps.environment.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glDispatchCompute(groupsFor(s.cubeSize), groupsFor(s.cubeSize), 6);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    glGenerateTextureMipmap(maps.environment.id());
+}
+
+void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
+{
+    maps.irradiance = createCube(s.irradianceSize, 1);
+    maps.irradianceSize = s.irradianceSize;
+    const int sourceLevel = log2Int(s.cubeSize / s.irradianceSourceSize);
+    const int sourceSize = s.irradianceSourceSize;
+    if (s.irradianceMethod == IrradianceMethod::CosineConvolution) {
+        const GLuint program = m_shaders.compute("ibl/irradiance_convolve.comp.glsl");
+        glUseProgram(program);
+        glUniform1i(glGetUniformLocation(program, "u_size"), s.irradianceSize);
+        glUniform1i(glGetUniformLocation(program, "u_sourceSize"), sourceSize);
+        glBindImageTexture(0, maps.irradiance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, maps.environment.id(), sourceLevel, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
+        glDispatchCompute(groupsFor(s.irradianceSize), groupsFor(s.irradianceSize), 6);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        return;
+    }
+    const int groups = groupsFor(sourceSize) * groupsFor(sourceSize) * 6;
+    gl::Buffer partials = gl::createBuffer();
+    glNamedBufferStorage(partials.id(), GLsizeiptr(groups) * 9 * sizeof(float) * 4, nullptr, 0);
+    gl::Buffer coefficients = gl::createBuffer();
+    glNamedBufferStorage(coefficients.id(), 9 * 4 * sizeof(float), nullptr, GL_DYNAMIC_STORAGE_BIT);
+
+    GLuint program = m_shaders.compute("ibl/sh_project.comp.glsl");
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_size"), sourceSize);
+    glBindImageTexture(0, maps.environment.id(), sourceLevel, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, partials.id());
+    glDispatchCompute(groupsFor(sourceSize), groupsFor(sourceSize), 6);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    program = m_shaders.compute("ibl/sh_reduce.comp.glsl");
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_groups"), groups);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, coefficients.id());
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+
+    program = m_shaders.compute("ibl/irradiance_from_sh.comp.glsl");
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_size"), s.irradianceSize);
+    glBindImageTexture(0, maps.irradiance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glDispatchCompute(groupsFor(s.irradianceSize), groupsFor(s.irradianceSize), 6);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+
+    float values[9 * 4];
+    glGetNamedBufferSubData(coefficients.id(), 0, sizeof values, values);
+    for (int i = 0; i < 9; ++i)
+        maps.irradianceSH[i] = glm::vec3(values[i * 4], values[i * 4 + 1], values[i * 4 + 2]);
+}
+
+void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports)
+{
+    const int levels = s.resolvedPrefilterLevels();
+    maps.prefiltered = createCube(s.prefilterSize, levels);
+    maps.prefilterSize = s.prefilterSize;
+    maps.prefilterLevels = levels;
+    const float maxEnvLod = float(log2Int(s.cubeSize));
+    const GLuint program = m_shaders.compute("ibl/prefilter.comp.glsl");
+    gl::Buffer samples = gl::createBuffer();
+    glNamedBufferStorage(samples.id(), GLsizeiptr(s.prefilterSamples) * 4 * sizeof(float), nullptr,
+                         GL_DYNAMIC_STORAGE_BIT);
+    std::vector<TimedPass> passes(levels);
+    for (int m = 0; m < levels; ++m) {
+        const int size = std::max(1, s.prefilterSize >> m);
+        const double roughness = levels > 1 ? double(m) / (levels - 1) : 0.0;
+        PassReport& report = passes[m].report;
+        report.name = "prefilter_" + std::to_string(m);
+        report.resolution = cubeResolution(size);
+        report.roughness = roughness;
+        passes[m].timer->begin();
+        if (m == 0) {
+            // Roughness 0 is a mirror: the environment itself, at the prefilter's resolution.
+            const int envLevel = log2Int(s.cubeSize / s.prefilterSize);
+            glCopyImageSubData(maps.environment.id(), GL_TEXTURE_CUBE_MAP, envLevel, 0, 0, 0, maps.prefiltered.id(),
+                               GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, size, size, 6);
+            report.samples = 1;
+        } else {
+            const auto set = prefilterSamples(roughness, unsigned(s.prefilterSamples), s.cubeSize, maxEnvLod);
+            std::vector<float> packed;
+            packed.reserve(set.size() * 4);
+            for (const auto& p : set)
+                packed.insert(packed.end(), {p.direction.x, p.direction.y, p.direction.z, p.lod});
+            glNamedBufferSubData(samples.id(), 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
+            glUseProgram(program);
+            glUniform1i(glGetUniformLocation(program, "u_size"), size);
+            glUniform1i(glGetUniformLocation(program, "u_sampleCount"), int(set.size()));
+            glBindTextureUnit(0, maps.environment.id());
+            glBindImageTexture(0, maps.prefiltered.id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
+            glDispatchCompute(groupsFor(size), groupsFor(size), 6);
+            // The next level rewrites the sample buffer: this dispatch must have read it first.
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
+                            GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+            report.samples = s.prefilterSamples;
+        }
+        passes[m].timer->end();
+    }
+    for (auto& p : passes) {
+        p.report.gpuMs = p.timer->milliseconds();
+        if (reports)
+            reports->push_back(p.report);
+    }
+}
+
+EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std::vector<PassReport>* reports)
+{
+    // Filtered lookups across face edges; core GL leaves it off by default.
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    EnvironmentMaps maps;
+    TimedPass environment, irradiance;
+    environment.timer->begin();
+    environmentPass(image, s, maps);
+    environment.timer->end();
+    irradiance.timer->begin();
+    irradiancePass(s, maps);
+    irradiance.timer->end();
+    std::vector<PassReport> prefilterReports;
+    prefilterPass(s, maps, &prefilterReports);
+
+    environment.report.name = "environment";
+    environment.report.resolution = cubeResolution(s.cubeSize) + " +mips";
+    environment.report.samples = 1;
+    environment.report.gpuMs = environment.timer->milliseconds();
+    irradiance.report.name = "irradiance";
+    irradiance.report.resolution = cubeResolution(s.irradianceSize);
+    irradiance.report.samples = 6LL * s.irradianceSourceSize * s.irradianceSourceSize;
+    irradiance.report.gpuMs = irradiance.timer->milliseconds();
+    if (reports) {
+        reports->push_back(environment.report);
+        reports->push_back(irradiance.report);
+        reports->insert(reports->end(), prefilterReports.begin(), prefilterReports.end());
+    }
+    return maps;
+}
+
+HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
+{
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    gl::Texture target = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(target.id(), 1, GL_RGBA32F, width, height);
+    const GLuint program = m_shaders.compute("ibl/cube_to_lat_long.comp.glsl");
+    glUseProgram(program);
+    glUniform2i(glGetUniformLocation(program, "u_targetSize"), width, height);
+    glUniform1f(glGetUniformLocation(program, "u_lod"), float(lod));
+    glBindTextureUnit(0, cube);
+    glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glDispatchCompute(groupsFor(width), groupsFor(height), 1);
+    glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
+    HdrImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(size_t(width) * height);
+    glGetTextureImage(target.id(), 0, GL_RGB, GL_FLOAT, GLsizei(image.pixels.size() * sizeof(glm::vec3)),
+                      image.pixels.data());
+    return image;
+}
+
+std::vector<float> IblBaker::computeBrdfLutOnGpu(int size, unsigned samples, double* gpuMs)
+{
+    gl::Texture lut = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(lut.id(), 1, GL_RG32F, size, size);
+    const GLuint program = m_shaders.compute("ibl/brdf_lut.comp.glsl");
+    gl::GpuTimer timer;
+    timer.begin();
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "u_size"), size);
+    glUniform1ui(glGetUniformLocation(program, "u_sampleCount"), samples);
+    glBindImageTexture(0, lut.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+    glDispatchCompute(groupsFor(size), groupsFor(size), 1);
+    glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+    timer.end();
+    std::vector<float> table(size_t(size) * size * 2);
+    glGetTextureImage(lut.id(), 0, GL_RG, GL_FLOAT, GLsizei(table.size() * sizeof(float)), table.data());
+    if (gpuMs)
+        *gpuMs = timer.milliseconds();
+    return table;
+}
+
+} // namespace lookbench

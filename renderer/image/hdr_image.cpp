@@ -1,0 +1,177 @@
+#include "image/hdr_image.h"
+
+#include "core/atomic_file.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+
+float srgbToLinear(float c)
+{
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+float linearToSrgb(float l)
+{
+    return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
+
+void sanitiseImage(HdrImage& image, HdrLoadReport* report)
+{
+    long long nan = 0, inf = 0, negative = 0;
+    float maxValue = 0.0f;
+    for (auto& p : image.pixels)
+        for (int c = 0; c < 3; ++c) {
+            float& v = p[c];
+            if (std::isnan(v)) {
+                ++nan;
+                v = 0.0f;
+            } else if (std::isinf(v)) {
+                ++inf;
+                v = 0.0f;
+            } else if (v < 0.0f) {
+                ++negative;
+                v = 0.0f;
+            }
+            maxValue = std::max(maxValue, v);
+        }
+    if (report) {
+        report->nanCount += nan;
+        report->infCount += inf;
+        report->negativeCount += negative;
+        report->maxValue = maxValue;
+        if (nan + inf + negative > 0)
+            report->notes.push_back("set " + std::to_string(nan) + " NaN, " + std::to_string(inf) + " Inf and " +
+                                    std::to_string(negative) + " negative channel values to 0");
+    }
+}
+
+std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportOut, std::string* error)
+{
+    HdrLoadReport localReport;
+    HdrLoadReport& report = reportOut ? *reportOut : localReport;
+    report = HdrLoadReport{};
+    report.path = path;
+    auto failWith = [&](const std::string& reason) -> std::optional<HdrImage> {
+        if (error)
+            *error = path + ": " + reason;
+        return std::nullopt;
+    };
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        return failWith("file not found");
+    if (fs::is_directory(path, ec))
+        return failWith("is a folder, not an image");
+
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) {
+        std::string why = OIIO::geterror();
+        return failWith(why.empty() ? "not an image OpenImageIO can read" : why);
+    }
+    const OIIO::ImageSpec spec = input->spec();
+    report.fileWidth = spec.width;
+    report.fileHeight = spec.height;
+    report.fileChannels = spec.nchannels;
+    report.fileFormat = input->format_name();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        return failWith("image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
+    // 32768 x 16384 is four times the largest HDRI in common use; beyond it the file is likely corrupt.
+    if (spec.width > 32768 || spec.height > 32768)
+        return failWith("image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                        " exceeds 32768 pixels per side");
+
+    const bool integerFormat = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
+                               spec.format.basetype == OIIO::TypeDesc::UINT16 ||
+                               spec.format.basetype == OIIO::TypeDesc::INT8 ||
+                               spec.format.basetype == OIIO::TypeDesc::INT16;
+    const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
+    report.decodedFromSrgb = integerFormat && colorSpace != "Linear" && colorSpace != "linear";
+
+    const int factor = std::max(1, (spec.width + kMaxHdriWidth - 1) / kMaxHdriWidth);
+    report.downsampleFactor = factor;
+    HdrImage image;
+    image.width = std::max(1, spec.width / factor);
+    image.height = std::max(1, spec.height / factor);
+    image.pixels.assign(size_t(image.width) * image.height, glm::vec3(0.0f));
+    const int channels = std::min(spec.nchannels, 3);
+
+    // Read `factor` rows at a time and box-filter them, so a huge file never sits in memory whole.
+    std::vector<float> rows(size_t(spec.width) * spec.nchannels * factor);
+    for (int y = 0; y < image.height; ++y) {
+        const int y0 = spec.y + y * factor;
+        if (!input->read_scanlines(0, 0, y0, y0 + factor, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, rows.data()))
+            return failWith("cannot read pixels: " + input->geterror());
+        for (int x = 0; x < image.width; ++x) {
+            glm::dvec3 sum(0.0);
+            for (int dy = 0; dy < factor; ++dy)
+                for (int dx = 0; dx < factor; ++dx) {
+                    const float* p = &rows[(size_t(dy) * spec.width + size_t(x * factor + dx)) * spec.nchannels];
+                    glm::dvec3 v = channels >= 3 ? glm::dvec3(p[0], p[1], p[2]) : glm::dvec3(p[0]);
+                    if (report.decodedFromSrgb)
+                        for (int c = 0; c < 3; ++c)
+                            v[c] = srgbToLinear(float(v[c]));
+                    // Non-finite values are zeroed before averaging so one NaN does not spread over a block.
+                    for (int c = 0; c < 3; ++c) {
+                        if (std::isnan(v[c])) {
+                            ++report.nanCount;
+                            v[c] = 0.0;
+                        } else if (std::isinf(v[c])) {
+                            ++report.infCount;
+                            v[c] = 0.0;
+                        } else if (v[c] < 0.0) {
+                            ++report.negativeCount;
+                            v[c] = 0.0;
+                        }
+                    }
+                    sum += v;
+                }
+            image.at(x, y) = glm::vec3(sum / double(factor * factor));
+        }
+    }
+    input->close();
+
+    for (const auto& p : image.pixels)
+        report.maxValue = std::max({report.maxValue, p.r, p.g, p.b});
+    if (report.nanCount + report.infCount + report.negativeCount > 0)
+        report.notes.push_back("set " + std::to_string(report.nanCount) + " NaN, " + std::to_string(report.infCount) +
+                               " Inf and " + std::to_string(report.negativeCount) + " negative channel values to 0");
+    if (spec.nchannels < 3)
+        report.notes.push_back(std::to_string(spec.nchannels) + "-channel image used as grey");
+    if (report.decodedFromSrgb)
+        report.notes.push_back("8/16-bit image decoded from sRGB to linear (an LDR image has no highlights above 1)");
+    if (factor > 1)
+        report.notes.push_back("downsampled " + std::to_string(factor) + "x from " + std::to_string(spec.width) + "x" +
+                               std::to_string(spec.height) + " (limit " + std::to_string(kMaxHdriWidth) + " wide)");
+    if (image.width != 2 * image.height)
+        report.notes.push_back("aspect is not 2:1; mapped as lat-long anyway");
+    return image;
+}
+
+std::string writeExr(const std::string& path, int width, int height, const float* rgb, bool half,
+                     const std::vector<std::pair<std::string, std::string>>& attributes)
+{
+    return replaceFileAtomically(path, [&](const fs::path& temp) -> std::string {
+        auto out = OIIO::ImageOutput::create("openexr");
+        if (!out)
+            return "OpenEXR writer unavailable: " + OIIO::geterror();
+        OIIO::ImageSpec spec(width, height, 3, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+        spec.attribute("compression", "zip");
+        for (const auto& [key, value] : attributes)
+            spec.attribute(key, value);
+        if (!out->open(temp.string(), spec))
+            return out->geterror();
+        if (!out->write_image(OIIO::TypeDesc::FLOAT, rgb))
+            return out->geterror();
+        if (!out->close())
+            return out->geterror();
+        return {};
+    });
+}
+
+} // namespace lookbench

@@ -1,0 +1,21 @@
+#pragma once
+// The GGX sample set of one prefilter mip (N = V = R, so it is the same for every texel): directions
+// in the tangent frame (+Z = R) with NdotL > 0, and the environment LOD each sample reads under
+// filtered importance sampling (Colbert & Krivanek 2007, GPU Gems 3 ch. 20).
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace lookbench {
+
+struct PrefilterSample {
+    glm::vec3 direction; // L in the tangent frame, z = NdotL > 0
+    float lod;           // environment mip to read: 0.5 log2(omega_s / omega_p) + 1, clamped to [0, maxLod]
+};
+
+// `count` Hammersley samples of the GGX lobe for `roughness`, those below the horizon dropped.
+// environmentSize is the face edge of the environment's mip 0; maxLod its last mip.
+std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, int environmentSize, float maxLod);
+
+} // namespace lookbench

@@ -1,0 +1,52 @@
+// Split-sum BRDF LUT with visible-normal sampling (Heitz 2018); renderer/math/brdf_lut_reference.cpp
+// is the CPU twin (same Hammersley points, same weights). Texel (x, y): NdotV = (x + .5) / size,
+// roughness = (y + .5) / size. R = A (scale), G = B (bias).
+#include "../common/brdf.glsl"
+#include "../common/sampling.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(rg32f, binding = 0) uniform writeonly image2D u_lut;
+uniform int u_size;
+uniform uint u_sampleCount;
+
+vec3 sampleVisibleNormal(vec3 V, float alpha, vec2 xi)
+{
+    vec3 Vh = normalize(vec3(alpha * V.x, alpha * V.y, V.z));
+    float lensq = Vh.x * Vh.x + Vh.y * Vh.y;
+    vec3 T1 = lensq > 0.0 ? vec3(-Vh.y, Vh.x, 0.0) * inversesqrt(lensq) : vec3(1.0, 0.0, 0.0);
+    vec3 T2 = cross(Vh, T1);
+    float r = sqrt(xi.x);
+    float phi = TWO_PI * xi.y;
+    float t1 = r * cos(phi);
+    float s = 0.5 * (1.0 + Vh.z);
+    float t2 = (1.0 - s) * sqrt(max(0.0, 1.0 - t1 * t1)) + s * r * sin(phi);
+    vec3 Nh = t1 * T1 + t2 * T2 + sqrt(max(0.0, 1.0 - t1 * t1 - t2 * t2)) * Vh;
+    return normalize(vec3(alpha * Nh.x, alpha * Nh.y, max(0.0, Nh.z)));
+}
+
+void main()
+{
+    ivec2 id = ivec2(gl_GlobalInvocationID.xy);
+    if (id.x >= u_size || id.y >= u_size)
+        return;
+    float NdotV = max((float(id.x) + 0.5) / float(u_size), 1e-4);
+    float roughness = (float(id.y) + 0.5) / float(u_size);
+    float alpha = roughness * roughness;
+    float k = smithKIbl(roughness);
+    vec3 V = vec3(sqrt(1.0 - NdotV * NdotV), 0.0, NdotV);
+    float a2 = alpha * alpha;
+    float g1v = 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
+    float A = 0.0, B = 0.0;
+    for (uint i = 0u; i < u_sampleCount; ++i) {
+        vec3 H = sampleVisibleNormal(V, alpha, hammersley(i, u_sampleCount));
+        float VdotH = dot(V, H);
+        vec3 L = 2.0 * VdotH * H - V;
+        if (L.z <= 0.0 || VdotH <= 0.0 || H.z <= 0.0)
+            continue;
+        float weight = G_Smith(NdotV, L.z, k) / g1v;
+        float Fc = pow(1.0 - VdotH, 5.0);
+        A += (1.0 - Fc) * weight;
+        B += Fc * weight;
+    }
+    imageStore(u_lut, id, vec4(A / float(u_sampleCount), B / float(u_sampleCount), 0.0, 0.0));
+}

@@ -1,0 +1,33 @@
+// GGX prefiltered specular for one mip (Karis 2013, N = V = R) with filtered importance sampling
+// (Colbert & Krivanek 2007): each sample reads the environment mip whose texel solid angle matches
+// the sample's share of the lobe, so a tiny bright sun is spread over the lobe instead of firing
+// single samples. The sample set is the same for every texel (only the frame rotates), so the CPU
+// precomputes it: xyz = L in the tangent frame, w = source LOD; weight = NdotL.
+#include "../common/cube_map.glsl"
+#include "../common/sampling.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(binding = 0) uniform samplerCube u_environment;
+layout(rgba32f, binding = 0) uniform writeonly imageCube u_target;
+layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };
+uniform int u_size;
+uniform int u_sampleCount;
+
+void main()
+{
+    ivec3 id = ivec3(gl_GlobalInvocationID);
+    if (id.x >= u_size || id.y >= u_size)
+        return;
+    vec3 N = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(u_size)));
+    vec3 T, B;
+    orthonormalBasis(N, T, B);
+    vec3 sum = vec3(0.0);
+    float weight = 0.0;
+    for (int i = 0; i < u_sampleCount; ++i) {
+        vec4 s = samples[i];
+        vec3 L = T * s.x + B * s.y + N * s.z;
+        sum += textureLod(u_environment, L, s.w).rgb * s.z;
+        weight += s.z;
+    }
+    imageStore(u_target, id, vec4(sum / max(weight, 1e-20), 1.0));
+}
