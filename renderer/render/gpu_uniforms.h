@@ -1,0 +1,58 @@
+#pragma once
+// std140 mirrors of the UBOs in shaders/scene/frame_uniforms.glsl and
+// shaders/pbr/material_uniforms.glsl. Only vec4 and mat4 members, so the C++ layout equals std140.
+
+#include <glm/glm.hpp>
+
+namespace lookbench::render {
+
+constexpr unsigned kFrameUniformBinding = 0;
+constexpr unsigned kObjectUniformBinding = 1;
+constexpr unsigned kMaterialUniformBinding = 2;
+
+// Texture units, fixed by layout(binding = N) in the shaders: no uniform is ever looked up by name.
+enum TextureUnit : unsigned {
+    kUnitBaseColor = 0,
+    kUnitOrm = 1,
+    kUnitNormal = 2,
+    kUnitHeight = 3,
+    kUnitEmissive = 4,
+    kUnitIrradiance = 5,
+    kUnitPrefiltered = 6,
+    kUnitBrdfLut = 7,
+    kUnitEnvironment = 8,
+};
+
+struct FrameUniforms {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat4 viewProjection{1.0f};
+    glm::mat4 skyViewProjection{1.0f};
+    glm::mat4 environmentRotation{1.0f};
+    glm::vec4 cameraPosition{0.0f};
+    glm::vec4 environment{0.0f}; // scale, max LOD, background LOD, background mode
+    glm::vec4 backgroundColor{0.0f};
+    glm::vec4 lightPosition{0.0f};
+    glm::vec4 lightRadiance{0.0f};
+};
+
+struct ObjectUniforms {
+    glm::mat4 model{1.0f};
+    glm::mat4 normalMatrix{1.0f};
+    glm::vec4 color{0.0f};
+};
+
+struct MaterialUniforms {
+    glm::vec4 baseColorFactor{1.0f};
+    glm::vec4 surface{0.0f};     // metallic, roughness, AO strength, normal strength
+    glm::vec4 parallax{0.0f};    // scale, min steps, max steps, green sign
+    glm::vec4 emissive{0.0f};    // rgb emissive, alpha cutoff
+    glm::vec4 optics{0.0f};      // IOR, transmission, specular occlusion
+    glm::vec4 uvTransform{1.0f, 1.0f, 0.0f, 0.0f};
+};
+
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 5 * 16);
+static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16);
+
+} // namespace lookbench::render

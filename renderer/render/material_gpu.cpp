@@ -1,0 +1,48 @@
+#include "render/material_gpu.h"
+
+#include <algorithm>
+
+namespace lookbench::render {
+
+MaterialUniforms materialUniforms(const Material& m)
+{
+    MaterialUniforms u;
+    u.baseColorFactor = glm::vec4(m.baseColor, 1.0f);
+    u.surface = glm::vec4(m.metallic, m.roughness, m.aoStrength, m.normalStrength);
+    const float minSteps = float(std::max(m.parallaxMinSteps, 1));
+    u.parallax = glm::vec4(m.parallaxScale, minSteps, float(std::max(m.parallaxMaxSteps, int(minSteps))),
+                           m.normalConvention == NormalConvention::DirectX ? -1.0f : 1.0f);
+    u.emissive = glm::vec4(m.emissiveColor * m.emissiveStrength, 0.5f);
+    u.optics = glm::vec4(m.ior, m.transmission, m.specularOcclusion, 0.0f);
+    u.uvTransform = glm::vec4(m.uvTiling, m.uvOffset);
+    return u;
+}
+
+MaterialTextures resolveMaterialTextures(const Material& m, TextureCache& cache)
+{
+    MaterialTextures t;
+    for (size_t i = 0; i < kTextureSlotCount; ++i)
+        t.ids[i] = cache.get(m.textures[i]);
+    return t;
+}
+
+ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
+{
+    k.set(ShaderFeature::HasBaseColorMap, t[TextureSlot::BaseColor] != 0);
+    k.set(ShaderFeature::HasOrmMap, t[TextureSlot::Orm] != 0);
+    k.set(ShaderFeature::HasNormalMap, t[TextureSlot::Normal] != 0);
+    k.set(ShaderFeature::HasHeightMap, t[TextureSlot::Height] != 0);
+    k.set(ShaderFeature::HasEmissiveMap, t[TextureSlot::Emissive] != 0);
+    k.set(ShaderFeature::MaterialTransmission, m.transmission > 0.0f);
+    k.set(ShaderFeature::ParallaxShadows, m.parallaxShadows);
+    return k;
+}
+
+void bindMaterialTextures(const MaterialTextures& t)
+{
+    for (size_t i = 0; i < kTextureSlotCount; ++i)
+        if (t.ids[i])
+            glBindTextureUnit(GLuint(kUnitBaseColor + i), t.ids[i]);
+}
+
+} // namespace lookbench::render

@@ -1,0 +1,29 @@
+#pragma once
+// A Material as the PBR program consumes it: the std140 block, the texture set (one GL name per
+// slot, 0 = absent) and the permutation bits the present maps switch on.
+
+#include "material/material.h"
+#include "render/gpu_uniforms.h"
+#include "render/texture_cache.h"
+#include "scene/shader_key.h"
+
+#include <array>
+
+namespace lookbench::render {
+
+struct MaterialTextures {
+    std::array<GLuint, kTextureSlotCount> ids{}; // indexed by TextureSlot, 0: no map
+    GLuint operator[](TextureSlot s) const { return ids[size_t(s)]; }
+};
+
+MaterialUniforms materialUniforms(const Material& m);
+// Loads (or finds in the cache) every texture the material names; failures become 0 (absent).
+MaterialTextures resolveMaterialTextures(const Material& m, TextureCache& cache);
+// `sceneKey` plus HAS_*_MAP for the maps present, MATERIAL_TRANSMISSION when transmission > 0 and
+// PARALLAX_SHADOWS when asked for (normalised away without a height map or a light).
+ShaderKey materialKey(ShaderKey sceneKey, const Material& m, const MaterialTextures& textures);
+// Binds the present maps to their units (render/gpu_uniforms.h); absent slots are left alone, the
+// permutation never samples them.
+void bindMaterialTextures(const MaterialTextures& textures);
+
+} // namespace lookbench::render

@@ -1,0 +1,455 @@
+#include "render/scene_renderer.h"
+
+#include "geometry/primitives.h"
+#include "ibl/brdf_lut.h"
+#include "render/gpu_uniforms.h"
+#include "render/material_gpu.h"
+#include "render/model_gpu.h"
+#include "render/render_targets.h"
+#include "render/texture_cache.h"
+#include "scene/camera.h"
+#include "scene/gpu_mesh.h"
+#include "scene/shader_key.h"
+#include "scene/transform.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+namespace lookbench {
+
+using namespace render;
+
+namespace {
+// Tessellation of the preview sphere: 64 x 64 keeps the silhouette and the highlight smooth at
+// viewport sizes while staying cheap enough for the 7 x 7 grid benchmark.
+constexpr int kSphereSegments = 64;
+constexpr int kSphereRings = 64;
+constexpr float kGizmoRadius = 0.06f;
+// HDR value of the gizmo's brightest channel: visible against a bright sky after tonemapping.
+constexpr float kGizmoBrightness = 4.0f;
+constexpr int kTimerQueries = 3;
+
+gl::Texture makeConstantCube(const glm::vec4& value)
+{
+    gl::Texture t = gl::createTexture(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(t.id(), 1, GL_RGBA16F, 1, 1);
+    glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, &value[0]);
+    return t;
+}
+
+GLint uniformAlignment()
+{
+    GLint a = 256;
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &a);
+    return std::max(a, 16);
+}
+} // namespace
+
+// A growable UBO of equally sized, aligned slots; one glNamedBufferSubData per frame uploads all of
+// them and each draw binds its slot with glBindBufferRange. Grows by doubling, so a steady scene never
+// allocates.
+class SlotBuffer {
+public:
+    void init(std::size_t slotSize, std::size_t alignment)
+    {
+        m_stride = (slotSize + alignment - 1) / alignment * alignment;
+        m_slotSize = slotSize;
+    }
+    void begin() { m_count = 0; }
+    int add(const void* data)
+    {
+        if ((m_count + 1) * m_stride > m_staging.size())
+            m_staging.resize(std::max<std::size_t>(m_staging.size() * 2, m_stride * 16));
+        std::memcpy(m_staging.data() + m_count * m_stride, data, m_slotSize);
+        return int(m_count++);
+    }
+    void upload()
+    {
+        if (m_staging.size() > m_capacityBytes) {
+            m_buffer = gl::createBuffer();
+            m_capacityBytes = m_staging.size();
+            glNamedBufferData(m_buffer.id(), GLsizeiptr(m_capacityBytes), nullptr, GL_DYNAMIC_DRAW);
+        }
+        if (m_count)
+            glNamedBufferSubData(m_buffer.id(), 0, GLsizeiptr(m_count * m_stride), m_staging.data());
+    }
+    void bind(GLuint binding, int slot) const
+    {
+        glBindBufferRange(GL_UNIFORM_BUFFER, binding, m_buffer.id(), GLintptr(std::size_t(slot) * m_stride),
+                          GLsizeiptr(m_slotSize));
+    }
+
+private:
+    gl::Buffer m_buffer;
+    std::vector<unsigned char> m_staging;
+    std::size_t m_capacityBytes = 0, m_stride = 0, m_slotSize = 0, m_count = 0;
+};
+
+struct DrawItem {
+    const GpuMesh* mesh = nullptr;
+    GLuint program = 0;
+    int objectSlot = 0;
+    int materialSlot = 0;
+    const MaterialTextures* textures = nullptr;
+    bool cullBackFaces = true;
+    bool frontFaceClockwise = false;
+    bool blend = false;
+};
+
+struct SceneRenderer::Impl {
+    explicit Impl(ShaderLibrary& s) : shaders(s) {}
+
+    ShaderLibrary& shaders;
+    std::shared_ptr<const EnvironmentMaps> environment;
+    std::shared_ptr<const ModelData> model;
+    std::unique_ptr<ModelGpu> modelGpu;
+    BrdfLut brdfLut;
+    RenderTargets targets;
+    TextureCache textures;
+    GpuMesh sphere{makeUvSphere(1.0f, kSphereSegments, kSphereRings)};
+    GpuMesh plane{makeGroundPlane(1, 1.0f)};
+    GpuMesh skybox{makeSkyboxCube()};
+    GpuMesh gizmo{makeUvSphere(1.0f, 16, 8)};
+    gl::Texture blackCube = makeConstantCube(glm::vec4(0.0f));
+    gl::Buffer frameUbo = gl::createBuffer();
+    SlotBuffer objects, materials;
+    std::unordered_map<std::uint32_t, GLuint> pbrPrograms; // ShaderKey bits -> program
+    std::unordered_map<std::uint32_t, GLuint> skyboxPrograms;
+    GLuint gizmoProgram = 0;
+    std::array<gl::Query, kTimerQueries> timers;
+    std::array<bool, kTimerQueries> timerPending{};
+    long long frameIndex = 0;
+    std::vector<DrawItem> opaque, blended;
+    MaterialTextures editedTextures;
+    std::string lastKey;
+    int drawCalls = 0;
+    int gizmoSlot = -1;
+
+    GLuint pbrProgram(const ShaderKey& key)
+    {
+        const ShaderKey k = key.normalised();
+        auto it = pbrPrograms.find(k.bits());
+        if (it != pbrPrograms.end())
+            return it->second;
+        const GLuint p = shaders.program({{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"},
+                                          {GL_FRAGMENT_SHADER, "pbr/pbr.frag.glsl"}},
+                                         k.defines());
+        pbrPrograms.emplace(k.bits(), p);
+        return p;
+    }
+    GLuint skyboxProgram(bool useIbl)
+    {
+        auto it = skyboxPrograms.find(useIbl);
+        if (it != skyboxPrograms.end())
+            return it->second;
+        ShaderDefines d;
+        if (useIbl)
+            d.emplace("USE_IBL", "1");
+        const GLuint p = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+                                          {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
+                                         d);
+        skyboxPrograms.emplace(useIbl, p);
+        return p;
+    }
+
+    void bindEnvironment() const
+    {
+        const bool ibl = environment && environment->valid();
+        glBindTextureUnit(kUnitIrradiance, ibl ? environment->irradiance.id() : blackCube.id());
+        glBindTextureUnit(kUnitPrefiltered, ibl ? environment->prefiltered.id() : blackCube.id());
+        glBindTextureUnit(kUnitEnvironment, ibl ? environment->environment.id() : blackCube.id());
+        glBindTextureUnit(kUnitBrdfLut, brdfLut.texture());
+    }
+
+    FrameUniforms frameUniforms(const SceneDescription& scene, int width, int height) const;
+    void buildDrawList(const SceneDescription& scene, const glm::vec3& eye);
+    void drawItems(const std::vector<DrawItem>& items);
+};
+
+FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, int width, int height) const
+{
+    FrameUniforms f;
+    f.view = viewMatrix(scene.camera);
+    f.projection = projectionMatrix(scene.camera, float(width) / float(std::max(height, 1)));
+    f.viewProjection = f.projection * f.view;
+    f.skyViewProjection = f.projection * glm::mat4(glm::mat3(f.view));
+    // The environment is rotated by +angle about +Y; a world direction is looked up rotated back.
+    f.environmentRotation =
+        glm::rotate(glm::mat4(1.0f), glm::radians(-scene.environment.rotationDegrees), glm::vec3(0, 1, 0));
+    f.cameraPosition = glm::vec4(cameraPosition(scene.camera), 1.0f);
+    const int levels = environment && environment->valid() ? environment->prefilterLevels : 1;
+    const float maxLod = float(std::max(levels - 1, 0));
+    const float blur = std::clamp(scene.environment.backgroundBlurRoughness, 0.0f, 1.0f);
+    f.environment = glm::vec4(std::exp2(scene.environment.exposureEV) * scene.environment.intensity, maxLod,
+                              blur * maxLod, float(int(scene.environment.background)));
+    f.backgroundColor = glm::vec4(scene.environment.backgroundColor, 1.0f);
+    f.lightPosition = glm::vec4(scene.light.position, 1.0f);
+    f.lightRadiance = glm::vec4(scene.light.color * scene.light.intensity, 0.0f);
+    return f;
+}
+
+void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm::vec3& eye)
+{
+    opaque.clear();
+    blended.clear();
+    objects.begin();
+    materials.begin();
+
+    ShaderKey sceneKey;
+    sceneKey.set(ShaderFeature::UseIbl, environment && environment->valid());
+    sceneKey.set(ShaderFeature::UsePunctualLight, scene.light.enabled);
+    sceneKey.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
+
+    // The edited material: shared by the sphere, the plane and (when applied) the model.
+    editedTextures = resolveMaterialTextures(scene.material, textures);
+    const MaterialUniforms editedUniforms = materialUniforms(scene.material);
+    const int editedSlot = materials.add(&editedUniforms);
+    const ShaderKey editedKey = materialKey(sceneKey, scene.material, editedTextures);
+
+    const auto addObject = [&](const GpuMesh& mesh, const glm::mat4& world, const ShaderKey& key, int materialSlot,
+                               const MaterialTextures* tex, bool cull, bool blend) {
+        ObjectUniforms o;
+        o.model = world;
+        o.normalMatrix = glm::mat4(normalMatrix(world));
+        DrawItem item;
+        item.mesh = &mesh;
+        ShaderKey k = key;
+        k.set(ShaderFeature::HasVertexTangents, mesh.hasTangents());
+        item.program = pbrProgram(k);
+        item.objectSlot = objects.add(&o);
+        item.materialSlot = materialSlot;
+        item.textures = tex;
+        item.cullBackFaces = cull;
+        // A mirroring transform turns counter-clockwise triangles clockwise on screen.
+        item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
+        item.blend = blend;
+        (blend ? blended : opaque).push_back(item);
+        return k;
+    };
+
+    ShaderKey shownKey = editedKey;
+    if (scene.objects.showSphere)
+        shownKey = addObject(sphere, toMatrix(scene.objects.sphereTransform), editedKey, editedSlot, &editedTextures,
+                             true, false);
+    if (scene.objects.showPlane) {
+        const ShaderKey k = addObject(plane, toMatrix(scene.objects.planeTransform), editedKey, editedSlot,
+                                      &editedTextures, true, false);
+        if (!scene.objects.showSphere)
+            shownKey = k;
+    }
+    if (scene.objects.showModel && modelGpu && model) {
+        const glm::mat4 modelMatrix = toMatrix(scene.objects.modelTransform);
+        const bool own = !scene.objects.applyMaterialToModel;
+        const std::vector<int> blendOrder =
+            own ? sortBlendInstances(*model, glm::vec3(glm::inverse(modelMatrix) * glm::vec4(eye, 1.0f)))
+                : std::vector<int>{};
+        const auto addInstance = [&](int i, bool blendPass) {
+            const ModelInstance& inst = model->instances[size_t(i)];
+            const GpuMesh& mesh = modelGpu->mesh(inst.primitive);
+            const glm::mat4 world = modelMatrix * inst.world;
+            if (!own) {
+                addObject(mesh, world, editedKey, editedSlot, &editedTextures, true, false);
+                return;
+            }
+            const ModelGpu::Material& mat = modelGpu->material(model->primitives[size_t(inst.primitive)].material);
+            const bool isBlend = mat.alphaMode == AlphaMode::Blend;
+            if (isBlend != blendPass)
+                return;
+            ShaderKey k = materialKey(sceneKey, mat.material, mat.textures);
+            k.set(ShaderFeature::AlphaMask, mat.alphaMode == AlphaMode::Mask);
+            k.set(ShaderFeature::AlphaBlend, isBlend);
+            k.set(ShaderFeature::DoubleSided, mat.doubleSided);
+            const int slot = materials.add(&mat.uniforms);
+            addObject(mesh, world, k, slot, &mat.textures, !mat.doubleSided, isBlend);
+        };
+        for (int i = 0; i < int(model->instances.size()); ++i)
+            addInstance(i, false);
+        for (int i : blendOrder)
+            addInstance(i, true);
+    }
+    gizmoSlot = -1;
+    if (scene.light.enabled) {
+        ObjectUniforms o;
+        o.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.light.position), glm::vec3(kGizmoRadius));
+        const float peak = std::max({scene.light.color.r, scene.light.color.g, scene.light.color.b, 1e-4f});
+        o.color = glm::vec4(scene.light.color / peak * kGizmoBrightness, 1.0f);
+        gizmoSlot = objects.add(&o);
+    }
+    lastKey = shownKey.toString();
+    objects.upload();
+    materials.upload();
+}
+
+void SceneRenderer::Impl::drawItems(const std::vector<DrawItem>& items)
+{
+    GLuint boundProgram = 0;
+    const MaterialTextures* boundTextures = nullptr;
+    int boundMaterial = -1;
+    for (const DrawItem& item : items) {
+        if (item.program != boundProgram) {
+            glUseProgram(item.program);
+            boundProgram = item.program;
+        }
+        if (item.textures != boundTextures) {
+            bindMaterialTextures(*item.textures);
+            boundTextures = item.textures;
+        }
+        if (item.materialSlot != boundMaterial) {
+            materials.bind(kMaterialUniformBinding, item.materialSlot);
+            boundMaterial = item.materialSlot;
+        }
+        objects.bind(kObjectUniformBinding, item.objectSlot);
+        if (item.cullBackFaces)
+            glEnable(GL_CULL_FACE);
+        else
+            glDisable(GL_CULL_FACE);
+        glFrontFace(item.frontFaceClockwise ? GL_CW : GL_CCW);
+        item.mesh->draw();
+        ++drawCalls;
+    }
+    glFrontFace(GL_CCW);
+}
+
+SceneRenderer::SceneRenderer(ShaderLibrary& shaders) : m_impl(std::make_unique<Impl>(shaders))
+{
+    const auto alignment = std::size_t(uniformAlignment());
+    m_impl->objects.init(sizeof(ObjectUniforms), alignment);
+    m_impl->materials.init(sizeof(MaterialUniforms), alignment);
+    glNamedBufferData(m_impl->frameUbo.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
+    for (auto& q : m_impl->timers)
+        q = gl::createQuery(GL_TIME_ELAPSED);
+    m_impl->gizmoProgram = shaders.program({{GL_VERTEX_SHADER, "scene/gizmo.vert.glsl"},
+                                            {GL_FRAGMENT_SHADER, "scene/gizmo.frag.glsl"}});
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::setEnvironment(std::shared_ptr<const EnvironmentMaps> environment)
+{
+    m_impl->environment = std::move(environment);
+}
+
+void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
+{
+    m_impl->model = std::move(model);
+    m_impl->modelGpu = m_impl->model ? std::make_unique<ModelGpu>(*m_impl->model) : nullptr;
+}
+
+void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& target)
+{
+    Impl& d = *m_impl;
+    const size_t programsBefore = d.shaders.compiledProgramCount();
+    d.drawCalls = 0;
+    const int slot = int(d.frameIndex % kTimerQueries);
+    glBeginQuery(GL_TIME_ELAPSED, d.timers[size_t(slot)].id());
+
+    d.targets.ensure(target.width, target.height, scene.options.msaaSamples);
+    const FrameUniforms frame = d.frameUniforms(scene, d.targets.width(), d.targets.height());
+    glNamedBufferSubData(d.frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, d.frameUbo.id());
+    d.buildDrawList(scene, glm::vec3(frame.cameraPosition));
+
+    glBindFramebuffer(GL_FRAMEBUFFER, d.targets.drawFramebuffer());
+    glViewport(0, 0, d.targets.width(), d.targets.height());
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    const float clearColor[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(d.targets.drawFramebuffer(), GL_COLOR, 0, clearColor);
+    glClearNamedFramebufferfv(d.targets.drawFramebuffer(), GL_DEPTH, 0, &clearDepth);
+    if (d.targets.samples() > 1)
+        glEnable(GL_MULTISAMPLE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    d.bindEnvironment();
+
+    d.drawItems(d.opaque);
+
+    // Light gizmo: opaque, so it goes before the sky and the transparent pass.
+    if (d.gizmoSlot >= 0) {
+        glUseProgram(d.gizmoProgram);
+        d.objects.bind(kObjectUniformBinding, d.gizmoSlot);
+        glEnable(GL_CULL_FACE);
+        d.gizmo.draw();
+        ++d.drawCalls;
+    }
+
+    // Sky at infinity: z = w gives depth 1, drawn where nothing else is (LEQUAL), no depth writes.
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(d.skyboxProgram(d.environment && d.environment->valid()));
+    d.skybox.draw();
+    ++d.drawCalls;
+    glDepthFunc(GL_LESS);
+
+    if (!d.blended.empty()) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour
+        d.drawItems(d.blended);
+        glDisable(GL_BLEND);
+    }
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    d.targets.resolve();
+    glBindVertexArray(0);
+    glUseProgram(0);
+
+    glEndQuery(GL_TIME_ELAPSED);
+    d.timerPending[size_t(slot)] = true;
+    // Read the oldest query that has finished; never wait for the GPU.
+    const int oldest = int((d.frameIndex + 1) % kTimerQueries);
+    if (d.timerPending[size_t(oldest)]) {
+        GLint available = 0;
+        glGetQueryObjectiv(d.timers[size_t(oldest)].id(), GL_QUERY_RESULT_AVAILABLE, &available);
+        if (available) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(d.timers[size_t(oldest)].id(), GL_QUERY_RESULT, &ns);
+            m_stats.gpuMs = double(ns) * 1e-6;
+            d.timerPending[size_t(oldest)] = false;
+        }
+    }
+    ++d.frameIndex;
+    m_stats.drawCalls = d.drawCalls;
+    m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
+    m_stats.shaderKey = d.lastKey;
+}
+
+std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
+{
+    const int w = m_impl->targets.width(), h = m_impl->targets.height();
+    if (width)
+        *width = w;
+    if (height)
+        *height = h;
+    if (w <= 0 || h <= 0 || !m_impl->targets.resolvedTexture())
+        return {};
+    std::vector<float> gl(size_t(w) * size_t(h) * 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(m_impl->targets.resolvedTexture(), 0, GL_RGB, GL_FLOAT, GLsizei(gl.size() * sizeof(float)),
+                      gl.data());
+    // GL's row 0 is the bottom; the contract is rows from the top.
+    std::vector<float> out(gl.size());
+    const size_t row = size_t(w) * 3;
+    for (int y = 0; y < h; ++y)
+        std::memcpy(out.data() + size_t(y) * row, gl.data() + size_t(h - 1 - y) * row, row * sizeof(float));
+    return out;
+}
+
+std::vector<std::string> SceneRenderer::takeTextureErrors()
+{
+    auto errors = m_impl->textures.takeErrors();
+    if (m_impl->modelGpu)
+        for (auto& e : m_impl->modelGpu->takeErrors())
+            errors.push_back(std::move(e));
+    return errors;
+}
+
+} // namespace lookbench

@@ -1,0 +1,38 @@
+#pragma once
+// Material textures on the GPU, loaded once per (path, colour space) through OpenImageIO, with a full
+// mip chain and trilinear + anisotropic filtering. Colour slots (sRGB) of 8-bit files use
+// GL_SRGB8_ALPHA8 so the sampler decodes before filtering; 16-bit and float files are decoded on the
+// CPU into RGBA16F. Data slots (Raw / Linear) are never converted.
+
+#include "gl/gl_objects.h"
+#include "material/material.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lookbench::render {
+
+struct CachedTexture {
+    gl::Texture texture;
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+};
+
+class TextureCache {
+public:
+    // The texture for `ref`, loading it on first use; 0 when it cannot be loaded (the reason, naming
+    // the file, is queued for takeErrors() once, and the failure is cached so it is not retried per frame).
+    GLuint get(const TextureRef& ref);
+    std::vector<std::string> takeErrors();
+    // Forgets everything (e.g. after the files changed on disk).
+    void clear();
+    std::size_t size() const { return m_textures.size(); }
+
+private:
+    std::map<std::string, CachedTexture> m_textures; // key: colour space + '|' + path
+    std::vector<std::string> m_errors;
+};
+
+} // namespace lookbench::render

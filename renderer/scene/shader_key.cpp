@@ -1,0 +1,77 @@
+#include "scene/shader_key.h"
+
+
+namespace lookbench {
+namespace {
+constexpr ShaderFeature kAllFeatures[] = {
+    ShaderFeature::HasBaseColorMap,  ShaderFeature::HasOrmMap,        ShaderFeature::HasNormalMap,
+    ShaderFeature::HasHeightMap,     ShaderFeature::HasEmissiveMap,   ShaderFeature::HasVertexTangents,
+    ShaderFeature::UsePunctualLight, ShaderFeature::UseIbl,           ShaderFeature::UseMultiScatter,
+    ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
+    ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,
+};
+} // namespace
+
+const char* shaderFeatureDefine(ShaderFeature f)
+{
+    switch (f) {
+    case ShaderFeature::HasBaseColorMap: return "HAS_BASE_COLOR_MAP";
+    case ShaderFeature::HasOrmMap: return "HAS_ORM_MAP";
+    case ShaderFeature::HasNormalMap: return "HAS_NORMAL_MAP";
+    case ShaderFeature::HasHeightMap: return "HAS_HEIGHT_MAP";
+    case ShaderFeature::HasEmissiveMap: return "HAS_EMISSIVE_MAP";
+    case ShaderFeature::HasVertexTangents: return "HAS_VERTEX_TANGENTS";
+    case ShaderFeature::UsePunctualLight: return "USE_PUNCTUAL_LIGHT";
+    case ShaderFeature::UseIbl: return "USE_IBL";
+    case ShaderFeature::UseMultiScatter: return "USE_MULTISCATTER";
+    case ShaderFeature::MaterialTransmission: return "MATERIAL_TRANSMISSION";
+    case ShaderFeature::ParallaxShadows: return "PARALLAX_SHADOWS";
+    case ShaderFeature::AlphaMask: return "ALPHA_MASK";
+    case ShaderFeature::AlphaBlend: return "ALPHA_BLEND";
+    case ShaderFeature::DoubleSided: return "DOUBLE_SIDED";
+    }
+    return "UNKNOWN_FEATURE";
+}
+
+ShaderKey ShaderKey::normalised() const
+{
+    ShaderKey k = *this;
+    const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
+    if (!needsFrame)
+        k.set(ShaderFeature::HasVertexTangents, false);
+    // Self-shadowing marches toward the point light through the height field: needs both.
+    if (!has(ShaderFeature::HasHeightMap) || !has(ShaderFeature::UsePunctualLight))
+        k.set(ShaderFeature::ParallaxShadows, false);
+    // Refraction samples the environment; without one there is nothing to see through.
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::MaterialTransmission, false);
+    if (has(ShaderFeature::AlphaBlend))
+        k.set(ShaderFeature::AlphaMask, false);
+    return k;
+}
+
+ShaderDefines ShaderKey::defines() const
+{
+    ShaderDefines d;
+    const ShaderKey k = normalised();
+    for (ShaderFeature f : kAllFeatures)
+        if (k.has(f))
+            d.emplace(shaderFeatureDefine(f), "1");
+    return d;
+}
+
+std::string ShaderKey::toString() const
+{
+    std::string s;
+    const ShaderKey k = normalised();
+    for (ShaderFeature f : kAllFeatures) {
+        if (!k.has(f))
+            continue;
+        if (!s.empty())
+            s += '|';
+        s += shaderFeatureDefine(f);
+    }
+    return s;
+}
+
+} // namespace lookbench

@@ -1,0 +1,60 @@
+#pragma once
+// The permutation of the PBR program for one draw (Filament's "variant" idea): a small bit set of
+// features, normalised so bits a permutation cannot use are dropped (parallax shadows without a height
+// map or a light, vertex tangents without a map that needs a tangent frame). One cached program per
+// distinct key; material sliders are uniforms and never change the key.
+
+#include "gl/shader_library.h"
+
+#include <cstdint>
+#include <string>
+
+namespace lookbench {
+
+enum class ShaderFeature : std::uint32_t {
+    HasBaseColorMap = 1u << 0,
+    HasOrmMap = 1u << 1,
+    HasNormalMap = 1u << 2,
+    HasHeightMap = 1u << 3,
+    HasEmissiveMap = 1u << 4,
+    HasVertexTangents = 1u << 5,   // the mesh carries tangents; otherwise the frame comes from derivatives
+    UsePunctualLight = 1u << 6,
+    UseIbl = 1u << 7,
+    UseMultiScatter = 1u << 8,
+    MaterialTransmission = 1u << 9,
+    ParallaxShadows = 1u << 10,
+    AlphaMask = 1u << 11,          // glTF alphaMode MASK: discard below the cutoff
+    AlphaBlend = 1u << 12,         // glTF alphaMode BLEND: premultiplied output, sorted back to front
+    DoubleSided = 1u << 13,        // flip the normal on back faces
+};
+
+class ShaderKey {
+public:
+    ShaderKey() = default;
+    void set(ShaderFeature f, bool on = true)
+    {
+        if (on)
+            m_bits |= std::uint32_t(f);
+        else
+            m_bits &= ~std::uint32_t(f);
+    }
+    bool has(ShaderFeature f) const { return (m_bits & std::uint32_t(f)) != 0; }
+    std::uint32_t bits() const { return m_bits; }
+
+    // Drops bits that the rest of the key makes meaningless, so equal programs get equal keys.
+    ShaderKey normalised() const;
+    // "#define" set of the normalised key (HAS_NORMAL_MAP=1 ...); absent features define nothing.
+    ShaderDefines defines() const;
+    // Readable form for the UI and the tests, e.g. "HAS_NORMAL_MAP|USE_IBL|USE_MULTISCATTER".
+    std::string toString() const;
+
+    bool operator==(const ShaderKey&) const = default;
+
+private:
+    std::uint32_t m_bits = 0;
+};
+
+// The define name of one feature (HAS_BASE_COLOR_MAP, USE_PUNCTUAL_LIGHT, ...).
+const char* shaderFeatureDefine(ShaderFeature f);
+
+} // namespace lookbench

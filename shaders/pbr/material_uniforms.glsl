@@ -1,0 +1,16 @@
+// Per-material data (UBO binding 2), std140; C++ mirror: MaterialUniforms in
+// renderer/render/gpu_uniforms.h. Sliders change these values only, never the program.
+layout(std140, binding = 2) uniform MaterialUniforms {
+    vec4 uBaseColorFactor; // rgb linear, a: opacity
+    vec4 uSurface;         // x metallic, y perceptual roughness, z AO strength, w normal strength
+    vec4 uParallax;        // x depth scale (UV units), y min steps, z max steps, w normal-map green sign
+    vec4 uEmissive;        // rgb: colour * strength, w: alpha cutoff (ALPHA_MASK)
+    vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount
+    vec4 uUvTransform;     // xy tiling, zw offset
+};
+
+layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
+layout(binding = 1) uniform sampler2D uOrmMap;       // R AO, G roughness, B metallic; raw
+layout(binding = 2) uniform sampler2D uNormalMap;    // tangent space, raw
+layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; raw
+layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded

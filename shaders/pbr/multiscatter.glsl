@@ -1,0 +1,46 @@
+// Split-sum specular with the roughness-aware Fresnel and multiple-scattering energy compensation
+// (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-Based Lighting").
+// `lut` is the BRDF LUT (A, B) at (NdotV, roughness). Returns the weights the prefiltered radiance
+// and the irradiance (E/pi) are multiplied by; the diffuse lobe is diffuseColor * dielectric. With
+// multiple scattering off, dielectric is the plain single-scatter complement 1 - FssEss.
+
+struct SplitSumWeights {
+    vec3 specular; // multiplies the prefiltered radiance
+    vec3 dielectric;   // what the specular layer lets through to the diffuse / transmitted lobes
+    vec3 multiScatter; // extra specular from multiple bounces, multiplies the irradiance
+};
+
+SplitSumWeights splitSumWeights(vec3 f0, float perceptualRoughness, float NdotV, vec2 lut)
+{
+    // Roughness-aware Fresnel (Fdez-Aguera 2019, eq. after Karis): rough surfaces reflect less at grazing.
+    vec3 Fr = max(vec3(1.0 - perceptualRoughness), f0) - f0;
+    vec3 kS = f0 + Fr * pow(1.0 - NdotV, 5.0);
+    vec3 FssEss = kS * lut.x + lut.y;
+    SplitSumWeights w;
+    w.specular = FssEss;
+#ifdef USE_MULTISCATTER
+    float Ess = lut.x + lut.y;
+    float Ems = 1.0 - Ess;
+    vec3 Favg = f0 + (1.0 - f0) / 21.0;
+    vec3 FmsEms = Ems * FssEss * Favg / (1.0 - Favg * Ems);
+    // Dielectric diffuse takes what single and multiple specular scattering left (energy conserving).
+    w.multiScatter = FmsEms;
+    w.dielectric = 1.0 - FssEss - FmsEms;
+#else
+    w.multiScatter = vec3(0.0);
+    w.dielectric = 1.0 - FssEss;
+#endif
+    return w;
+}
+
+// Filament's energy compensation for direct lighting: scales single-scatter specular by
+// 1 + f0 (1 / Ess - 1) so rough metals keep the energy multiple bounces would return.
+vec3 directEnergyCompensation(vec3 f0, vec2 lut)
+{
+#ifdef USE_MULTISCATTER
+    float Ess = max(lut.x + lut.y, 1e-4);
+    return 1.0 + f0 * (1.0 / Ess - 1.0);
+#else
+    return vec3(1.0);
+#endif
+}

@@ -1,0 +1,102 @@
+// Main fragment stage of the PBR program. The pieces live in the included files; which of them are
+// compiled is decided by the permutation (renderer/scene/shader_key.h), never at run time.
+#include "scene/frame_uniforms.glsl"
+#include "pbr/material_uniforms.glsl"
+#include "pbr/material_info.glsl"
+#include "pbr/ibl.glsl"
+#include "pbr/multiscatter.glsl"
+#include "pbr/punctual.glsl"
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP)
+#include "pbr/tangent_frame.glsl"
+#endif
+#ifdef HAS_HEIGHT_MAP
+#include "pbr/parallax.glsl"
+#endif
+
+in vec3 vWorldPosition;
+in vec3 vNormal;
+in vec2 vUv;
+#ifdef HAS_VERTEX_TANGENTS
+in vec4 vTangent;
+#endif
+
+layout(location = 0) out vec4 outColor;
+
+void main()
+{
+    vec3 N = normalize(vNormal);
+#ifdef DOUBLE_SIDED
+    if (!gl_FrontFacing)
+        N = -N;
+#endif
+    vec3 V = normalize(uCameraPosition.xyz - vWorldPosition);
+    vec2 uv = vUv;
+
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP)
+#ifdef HAS_VERTEX_TANGENTS
+    mat3 tbn = tangentFrame(N, vWorldPosition, uv, vTangent);
+#else
+    mat3 tbn = tangentFrame(N, vWorldPosition, uv);
+#endif
+#endif
+
+#ifdef HAS_HEIGHT_MAP
+    vec3 viewTs = vec3(dot(V, tbn[0]), dot(V, tbn[1]), dot(V, tbn[2]));
+    vec2 uvDx = dFdx(uv), uvDy = dFdy(uv);
+    float hitDepth = 0.0;
+    uv = parallaxOcclusionUv(uv, viewTs, hitDepth);
+#endif
+
+    MaterialInfo m = getBaseMaterialInfo(uv);
+#ifdef ALPHA_MASK
+    if (m.opacity < uEmissive.w)
+        discard;
+#endif
+
+#ifdef HAS_NORMAL_MAP
+    vec3 nTs = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+    nTs.y *= uParallax.w; // -1 for DirectX-convention maps (green down)
+    nTs.xy *= uSurface.w;
+    N = normalize(tbn * nTs);
+#endif
+
+    float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+    vec2 lut = brdfLut(NdotV, m.perceptualRoughness);
+    vec3 color = vec3(0.0);
+
+#ifdef USE_IBL
+    SplitSumWeights w = splitSumWeights(m.f0, m.perceptualRoughness, NdotV, lut);
+    vec3 irradiance = iblIrradiance(N);
+    vec3 R = reflect(-V, N);
+    vec3 specular = iblPrefiltered(R, m.perceptualRoughness) * w.specular + irradiance * w.multiScatter;
+    vec3 diffuse = irradiance * m.diffuseColor;
+#ifdef MATERIAL_TRANSMISSION
+    // Refraction through the environment (single interface, thin-walled): the transmitted lobe
+    // replaces the share of the diffuse lobe given by the transmission amount, tinted by base colour.
+    vec3 T = refract(-V, N, 1.0 / m.ior);
+    if (dot(T, T) > 0.0)
+        diffuse = mix(diffuse, iblPrefiltered(T, m.perceptualRoughness) * m.baseColor, m.transmission);
+#endif
+    diffuse *= w.dielectric;
+    float specularAo = mix(1.0, specularOcclusionFromAo(NdotV, m.ao, m.alphaRoughness), m.specularOcclusion);
+    color += diffuse * m.ao + specular * specularAo;
+#endif
+
+#ifdef USE_PUNCTUAL_LIGHT
+    vec3 L;
+    vec3 radiance = pointLightRadiance(vWorldPosition, L);
+    float shadow = 1.0;
+#ifdef PARALLAX_SHADOWS
+    vec3 lightTs = vec3(dot(L, tbn[0]), dot(L, tbn[1]), dot(L, tbn[2]));
+    shadow = parallaxShadow(uv, hitDepth, lightTs, uvDx, uvDy);
+#endif
+    color += punctualBrdfCosine(m, N, V, L, directEnergyCompensation(m.f0, lut)) * radiance * shadow;
+#endif
+
+    color += m.emissive;
+#ifdef ALPHA_BLEND
+    outColor = vec4(color * m.opacity, m.opacity); // premultiplied: blended with ONE, ONE_MINUS_SRC_ALPHA
+#else
+    outColor = vec4(color, 1.0);
+#endif
+}

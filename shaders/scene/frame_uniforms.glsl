@@ -1,0 +1,27 @@
+// Per-frame data (UBO binding 0), std140; the C++ mirror is FrameUniforms in
+// renderer/render/gpu_uniforms.h. Keep the two in step.
+layout(std140, binding = 0) uniform FrameUniforms {
+    mat4 uView;
+    mat4 uProjection;
+    mat4 uViewProjection;
+    mat4 uSkyViewProjection; // projection * rotation part of view: the skybox stays at infinity
+    mat4 uEnvRotation;       // world direction -> environment lookup direction (inverse of the env rotation)
+    vec4 uCameraPosition;    // xyz, world
+    vec4 uEnvironment;       // x: 2^EV * intensity, y: prefilter max LOD (levels - 1), z: background LOD, w: background mode
+    vec4 uBackgroundColor;   // rgb, linear
+    vec4 uLightPosition;     // xyz, world
+    vec4 uLightRadiance;     // rgb: colour * intensity (radiance at distance 1)
+};
+
+// Per-draw data (UBO binding 1).
+layout(std140, binding = 1) uniform ObjectUniforms {
+    mat4 uModel;
+    mat4 uNormalMatrix;      // inverse-transpose of the model's 3x3, in a mat4 for std140
+    vec4 uObjectColor;       // gizmo colour (rgb)
+};
+
+// Environment rotation applied to a world direction before any cube lookup (CONVENTIONS.md).
+vec3 environmentDirection(vec3 worldDirection)
+{
+    return mat3(uEnvRotation) * worldDirection;
+}
