@@ -1,0 +1,150 @@
+#include "gltf/gltf_images.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cstring>
+
+namespace lookbench {
+
+namespace {
+
+bool keepImageBytes(tinygltf::Image* image, const int imageIndex, std::string* /*err*/, std::string* /*warn*/,
+                    int /*reqWidth*/, int /*reqHeight*/, const unsigned char* bytes, int size, void* user)
+{
+    auto& images = *static_cast<EncodedImages*>(user);
+    const size_t index = size_t(imageIndex);
+    if (images.bytes.size() <= index) {
+        images.bytes.resize(index + 1);
+        images.problems.resize(index + 1);
+    }
+    // tinygltf passes &buffer.data[bufferView.byteOffset] and the view's length without checking that
+    // the view lies inside the buffer; check here before touching a byte.
+    if (image->bufferView >= 0 && images.model) {
+        const auto& views = images.model->bufferViews;
+        const auto& buffers = images.model->buffers;
+        const auto& view = views[size_t(image->bufferView)]; // tinygltf checked the view index
+        const size_t bufferSize = buffers[size_t(view.buffer)].data.size();
+        if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset) {
+            images.problems[index] = "its buffer view " + std::to_string(image->bufferView) +
+                                     " lies outside buffer " + std::to_string(view.buffer);
+            return true;
+        }
+    }
+    if (size <= 0 || !bytes) {
+        images.problems[index] = "it has no data";
+        return true;
+    }
+    images.bytes[index].assign(bytes, bytes + size);
+    return true; // decoding happens later, and a bad image only drops the textures that use it
+}
+
+// OpenImageIO picks its reader by file extension; a memory buffer has none, so sniff the signature.
+const char* extensionFor(const std::vector<unsigned char>& b)
+{
+    auto starts = [&](const char* magic, size_t n, size_t at = 0) {
+        return b.size() >= at + n && std::memcmp(b.data() + at, magic, n) == 0;
+    };
+    if (starts("\x89PNG", 4))
+        return "png";
+    if (starts("\xFF\xD8\xFF", 3))
+        return "jpg";
+    if (starts("RIFF", 4) && starts("WEBP", 4, 8))
+        return "webp";
+    if (starts("\x76\x2F\x31\x01", 4))
+        return "exr";
+    if (starts("#?", 2))
+        return "hdr";
+    if (starts("BM", 2))
+        return "bmp";
+    if (starts("\xABKTX", 4))
+        return nullptr; // KTX / KTX2 (KHR_texture_basisu): not decodable here
+    return nullptr;
+}
+
+template <typename T>
+void expandToRgba(const T* src, int channels, size_t pixelCount, T one, T* dst)
+{
+    for (size_t i = 0; i < pixelCount; ++i, src += channels, dst += 4) {
+        if (channels <= 2) {
+            dst[0] = dst[1] = dst[2] = src[0];
+            dst[3] = channels == 2 ? src[1] : one;
+        } else {
+            dst[0] = src[0];
+            dst[1] = src[1];
+            dst[2] = src[2];
+            dst[3] = channels >= 4 ? src[3] : one;
+        }
+    }
+}
+
+} // namespace
+
+void installImageByteKeeper(tinygltf::TinyGLTF& loader, EncodedImages& images)
+{
+    loader.SetImageLoader(&keepImageBytes, &images);
+}
+
+bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error)
+{
+    const char* ext = extensionFor(bytes);
+    if (!ext) {
+        *error = "unknown image format (not PNG, JPEG, WebP, EXR, HDR or BMP)";
+        return false;
+    }
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1); // glTF alpha is straight, never premultiplied
+    auto in = OIIO::ImageInput::open(std::string("memory.") + ext, &config, &reader);
+    if (!in) {
+        const std::string why = OIIO::geterror();
+        *error = "cannot decode the " + std::string(ext) + " data" + (why.empty() ? "" : ": " + why);
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1) {
+        *error = "it has no pixels (" + std::to_string(spec.width) + " x " + std::to_string(spec.height) + ")";
+        return false;
+    }
+    if (spec.width > maxSize || spec.height > maxSize) {
+        *error = "it is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                 ", larger than the limit of " + std::to_string(maxSize) + " per side";
+        return false;
+    }
+    OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
+    out->bytesPerChannel = 1;
+    if (spec.format.size() == 2 && spec.format.basetype != OIIO::TypeDesc::HALF) {
+        format = OIIO::TypeDesc::UINT16;
+        out->bytesPerChannel = 2;
+    } else if (spec.format.size() > 1) {
+        format = OIIO::TypeDesc::FLOAT;
+        out->bytesPerChannel = 4;
+    }
+    const int channels = spec.nchannels;
+    const size_t pixelCount = size_t(spec.width) * size_t(spec.height);
+    std::vector<std::uint8_t> raw(pixelCount * size_t(channels) * size_t(out->bytesPerChannel));
+    if (!in->read_image(0, 0, 0, channels, format, raw.data())) {
+        *error = "cannot decode the " + std::string(ext) + " data: " + in->geterror();
+        return false;
+    }
+    out->width = spec.width;
+    out->height = spec.height;
+    out->channels = 4;
+    out->pixels.resize(pixelCount * 4 * size_t(out->bytesPerChannel));
+    switch (out->bytesPerChannel) {
+    case 1:
+        expandToRgba(raw.data(), channels, pixelCount, std::uint8_t(255), out->pixels.data());
+        break;
+    case 2:
+        expandToRgba(reinterpret_cast<const std::uint16_t*>(raw.data()), channels, pixelCount,
+                     std::uint16_t(65535), reinterpret_cast<std::uint16_t*>(out->pixels.data()));
+        break;
+    default:
+        expandToRgba(reinterpret_cast<const float*>(raw.data()), channels, pixelCount, 1.0f,
+                     reinterpret_cast<float*>(out->pixels.data()));
+        break;
+    }
+    return true;
+}
+
+} // namespace lookbench

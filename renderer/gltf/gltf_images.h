@@ -1,0 +1,28 @@
+#pragma once
+// Image bytes and decoding for the glTF loader. tinygltf hands every image's encoded bytes (data URI,
+// external file or buffer view) to a callback while it parses; ours only keeps the bytes, so that a
+// broken image never fails the whole file, and only the images the scene uses are decoded later.
+
+#include "gltf/model_data.h"
+#include "gltf/tinygltf_include.h"
+
+#include <string>
+#include <vector>
+
+namespace lookbench {
+
+struct EncodedImages {
+    const tinygltf::Model* model = nullptr;     // being parsed; used to bounds-check buffer views
+    std::vector<std::vector<unsigned char>> bytes; // by glTF image index; empty: none arrived
+    std::vector<std::string> problems;          // by image index; why the bytes were not kept
+};
+
+// Installs the byte-keeping callback on `loader`; `images` must outlive the parse.
+void installImageByteKeeper(tinygltf::TinyGLTF& loader, EncodedImages& images);
+
+// Decodes encoded image bytes (PNG, JPEG, and whatever else OpenImageIO reads from memory) to RGBA
+// at 8, 16 or 32-bit float per channel, as the file stores it. `maxSize` bounds width and height.
+// On failure returns false and sets *error to the reason (without the image's name).
+bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error);
+
+} // namespace lookbench

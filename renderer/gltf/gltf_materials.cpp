@@ -1,0 +1,350 @@
+#include "gltf/gltf_materials.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace lookbench {
+
+namespace {
+
+constexpr int kGlNearest = 9728, kGlLinear = 9729, kGlLinearMipmapLinear = 9987, kGlNearestMipmapNearest = 9984;
+constexpr int kGlRepeat = 10497, kGlClampToEdge = 33071, kGlMirroredRepeat = 33648;
+
+double number(const tinygltf::Value& v, double fallback)
+{
+    return v.IsNumber() && std::isfinite(v.GetNumberAsDouble()) ? v.GetNumberAsDouble() : fallback;
+}
+
+float clampedFactor(double v, double lo, double hi, double fallback)
+{
+    return float(std::isfinite(v) ? std::clamp(v, lo, hi) : fallback);
+}
+
+// A member of an extension object, or a null Value (Value::Get asserts on non-objects).
+const tinygltf::Value& member(const tinygltf::Value& object, const char* key)
+{
+    static const tinygltf::Value null;
+    return object.IsObject() && object.Has(key) ? object.Get(key) : null;
+}
+
+bool vec2Of(const tinygltf::Value& v, glm::vec2* out)
+{
+    if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber())
+        return false;
+    const glm::vec2 r(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()));
+    if (!std::isfinite(r.x) || !std::isfinite(r.y))
+        return false;
+    *out = r;
+    return true;
+}
+
+float channelAsFloat(const ModelImage& img, size_t pixel, int channel)
+{
+    const size_t i = pixel * 4 + size_t(channel);
+    switch (img.bytesPerChannel) {
+    case 1:
+        return float(img.pixels[i]) / 255.0f;
+    case 2: {
+        std::uint16_t v;
+        std::memcpy(&v, img.pixels.data() + 2 * i, 2);
+        return float(v) / 65535.0f;
+    }
+    default: {
+        float f;
+        std::memcpy(&f, img.pixels.data() + 4 * i, 4);
+        return f;
+    }
+    }
+}
+
+} // namespace
+
+bool isSupportedGltfExtension(const std::string& name)
+{
+    static const char* supported[] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                                      "KHR_materials_ior", "KHR_mesh_quantization"};
+    return std::any_of(std::begin(supported), std::end(supported), [&](const char* s) { return name == s; });
+}
+
+glm::mat3 textureTransform(const tinygltf::ExtensionMap& extensions, int* texCoord)
+{
+    const auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end() || !it->second.IsObject())
+        return glm::mat3(1.0f);
+    const tinygltf::Value& ext = it->second;
+    glm::vec2 offset(0.0f), scale(1.0f);
+    vec2Of(member(ext, "offset"), &offset);
+    vec2Of(member(ext, "scale"), &scale);
+    const float rotation = float(number(member(ext, "rotation"), 0.0));
+    const tinygltf::Value& tc = member(ext, "texCoord");
+    if (tc.IsNumber()) {
+        const double t = tc.GetNumberAsDouble();
+        if (t >= 0.0 && t <= 1.0)
+            *texCoord = int(t);
+    }
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    // GLM matrices are built column by column; the extension writes rows.
+    const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, offset.x, offset.y, 1.0f);
+    const glm::mat3 rotate(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::mat3 scaling(scale.x, 0.0f, 0.0f, 0.0f, scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
+    return translation * rotate * scaling;
+}
+
+GltfMaterialMapper::GltfMaterialMapper(const tinygltf::Model& model, const EncodedImages& images, int maxTextureSize,
+                                       ModelData* out)
+    : m_model(model), m_images(images), m_maxTextureSize(maxTextureSize), m_out(out)
+{
+}
+
+void GltfMaterialMapper::warn(const std::string& line)
+{
+    if (std::find(m_out->warnings.begin(), m_out->warnings.end(), line) == m_out->warnings.end())
+        m_out->warnings.push_back(line);
+}
+
+bool GltfMaterialMapper::hasNormalMap(int gltfIndex, int* texCoord) const
+{
+    if (gltfIndex < 0 || size_t(gltfIndex) >= m_model.materials.size())
+        return false;
+    const tinygltf::NormalTextureInfo& info = m_model.materials[size_t(gltfIndex)].normalTexture;
+    if (info.index < 0 || size_t(info.index) >= m_model.textures.size())
+        return false;
+    int tc = info.texCoord;
+    textureTransform(info.extensions, &tc);
+    *texCoord = tc == 1 ? 1 : 0;
+    return true;
+}
+
+std::shared_ptr<const ModelImage> GltfMaterialMapper::image(int gltfImage, const std::string& use)
+{
+    if (const auto it = m_decoded.find(gltfImage); it != m_decoded.end())
+        return it->second;
+    std::shared_ptr<ModelImage> decoded;
+    const tinygltf::Image& src = m_model.images[size_t(gltfImage)];
+    const std::string label = "image " + std::to_string(gltfImage) +
+                              (src.uri.empty() || src.uri.rfind("data:", 0) == 0 ? "" : " ('" + src.uri + "')");
+    const size_t index = size_t(gltfImage);
+    const bool haveBytes = index < m_images.bytes.size() && !m_images.bytes[index].empty();
+    std::string why;
+    if (!haveBytes) {
+        if (index < m_images.problems.size() && !m_images.problems[index].empty())
+            why = m_images.problems[index];
+        else if (!src.uri.empty())
+            why = "the file is missing or cannot be read";
+        else
+            why = "it has no data";
+    } else {
+        auto img = std::make_shared<ModelImage>();
+        if (decodeImage(m_images.bytes[index], m_maxTextureSize, img.get(), &why)) {
+            img->name = !src.uri.empty() && src.uri.rfind("data:", 0) != 0 ? src.uri
+                        : !src.name.empty()                                  ? src.name
+                                                                             : "image " + std::to_string(gltfImage);
+            decoded = img;
+        }
+    }
+    if (!decoded)
+        warn(label + " was not loaded (" + why + "); " + use + " left out");
+    m_decoded[gltfImage] = decoded;
+    return decoded;
+}
+
+int GltfMaterialMapper::texture(int gltfTexture, bool srgb, const std::string& use)
+{
+    if (gltfTexture < 0 || size_t(gltfTexture) >= m_model.textures.size()) {
+        warn(use + " names texture " + std::to_string(gltfTexture) + ", which does not exist; left out");
+        return -1;
+    }
+    const auto key = std::make_pair(gltfTexture, srgb);
+    if (const auto it = m_textures.find(key); it != m_textures.end())
+        return it->second;
+    const tinygltf::Texture& tex = m_model.textures[size_t(gltfTexture)];
+    int result = -1;
+    if (tex.source < 0 || size_t(tex.source) >= m_model.images.size()) {
+        // KHR_texture_basisu / EXT_texture_webp put the source in an extension: reported as unsupported.
+        warn("texture " + std::to_string(gltfTexture) + " has no usable image (source " + std::to_string(tex.source) +
+             "); " + use + " left out");
+    } else if (auto pixels = image(tex.source, use)) {
+        ModelTexture t;
+        t.image = std::move(pixels);
+        t.srgb = srgb;
+        if (tex.sampler >= 0 && size_t(tex.sampler) < m_model.samplers.size()) {
+            const tinygltf::Sampler& s = m_model.samplers[size_t(tex.sampler)];
+            auto wrap = [&](int w, const char* axis) {
+                if (w == kGlRepeat || w == kGlClampToEdge || w == kGlMirroredRepeat)
+                    return w;
+                warn("sampler " + std::to_string(tex.sampler) + " has an invalid " + axis + " " + std::to_string(w) +
+                     "; REPEAT used");
+                return kGlRepeat;
+            };
+            t.wrapS = wrap(s.wrapS, "wrapS");
+            t.wrapT = wrap(s.wrapT, "wrapT");
+            if (s.minFilter == -1 || (s.minFilter >= kGlNearestMipmapNearest && s.minFilter <= kGlLinearMipmapLinear) ||
+                s.minFilter == kGlNearest || s.minFilter == kGlLinear)
+                t.minFilter = s.minFilter == -1 ? kGlLinearMipmapLinear : s.minFilter;
+            else
+                warn("sampler " + std::to_string(tex.sampler) + " has an invalid minFilter " +
+                     std::to_string(s.minFilter) + "; LINEAR_MIPMAP_LINEAR used");
+            if (s.magFilter == kGlNearest || s.magFilter == kGlLinear)
+                t.magFilter = s.magFilter;
+            else if (s.magFilter != -1)
+                warn("sampler " + std::to_string(tex.sampler) + " has an invalid magFilter " +
+                     std::to_string(s.magFilter) + "; LINEAR used");
+        } else if (tex.sampler != -1) {
+            warn("texture " + std::to_string(gltfTexture) + " names sampler " + std::to_string(tex.sampler) +
+                 ", which does not exist; the default sampler is used");
+        }
+        t.mipmaps = t.minFilter >= kGlNearestMipmapNearest;
+        result = int(m_out->textures.size());
+        m_out->textures.push_back(std::move(t));
+    }
+    m_textures[key] = result;
+    return result;
+}
+
+ModelTextureBinding GltfMaterialMapper::binding(int index, int texCoord, const tinygltf::ExtensionMap& ext, bool srgb,
+                                                const std::string& use)
+{
+    ModelTextureBinding b;
+    if (index == -1)
+        return b;
+    b.texture = texture(index, srgb, use);
+    if (b.texture < 0)
+        return b;
+    b.uvTransform = textureTransform(ext, &texCoord);
+    if (texCoord != 0 && texCoord != 1) {
+        warn(use + " uses TEXCOORD_" + std::to_string(texCoord) + "; only sets 0 and 1 are supported, 0 used");
+        texCoord = 0;
+    }
+    b.texCoord = texCoord;
+    return b;
+}
+
+void GltfMaterialMapper::mapOrm(const tinygltf::Material& m, const std::string& what, ModelMaterial* out)
+{
+    const tinygltf::TextureInfo& mrInfo = m.pbrMetallicRoughness.metallicRoughnessTexture;
+    const tinygltf::OcclusionTextureInfo& occInfo = m.occlusionTexture;
+    ModelTextureBinding mr = binding(mrInfo.index, mrInfo.texCoord, mrInfo.extensions, false,
+                                     "the metallicRoughness texture of " + what);
+    ModelTextureBinding occ = binding(occInfo.index, occInfo.texCoord, occInfo.extensions, false,
+                                      "the occlusion texture of " + what);
+    if (mr.texture < 0 && occ.texture < 0)
+        return;
+    if (mr.texture < 0 || occ.texture < 0) {
+        out->orm = mr.texture >= 0 ? mr : occ;
+        out->ormHasMetallicRoughness = mr.texture >= 0;
+        out->ormHasOcclusion = occ.texture >= 0;
+        return;
+    }
+    out->ormHasMetallicRoughness = out->ormHasOcclusion = true;
+    const ModelTexture& mrTex = m_out->textures[size_t(mr.texture)];
+    const ModelTexture& occTex = m_out->textures[size_t(occ.texture)];
+    out->orm = mr;
+    if (mrTex.image == occTex.image) {
+        out->ormSharedImage = true; // the common packed ORM: nothing to combine
+        return;
+    }
+    if (occ.texCoord != mr.texCoord || occ.uvTransform != mr.uvTransform)
+        warn("the occlusion texture of " + what +
+             " uses other UVs than its metallicRoughness texture; it is combined with the metallicRoughness UVs");
+    const auto key = std::make_pair(mr.texture, occ.texture);
+    if (const auto it = m_combinedOrm.find(key); it != m_combinedOrm.end()) {
+        out->orm.texture = it->second;
+        return;
+    }
+    // Different images: one new image at the metallicRoughness resolution, R from occlusion (nearest
+    // texel), G and B from metallicRoughness, 8-bit when both are 8-bit, else float.
+    const ModelImage& a = *mrTex.image;
+    const ModelImage& o = *occTex.image;
+    auto combined = std::make_shared<ModelImage>();
+    combined->name = a.name + " + " + o.name;
+    combined->width = a.width;
+    combined->height = a.height;
+    combined->bytesPerChannel = a.bytesPerChannel == 1 && o.bytesPerChannel == 1 ? 1 : 4;
+    const size_t pixels = size_t(a.width) * size_t(a.height);
+    combined->pixels.resize(pixels * 4 * size_t(combined->bytesPerChannel));
+    for (int y = 0; y < a.height; ++y) {
+        const int oy = int((long long)y * o.height / a.height);
+        for (int x = 0; x < a.width; ++x) {
+            const int ox = int((long long)x * o.width / a.width);
+            const size_t p = size_t(y) * size_t(a.width) + size_t(x);
+            const size_t q = size_t(oy) * size_t(o.width) + size_t(ox);
+            if (combined->bytesPerChannel == 1) {
+                std::uint8_t* d = combined->pixels.data() + 4 * p;
+                d[0] = o.pixels[4 * q];
+                d[1] = a.pixels[4 * p + 1];
+                d[2] = a.pixels[4 * p + 2];
+                d[3] = 255;
+            } else {
+                const float v[4] = {channelAsFloat(o, q, 0), channelAsFloat(a, p, 1), channelAsFloat(a, p, 2), 1.0f};
+                std::memcpy(combined->pixels.data() + 16 * p, v, 16);
+            }
+        }
+    }
+    ModelTexture t = mrTex;
+    t.image = std::move(combined);
+    out->orm.texture = int(m_out->textures.size());
+    m_out->textures.push_back(std::move(t));
+    m_combinedOrm[key] = out->orm.texture;
+}
+
+int GltfMaterialMapper::material(int gltfIndex)
+{
+    if (gltfIndex == -1)
+        return -1;
+    if (const auto it = m_materials.find(gltfIndex); it != m_materials.end())
+        return it->second;
+    if (gltfIndex < 0 || size_t(gltfIndex) >= m_model.materials.size()) {
+        warn("material " + std::to_string(gltfIndex) + " does not exist; the default material is used");
+        m_materials[gltfIndex] = -1;
+        return -1;
+    }
+    const tinygltf::Material& m = m_model.materials[size_t(gltfIndex)];
+    const std::string what = "material " + std::to_string(gltfIndex) + (m.name.empty() ? "" : " ('" + m.name + "')");
+    ModelMaterial out;
+    out.material.name = m.name.empty() ? "material " + std::to_string(gltfIndex) : m.name;
+    const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() == 4)
+        for (int c = 0; c < 4; ++c)
+            out.baseColorFactor[c] = clampedFactor(pbr.baseColorFactor[size_t(c)], 0.0, 1.0, 1.0);
+    out.material.baseColor = glm::vec3(out.baseColorFactor);
+    out.material.metallic = clampedFactor(pbr.metallicFactor, 0.0, 1.0, 1.0);
+    out.material.roughness = clampedFactor(pbr.roughnessFactor, 0.0, 1.0, 1.0);
+    out.baseColor = binding(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,
+                            true, "the base colour texture of " + what);
+    mapOrm(m, what, &out);
+    out.material.aoStrength = clampedFactor(m.occlusionTexture.strength, 0.0, 1.0, 1.0);
+    out.normal = binding(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, false,
+                         "the normal texture of " + what);
+    out.material.normalStrength = clampedFactor(m.normalTexture.scale, -1e6, 1e6, 1.0);
+    out.emissive = binding(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, true,
+                           "the emissive texture of " + what);
+    if (m.emissiveFactor.size() == 3)
+        for (int c = 0; c < 3; ++c)
+            out.material.emissiveColor[c] = clampedFactor(m.emissiveFactor[size_t(c)], 0.0, 1.0, 0.0);
+    out.material.emissiveStrength = 1.0f;
+    if (const auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
+        out.material.emissiveStrength =
+            clampedFactor(number(member(it->second, "emissiveStrength"), 1.0), 0.0, 1e9, 1.0);
+    if (const auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end()) {
+        const float ior = float(number(member(it->second, "ior"), 1.5));
+        out.material.ior = ior == 0.0f || ior >= 1.0f ? ior : 1.5f; // 0 is the spec's "infinite" ior
+    }
+    for (const auto& [name, value] : m.extensions)
+        if (!isSupportedGltfExtension(name))
+            warn(what + " uses the unsupported extension " + name + "; ignored");
+    if (m.alphaMode == "MASK")
+        out.alphaMode = AlphaMode::Mask;
+    else if (m.alphaMode == "BLEND")
+        out.alphaMode = AlphaMode::Blend;
+    else if (m.alphaMode != "OPAQUE")
+        warn(what + " has an invalid alphaMode '" + m.alphaMode + "'; OPAQUE used");
+    out.alphaCutoff = clampedFactor(m.alphaCutoff, 0.0, 1.0, 0.5);
+    out.doubleSided = m.doubleSided;
+    const int index = int(m_out->materials.size());
+    m_out->materials.push_back(std::move(out));
+    m_materials[gltfIndex] = index;
+    return index;
+}
+
+} // namespace lookbench
