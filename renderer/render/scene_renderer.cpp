@@ -368,6 +368,8 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
         glEnable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    // Filtering across cube faces: without it rough reflections show the cube's edges.
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     d.bindEnvironment();
 
     d.drawItems(d.opaque);
