@@ -33,6 +33,7 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip) # material .zip archives
 find_package(TinyGLTF REQUIRED)
 
 # Where the data files (HDRIs, OCIO config, presets) live in the source tree; an installed binary

@@ -25,8 +25,13 @@ std::vector<fs::path> candidates()
         result.push_back(exe.parent_path().parent_path() / LOOKBENCH_INSTALL_DATADIR);
     // The package test sets LOOKBENCH_NO_SOURCE_FALLBACK=1 so an unpacked binary cannot silently
     // read the source tree's resources/ instead of its own share/lookbench.
-    if (const char* off = std::getenv("LOOKBENCH_NO_SOURCE_FALLBACK"); !off || std::string(off) != "1")
+    // The build tree's generated data (presets/<name>/ with their textures) is a build-tree fallback too.
+    if (const char* off = std::getenv("LOOKBENCH_NO_SOURCE_FALLBACK"); !off || std::string(off) != "1") {
+#ifdef LOOKBENCH_BUILD_DATA
+        result.emplace_back(LOOKBENCH_BUILD_DATA);
+#endif
         result.emplace_back(LOOKBENCH_SOURCE_RESOURCES);
+    }
     return result;
 }
 } // namespace

@@ -28,10 +28,10 @@ float fade(float t)
 }
 } // namespace
 
-std::uint32_t hashCell(int x, int y, int period, std::uint32_t seed)
+std::uint32_t hashCell(int x, int y, glm::ivec2 period, std::uint32_t seed)
 {
-    const auto wx = std::uint32_t(wrap(x, period));
-    const auto wy = std::uint32_t(wrap(y, period));
+    const auto wx = std::uint32_t(wrap(x, period.x));
+    const auto wy = std::uint32_t(wrap(y, period.y));
     return hash32(wx + hash32(wy + hash32(seed)));
 }
 
@@ -40,7 +40,7 @@ float hashToUnit(std::uint32_t h)
     return float(h >> 8) * (1.0f / 16777216.0f); // 24 bits: exact in a float
 }
 
-float valueNoise(glm::vec2 p, int period, std::uint32_t seed)
+float valueNoise(glm::vec2 p, glm::ivec2 period, std::uint32_t seed)
 {
     const glm::vec2 i = glm::floor(p);
     const glm::vec2 f = p - i;
@@ -54,14 +54,14 @@ float valueNoise(glm::vec2 p, int period, std::uint32_t seed)
 }
 
 namespace {
-float gradientDot(int x, int y, int period, std::uint32_t seed, glm::vec2 offset)
+float gradientDot(int x, int y, glm::ivec2 period, std::uint32_t seed, glm::vec2 offset)
 {
     const float angle = hashToUnit(hashCell(x, y, period, seed)) * 6.28318530718f;
     return std::cos(angle) * offset.x + std::sin(angle) * offset.y;
 }
 } // namespace
 
-float gradientNoise(glm::vec2 p, int period, std::uint32_t seed)
+float gradientNoise(glm::vec2 p, glm::ivec2 period, std::uint32_t seed)
 {
     const glm::vec2 i = glm::floor(p);
     const glm::vec2 f = p - i;
@@ -75,7 +75,7 @@ float gradientNoise(glm::vec2 p, int period, std::uint32_t seed)
     return 1.41421356f * glm::mix(glm::mix(a, b, u), glm::mix(c, d, u), v);
 }
 
-float fbm(glm::vec2 p, int period, int octaves, std::uint32_t seed, float gain)
+float fbm(glm::vec2 p, glm::ivec2 period, int octaves, std::uint32_t seed, float gain)
 {
     float sum = 0.0f, amplitude = 1.0f, norm = 0.0f;
     for (int o = 0; o < octaves; ++o) {
@@ -88,7 +88,7 @@ float fbm(glm::vec2 p, int period, int octaves, std::uint32_t seed, float gain)
     return sum / norm;
 }
 
-VoronoiSample voronoi(glm::vec2 p, int period, std::uint32_t seed, float jitter)
+VoronoiSample voronoi(glm::vec2 p, glm::ivec2 period, std::uint32_t seed, float jitter)
 {
     const glm::vec2 i = glm::floor(p);
     const int cx = int(i.x), cy = int(i.y);
