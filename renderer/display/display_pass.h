@@ -1,0 +1,78 @@
+#pragma once
+// The display pass: draws a scene-linear HDR texture to a framebuffer through exposure, a tonemapper
+// and a display encoding (or an OCIO display/view), whole or as several panes of one texture.
+// One program per tonemapper (#define TONEMAP_<NAME>) and one per OCIO processor, built on first use
+// and cached; exposure, white point, gamma, encoding and view are uniforms, so a slider move compiles
+// nothing.
+
+#include "display/display_settings.h"
+#include "display/ocio_config.h"
+#include "display/ocio_gpu.h"
+#include "gl/gl_objects.h"
+#include "gl/shader_library.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lookbench {
+
+class DisplayPass {
+public:
+    explicit DisplayPass(ShaderLibrary& shaders);
+    ~DisplayPass();
+    DisplayPass(const DisplayPass&) = delete;
+    DisplayPass& operator=(const DisplayPass&) = delete;
+
+    // The config OCIO settings refer to. Without one, the first OCIO draw loads OcioConfig::startup().
+    // Changing it drops the cached OCIO transforms (their programs stay cached until destruction).
+    void setOcioConfig(std::shared_ptr<const OcioConfig> config);
+    std::shared_ptr<const OcioConfig> ocioConfig() const { return m_config; }
+
+    // Builds what `settings` needs (its program, its OCIO transform) now. Returns "" or the error,
+    // e.g. an OCIO display/view missing from the config or a shader compile log. draw() with settings
+    // that fail here shows the image with sRGB encoding instead and records the error in lastError().
+    std::string prepare(const DisplaySettings& settings);
+    const std::string& lastError() const { return m_lastError; }
+
+    // Draws hdrTexture (GL_TEXTURE_2D, RGBA16F/32F scene-linear, texel (0,0) = bottom-left as GL
+    // renders) into the whole targetFramebuffer of size targetWidth x targetHeight with `settings`.
+    // The texture is stretched over the target (nearest texel when the sizes match, bilinear if not).
+    void draw(GLuint hdrTexture, GLuint targetFramebuffer, int targetWidth, int targetHeight,
+              const DisplaySettings& settings);
+    // Several panes from one HDR texture (see DisplayPane: each pane is a window onto the same image,
+    // wipePanes() / quadPanes() make the usual layouts). Target pixels outside every pane are left as they were.
+    void drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int targetWidth, int targetHeight,
+                   const std::vector<DisplayPane>& panes);
+
+    // Texture units the pass uses: 0 for the HDR image, kFirstOcioUnit.. for OCIO's LUTs.
+    static constexpr GLuint kFirstOcioUnit = 1;
+
+private:
+    struct OcioEntry {
+        std::unique_ptr<OcioGpuTransform> transform;
+        GLuint program = 0;
+        std::string error; // why transform is null
+    };
+    // nullptr after recording why in m_lastError.
+    OcioEntry* ocioEntry(const DisplaySettings& settings);
+    GLuint builtinProgram(Tonemapper t);
+    // Draws one full-viewport triangle (clipped by the caller's scissor); errors go to m_lastError.
+    void drawOne(const DisplaySettings& settings, int targetWidth, int targetHeight);
+
+    ShaderLibrary& m_shaders;
+    // OCIO's generated GLSL is not a file in shaders/: a library of our own serves it under
+    // display/ocio_generated.glsl while its program is built, and the embedded files otherwise.
+    std::string m_ocioSourceBeingBuilt;
+    std::unique_ptr<ShaderLibrary> m_ocioShaders;
+    std::shared_ptr<const OcioConfig> m_config;
+    std::map<std::string, OcioEntry> m_ocio;
+    int m_ocioProgramCounter = 0;
+    gl::VertexArray m_emptyVao;
+    gl::Sampler m_nearest;
+    gl::Sampler m_bilinear;
+    std::string m_lastError;
+};
+
+} // namespace lookbench

@@ -1,0 +1,52 @@
+// Display encodings and the diagnostic views. Twin of renderer/math/tonemap.cpp.
+
+const int ENCODING_NONE = 0;
+const int ENCODING_SRGB = 1;
+const int ENCODING_GAMMA = 2;
+
+const int VIEW_IMAGE = 0;
+const int VIEW_FALSE_COLOUR = 1;
+const int VIEW_CLIPPING = 2;
+
+// IEC 61966-2-1 piecewise.
+vec3 encodeSrgb(vec3 linear)
+{
+    vec3 x = clamp(linear, 0.0, 1.0);
+    return mix(1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, 12.92 * x, lessThanEqual(x, vec3(0.0031308)));
+}
+
+vec3 encodeGamma(vec3 linear, float gamma)
+{
+    return pow(clamp(linear, 0.0, 1.0), vec3(1.0 / clamp(gamma, 1.0, 2.2)));
+}
+
+vec3 encodeDisplay(vec3 linear, int encoding, float gamma)
+{
+    if (encoding == ENCODING_SRGB)
+        return encodeSrgb(linear);
+    if (encoding == ENCODING_GAMMA)
+        return encodeGamma(linear, gamma);
+    return linear;
+}
+
+// One band per stop of Rec.709 luminance around middle grey 0.18, -5 .. +5 (falseColourPalette()).
+vec3 falseColour(vec3 exposed)
+{
+    const vec3 palette[11] = vec3[11](vec3(0.30, 0.00, 0.50), vec3(0.00, 0.00, 1.00), vec3(0.00, 0.45, 1.00),
+                                      vec3(0.00, 0.75, 0.75), vec3(0.00, 0.55, 0.20), vec3(0.50, 0.50, 0.50),
+                                      vec3(0.60, 0.90, 0.20), vec3(1.00, 1.00, 0.00), vec3(1.00, 0.60, 0.00),
+                                      vec3(1.00, 0.00, 0.00), vec3(1.00, 1.00, 1.00));
+    float y = dot(exposed, vec3(0.2126, 0.7152, 0.0722));
+    float stops = y > 0.0 ? clamp(floor(log2(y / 0.18) + 0.5), -5.0, 5.0) : -5.0;
+    return palette[int(stops) + 5];
+}
+
+// Magenta where any channel encodes to 255, blue where all encode to 0; else `otherwise`.
+vec3 clippingIndicator(vec3 encoded, vec3 otherwise)
+{
+    if (any(greaterThanEqual(encoded, vec3(254.5 / 255.0))))
+        return vec3(1.0, 0.0, 1.0);
+    if (all(lessThan(encoded, vec3(0.5 / 255.0))))
+        return vec3(0.0, 0.0, 1.0);
+    return otherwise;
+}
