@@ -1,0 +1,140 @@
+#include "editor/panels/display_panel.h"
+
+#include "display/display_settings.h"
+#include "display/ocio_config.h"
+#include "editor/document/scene_document.h"
+#include "editor/widgets/float_control.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QSignalBlocker>
+
+namespace lookbench::editor {
+namespace {
+void selectData(QComboBox* box, const QVariant& data)
+{
+    const QSignalBlocker block(box);
+    box->setCurrentIndex(box->findData(data));
+}
+} // namespace
+
+DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioConfig> ocio, QWidget* parent)
+    : QWidget(parent), m_document(document), m_ocio(std::move(ocio)), m_exposure(new FloatControl(-10, 10, 2, this)),
+      m_tonemapper(new QComboBox(this)), m_whitePoint(new FloatControl(1, 20, 2, this)), m_encoding(new QComboBox(this)),
+      m_gamma(new FloatControl(1, 3, 2, this)), m_ocioDisplay(new QComboBox(this)), m_ocioView(new QComboBox(this)),
+      m_ocioLook(new QComboBox(this)), m_viewMode(new QComboBox(this))
+{
+    auto* form = new QFormLayout(this);
+    form->addRow(tr("Exposure (EV)"), m_exposure);
+    for (Tonemapper t : allTonemappers())
+        m_tonemapper->addItem(QString::fromLatin1(tonemapperName(t).data(), qsizetype(tonemapperName(t).size())), int(t));
+    form->addRow(tr("Tonemapper"), m_tonemapper);
+    form->addRow(tr("White point"), m_whitePoint);
+    m_encoding->addItem(tr("sRGB"), int(DisplayEncoding::Srgb));
+    m_encoding->addItem(tr("Gamma"), int(DisplayEncoding::Gamma));
+    if (m_ocio)
+        m_encoding->addItem(tr("OCIO display / view"), int(DisplayEncoding::Ocio));
+    form->addRow(tr("Encoding"), m_encoding);
+    form->addRow(tr("Gamma"), m_gamma);
+    form->addRow(tr("OCIO display"), m_ocioDisplay);
+    form->addRow(tr("OCIO view"), m_ocioView);
+    form->addRow(tr("OCIO look"), m_ocioLook);
+    m_viewMode->addItem(tr("Image"), int(DisplayView::Image));
+    m_viewMode->addItem(tr("False colour (stops)"), int(DisplayView::FalseColour));
+    m_viewMode->addItem(tr("Clipping"), int(DisplayView::Clipping));
+    form->addRow(tr("View"), m_viewMode);
+    if (m_ocio) {
+        for (const std::string& d : m_ocio->displays())
+            m_ocioDisplay->addItem(QString::fromStdString(d), QString::fromStdString(d));
+        m_ocioLook->addItem(tr("(view's own)"), QString());
+        for (const std::string& l : m_ocio->looks())
+            m_ocioLook->addItem(QString::fromStdString(l), QString::fromStdString(l));
+    }
+
+    connect(m_exposure, &FloatControl::valueEdited, this, [this](double v) {
+        m_document->edit(tr("Display exposure"), [&](SceneDescription& d) { d.display.exposureEV = float(v); },
+                         SceneDocument::mergeKeyFor("displayExposure"));
+    });
+    connect(m_whitePoint, &FloatControl::valueEdited, this, [this](double v) {
+        m_document->edit(tr("White point"), [&](SceneDescription& d) { d.display.whitePoint = float(v); },
+                         SceneDocument::mergeKeyFor("whitePoint"));
+    });
+    connect(m_gamma, &FloatControl::valueEdited, this, [this](double v) {
+        m_document->edit(tr("Display gamma"), [&](SceneDescription& d) { d.display.gamma = float(v); },
+                         SceneDocument::mergeKeyFor("displayGamma"));
+    });
+    for (FloatControl* c : {m_exposure, m_whitePoint, m_gamma})
+        connect(c, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+    connect(m_tonemapper, &QComboBox::activated, this, [this](int i) {
+        const auto t = Tonemapper(m_tonemapper->itemData(i).toInt());
+        m_document->edit(tr("Tonemapper"), [&](SceneDescription& d) { d.display.tonemapper = t; });
+    });
+    connect(m_viewMode, &QComboBox::activated, this, [this](int i) {
+        const auto v = DisplayView(m_viewMode->itemData(i).toInt());
+        m_document->edit(tr("Display view"), [&](SceneDescription& d) { d.display.view = v; });
+    });
+    connect(m_encoding, &QComboBox::activated, this, [this](int i) {
+        const auto e = DisplayEncoding(m_encoding->itemData(i).toInt());
+        m_document->edit(tr("Display encoding"), [&](SceneDescription& d) {
+            d.display.encoding = e;
+            // Choosing OCIO with nothing chosen yet starts on the config's default display and view.
+            if (e == DisplayEncoding::Ocio && m_ocio && d.display.ocioDisplay.empty()) {
+                d.display.ocioDisplay = m_ocio->defaultDisplay();
+                d.display.ocioView = m_ocio->defaultView(d.display.ocioDisplay);
+            }
+        });
+    });
+    connect(m_ocioDisplay, &QComboBox::activated, this, [this](int i) {
+        const std::string display = m_ocioDisplay->itemData(i).toString().toStdString();
+        m_document->edit(tr("OCIO display"), [&](SceneDescription& d) {
+            d.display.ocioDisplay = display;
+            d.display.ocioView = m_ocio->defaultView(display);
+        });
+    });
+    connect(m_ocioView, &QComboBox::activated, this, [this](int i) {
+        const std::string view = m_ocioView->itemData(i).toString().toStdString();
+        m_document->edit(tr("OCIO view"), [&](SceneDescription& d) { d.display.ocioView = view; });
+    });
+    connect(m_ocioLook, &QComboBox::activated, this, [this](int i) {
+        const std::string look = m_ocioLook->itemData(i).toString().toStdString();
+        m_document->edit(tr("OCIO look"), [&](SceneDescription& d) { d.display.ocioLook = look; });
+    });
+    connect(m_document, &SceneDocument::changed, this, &DisplayPanel::refresh);
+    refresh(kAllSceneParts);
+}
+
+void DisplayPanel::fillOcioViews(const std::string& display)
+{
+    const QSignalBlocker block(m_ocioView);
+    m_ocioView->clear();
+    if (!m_ocio || display.empty())
+        return;
+    for (const std::string& v : m_ocio->views(display))
+        m_ocioView->addItem(QString::fromStdString(v), QString::fromStdString(v));
+}
+
+void DisplayPanel::refresh(SceneParts parts)
+{
+    if (!(parts & ScenePart::Display))
+        return;
+    const DisplaySettings& d = m_document->scene().display;
+    m_exposure->setValue(double(d.exposureEV));
+    m_whitePoint->setValue(double(d.whitePoint));
+    m_gamma->setValue(double(d.gamma));
+    selectData(m_tonemapper, int(d.tonemapper));
+    selectData(m_encoding, int(d.encoding));
+    selectData(m_viewMode, int(d.view));
+    fillOcioViews(d.ocioDisplay);
+    selectData(m_ocioDisplay, QString::fromStdString(d.ocioDisplay));
+    selectData(m_ocioView, QString::fromStdString(d.ocioView));
+    selectData(m_ocioLook, QString::fromStdString(d.ocioLook));
+    const bool ocio = d.encoding == DisplayEncoding::Ocio;
+    // An OCIO view replaces the tonemapper and the encoding, so their controls step aside.
+    m_tonemapper->setEnabled(!ocio);
+    m_whitePoint->setEnabled(!ocio && d.tonemapper == Tonemapper::ReinhardExtended);
+    m_gamma->setEnabled(d.encoding == DisplayEncoding::Gamma);
+    for (QComboBox* box : {m_ocioDisplay, m_ocioView, m_ocioLook})
+        box->setEnabled(ocio);
+}
+
+} // namespace lookbench::editor

@@ -1,0 +1,145 @@
+#include "editor/panels/environment_panel.h"
+
+#include "core/data_paths.h"
+#include "editor/document/scene_document.h"
+#include "editor/widgets/color_button.h"
+#include "editor/widgets/float_control.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+
+namespace lookbench::editor {
+
+QStringList builtInHdris()
+{
+    const std::filesystem::path dir = dataDirectory();
+    if (dir.empty())
+        return {};
+    QDir hdri(QString::fromStdString((dir / "hdri").string()));
+    QStringList result;
+    for (const QFileInfo& info : hdri.entryInfoList({"*.exr", "*.hdr"}, QDir::Files, QDir::Name))
+        result << info.absoluteFilePath();
+    return result;
+}
+
+QString defaultHdriPath()
+{
+    const QStringList all = builtInHdris();
+    for (const QString& path : all)
+        if (QFileInfo(path).fileName() == QLatin1String("studio.exr"))
+            return path;
+    return all.isEmpty() ? QString() : all.first();
+}
+
+EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
+    : QWidget(parent), m_document(document), m_hdri(new QComboBox(this)), m_background(new QComboBox(this)),
+      m_rotation(new FloatControl(-180, 180, 1, this)), m_exposure(new FloatControl(-10, 10, 2, this)),
+      m_intensity(new FloatControl(0, 10, 3, this)), m_blur(new FloatControl(0, 1, 2, this)),
+      m_backgroundColor(new ColorButton(this)), m_progress(new QProgressBar(this)), m_status(new QLabel(this))
+{
+    auto* form = new QFormLayout(this);
+    for (const QString& path : builtInHdris())
+        m_hdri->addItem(QFileInfo(path).completeBaseName(), path);
+    auto* open = new QPushButton(tr("Open..."), this);
+    form->addRow(tr("HDRI"), m_hdri);
+    form->addRow(QString(), open);
+    form->addRow(tr("Rotation (deg)"), m_rotation);
+    form->addRow(tr("Exposure (EV)"), m_exposure);
+    form->addRow(tr("Intensity"), m_intensity);
+    m_background->addItem(tr("Environment"), int(BackgroundMode::Environment));
+    m_background->addItem(tr("Blurred environment"), int(BackgroundMode::BlurredEnvironment));
+    m_background->addItem(tr("Solid colour"), int(BackgroundMode::SolidColor));
+    form->addRow(tr("Background"), m_background);
+    form->addRow(tr("Blur roughness"), m_blur);
+    form->addRow(tr("Background colour"), m_backgroundColor);
+    m_progress->setRange(0, 100);
+    m_progress->hide();
+    m_status->setWordWrap(true);
+    form->addRow(m_progress);
+    form->addRow(m_status);
+
+    connect(m_hdri, &QComboBox::activated, this, [this](int index) { chooseHdri(m_hdri->itemData(index).toString()); });
+    connect(open, &QPushButton::clicked, this, &EnvironmentPanel::openHdriRequested);
+    auto bindFloat = [this](FloatControl* control, const QString& text, const char* key, float EnvironmentSettings::*field) {
+        connect(control, &FloatControl::valueEdited, this, [=, this](double v) {
+            m_document->edit(text, [&](SceneDescription& d) { d.environment.*field = float(v); },
+                             SceneDocument::mergeKeyFor(key));
+        });
+        connect(control, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+    };
+    bindFloat(m_rotation, tr("Rotate environment"), "envRotation", &EnvironmentSettings::rotationDegrees);
+    bindFloat(m_exposure, tr("Environment exposure"), "envExposure", &EnvironmentSettings::exposureEV);
+    bindFloat(m_intensity, tr("Environment intensity"), "envIntensity", &EnvironmentSettings::intensity);
+    bindFloat(m_blur, tr("Background blur"), "envBlur", &EnvironmentSettings::backgroundBlurRoughness);
+    connect(m_background, &QComboBox::activated, this, [this](int index) {
+        const auto mode = BackgroundMode(m_background->itemData(index).toInt());
+        m_document->edit(tr("Background mode"), [&](SceneDescription& d) { d.environment.background = mode; });
+    });
+    connect(m_backgroundColor, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
+        m_document->edit(tr("Background colour"), [&](SceneDescription& d) { d.environment.backgroundColor = c; });
+    });
+    connect(m_document, &SceneDocument::changed, this, &EnvironmentPanel::refresh);
+    refresh(kAllSceneParts);
+}
+
+void EnvironmentPanel::chooseHdri(const QString& path)
+{
+    // The default HDRI is stored as "" so a document does not pin an install location.
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const std::string value = absolute == defaultHdriPath() ? std::string() : absolute.toStdString();
+    m_document->edit(tr("Environment %1").arg(QFileInfo(path).fileName()),
+                     [&](SceneDescription& d) { d.environment.hdriPath = value; });
+}
+
+void EnvironmentPanel::showBakeProgress(const QString& text, int percent)
+{
+    m_progress->show();
+    m_progress->setValue(percent);
+    m_status->setText(text);
+}
+
+void EnvironmentPanel::showBakeFinished(const QString& text, bool ok)
+{
+    m_progress->hide();
+    m_status->setStyleSheet(ok ? QString() : QStringLiteral("color: #d04040;"));
+    m_status->setText(text);
+}
+
+QString EnvironmentPanel::statusText() const
+{
+    return m_status->text();
+}
+
+void EnvironmentPanel::refresh(SceneParts parts)
+{
+    if (!(parts & ScenePart::Environment))
+        return;
+    const EnvironmentSettings& env = m_document->scene().environment;
+    const QString path = env.hdriPath.empty() ? defaultHdriPath() : QString::fromStdString(env.hdriPath);
+    {
+        const QSignalBlocker block(m_hdri);
+        int index = m_hdri->findData(path);
+        if (index < 0 && !path.isEmpty()) {
+            m_hdri->addItem(QFileInfo(path).fileName(), path);
+            index = m_hdri->count() - 1;
+        }
+        m_hdri->setCurrentIndex(index);
+        const QSignalBlocker blockBackground(m_background);
+        m_background->setCurrentIndex(m_background->findData(int(env.background)));
+    }
+    m_rotation->setValue(double(env.rotationDegrees));
+    m_exposure->setValue(double(env.exposureEV));
+    m_intensity->setValue(double(env.intensity));
+    m_blur->setValue(double(env.backgroundBlurRoughness));
+    m_blur->setEnabled(env.background == BackgroundMode::BlurredEnvironment);
+    m_backgroundColor->setLinearColor(env.backgroundColor);
+    m_backgroundColor->setEnabled(env.background == BackgroundMode::SolidColor);
+}
+
+} // namespace lookbench::editor
