@@ -35,6 +35,9 @@ public:
     // that fail here shows the image with sRGB encoding instead and records the error in lastError().
     std::string prepare(const DisplaySettings& settings);
     const std::string& lastError() const { return m_lastError; }
+    // Programs built for OCIO processors (one per display/view/look): lets tests prove an exposure or
+    // gamma change compiles nothing.
+    size_t ocioProgramCount() const { return m_ocioShaders->compiledProgramCount(); }
 
     // Draws hdrTexture (GL_TEXTURE_2D, RGBA16F/32F scene-linear, texel (0,0) = bottom-left as GL
     // renders) into the whole targetFramebuffer of size targetWidth x targetHeight with `settings`.
