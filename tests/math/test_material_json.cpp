@@ -1,0 +1,324 @@
+// The material JSON document: round trip, unknown fields, every malformed field refused with its name,
+// schema versions, atomic save under a simulated crash, missing textures keeping their paths.
+#include "material/material_json.h"
+#include "support/test_support.h"
+
+#include <QTest>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace lookbench;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string readAll(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeText(const fs::path& p, const std::string& text)
+{
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+std::vector<std::string> folderEntries(const fs::path& folder)
+{
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(folder))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// A document with every field off its default and one unknown field at each level.
+json fullDocument()
+{
+    return json::parse(R"({
+      "schemaVersion": 1, "name": "Test brick", "baseColor": [0.5, 0.25, 0.125], "metallic": 0.25,
+      "roughness": 0.75, "aoStrength": 0.5, "normalStrength": 2.0, "parallaxScale": 0.04,
+      "parallaxMinSteps": 4, "parallaxMaxSteps": 32, "parallaxShadows": true, "emissiveColor": [1, 0.5, 0],
+      "emissiveStrength": 3.0, "ior": 1.33, "transmission": 0.5, "specularOcclusion": 0.75,
+      "uvTiling": [2, 3], "uvOffset": [0.25, -0.5], "normalConvention": "directx",
+      "textures": {
+        "baseColor": {"path": "tex/albedo.png", "colorSpace": "srgb", "note": "from the scan"},
+        "orm": {"path": "tex/orm.png"},
+        "normal": {"path": "tex/normal.png", "colorSpace": "raw"},
+        "height": {"path": "../shared/height.png", "colorSpace": "linear"},
+        "emissive": {"path": "tex/glow.exr", "colorSpace": "ocio", "ocioColorSpace": "ACEScg"},
+        "clearcoat": {"path": "tex/cc.png"}
+      },
+      "author": {"name": "someone", "tags": ["a", "b"]}
+    })");
+}
+
+} // namespace
+
+class MaterialJson : public QObject {
+    Q_OBJECT
+private slots:
+    void loadsEveryField()
+    {
+        test::TempDir dir;
+        writeText(dir.file("m.json"), fullDocument().dump());
+        std::string error;
+        const auto doc = loadMaterial(dir.file("m.json"), &error);
+        QVERIFY2(doc, error.c_str());
+        const Material& m = doc->material;
+        QCOMPARE(m.name, std::string("Test brick"));
+        QCOMPARE(m.baseColor, glm::vec3(0.5f, 0.25f, 0.125f));
+        QCOMPARE(m.metallic, 0.25f);
+        QCOMPARE(m.roughness, 0.75f);
+        QCOMPARE(m.parallaxMinSteps, 4);
+        QCOMPARE(m.parallaxMaxSteps, 32);
+        QVERIFY(m.parallaxShadows);
+        QCOMPARE(m.emissiveStrength, 3.0f);
+        QCOMPARE(m.uvTiling, glm::vec2(2.0f, 3.0f));
+        QCOMPARE(m.normalConvention, NormalConvention::DirectX);
+        // In memory, texture paths are absolute against the file's folder.
+        QCOMPARE(m.texture(TextureSlot::BaseColor).path, (fs::path(dir.path()) / "tex/albedo.png").string());
+        QCOMPARE(m.texture(TextureSlot::Height).path,
+                 (fs::path(dir.path()).parent_path() / "shared/height.png").string());
+        QCOMPARE(m.texture(TextureSlot::Normal).colorSpace, TextureColorSpace::Raw);
+        QCOMPARE(m.texture(TextureSlot::Orm).colorSpace, TextureColorSpace::Raw); // the slot's default
+        QCOMPARE(m.texture(TextureSlot::Emissive).colorSpace, TextureColorSpace::Ocio);
+        QCOMPARE(m.texture(TextureSlot::Emissive).ocioColorSpace, std::string("ACEScg"));
+        // Only what this build does not know is left in unknownFields.
+        // (QCOMPARE cannot take nlohmann::json: Qt's overloads try to convert it to qfloat16.)
+        QVERIFY2(doc->unknownFields == json::parse(R"({"author": {"name": "someone", "tags": ["a", "b"]},
+            "textures": {"baseColor": {"note": "from the scan"}, "clearcoat": {"path": "tex/cc.png"}}})"),
+                 doc->unknownFields.dump().c_str());
+    }
+
+    void missingOptionalFieldsTakeDefaults()
+    {
+        std::string error;
+        const auto doc = parseMaterial(R"({"schemaVersion": 1})", "/tmp/x/m.json", &error);
+        QVERIFY2(doc, error.c_str());
+        QVERIFY(doc->material == Material{});
+        QVERIFY(doc->unknownFields.empty());
+    }
+
+    void roundTripKeepsEverything()
+    {
+        test::TempDir dir;
+        writeText(dir.file("a.json"), fullDocument().dump());
+        std::string error;
+        const auto first = loadMaterial(dir.file("a.json"), &error);
+        QVERIFY2(first, error.c_str());
+        QCOMPARE(saveMaterial(*first, dir.file("b.json")), std::string());
+        const auto second = loadMaterial(dir.file("b.json"), &error);
+        QVERIFY2(second, error.c_str());
+        QVERIFY(first->sameContent(*second));
+        // Saving the reloaded document again is byte-identical: the output is a fixed point.
+        QCOMPARE(saveMaterial(*second, dir.file("c.json")), std::string());
+        QCOMPARE(readAll(dir.file("c.json")), readAll(dir.file("b.json")));
+        // Unknown fields are in the file itself, not only in memory.
+        const json saved = json::parse(readAll(dir.file("b.json")));
+        QVERIFY2(saved["author"]["tags"][1] == json("b"), saved.dump().c_str());
+        QVERIFY2(saved["textures"]["baseColor"]["note"] == json("from the scan"), saved.dump().c_str());
+        QVERIFY2(saved["textures"]["clearcoat"]["path"] == json("tex/cc.png"), saved.dump().c_str());
+        QVERIFY2(saved["textures"]["height"]["path"] == json("../shared/height.png"), saved.dump().c_str());
+    }
+
+    void saveRewritesPathsRelativeToTheNewFolder()
+    {
+        test::TempDir dir;
+        fs::create_directories(dir.file("deep/er"));
+        writeText(dir.file("a.json"), fullDocument().dump());
+        std::string error;
+        const auto doc = loadMaterial(dir.file("a.json"), &error);
+        QVERIFY2(doc, error.c_str());
+        QCOMPARE(saveMaterial(*doc, dir.file("deep/er/moved.json")), std::string());
+        const json saved = json::parse(readAll(dir.file("deep/er/moved.json")));
+        QVERIFY2(saved["textures"]["baseColor"]["path"] == json("../../tex/albedo.png"), saved.dump().c_str());
+        const auto moved = loadMaterial(dir.file("deep/er/moved.json"), &error);
+        QVERIFY2(moved, error.c_str());
+        QVERIFY(moved->sameContent(*doc)); // the same absolute files
+    }
+
+    void malformedFieldsAreRefusedByName_data()
+    {
+        QTest::addColumn<QString>("patch");  // merged into a valid document
+        QTest::addColumn<QString>("field");  // must appear in the error as ": <field>: "
+        const char* numberFields[] = {"metallic", "roughness", "aoStrength", "normalStrength", "parallaxScale",
+                                      "emissiveStrength", "ior", "transmission", "specularOcclusion"};
+        for (const char* f : numberFields) {
+            QTest::addRow("%s string", f) << QString(R"({"%1": "0.5"})").arg(f) << QString(f);
+            QTest::addRow("%s null", f) << QString(R"({"%1": null})").arg(f) << QString(f);
+            QTest::addRow("%s out of range", f) << QString(R"({"%1": -1})").arg(f) << QString(f);
+        }
+        QTest::addRow("metallic above 1") << R"({"metallic": 1.01})" << "metallic";
+        QTest::addRow("roughness above 1") << R"({"roughness": 2})" << "roughness";
+        QTest::addRow("ior below 1") << R"({"ior": 0.5})" << "ior";
+        QTest::addRow("name number") << R"({"name": 5})" << "name";
+        QTest::addRow("baseColor short") << R"({"baseColor": [1, 1]})" << "baseColor";
+        QTest::addRow("baseColor string") << R"({"baseColor": "red"})" << "baseColor";
+        QTest::addRow("baseColor element") << R"({"baseColor": [1, "x", 1]})" << "baseColor[1]";
+        QTest::addRow("baseColor above 1") << R"({"baseColor": [1, 1, 1.5]})" << "baseColor[2]";
+        QTest::addRow("emissiveColor negative") << R"({"emissiveColor": [0, -1, 0]})" << "emissiveColor[1]";
+        QTest::addRow("uvTiling zero") << R"({"uvTiling": [0, 1]})" << "uvTiling[0]";
+        QTest::addRow("uvTiling object") << R"({"uvTiling": {"x": 1}})" << "uvTiling";
+        QTest::addRow("uvOffset three") << R"({"uvOffset": [0, 0, 0]})" << "uvOffset";
+        QTest::addRow("minSteps float") << R"({"parallaxMinSteps": 8.5})" << "parallaxMinSteps";
+        QTest::addRow("minSteps zero") << R"({"parallaxMinSteps": 0})" << "parallaxMinSteps";
+        QTest::addRow("maxSteps string") << R"({"parallaxMaxSteps": "48"})" << "parallaxMaxSteps";
+        QTest::addRow("maxSteps below min") << R"({"parallaxMinSteps": 16, "parallaxMaxSteps": 8})"
+                                            << "parallaxMaxSteps";
+        QTest::addRow("shadows number") << R"({"parallaxShadows": 1})" << "parallaxShadows";
+        QTest::addRow("convention bool") << R"({"normalConvention": true})" << "normalConvention";
+        QTest::addRow("convention unknown") << R"({"normalConvention": "vulkan"})" << "normalConvention";
+        QTest::addRow("textures array") << R"({"textures": []})" << "textures";
+        QTest::addRow("slot string") << R"({"textures": {"normal": "n.png"}})" << "textures.normal";
+        QTest::addRow("slot path number") << R"({"textures": {"orm": {"path": 3}}})" << "textures.orm.path";
+        QTest::addRow("colour space unknown") << R"({"textures": {"baseColor": {"path": "a.png", "colorSpace": "p3"}}})"
+                                              << "textures.baseColor.colorSpace";
+        QTest::addRow("colour space number") << R"({"textures": {"height": {"path": "a.png", "colorSpace": 1}}})"
+                                             << "textures.height.colorSpace";
+        QTest::addRow("ocio without name") << R"({"textures": {"emissive": {"path": "a.exr", "colorSpace": "ocio"}}})"
+                                           << "textures.emissive.ocioColorSpace";
+        QTest::addRow("ocio name number") << R"({"textures": {"emissive": {"path": "a.exr", "ocioColorSpace": 2}}})"
+                                          << "textures.emissive.ocioColorSpace";
+        QTest::addRow("version string") << R"({"schemaVersion": "1"})" << "schemaVersion";
+        QTest::addRow("version zero") << R"({"schemaVersion": 0})" << "schemaVersion";
+        QTest::addRow("version float") << R"({"schemaVersion": 1.5})" << "schemaVersion";
+    }
+    void malformedFieldsAreRefusedByName()
+    {
+        QFETCH(QString, patch);
+        QFETCH(QString, field);
+        json doc = json::parse(R"({"schemaVersion": 1, "name": "ok"})");
+        doc.update(json::parse(patch.toStdString())); // not merge_patch: that drops null values
+        std::string error;
+        QVERIFY(!parseMaterial(doc.dump(), "/some/where/bad.json", &error));
+        const std::string expected = "/some/where/bad.json: " + field.toStdString() + ": ";
+        QVERIFY2(error.rfind(expected, 0) == 0, error.c_str());
+        QVERIFY2(error.size() > expected.size() + 5, error.c_str()); // a reason follows the field
+    }
+
+    void newerSchemaVersionIsRefusedClearly()
+    {
+        std::string error;
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "name": "future"})", "f.json", &error));
+        QVERIFY2(error.find("f.json: schemaVersion: version 2 is newer") == 0, error.c_str());
+        QVERIFY2(error.find("update Lookbench") != std::string::npos, error.c_str());
+    }
+
+    void missingSchemaVersionIsRefused()
+    {
+        std::string error;
+        QVERIFY(!parseMaterial(R"({"name": "no version"})", "n.json", &error));
+        QVERIFY2(error.find("n.json: schemaVersion: missing") == 0, error.c_str());
+    }
+
+    void brokenJsonNamesLineAndColumn()
+    {
+        std::string error;
+        // The stray 'x' is on line 3, column 15.
+        QVERIFY(!parseMaterial("{\n  \"schemaVersion\": 1,\n  \"metallic\": x\n}", "broken.json", &error));
+        QVERIFY2(error.find("broken.json: line 3, column 15: syntax error") == 0, error.c_str());
+        QVERIFY(!parseMaterial("{\"schemaVersion\": 1,", "cut.json", &error));
+        QVERIFY2(error.find("cut.json: line 1, column") == 0, error.c_str());
+        QVERIFY(!parseMaterial("[1, 2]", "array.json", &error));
+        QVERIFY2(error.find("array.json: (document): expected a JSON object") == 0, error.c_str());
+    }
+
+    void missingFileIsReported()
+    {
+        std::string error;
+        QVERIFY(!loadMaterial("/nonexistent/folder/m.json", &error));
+        QCOMPARE(error, std::string("/nonexistent/folder/m.json: file not found"));
+        test::TempDir dir;
+        QVERIFY(!loadMaterial(dir.path(), &error));
+        QCOMPARE(error, dir.path() + ": not a regular file");
+    }
+
+    void missingTexturesKeepTheirPaths()
+    {
+        test::TempDir dir;
+        fs::create_directories(dir.file("tex"));
+        writeText(dir.file("tex/albedo.png"), "not checked here");
+        writeText(dir.file("m.json"), R"({"schemaVersion": 1, "textures": {
+            "baseColor": {"path": "tex/albedo.png"}, "normal": {"path": "tex/gone.png"}}})");
+        std::string error;
+        const auto doc = loadMaterial(dir.file("m.json"), &error);
+        QVERIFY2(doc, error.c_str());
+        QCOMPARE(doc->missingTextures.size(), size_t(1));
+        QCOMPARE(doc->missingTextures[0].slot, TextureSlot::Normal);
+        QCOMPARE(doc->missingTextures[0].path, dir.file("tex/gone.png"));
+        QCOMPARE(doc->material.texture(TextureSlot::Normal).path, dir.file("tex/gone.png"));
+        QCOMPARE(saveMaterial(*doc, dir.file("again.json")), std::string());
+        const json saved = json::parse(readAll(dir.file("again.json")));
+        QVERIFY2(saved["textures"]["normal"]["path"] == json("tex/gone.png"), saved.dump().c_str());
+    }
+
+    void failedSaveLeavesOldFileAndNoTemporary()
+    {
+        test::TempDir dir;
+        const std::string target = dir.file("m.json");
+        writeText(target, fullDocument().dump(2));
+        const std::string before = readAll(target);
+        std::string error;
+        auto doc = loadMaterial(target, &error);
+        QVERIFY2(doc, error.c_str());
+        doc->material.name = "Changed";
+        // A crash between write and rename: the temporary is complete, then the save is abandoned.
+        bool sawTemporary = false;
+        error = saveMaterial(*doc, target, [&](const fs::path& temp) -> std::string {
+            sawTemporary = json::parse(readAll(temp))["name"] == "Changed" && temp.parent_path() == dir.path();
+            return "simulated crash";
+        });
+        QVERIFY(sawTemporary);
+        QCOMPARE(error, target + ": simulated crash");
+        QCOMPARE(readAll(target), before);
+        QCOMPARE(folderEntries(dir.path()), std::vector<std::string>{"m.json"});
+        // The same when the writer throws.
+        error = saveMaterial(*doc, target, [](const fs::path&) -> std::string { throw std::runtime_error("disk gone"); });
+        QCOMPARE(error, target + ": interrupted: disk gone");
+        QCOMPARE(readAll(target), before);
+        QCOMPARE(folderEntries(dir.path()), std::vector<std::string>{"m.json"});
+    }
+
+    void killedProcessLeavesOldFileIntact()
+    {
+        test::TempDir dir;
+        const std::string target = dir.file("m.json");
+        writeText(target, fullDocument().dump(2));
+        const std::string before = readAll(target);
+        std::string error;
+        auto doc = loadMaterial(target, &error);
+        QVERIFY2(doc, error.c_str());
+        doc->material.name = "Never saved";
+        // A real crash: the child dies inside the save, with no chance to clean up.
+        const pid_t child = fork();
+        if (child == 0) {
+            saveMaterial(*doc, target, [](const fs::path&) -> std::string { _exit(3); });
+            _exit(0);
+        }
+        int status = 0;
+        QCOMPARE(waitpid(child, &status, 0), child);
+        QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 3);
+        QCOMPARE(readAll(target), before);
+        const auto reloaded = loadMaterial(target, &error);
+        QVERIFY2(reloaded, error.c_str());
+        QCOMPARE(reloaded->material.name, std::string("Test brick"));
+    }
+
+    void slotNamesRoundTrip()
+    {
+        for (size_t i = 0; i < kTextureSlotCount; ++i)
+            QCOMPARE(textureSlotFromName(textureSlotName(TextureSlot(i))), std::optional(TextureSlot(i)));
+        QVERIFY(!textureSlotFromName("albedo"));
+    }
+};
+
+QTEST_GUILESS_MAIN(MaterialJson)
+#include "test_material_json.moc"
