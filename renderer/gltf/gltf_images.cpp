@@ -93,15 +93,20 @@ bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImag
         return false;
     }
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    OIIO::ImageSpec config;
+    OIIO::ImageSpec config, spec;
     config.attribute("oiio:UnassociatedAlpha", 1); // glTF alpha is straight, never premultiplied
-    auto in = OIIO::ImageInput::open(std::string("memory.") + ext, &config, &reader);
-    if (!in) {
-        const std::string why = OIIO::geterror();
+    // create + set_ioproxy: OIIO 2.4's open(name, config, proxy) still tries the file system for PNG.
+    auto in = OIIO::ImageInput::create(ext);
+    if (!in || !in->supports("ioproxy")) {
+        *error = std::string("this build of OpenImageIO cannot read ") + ext + " from memory";
+        return false;
+    }
+    in->set_ioproxy(&reader);
+    if (!in->open(std::string("memory.") + ext, spec, config)) {
+        const std::string why = in->geterror();
         *error = "cannot decode the " + std::string(ext) + " data" + (why.empty() ? "" : ": " + why);
         return false;
     }
-    const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1) {
         *error = "it has no pixels (" + std::to_string(spec.width) + " x " + std::to_string(spec.height) + ")";
         return false;
