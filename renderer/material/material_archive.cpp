@@ -1,0 +1,225 @@
+#include "material/material_archive.h"
+
+#include "core/atomic_file.h"
+
+#include <zip.h>
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+
+namespace {
+
+// An archive bigger than this is refused on import: a material with 4K maps is a few hundred MiB at
+// most, and a "zip bomb" must not fill the disk.
+constexpr zip_uint64_t kMaxArchiveBytes = zip_uint64_t(2) << 30;
+
+struct ZipDiscard {
+    void operator()(zip_t* z) const { zip_discard(z); }
+};
+using ZipHandle = std::unique_ptr<zip_t, ZipDiscard>;
+
+struct ZipFileClose {
+    void operator()(zip_file_t* f) const { zip_fclose(f); }
+};
+
+std::string zipOpenError(int code)
+{
+    zip_error_t error;
+    zip_error_init_with_code(&error, code);
+    std::string text = zip_error_strerror(&error);
+    zip_error_fini(&error);
+    return text;
+}
+
+bool readFile(const fs::path& path, std::string& out)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return false;
+    std::ostringstream s;
+    s << in.rdbuf();
+    out = s.str();
+    return bool(in) || in.eof();
+}
+
+// Where a slot's texture goes inside the archive: textures/<slot><ext of the source>.
+std::string archiveTextureName(TextureSlot slot, const std::string& source)
+{
+    return std::string("textures/") + textureSlotName(slot) + fs::path(source).extension().string();
+}
+
+// The document as it will read inside the archive rooted at `root`, plus (archive name, source file)
+// for every texture to copy. Fails on a missing texture.
+struct ArchivePlan {
+    std::string json;
+    std::vector<std::pair<std::string, std::string>> files;
+};
+
+std::optional<ArchivePlan> planArchive(const MaterialDocument& document, const fs::path& root, const fs::path& target,
+                                       std::string* error)
+{
+    MaterialDocument copy = document;
+    ArchivePlan plan;
+    for (const auto& missing : findMissingTextures(document.material)) {
+        *error = target.string() + ": textures." + textureSlotName(missing.slot) + ": file not found: " + missing.path;
+        return std::nullopt;
+    }
+    for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        TextureRef& t = copy.material.textures[i];
+        if (t.empty())
+            continue;
+        const std::string name = archiveTextureName(TextureSlot(i), t.path);
+        plan.files.emplace_back(name, t.path);
+        t.path = (root / name).string();
+    }
+    plan.json = materialToJson(copy, root);
+    return plan;
+}
+
+// An archive entry name that stays inside the destination folder.
+bool safeEntryName(const std::string& name)
+{
+    if (name.empty() || name.front() == '/' || name.find('\\') != std::string::npos)
+        return false;
+    for (const auto& part : fs::path(name))
+        if (part == "..")
+            return false;
+    return true;
+}
+
+} // namespace
+
+std::string exportMaterialFolder(const MaterialDocument& document, const fs::path& folder)
+{
+    const fs::path root = fs::absolute(folder).lexically_normal();
+    std::string error;
+    const auto plan = planArchive(document, root, folder, &error);
+    if (!plan)
+        return error;
+    std::error_code ec;
+    fs::create_directories(root / "textures", ec);
+    if (ec)
+        return folder.string() + ": cannot create folder: " + ec.message();
+    for (const auto& [name, source] : plan->files) {
+        std::string bytes;
+        if (!readFile(source, bytes))
+            return source + ": cannot read the texture";
+        if (std::string e = writeFileAtomically(root / name, bytes); !e.empty())
+            return e;
+    }
+    return writeFileAtomically(root / kArchiveMaterialFile, plan->json);
+}
+
+std::string exportMaterialArchive(const MaterialDocument& document, const fs::path& zipPath)
+{
+    // A root that cannot clash with real files: paths inside are only ever written relative to it.
+    const fs::path root = "/lookbench-archive-root";
+    std::string error;
+    const auto plan = planArchive(document, root, zipPath, &error);
+    if (!plan)
+        return error;
+    return replaceFileAtomically(zipPath, [&](const fs::path& temp) -> std::string {
+        int code = 0;
+        ZipHandle zip(zip_open(temp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code));
+        if (!zip)
+            return "cannot create archive: " + zipOpenError(code);
+        // libzip reads the sources at zip_close(); keep the bytes alive until then.
+        std::vector<std::string> contents;
+        contents.reserve(plan->files.size() + 1);
+        contents.push_back(plan->json);
+        std::vector<std::string> names{kArchiveMaterialFile};
+        for (const auto& [name, source] : plan->files) {
+            contents.emplace_back();
+            if (!readFile(source, contents.back()))
+                return source + ": cannot read the texture";
+            names.push_back(name);
+        }
+        for (size_t i = 0; i < names.size(); ++i) {
+            zip_source_t* src = zip_source_buffer(zip.get(), contents[i].data(), contents[i].size(), 0);
+            const zip_int64_t index = src ? zip_file_add(zip.get(), names[i].c_str(), src, ZIP_FL_ENC_UTF_8) : -1;
+            if (index < 0) {
+                if (src)
+                    zip_source_free(src);
+                return "cannot add " + names[i] + ": " + zip_strerror(zip.get());
+            }
+            if (i > 0)
+                zip_set_file_compression(zip.get(), zip_uint64_t(index), ZIP_CM_STORE, 0);
+        }
+        if (zip_close(zip.get()) != 0)
+            return std::string("cannot write archive: ") + zip_strerror(zip.get());
+        zip.release(); // zip_close freed it
+        return {};
+    });
+}
+
+std::optional<MaterialDocument> importMaterialFolder(const fs::path& folder, std::string* error)
+{
+    return loadMaterial(folder / kArchiveMaterialFile, error);
+}
+
+std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, const fs::path& destination,
+                                                      std::string* error)
+{
+    auto fail = [&](const std::string& reason) -> std::optional<MaterialDocument> {
+        if (error)
+            *error = zipPath.string() + ": " + reason;
+        return std::nullopt;
+    };
+    std::error_code ec;
+    if (!fs::is_regular_file(zipPath, ec))
+        return fail("file not found");
+    int code = 0;
+    ZipHandle zip(zip_open(zipPath.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code));
+    if (!zip)
+        return fail("not a readable .zip archive: " + zipOpenError(code));
+
+    // Check every entry before writing anything.
+    const zip_int64_t count = zip_get_num_entries(zip.get(), 0);
+    zip_uint64_t total = 0;
+    bool hasMaterial = false;
+    std::vector<std::pair<zip_uint64_t, std::string>> entries;
+    for (zip_int64_t i = 0; i < count; ++i) {
+        zip_stat_t st;
+        if (zip_stat_index(zip.get(), zip_uint64_t(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME))
+            return fail("entry " + std::to_string(i) + ": unreadable: " + zip_strerror(zip.get()));
+        const std::string name = st.name;
+        if (!safeEntryName(name))
+            return fail("entry \"" + name + "\": refused, it would be written outside the destination folder");
+        total += (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
+        if (total > kMaxArchiveBytes)
+            return fail("refused: more than " + std::to_string(kMaxArchiveBytes >> 30) + " GiB uncompressed");
+        hasMaterial = hasMaterial || name == kArchiveMaterialFile;
+        entries.emplace_back(zip_uint64_t(i), name);
+    }
+    if (!hasMaterial)
+        return fail(std::string("no ") + kArchiveMaterialFile + " at the top of the archive");
+
+    for (const auto& [index, name] : entries) {
+        const fs::path target = destination / name;
+        if (name.back() == '/') {
+            fs::create_directories(target, ec);
+            continue;
+        }
+        fs::create_directories(target.parent_path(), ec);
+        if (ec)
+            return fail(target.parent_path().string() + ": cannot create folder: " + ec.message());
+        zip_stat_t st;
+        zip_stat_index(zip.get(), index, 0, &st);
+        std::unique_ptr<zip_file_t, ZipFileClose> file(zip_fopen_index(zip.get(), index, 0));
+        if (!file)
+            return fail("entry \"" + name + "\": " + zip_strerror(zip.get()));
+        std::string bytes(size_t(st.size), '\0');
+        if (zip_fread(file.get(), bytes.data(), st.size) != zip_int64_t(st.size))
+            return fail("entry \"" + name + "\": truncated or corrupt");
+        if (std::string e = writeFileAtomically(target, bytes); !e.empty())
+            return fail(e);
+    }
+    return loadMaterial(destination / kArchiveMaterialFile, error);
+}
+
+} // namespace lookbench

@@ -1,0 +1,268 @@
+// glTF material import (see material_gltf.h).
+#include "material/material_gltf.h"
+
+#include "core/atomic_file.h"
+#include "material/gltf_value.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <fstream>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using gltf_detail::fromValue;
+
+namespace {
+
+// Keeps the encoded bytes instead of decoding: we only need files, and the renderer decodes them.
+bool keepEncodedBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*)
+{
+    image->image.assign(bytes, bytes + size);
+    return true;
+}
+
+bool loadModel(const fs::path& path, tinygltf::Model& model, std::string* error)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        if (error)
+            *error = path.string() + ": file not found";
+        return false;
+    }
+    char magic[4] = {};
+    std::ifstream(path, std::ios::binary).read(magic, 4);
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keepEncodedBytes, nullptr);
+    std::string err, warn;
+    const bool binary = std::string(magic, 4) == "glTF";
+    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    if (!ok && error) {
+        while (!err.empty() && err.back() == '\n')
+            err.pop_back();
+        *error = path.string() + ": not a readable glTF file: " + (err.empty() ? "unknown error" : err);
+    }
+    return ok;
+}
+
+std::string extensionForMime(const std::string& mime)
+{
+    if (mime == "image/jpeg")
+        return ".jpg";
+    if (mime == "image/webp")
+        return ".webp";
+    return ".png";
+}
+
+bool isDataUri(const std::string& uri)
+{
+    return uri.rfind("data:", 0) == 0;
+}
+
+// Percent-decoding of a glTF URI ("my%20file.png").
+std::string decodeUri(const std::string& uri)
+{
+    std::string out;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size()) {
+            out.push_back(char(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
+            i += 2;
+        } else {
+            out.push_back(uri[i]);
+        }
+    }
+    return out;
+}
+
+class Importer {
+public:
+    Importer(const tinygltf::Model& model, const fs::path& gltfPath, fs::path extractFolder)
+        : m_model(model), m_folder(fs::absolute(gltfPath).parent_path()), m_stem(gltfPath.stem().string()),
+          m_extract(std::move(extractFolder))
+    {
+        if (m_extract.empty())
+            m_extract = m_folder / (m_stem + "_textures");
+    }
+
+    // The file of glTF texture `index`, extracting an embedded image first. "" if there is none.
+    std::string textureFile(int index, const std::string& slotName, std::string* error)
+    {
+        if (index < 0 || size_t(index) >= m_model.textures.size())
+            return {};
+        const int source = m_model.textures[size_t(index)].source;
+        if (source < 0 || size_t(source) >= m_model.images.size())
+            return {};
+        const tinygltf::Image& image = m_model.images[size_t(source)];
+        if (!image.uri.empty() && !isDataUri(image.uri))
+            return resolveTexturePath(decodeUri(image.uri), m_folder);
+        const std::string ext = isDataUri(image.uri) && image.uri.rfind("data:image/jpeg", 0) == 0
+                                    ? ".jpg"
+                                    : extensionForMime(image.mimeType);
+        const fs::path file = m_extract / (m_stem + "_" + slotName + ext);
+        std::error_code ec;
+        fs::create_directories(m_extract, ec);
+        const std::string bytes(image.image.begin(), image.image.end());
+        if (std::string e = writeFileAtomically(file, bytes); !e.empty()) {
+            *error = e;
+            return {};
+        }
+        return file.string();
+    }
+
+    // glTF keeps occlusion (R) apart from metallic-roughness (G, B); when they are different images,
+    // merge them into one ORM file. Without a metallic-roughness image G and B are white, so the
+    // factors alone decide.
+    std::string mergeOrm(const std::string& occlusion, const std::string& metallicRoughness, std::string* error)
+    {
+        OIIO::ImageBuf ao(occlusion);
+        if (!ao.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+            *error = "cannot read " + occlusion + ": " + ao.geterror();
+            return {};
+        }
+        OIIO::ImageBuf mr;
+        if (metallicRoughness.empty()) {
+            mr.reset(OIIO::ImageSpec(ao.spec().width, ao.spec().height, 3, OIIO::TypeDesc::FLOAT));
+            OIIO::ImageBufAlgo::fill(mr, {1.0f, 1.0f, 1.0f});
+        } else {
+            mr.reset(metallicRoughness);
+            if (!mr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+                *error = "cannot read " + metallicRoughness + ": " + mr.geterror();
+                return {};
+            }
+        }
+        const OIIO::ROI roi(0, mr.spec().width, 0, mr.spec().height, 0, 1, 0, 3);
+        if (ao.spec().width != mr.spec().width || ao.spec().height != mr.spec().height)
+            ao = OIIO::ImageBufAlgo::resize(ao, "", 0, OIIO::ROI(0, roi.xend, 0, roi.yend, 0, 1, 0, ao.nchannels()));
+        OIIO::ImageBuf orm(OIIO::ImageSpec(roi.xend, roi.yend, 3, OIIO::TypeDesc::FLOAT));
+        const int mrChannels = mr.nchannels();
+        for (int y = 0; y < roi.yend; ++y)
+            for (int x = 0; x < roi.xend; ++x) {
+                float pixel[3] = {ao.getchannel(x, y, 0, 0), mrChannels > 1 ? mr.getchannel(x, y, 0, 1) : 1.0f,
+                                  mrChannels > 2 ? mr.getchannel(x, y, 0, 2) : 1.0f};
+                orm.setpixel(x, y, pixel, 3);
+            }
+        const fs::path file = m_extract / (m_stem + "_orm.png");
+        std::error_code ec;
+        fs::create_directories(m_extract, ec);
+        const std::string e = replaceFileAtomically(file, [&](const fs::path& temp) -> std::string {
+            return orm.write(temp.string(), OIIO::TypeDesc::UINT8) ? std::string() : orm.geterror();
+        });
+        if (!e.empty()) {
+            *error = e;
+            return {};
+        }
+        return file.string();
+    }
+
+    std::string folderFile(const std::string& uri) const { return resolveTexturePath(decodeUri(uri), m_folder); }
+
+private:
+    const tinygltf::Model& m_model;
+    fs::path m_folder;
+    std::string m_stem;
+    fs::path m_extract;
+};
+
+float number(const json& o, const char* key, float fallback)
+{
+    return o.is_object() && o.contains(key) && o[key].is_number() ? o[key].get<float>() : fallback;
+}
+
+json extension(const tinygltf::ExtensionMap& map, const char* name)
+{
+    const auto it = map.find(name);
+    return it == map.end() ? json::object() : fromValue(it->second);
+}
+
+} // namespace
+
+std::optional<std::vector<std::string>> gltfMaterialNames(const fs::path& path, std::string* error)
+{
+    tinygltf::Model model;
+    if (!loadModel(path, model, error))
+        return std::nullopt;
+    std::vector<std::string> names;
+    for (const auto& m : model.materials)
+        names.push_back(m.name);
+    return names;
+}
+
+std::optional<MaterialDocument> importGltfMaterial(const fs::path& path, int materialIndex, std::string* error,
+                                                   const fs::path& extractFolder)
+{
+    tinygltf::Model model;
+    if (!loadModel(path, model, error))
+        return std::nullopt;
+    if (materialIndex < 0 || size_t(materialIndex) >= model.materials.size()) {
+        if (error)
+            *error = path.string() + ": materials[" + std::to_string(materialIndex) + "]: no such material (the file has " +
+                     std::to_string(model.materials.size()) + ")";
+        return std::nullopt;
+    }
+    const tinygltf::Material& g = model.materials[size_t(materialIndex)];
+    Importer importer(model, path, extractFolder);
+    std::string failure;
+    MaterialDocument doc;
+    Material& m = doc.material;
+    m.name = g.name.empty() ? path.stem().string() + " " + std::to_string(materialIndex) : g.name;
+    const auto& pbr = g.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() >= 3)
+        m.baseColor = glm::clamp(glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]),
+                                 0.0f, 1.0f);
+    m.metallic = glm::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+    m.roughness = glm::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
+    if (g.emissiveFactor.size() >= 3)
+        m.emissiveColor = glm::clamp(glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]), 0.0f, 1.0f);
+    m.emissiveStrength = number(extension(g.extensions, "KHR_materials_emissive_strength"), "emissiveStrength", 1.0f);
+    m.ior = glm::clamp(number(extension(g.extensions, "KHR_materials_ior"), "ior", 1.5f), 1.0f, 4.0f);
+    m.transmission = number(extension(g.extensions, "KHR_materials_transmission"), "transmissionFactor", 0.0f);
+
+    m.texture(TextureSlot::BaseColor).path = importer.textureFile(pbr.baseColorTexture.index, "baseColor", &failure);
+    m.texture(TextureSlot::Emissive).path = importer.textureFile(g.emissiveTexture.index, "emissive", &failure);
+    m.texture(TextureSlot::Normal).path = importer.textureFile(g.normalTexture.index, "normal", &failure);
+    m.normalStrength = glm::clamp(float(g.normalTexture.scale), 0.0f, 8.0f);
+
+    // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
+    const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
+    const bool sameImage = g.occlusionTexture.index >= 0 && g.occlusionTexture.index == pbr.metallicRoughnessTexture.index;
+    const std::string ao = sameImage ? mr : importer.textureFile(g.occlusionTexture.index, "occlusion", &failure);
+    if (!ao.empty() && ao != mr)
+        m.texture(TextureSlot::Orm).path = importer.mergeOrm(ao, mr, &failure);
+    else if (!mr.empty())
+        m.texture(TextureSlot::Orm).path = mr;
+    if (!ao.empty())
+        m.aoStrength = glm::clamp(float(g.occlusionTexture.strength), 0.0f, 1.0f);
+    else if (!mr.empty())
+        m.aoStrength = 0.0f; // without an occlusion map glTF's R channel is arbitrary: AO off
+
+    if (const auto it = extension(pbr.baseColorTexture.extensions, "KHR_texture_transform"); it.contains("scale")) {
+        m.uvTiling = glm::vec2(it["scale"][0].get<float>(), it["scale"][1].get<float>());
+        if (it.contains("offset"))
+            m.uvOffset = glm::vec2(it["offset"][0].get<float>(), it["offset"][1].get<float>());
+    }
+    // Our own export's extras: what glTF has no slot for.
+    const json extras = fromValue(g.extras);
+    if (extras.is_object() && extras.contains("lookbench") && extras["lookbench"].is_object()) {
+        const json& lb = extras["lookbench"];
+        m.parallaxScale = glm::clamp(number(lb, "parallaxScale", m.parallaxScale), 0.0f, 0.25f);
+        m.parallaxMinSteps = int(number(lb, "parallaxMinSteps", float(m.parallaxMinSteps)));
+        m.parallaxMaxSteps = std::max(m.parallaxMinSteps, int(number(lb, "parallaxMaxSteps", float(m.parallaxMaxSteps))));
+        m.specularOcclusion = glm::clamp(number(lb, "specularOcclusion", m.specularOcclusion), 0.0f, 1.0f);
+        if (lb.contains("parallaxShadows") && lb["parallaxShadows"].is_boolean())
+            m.parallaxShadows = lb["parallaxShadows"].get<bool>();
+        if (lb.contains("heightTexture") && lb["heightTexture"].is_string())
+            m.texture(TextureSlot::Height).path = importer.folderFile(lb["heightTexture"].get<std::string>());
+    }
+    if (!failure.empty()) {
+        if (error)
+            *error = path.string() + ": " + failure;
+        return std::nullopt;
+    }
+    doc.missingTextures = findMissingTextures(m);
+    return doc;
+}
+
+} // namespace lookbench
