@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 
+#include "display/display_pass.h"
 #include "geometry/primitives.h"
 #include "ibl/brdf_lut.h"
 #include "render/gpu_uniforms.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+#include <utility>
 
 namespace lookbench {
 
@@ -102,9 +104,10 @@ struct DrawItem {
 };
 
 struct SceneRenderer::Impl {
-    explicit Impl(ShaderLibrary& s) : shaders(s) {}
+    explicit Impl(ShaderLibrary& s) : shaders(s), display(s) {}
 
     ShaderLibrary& shaders;
+    DisplayPass display;
     std::shared_ptr<const EnvironmentMaps> environment;
     std::shared_ptr<const ModelData> model;
     std::unique_ptr<ModelGpu> modelGpu;
@@ -129,6 +132,8 @@ struct SceneRenderer::Impl {
     std::string lastKey;
     int drawCalls = 0;
     int gizmoSlot = -1;
+    std::string lastDisplayError;
+    std::vector<std::string> displayErrors;
 
     GLuint pbrProgram(const ShaderKey& key)
     {
@@ -404,6 +409,15 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     glBindVertexArray(0);
     glUseProgram(0);
 
+    // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch, e.g. a
+    // target of 0 x 0 when only the HDR result is wanted, is the display pass's to handle).
+    if (target.width > 0 && target.height > 0)
+        d.display.draw(d.targets.resolvedTexture(), target.framebuffer, target.width, target.height, scene.display);
+    if (!d.display.lastError().empty() && d.display.lastError() != d.lastDisplayError) {
+        d.lastDisplayError = d.display.lastError();
+        d.displayErrors.push_back("display: " + d.lastDisplayError);
+    }
+
     glEndQuery(GL_TIME_ELAPSED);
     d.timerPending[size_t(slot)] = true;
     // Read the oldest query that has finished; never wait for the GPU.
@@ -445,9 +459,27 @@ std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
     return out;
 }
 
+void SceneRenderer::setOcioConfig(std::shared_ptr<const OcioConfig> config)
+{
+    m_impl->display.setOcioConfig(config);
+    m_impl->textures.setOcioConfig(std::move(config));
+}
+
+DisplayPass& SceneRenderer::displayPass()
+{
+    return m_impl->display;
+}
+
+GLuint SceneRenderer::hdrTexture() const
+{
+    return m_impl->targets.resolvedTexture();
+}
+
 std::vector<std::string> SceneRenderer::takeTextureErrors()
 {
     auto errors = m_impl->textures.takeErrors();
+    for (auto& e : std::exchange(m_impl->displayErrors, {}))
+        errors.push_back(std::move(e));
     if (m_impl->modelGpu)
         for (auto& e : m_impl->modelGpu->takeErrors())
             errors.push_back(std::move(e));

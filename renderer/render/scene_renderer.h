@@ -19,6 +19,8 @@
 namespace lookbench {
 
 struct ModelData; // renderer/gltf/model_data.h
+class DisplayPass; // renderer/display/display_pass.h
+class OcioConfig;  // renderer/display/ocio_config.h
 
 // Where a frame goes: a framebuffer (the QOpenGLWidget's defaultFramebufferObject(), or an FBO of
 // the headless tools) and its size in device pixels.
@@ -58,7 +60,17 @@ public:
     std::vector<float> readHdrPixels(int* width, int* height) const;
 
     const FrameStats& lastFrame() const { return m_stats; }
+    // Texture load failures (naming the file), glTF parts that could not be represented, and display
+    // pass errors (e.g. a missing OCIO view), each reported once.
     std::vector<std::string> takeTextureErrors();
+
+    // The OCIO config used by the display pass (display/view) and by textures in an OCIO colour
+    // space. Changing it reloads those textures on next use.
+    void setOcioConfig(std::shared_ptr<const OcioConfig> config);
+    // The display pass the frame ends with, for panes (wipe / quad comparisons) of the same HDR image.
+    DisplayPass& displayPass();
+    // The resolved scene-linear HDR texture of the last frame (GL_TEXTURE_2D, RGBA16F, bottom-left origin).
+    GLuint hdrTexture() const;
 
 private:
     struct Impl;

@@ -30,7 +30,7 @@ int mipLevels(int w, int h)
 }
 
 // Loads `ref` into `out`; returns "" or the reason.
-std::string load(const TextureRef& ref, CachedTexture& out)
+std::string load(const TextureRef& ref, const OcioConfig* ocio, CachedTexture& out)
 {
     auto in = OIIO::ImageInput::open(ref.path);
     if (!in) {
@@ -41,11 +41,12 @@ std::string load(const TextureRef& ref, CachedTexture& out)
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return ref.path + ": texture has no pixels";
     const int w = spec.width, h = spec.height, channels = std::min(spec.nchannels, 4);
-    const bool eightBit = spec.format == OIIO::TypeDesc::UINT8;
+    const bool ocioSpace = ref.colorSpace == TextureColorSpace::Ocio;
+    if (ocioSpace && !ocio)
+        return ref.path + ": no OCIO config to convert from '" + ref.ocioColorSpace + "'";
+    // OCIO conversions run on float pixels, so those files take the float path whatever their depth.
+    const bool eightBit = spec.format == OIIO::TypeDesc::UINT8 && !ocioSpace;
     const bool srgb = ref.colorSpace == TextureColorSpace::Srgb;
-    if (ref.colorSpace == TextureColorSpace::Ocio)
-        return ref.path + ": OCIO texture colour spaces are not supported by the renderer yet ('" +
-               ref.ocioColorSpace + "')";
 
     // Always expand to RGBA so one upload path serves grey, grey+alpha, RGB and RGBA files; grey
     // replicates into RGB (a height or roughness map read from .r, a grey albedo from .rgb).
@@ -82,13 +83,25 @@ std::string load(const TextureRef& ref, CachedTexture& out)
             return ref.path + ": cannot read texture (" + in->geterror() + ")";
         std::vector<float> rgba(size_t(w) * size_t(h) * 4);
         expand(pixels.data(), rgba.data(), 1.0f);
+        if (ocioSpace) {
+            std::vector<float> rgb(size_t(w) * size_t(h) * 3);
+            for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+                for (size_t c = 0; c < 3; ++c)
+                    rgb[i * 3 + c] = rgba[i * 4 + c];
+            if (std::string e = ocio->convertToWorkingSpace(ref.ocioColorSpace, rgb.data(), size_t(w) * size_t(h));
+                !e.empty())
+                return ref.path + ": " + e;
+            for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+                for (size_t c = 0; c < 3; ++c)
+                    rgba[i * 4 + c] = rgb[i * 3 + c];
+        }
         // Float files hold linear values already; 16-bit integer files follow the slot's colour space.
         const bool isFloat = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF;
         if (srgb && !isFloat)
             for (size_t i = 0; i < rgba.size(); ++i)
                 if (i % 4 != 3)
                     rgba[i] = decodeSrgb(rgba[i]);
-        glTextureStorage2D(tex, levels, isFloat || srgb ? GL_RGBA16F : GL_RGBA16, w, h);
+        glTextureStorage2D(tex, levels, isFloat || srgb || ocioSpace ? GL_RGBA16F : GL_RGBA16, w, h);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
         glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
     }
@@ -118,8 +131,14 @@ GLuint TextureCache::get(const TextureRef& ref)
     const std::string key = keyFor(ref);
     auto it = m_textures.find(key);
     if (it == m_textures.end()) {
+        if (ref.colorSpace == TextureColorSpace::Ocio && !m_ocio) {
+            std::string why;
+            m_ocio = OcioConfig::startup(&why);
+            if (!m_ocio && !why.empty())
+                m_errors.push_back("OCIO config: " + why);
+        }
         CachedTexture t;
-        std::string error = load(ref, t);
+        std::string error = load(ref, m_ocio.get(), t);
         if (!error.empty()) {
             t.texture.reset();
             m_errors.push_back(std::move(error));
@@ -132,6 +151,13 @@ GLuint TextureCache::get(const TextureRef& ref)
 std::vector<std::string> TextureCache::takeErrors()
 {
     return std::exchange(m_errors, {});
+}
+
+void TextureCache::setOcioConfig(std::shared_ptr<const OcioConfig> config)
+{
+    if (config != m_ocio)
+        clear(); // converted pixels depend on the config
+    m_ocio = std::move(config);
 }
 
 void TextureCache::clear()

@@ -2,12 +2,15 @@
 // Material textures on the GPU, loaded once per (path, colour space) through OpenImageIO, with a full
 // mip chain and trilinear + anisotropic filtering. Colour slots (sRGB) of 8-bit files use
 // GL_SRGB8_ALPHA8 so the sampler decodes before filtering; 16-bit and float files are decoded on the
-// CPU into RGBA16F. Data slots (Raw / Linear) are never converted.
+// CPU into RGBA16F. Data slots (Raw / Linear) are never converted. Ocio slots are converted on the
+// CPU from the named colour space to the config's working space (OcioConfig::convertToWorkingSpace).
 
+#include "display/ocio_config.h"
 #include "gl/gl_objects.h"
 #include "material/material.h"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,8 +32,11 @@ public:
     // Forgets everything (e.g. after the files changed on disk).
     void clear();
     std::size_t size() const { return m_textures.size(); }
+    // The config Ocio slots convert with; without one the first Ocio texture loads OcioConfig::startup().
+    void setOcioConfig(std::shared_ptr<const OcioConfig> config);
 
 private:
+    std::shared_ptr<const OcioConfig> m_ocio;
     std::map<std::string, CachedTexture> m_textures; // key: colour space + '|' + path
     std::vector<std::string> m_errors;
 };
