@@ -3,6 +3,7 @@
 #include "editor/main_window.h"
 
 #include <QApplication>
+#include <QMessageBox>
 #include <QSurfaceFormat>
 
 namespace lookbench::editor {
@@ -16,6 +17,8 @@ int run(int argc, char** argv)
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     QSurfaceFormat::setDefaultFormat(format);
+    // Per-monitor scale factors: the viewport renders at device pixels (width * devicePixelRatio).
+    QApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
 
     QApplication app(argc, argv);
     QApplication::setApplicationName("Lookbench");
@@ -23,6 +26,13 @@ int run(int argc, char** argv)
     QApplication::setApplicationVersion(LOOKBENCH_VERSION);
     MainWindow window;
     window.show();
+    // `lookbench path/to/material.json` opens it; an error is shown and the default scene stays.
+    const QStringList args = QApplication::arguments();
+    if (args.size() > 1) {
+        QString error;
+        if (!window.openMaterial(args.at(1), &error))
+            QMessageBox::warning(&window, QObject::tr("Open material"), error);
+    }
     return app.exec();
 }
 

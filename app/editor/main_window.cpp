@@ -1,15 +1,270 @@
 #include "editor/main_window.h"
 
-#include "editor/viewport_widget.h"
+#include "display/ocio_config.h"
+#include "editor/document/scene_document.h"
+#include "editor/panels/display_panel.h"
+#include "editor/panels/environment_panel.h"
+#include "editor/panels/ibl_maps_panel.h"
+#include "editor/panels/light_panel.h"
+#include "editor/panels/material_panel.h"
+#include "editor/panels/object_panel.h"
+#include "editor/settings/recent_files.h"
+#include "editor/settings/scene_settings.h"
+#include "editor/viewport/environment_loader.h"
+#include "editor/viewport/model_loader.h"
+#include "editor/viewport/viewport_widget.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
 
 namespace lookbench::editor {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
+    : QMainWindow(parent), m_settings(settings ? std::move(settings) : std::make_shared<QSettings>()),
+      m_document(new SceneDocument(this))
 {
-    setWindowTitle("Lookbench");
-    m_viewport = new ViewportWidget(this);
+    setAcceptDrops(true);
+    // The built-in default scene: the sphere, the default material and the shipped default HDRI,
+    // then whatever look-dev settings the last run left.
+    SceneDescription scene;
+    restoreSceneSettings(*m_settings, scene);
+    m_document->reset(scene);
+
+    m_viewport = new ViewportWidget(m_document, this);
     setCentralWidget(m_viewport);
+    m_environmentLoader = new EnvironmentLoader(m_document, m_viewport, this);
+    m_modelLoader = new ModelLoader(m_document, m_viewport, this);
+    buildDocks();
+    buildMenus();
+
+    connect(m_document, &SceneDocument::modifiedChanged, this, &MainWindow::refreshTitle);
+    connect(m_document, &SceneDocument::materialPathChanged, this, &MainWindow::refreshTitle);
+    connect(m_document, &SceneDocument::changed, this, [this](SceneParts parts) {
+        if (parts & ScenePart::Material)
+            refreshTitle(); // the material's name is in the title
+    });
+    connect(m_viewport, &ViewportWidget::textureErrors, this,
+            [this](const QStringList& messages) { showMessage(messages.join("; "), true); });
+    connect(m_viewport, &ViewportWidget::renderError, this, [this](const QString& m) { showMessage(m, true); });
+    connect(m_materialPanel, &MaterialPanel::message, this, [this](const QString& m) { showMessage(m, true); });
+    connect(m_environmentLoader, &EnvironmentLoader::progress, m_environmentPanel, &EnvironmentPanel::showBakeProgress);
+    connect(m_environmentLoader, &EnvironmentLoader::progress, this, [this](const QString& t) { showMessage(t, false); });
+    connect(m_environmentLoader, &EnvironmentLoader::finished, m_environmentPanel, &EnvironmentPanel::showBakeFinished);
+    connect(m_environmentLoader, &EnvironmentLoader::finished, this,
+            [this](const QString& t, bool ok) { showMessage(t, !ok); });
+    connect(m_modelLoader, &ModelLoader::progress, m_objectPanel, &ObjectPanel::showModelProgress);
+    connect(m_modelLoader, &ModelLoader::finished, this, [this](const QString& t, bool ok) {
+        m_objectPanel->showModelProgress(t, -1);
+        showMessage(t, !ok);
+    });
+    connect(m_objectPanel, &ObjectPanel::cancelModelRequested, m_modelLoader, &ModelLoader::cancel);
+    connect(m_objectPanel, &ObjectPanel::openModelRequested, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("glTF (*.gltf *.glb)"));
+        if (!path.isEmpty())
+            openModel(path);
+    });
+    connect(m_environmentPanel, &EnvironmentPanel::openHdriRequested, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open HDRI"), {},
+                                                          tr("HDR images (*.exr *.hdr);;All files (*)"));
+        if (!path.isEmpty())
+            openHdri(path);
+    });
+
     resize(1280, 800);
+    restoreSettings();
+    refreshTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area)
+{
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name); // saveState / restoreState key
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    dock->setWidget(scroll);
+    addDockWidget(area, dock);
+    m_docks << dock;
+    return dock;
+}
+
+void MainWindow::buildDocks()
+{
+    std::string ocioError;
+    std::shared_ptr<const OcioConfig> ocio = OcioConfig::startup(&ocioError);
+    m_materialPanel = new MaterialPanel(m_document);
+    m_environmentPanel = new EnvironmentPanel(m_document);
+    m_displayPanel = new DisplayPanel(m_document, ocio);
+    m_lightPanel = new LightPanel(m_document);
+    m_objectPanel = new ObjectPanel(m_document);
+    m_iblPanel = new IblMapsPanel(m_viewport);
+    QDockWidget* material = addDock(m_materialPanel, tr("Material"), "materialDock", Qt::RightDockWidgetArea);
+    QDockWidget* environment = addDock(m_environmentPanel, tr("Environment"), "environmentDock", Qt::LeftDockWidgetArea);
+    QDockWidget* display = addDock(m_displayPanel, tr("Display"), "displayDock", Qt::LeftDockWidgetArea);
+    QDockWidget* light = addDock(m_lightPanel, tr("Light"), "lightDock", Qt::LeftDockWidgetArea);
+    QDockWidget* object = addDock(m_objectPanel, tr("Object"), "objectDock", Qt::RightDockWidgetArea);
+    QDockWidget* ibl = addDock(m_iblPanel, tr("IBL maps"), "iblDock", Qt::LeftDockWidgetArea);
+    tabifyDockWidget(environment, display);
+    tabifyDockWidget(display, light);
+    tabifyDockWidget(light, ibl);
+    environment->raise();
+    tabifyDockWidget(material, object);
+    material->raise();
+    if (!ocio)
+        showMessage(tr("OCIO unavailable: %1").arg(QString::fromStdString(ocioError)), true);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open material..."), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open material"), {}, tr("Material (*.json)"));
+        if (!path.isEmpty() && maybeSave())
+            openMaterial(path);
+    });
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("&Save material"), QKeySequence::Save, this, [this] { saveMaterial(); });
+    file->addAction(tr("Save material &as..."), QKeySequence::SaveAs, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save material"), m_document->materialPath(),
+                                                          tr("Material (*.json)"));
+        if (!path.isEmpty())
+            saveMaterialAs(path);
+    });
+    file->addSeparator();
+    file->addAction(tr("Open &model..."), this, [this] { emit m_objectPanel->openModelRequested(); });
+    file->addAction(tr("Open &HDRI..."), this, [this] { emit m_environmentPanel->openHdriRequested(); });
+    file->addAction(tr("&Export image..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export image"), {},
+                                                          tr("PNG, display-encoded (*.png);;OpenEXR, scene-linear (*.exr)"));
+        if (path.isEmpty())
+            return;
+        const qreal dpr = m_viewport->devicePixelRatioF();
+        exportImage(path, int(m_viewport->width() * dpr), int(m_viewport->height() * dpr));
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(tr("&Frame visible"), QKeySequence(Qt::Key_F), m_viewport, &ViewportWidget::frameVisible);
+    view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), m_viewport, &ViewportWidget::resetView);
+    view->addSeparator();
+    for (QDockWidget* dock : m_docks)
+        view->addAction(dock->toggleViewAction());
+
+    // Field of view is navigation like the orbit: it changes the camera, not the document's history.
+    QToolBar* camera = addToolBar(tr("Camera"));
+    camera->setObjectName("cameraToolBar");
+    camera->addWidget(new QLabel(tr(" Field of view "), camera));
+    auto* fov = new QDoubleSpinBox(camera);
+    fov->setObjectName("fieldOfView");
+    fov->setRange(5.0, 120.0);
+    fov->setSuffix(tr(" deg"));
+    fov->setValue(double(m_document->scene().camera.fovYDegrees));
+    camera->addWidget(fov);
+    connect(fov, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        Camera c = m_document->scene().camera;
+        c.fovYDegrees = float(v);
+        m_document->setCamera(c);
+    });
+    refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = recentMaterials();
+    for (const QString& path : files)
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave())
+                openMaterial(path);
+        })->setToolTip(path);
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+QStringList MainWindow::recentMaterials() const
+{
+    return RecentFiles(*m_settings, "materials").files();
+}
+
+QList<QDockWidget*> MainWindow::docks() const
+{
+    return m_docks;
+}
+
+void MainWindow::refreshTitle()
+{
+    const QString path = m_document->materialPath();
+    const QString name = path.isEmpty() ? QString::fromStdString(m_document->scene().material.name) + tr(" (unsaved)")
+                                        : QFileInfo(path).fileName();
+    setWindowTitle(name + "[*] - Lookbench");
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::showMessage(const QString& text, bool error)
+{
+    statusBar()->setStyleSheet(error ? "color: #d04040;" : QString());
+    statusBar()->showMessage(text, error ? 0 : 5000);
+}
+
+void MainWindow::restoreSettings()
+{
+    restoreGeometry(m_settings->value("window/geometry").toByteArray());
+    restoreState(m_settings->value("window/state").toByteArray());
+}
+
+void MainWindow::storeSettings()
+{
+    m_settings->setValue("window/geometry", saveGeometry());
+    m_settings->setValue("window/state", saveState());
+    saveSceneSettings(*m_settings, m_document->scene());
+    m_settings->sync();
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_document->isModified())
+        return true;
+    const QString question = tr("The material \"%1\" has unsaved changes. Save them?")
+                                 .arg(QString::fromStdString(m_document->scene().material.name));
+    const auto answer = m_savePrompt ? m_savePrompt(question)
+                                     : QMessageBox::question(this, tr("Unsaved changes"), question,
+                                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                                             QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    if (answer == QMessageBox::Save)
+        return saveMaterial();
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    storeSettings();
+    event->accept();
 }
 
 } // namespace lookbench::editor

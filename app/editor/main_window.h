@@ -1,19 +1,100 @@
 #pragma once
+// The editor window: viewport in the centre, one dock per concern (material, environment, display,
+// light, object, IBL maps), File / Edit / View menus. Layout, recent files and look-dev settings are
+// kept in QSettings between runs. Everything a menu does is also a public call, for the tests.
+
+#include "material/material_json.h"
 
 #include <QMainWindow>
+#include <QMessageBox>
+
+#include <functional>
+#include <memory>
+
+class QDockWidget;
+class QMenu;
+class QSettings;
 
 namespace lookbench::editor {
 
+class DisplayPanel;
+class EnvironmentLoader;
+class EnvironmentPanel;
+class IblMapsPanel;
+class LightPanel;
+class MaterialPanel;
+class ModelLoader;
+class ObjectPanel;
+class SceneDocument;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    // `settings`: where layout, recent files and look-dev settings live (null: the user's QSettings).
+    explicit MainWindow(QWidget* parent = nullptr, std::shared_ptr<QSettings> settings = nullptr);
+    ~MainWindow() override;
+
+    SceneDocument* document() const { return m_document; }
     ViewportWidget* viewport() const { return m_viewport; }
+    MaterialPanel* materialPanel() const { return m_materialPanel; }
+    EnvironmentPanel* environmentPanel() const { return m_environmentPanel; }
+    DisplayPanel* displayPanel() const { return m_displayPanel; }
+    LightPanel* lightPanel() const { return m_lightPanel; }
+    ObjectPanel* objectPanel() const { return m_objectPanel; }
+    IblMapsPanel* iblMapsPanel() const { return m_iblPanel; }
+    EnvironmentLoader* environmentLoader() const { return m_environmentLoader; }
+    ModelLoader* modelLoader() const { return m_modelLoader; }
+    QList<QDockWidget*> docks() const;
+
+    // File operations; each returns false and sets *error ("<file>: <reason>") on failure, which is
+    // also shown in the status bar.
+    bool openMaterial(const QString& path, QString* error = nullptr);
+    bool saveMaterial(QString* error = nullptr); // to the current path; Save As when there is none
+    bool saveMaterialAs(const QString& path, QString* error = nullptr);
+    void openModel(const QString& path);
+    void openHdri(const QString& path);
+    // PNG: display-encoded; EXR: scene-linear. Size in pixels.
+    bool exportImage(const QString& path, int width, int height, QString* error = nullptr);
+    // What a drop of these files onto the window does (material JSON, glTF, HDRI, image -> base colour).
+    void openDroppedFiles(const QStringList& paths);
+    QStringList recentMaterials() const;
+
+    // Asked when closing (or opening another material) with unsaved changes. Default: a message box.
+    using SavePrompt = std::function<QMessageBox::StandardButton(const QString& question)>;
+    void setSavePrompt(SavePrompt prompt) { m_savePrompt = std::move(prompt); }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
+    void buildDocks();
+    void buildMenus();
+    void restoreSettings();
+    void storeSettings();
+    void refreshTitle();
+    void refreshRecentMenu();
+    void showMessage(const QString& text, bool error);
+    bool maybeSave(); // false: the user cancelled
+    QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
+
+    std::shared_ptr<QSettings> m_settings;
+    SceneDocument* m_document = nullptr;
     ViewportWidget* m_viewport = nullptr;
+    MaterialPanel* m_materialPanel = nullptr;
+    EnvironmentPanel* m_environmentPanel = nullptr;
+    DisplayPanel* m_displayPanel = nullptr;
+    LightPanel* m_lightPanel = nullptr;
+    ObjectPanel* m_objectPanel = nullptr;
+    IblMapsPanel* m_iblPanel = nullptr;
+    EnvironmentLoader* m_environmentLoader = nullptr;
+    ModelLoader* m_modelLoader = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QList<QDockWidget*> m_docks;
+    MaterialDocument m_materialFile; // keeps the file's unknown fields for the next save
+    SavePrompt m_savePrompt;
 };
 
 } // namespace lookbench::editor

@@ -1,0 +1,163 @@
+// MainWindow's file operations: material open / save, model and HDRI open, image export, drops.
+#include "editor/main_window.h"
+
+#include "editor/document/scene_document.h"
+#include "editor/panels/environment_panel.h"
+#include "editor/panels/material_panel.h"
+#include "editor/panels/texture_slot_widget.h"
+#include "editor/settings/recent_files.h"
+#include "editor/viewport/model_loader.h"
+#include "editor/viewport/viewport_widget.h"
+#include "image/hdr_image.h"
+
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QSettings>
+
+namespace lookbench::editor {
+namespace {
+bool fail(QString* error, const QString& message)
+{
+    if (error)
+        *error = message;
+    return false;
+}
+} // namespace
+
+bool MainWindow::openMaterial(const QString& path, QString* error)
+{
+    std::string message;
+    std::optional<MaterialDocument> loaded = lookbench::loadMaterial(path.toStdString(), &message);
+    if (!loaded) {
+        RecentFiles(*m_settings, "materials").remove(path);
+        refreshRecentMenu();
+        showMessage(QString::fromStdString(message), true);
+        return fail(error, QString::fromStdString(message));
+    }
+    m_materialFile = *loaded;
+    m_document->loadMaterial(loaded->material, QFileInfo(path).absoluteFilePath());
+    RecentFiles(*m_settings, "materials").add(path);
+    refreshRecentMenu();
+    if (!loaded->missingTextures.empty()) {
+        QStringList missing;
+        for (const MissingTexture& m : loaded->missingTextures)
+            missing << TextureSlotWidget::slotLabel(m.slot) + ": " + QString::fromStdString(m.path);
+        showMessage(tr("%1: missing textures (kept in the material): %2").arg(QFileInfo(path).fileName(), missing.join(", ")),
+                    true);
+    } else {
+        showMessage(tr("Opened %1").arg(path), false);
+    }
+    return true;
+}
+
+bool MainWindow::saveMaterial(QString* error)
+{
+    if (m_document->materialPath().isEmpty()) {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save material"), {}, tr("Material (*.json)"));
+        if (path.isEmpty())
+            return fail(error, tr("Save cancelled"));
+        return saveMaterialAs(path, error);
+    }
+    return saveMaterialAs(m_document->materialPath(), error);
+}
+
+bool MainWindow::saveMaterialAs(const QString& path, QString* error)
+{
+    MaterialDocument file = m_materialFile;
+    file.material = m_document->scene().material;
+    const std::string message = lookbench::saveMaterial(file, path.toStdString());
+    if (!message.empty()) {
+        showMessage(QString::fromStdString(message), true);
+        return fail(error, QString::fromStdString(message));
+    }
+    m_materialFile = file;
+    m_materialFile.sourcePath = path.toStdString();
+    m_document->markSaved(QFileInfo(path).absoluteFilePath());
+    RecentFiles(*m_settings, "materials").add(path);
+    refreshRecentMenu();
+    showMessage(tr("Saved %1").arg(path), false);
+    return true;
+}
+
+void MainWindow::openModel(const QString& path)
+{
+    RecentFiles(*m_settings, "models").add(path);
+    m_modelLoader->open(path);
+}
+
+void MainWindow::openHdri(const QString& path)
+{
+    RecentFiles(*m_settings, "hdris").add(path);
+    m_environmentPanel->chooseHdri(path);
+}
+
+bool MainWindow::exportImage(const QString& path, int width, int height, QString* error)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+        return fail(error, tr("%1: the size %2 x %3 is outside 1..16384").arg(path).arg(width).arg(height));
+    QString message;
+    if (suffix == "png") {
+        const QImage image = m_viewport->renderDisplayImage(width, height);
+        if (image.isNull())
+            message = tr("%1: the viewport could not render").arg(path);
+        else if (!image.save(path, "PNG"))
+            message = tr("%1: could not write the file").arg(path);
+    } else if (suffix == "exr") {
+        const std::vector<float> pixels = m_viewport->renderHdrImage(width, height);
+        if (pixels.size() != size_t(width) * size_t(height) * 3)
+            message = tr("%1: the viewport could not render").arg(path);
+        else
+            message = QString::fromStdString(writeExr(path.toStdString(), width, height, pixels.data(), false,
+                                                      {{"lookbench:content", "scene-linear Rec.709"}}));
+    } else {
+        message = tr("%1: export writes .png (display-encoded) or .exr (scene-linear)").arg(path);
+    }
+    if (!message.isEmpty()) {
+        showMessage(message, true);
+        return fail(error, message);
+    }
+    showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(width).arg(height), false);
+    return true;
+}
+
+void MainWindow::openDroppedFiles(const QStringList& paths)
+{
+    for (const QString& path : paths) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (suffix == "json") {
+            if (maybeSave())
+                openMaterial(path);
+        } else if (suffix == "gltf" || suffix == "glb") {
+            openModel(path);
+        } else if (suffix == "exr" || suffix == "hdr") {
+            openHdri(path);
+        } else {
+            // Any other image is taken as a base colour map (drop onto a slot to choose another one).
+            m_materialPanel->slotWidget(TextureSlot::BaseColor)->tryLoad(path);
+        }
+    }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    if (paths.isEmpty())
+        return;
+    event->acceptProposedAction();
+    openDroppedFiles(paths);
+}
+
+} // namespace lookbench::editor

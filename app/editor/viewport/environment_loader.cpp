@@ -1,0 +1,110 @@
+#include "editor/viewport/environment_loader.h"
+
+#include "editor/document/scene_document.h"
+#include "editor/panels/environment_panel.h"
+#include "editor/viewport/viewport_widget.h"
+#include "image/hdr_image.h"
+
+#include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace lookbench::editor {
+
+struct EnvironmentLoader::Loaded {
+    QString path;
+    std::optional<HdrImage> image;
+    std::string error;
+};
+
+EnvironmentLoader::EnvironmentLoader(SceneDocument* document, ViewportWidget* viewport, QObject* parent)
+    : QObject(parent), m_document(document), m_viewport(viewport)
+{
+    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this, &EnvironmentLoader::onLoaded);
+    connect(m_document, &SceneDocument::changed, this, [this](SceneParts parts) {
+        if (parts & ScenePart::Environment)
+            sync();
+    });
+    connect(m_viewport, &ViewportWidget::rendererInitialized, this, &EnvironmentLoader::bakePending,
+            Qt::QueuedConnection);
+    sync();
+}
+
+EnvironmentLoader::~EnvironmentLoader()
+{
+    m_watcher.waitForFinished(); // the worker only touches its own Loaded, but must not outlive us
+}
+
+QString EnvironmentLoader::wantedPath() const
+{
+    const std::string& path = m_document->scene().environment.hdriPath;
+    return path.empty() ? defaultHdriPath() : QString::fromStdString(path);
+}
+
+void EnvironmentLoader::sync()
+{
+    const QString wanted = wantedPath();
+    if (wanted == m_requested || (m_requested.isEmpty() && (wanted == m_bakedPath || wanted == m_failedPath)))
+        return;
+    if (wanted.isEmpty()) {
+        emit finished(tr("No built-in HDRI found (resources/hdri is missing)"), false);
+        return;
+    }
+    start(wanted);
+}
+
+void EnvironmentLoader::start(const QString& path)
+{
+    m_requested = path;
+    m_pending.reset();
+    emit progress(tr("Loading %1...").arg(QFileInfo(path).fileName()), 10);
+    if (m_watcher.isRunning())
+        return; // onLoaded sees the newer request and starts it
+    m_watcher.setFuture(QtConcurrent::run([path] {
+        auto loaded = std::make_shared<Loaded>();
+        loaded->path = path;
+        HdrLoadReport report;
+        loaded->image = loadHdri(path.toStdString(), &report, &loaded->error);
+        return loaded;
+    }));
+}
+
+void EnvironmentLoader::onLoaded()
+{
+    std::shared_ptr<Loaded> loaded = m_watcher.result();
+    if (loaded->path != m_requested) {
+        // Superseded while loading: start the file the document wants now.
+        if (!m_requested.isEmpty())
+            start(m_requested);
+        return;
+    }
+    if (!loaded->image) {
+        m_requested.clear();
+        m_failedPath = loaded->path;
+        emit finished(tr("Could not load the environment: %1").arg(QString::fromStdString(loaded->error)), false);
+        return;
+    }
+    m_pending = std::move(loaded);
+    bakePending();
+}
+
+void EnvironmentLoader::bakePending()
+{
+    if (!m_pending || !m_viewport->rendererReady())
+        return; // baked once the viewport's context exists (rendererInitialized)
+    const std::shared_ptr<Loaded> loaded = std::move(m_pending);
+    const QString name = QFileInfo(loaded->path).fileName();
+    emit progress(tr("Baking %1...").arg(name), 60);
+    const std::string error = m_viewport->bakeEnvironment(*loaded->image, name.toStdString());
+    m_requested.clear();
+    if (!error.empty()) {
+        m_failedPath = loaded->path;
+        emit finished(tr("Could not bake the environment: %1").arg(QString::fromStdString(error)), false);
+        return;
+    }
+    m_bakedPath = loaded->path;
+    m_failedPath.clear();
+    emit finished(tr("Environment: %1").arg(name), true);
+    sync(); // the document may have moved on while this one baked
+}
+
+} // namespace lookbench::editor

@@ -1,0 +1,51 @@
+#pragma once
+// Keeps the viewport's environment in step with the document: when the HDRI path changes, the file
+// is loaded and sanitised on a worker thread (QtConcurrent), then baked in the viewport's GL context.
+// The old environment stays on screen until the new one is complete; a newer request supersedes an
+// older one still loading; failures name the file.
+
+#include "editor/document/scene_parts.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+
+#include <memory>
+
+namespace lookbench::editor {
+
+class SceneDocument;
+class ViewportWidget;
+
+class EnvironmentLoader : public QObject {
+    Q_OBJECT
+public:
+    EnvironmentLoader(SceneDocument* document, ViewportWidget* viewport, QObject* parent = nullptr);
+    ~EnvironmentLoader() override;
+
+    // The HDRI the document asks for ("" in the document resolves to the built-in default).
+    QString wantedPath() const;
+    QString bakedPath() const { return m_bakedPath; }
+    bool isBusy() const { return !m_requested.isEmpty(); }
+
+signals:
+    void progress(const QString& text, int percent);
+    void finished(const QString& text, bool ok);
+
+private:
+    struct Loaded;
+    void sync();
+    void start(const QString& path);
+    void onLoaded();
+    void bakePending();
+
+    SceneDocument* m_document;
+    ViewportWidget* m_viewport;
+    QFutureWatcher<std::shared_ptr<Loaded>> m_watcher;
+    QString m_requested;   // being loaded or waiting for the GL context; "" when idle
+    QString m_bakedPath;   // on screen now
+    QString m_failedPath;  // last failure: not retried until the document asks for another file
+    std::shared_ptr<Loaded> m_pending;
+};
+
+} // namespace lookbench::editor

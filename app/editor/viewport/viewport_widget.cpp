@@ -1,0 +1,322 @@
+// The renderer headers bring in libepoxy, which must precede every Qt OpenGL header.
+#include "ibl/ibl_baker.h"
+#include "render/scene_renderer.h"
+
+#include "editor/viewport/viewport_widget.h"
+
+#include "editor/camera/camera_input.h"
+#include "editor/document/scene_document.h"
+#include "gltf/model_data.h"
+#include "scene/camera.h"
+#include "scene/transform.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QWheelEvent>
+
+#include <algorithm>
+
+namespace lookbench::editor {
+namespace {
+// Interactive bake sizes: a 256 cube and 128 prefilter bake in well under a second on llvmpipe and
+// are sharper than the viewport needs for a 1 m sphere filling a quarter of the screen.
+BakeSettings editorBakeSettings()
+{
+    BakeSettings s;
+    s.cubeSize = 256;
+    s.prefilterSize = 128;
+    s.prefilterSamples = 64;
+    return s;
+}
+
+void growBounds(glm::vec3& lo, glm::vec3& hi, const glm::mat4& world, glm::vec3 localMin, glm::vec3 localMax)
+{
+    glm::vec3 a, b;
+    transformBounds(world, localMin, localMax, &a, &b);
+    lo = glm::min(lo, a);
+    hi = glm::max(hi, b);
+}
+} // namespace
+
+ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent) : QOpenGLWidget(parent), m_document(document)
+{
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+    connect(m_document, &SceneDocument::changed, this, &ViewportWidget::onDocumentChanged);
+}
+
+ViewportWidget::~ViewportWidget()
+{
+    // The context may already be gone (aboutToBeDestroyed ran); releaseRenderer copes with both.
+    releaseRenderer();
+}
+
+void ViewportWidget::initializeGL()
+{
+    // A re-parented widget gets a new context: everything is rebuilt here, released there.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::releaseRenderer,
+            Qt::UniqueConnection);
+    try {
+        m_shaders = std::make_unique<ShaderLibrary>();
+        m_renderer = std::make_unique<SceneRenderer>(*m_shaders);
+        m_baker = std::make_unique<IblBaker>(*m_shaders);
+        m_renderer->setModel(m_model);
+        emit rendererInitialized();
+    } catch (const std::exception& e) {
+        m_renderer.reset();
+        emit renderError(tr("The renderer could not start: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void ViewportWidget::resizeGL(int, int) {}
+
+void ViewportWidget::paintGL()
+{
+    ++m_framesRendered;
+    if (!m_renderer)
+        return;
+    const qreal dpr = devicePixelRatioF();
+    const RenderTarget target{GLuint(defaultFramebufferObject()), int(std::lround(width() * dpr)),
+                              int(std::lround(height() * dpr))};
+    try {
+        m_renderer->render(m_document->scene(), target);
+    } catch (const std::exception& e) {
+        emit renderError(QString::fromUtf8(e.what()));
+        return;
+    }
+    const std::vector<std::string> errors = m_renderer->takeTextureErrors();
+    if (!errors.empty()) {
+        QStringList messages;
+        for (const auto& e : errors)
+            messages << QString::fromStdString(e);
+        emit textureErrors(messages);
+    }
+}
+
+void ViewportWidget::releaseRenderer()
+{
+    if (!m_renderer && !m_environment && !m_baker)
+        return;
+    // GL objects die with the renderer and the maps: their context must be current.
+    const bool current = context() && context()->isValid();
+    if (current)
+        makeCurrent();
+    if (auto* r = m_renderer.get()) {
+        r->setEnvironment(nullptr);
+        r->setModel(nullptr);
+    }
+    m_renderer.reset();
+    m_baker.reset();
+    m_environment.reset();
+    m_shaders.reset();
+    if (current)
+        doneCurrent();
+}
+
+bool ViewportWidget::hasEnvironment() const
+{
+    return m_environment && m_environment->valid();
+}
+
+std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::string& name)
+{
+    if (!m_baker)
+        return name + ": the viewport has no GL context yet";
+    makeCurrent();
+    std::string error;
+    try {
+        auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings()));
+        maps->sourceName = name;
+        m_environment = std::move(maps);
+        m_renderer->setEnvironment(m_environment);
+    } catch (const std::exception& e) {
+        error = name + ": bake failed: " + e.what();
+    }
+    doneCurrent();
+    if (error.empty()) {
+        update();
+        emit environmentChanged();
+    }
+    return error;
+}
+
+void ViewportWidget::setModel(std::shared_ptr<const ModelData> model)
+{
+    m_model = std::move(model);
+    if (m_renderer) {
+        makeCurrent();
+        m_renderer->setModel(m_model);
+        doneCurrent();
+    }
+    update();
+}
+
+QImage ViewportWidget::renderDisplayImage(int width, int height)
+{
+    if (!m_renderer || width <= 0 || height <= 0)
+        return {};
+    makeCurrent();
+    QImage image;
+    {
+        // Qt's own FBO wrapper: the app never issues GL calls itself.
+        QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
+        m_renderer->render(m_document->scene(), RenderTarget{fbo.handle(), width, height});
+        image = fbo.toImage(false).convertToFormat(QImage::Format_RGB888);
+    }
+    doneCurrent();
+    update(); // the renderer's targets were resized for the export; the viewport redraws at its size
+    return image;
+}
+
+std::vector<float> ViewportWidget::renderHdrImage(int width, int height)
+{
+    if (!m_renderer || width <= 0 || height <= 0)
+        return {};
+    makeCurrent();
+    std::vector<float> pixels;
+    {
+        QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
+        m_renderer->render(m_document->scene(), RenderTarget{fbo.handle(), width, height});
+        pixels = m_renderer->readHdrPixels(nullptr, nullptr);
+    }
+    doneCurrent();
+    update();
+    return pixels;
+}
+
+std::vector<float> ViewportWidget::lastHdrFrame(int* width, int* height)
+{
+    if (!m_renderer)
+        return {};
+    makeCurrent();
+    std::vector<float> pixels = m_renderer->readHdrPixels(width, height);
+    doneCurrent();
+    return pixels;
+}
+
+HdrImage ViewportWidget::iblMapImage(IblMap map, int lod, int width)
+{
+    if (!m_baker || !hasEnvironment())
+        return {};
+    const GLuint cube = map == IblMap::Environment  ? m_environment->environment.id()
+                        : map == IblMap::Irradiance ? m_environment->irradiance.id()
+                                                    : m_environment->prefiltered.id();
+    const int maxLod = map == IblMap::Prefiltered ? m_environment->prefilterLevels - 1 : 0;
+    makeCurrent();
+    HdrImage image = m_baker->cubeToLatLong(cube, std::clamp(lod, 0, std::max(maxLod, 0)), width, width / 2);
+    doneCurrent();
+    return image;
+}
+
+int ViewportWidget::prefilterLevels() const
+{
+    return m_environment ? m_environment->prefilterLevels : 0;
+}
+
+void ViewportWidget::frameVisible()
+{
+    const SceneDescription& s = m_document->scene();
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    // The preview sphere has radius 1 and the plane spans [-1, 1] in x and z before their transforms.
+    if (s.objects.showSphere)
+        growBounds(lo, hi, toMatrix(s.objects.sphereTransform), glm::vec3(-1.0f), glm::vec3(1.0f));
+    if (s.objects.showPlane)
+        growBounds(lo, hi, toMatrix(s.objects.planeTransform), {-1.0f, 0.0f, -1.0f}, {1.0f, 0.0f, 1.0f});
+    if (s.objects.showModel && m_model && !m_model->instances.empty())
+        growBounds(lo, hi, toMatrix(s.objects.modelTransform), m_model->boundsMin, m_model->boundsMax);
+    if (lo.x > hi.x)
+        return; // nothing shown, nothing to frame
+    Camera c = s.camera;
+    frameBounds(c, lo, hi, float(width()) / float(std::max(height(), 1)));
+    m_document->setCamera(c);
+}
+
+void ViewportWidget::resetView()
+{
+    Camera c;
+    c.fovYDegrees = m_document->scene().camera.fovYDegrees;
+    m_document->setCamera(c);
+}
+
+void ViewportWidget::onDocumentChanged(SceneParts)
+{
+    update();
+}
+
+void ViewportWidget::mousePressEvent(QMouseEvent* event)
+{
+    m_lastMouse = event->position();
+    const bool shift = event->modifiers() & Qt::ShiftModifier;
+    const bool ctrl = event->modifiers() & Qt::ControlModifier;
+    if (event->button() == Qt::LeftButton)
+        m_drag = ctrl ? Drag::Light : shift ? Drag::Pan : Drag::Orbit;
+    else if (event->button() == Qt::MiddleButton)
+        m_drag = Drag::Pan;
+    else if (event->button() == Qt::RightButton)
+        m_drag = Drag::Zoom;
+    event->accept();
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
+{
+    if (m_drag == Drag::None)
+        return;
+    const QPointF delta = event->position() - m_lastMouse;
+    m_lastMouse = event->position();
+    Camera c = m_document->scene().camera;
+    switch (m_drag) {
+    case Drag::Orbit: orbitByPixels(c, float(delta.x()), float(delta.y())); break;
+    case Drag::Pan: panByPixels(c, float(delta.x()), float(delta.y()), float(width()), float(height())); break;
+    case Drag::Zoom: zoomByNotches(c, float(-delta.y()) / 40.0f); break;
+    case Drag::Light: {
+        // Move the light like a pan moves the target, but the other way: it follows the cursor.
+        Camera probe = c;
+        probe.target = glm::vec3(0.0f);
+        probe.distance = glm::length(m_document->scene().light.position - cameraPosition(c));
+        panByPixels(probe, float(delta.x()), float(delta.y()), float(width()), float(height()));
+        const glm::vec3 move = -probe.target;
+        m_document->edit(tr("Move light"), [&](SceneDescription& d) { d.light.position += move; },
+                         SceneDocument::mergeKeyFor("lightDrag"));
+        return;
+    }
+    case Drag::None: return;
+    }
+    m_document->setCamera(c);
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent*)
+{
+    if (m_drag == Drag::Light)
+        m_document->endMerge();
+    m_drag = Drag::None;
+}
+
+void ViewportWidget::wheelEvent(QWheelEvent* event)
+{
+    Camera c = m_document->scene().camera;
+    zoomByNotches(c, float(event->angleDelta().y()) / 120.0f);
+    m_document->setCamera(c);
+    event->accept();
+}
+
+void ViewportWidget::keyPressEvent(QKeyEvent* event)
+{
+    Camera c = m_document->scene().camera;
+    switch (event->key()) {
+    case Qt::Key_Left: applyCameraKey(c, CameraKey::Left); break;
+    case Qt::Key_Right: applyCameraKey(c, CameraKey::Right); break;
+    case Qt::Key_Up: applyCameraKey(c, CameraKey::Up); break;
+    case Qt::Key_Down: applyCameraKey(c, CameraKey::Down); break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: applyCameraKey(c, CameraKey::ZoomIn); break;
+    case Qt::Key_Minus: applyCameraKey(c, CameraKey::ZoomOut); break;
+    case Qt::Key_F: frameVisible(); return;
+    case Qt::Key_Home: resetView(); return;
+    default: QOpenGLWidget::keyPressEvent(event); return;
+    }
+    m_document->setCamera(c);
+}
+
+} // namespace lookbench::editor

@@ -1,0 +1,96 @@
+#pragma once
+// Hosts the renderer. It only forwards to it inside initializeGL / resizeGL / paintGL (and, for
+// bakes, exports and map previews, inside makeCurrent/doneCurrent) and never calls GL itself;
+// update() is called only when the document changed, so an idle editor draws nothing.
+// Mouse: left drag orbits, middle (or Shift+left) drag pans, right drag or the wheel zooms,
+// Ctrl+left drag moves the point light in the view plane. Keys: arrows orbit, +/- zoom,
+// F frames the visible objects, Home resets the view.
+
+#include "editor/document/scene_parts.h"
+#include "image/hdr_image.h"
+
+#include <QImage>
+#include <QOpenGLWidget>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lookbench {
+class SceneRenderer;
+class ShaderLibrary;
+class IblBaker;
+struct EnvironmentMaps;
+struct ModelData;
+struct BakeSettings;
+} // namespace lookbench
+
+namespace lookbench::editor {
+
+class SceneDocument;
+
+// Which baked map a preview shows (IBL maps dock).
+enum class IblMap { Environment, Irradiance, Prefiltered };
+
+class ViewportWidget : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit ViewportWidget(SceneDocument* document, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    int framesRendered() const { return m_framesRendered; }
+    bool rendererReady() const { return m_renderer != nullptr; }
+    bool hasEnvironment() const;
+    // Bakes `image` in this widget's context and swaps it in; the old environment stays until then.
+    // Returns "" or the error ("<name>: <reason>").
+    std::string bakeEnvironment(const HdrImage& image, const std::string& name);
+    void setModel(std::shared_ptr<const ModelData> model);
+
+    // Renders the current scene at width x height device pixels off screen. PNG: display-encoded
+    // 8-bit image; EXR: scene-linear RGB floats (rows from the top). Empty on failure.
+    QImage renderDisplayImage(int width, int height);
+    std::vector<float> renderHdrImage(int width, int height);
+    // The last frame shown, scene-linear, at the widget's device-pixel size (rows from the top).
+    std::vector<float> lastHdrFrame(int* width, int* height);
+
+    // A lat-long preview (width x 2 wide) of one baked map at mip `lod`; empty without an environment.
+    HdrImage iblMapImage(IblMap map, int lod, int width);
+    int prefilterLevels() const;
+
+    // Frames the bounds of the visible objects (F).
+    void frameVisible();
+    void resetView();
+
+signals:
+    void textureErrors(const QStringList& messages);
+    void renderError(const QString& message);
+    void environmentChanged();
+    void rendererInitialized(); // the GL context exists: bakes and exports can run
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    enum class Drag { None, Orbit, Pan, Zoom, Light };
+    void releaseRenderer();
+    void onDocumentChanged(SceneParts parts);
+
+    SceneDocument* m_document;
+    std::unique_ptr<ShaderLibrary> m_shaders;
+    std::unique_ptr<SceneRenderer> m_renderer;
+    std::unique_ptr<IblBaker> m_baker;
+    std::shared_ptr<const EnvironmentMaps> m_environment;
+    std::shared_ptr<const ModelData> m_model;
+    int m_framesRendered = 0;
+    Drag m_drag = Drag::None;
+    QPointF m_lastMouse;
+};
+
+} // namespace lookbench::editor
