@@ -1,0 +1,170 @@
+// Material folder and .zip export/import: round trips keep factors, unknown fields and texture bytes;
+// missing textures, unsafe entries and broken archives are refused with the reason.
+#include "material/material_archive.h"
+#include "support/test_support.h"
+
+#include <QTest>
+#include <zip.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace lookbench;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string readAll(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeText(const fs::path& p, const std::string& text)
+{
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+// A document whose four texture files exist (contents are distinct bytes: archives copy, never decode).
+MaterialDocument sampleDocument(const test::TempDir& dir)
+{
+    MaterialDocument doc;
+    Material& m = doc.material;
+    m.name = "Archived";
+    m.baseColor = {0.25f, 0.5f, 0.75f};
+    m.roughness = 0.3f;
+    m.parallaxScale = 0.03f;
+    m.uvTiling = {2.0f, 4.0f};
+    const std::pair<TextureSlot, const char*> files[] = {{TextureSlot::BaseColor, "src/colour.png"},
+                                                         {TextureSlot::Orm, "src/orm.png"},
+                                                         {TextureSlot::Normal, "src/normal.png"},
+                                                         {TextureSlot::Height, "src/deep/height.png"}};
+    for (const auto& [slot, name] : files) {
+        writeText(dir.file(name), std::string("bytes of ") + name + std::string(300, char(int(slot) + 1)));
+        m.texture(slot).path = dir.file(name);
+    }
+    doc.unknownFields = json{{"author", "tester"}, {"textures", {{"baseColor", {{"note", "kept"}}}}}};
+    return doc;
+}
+
+// The imported copy equals the original except that textures now live in the archive's folder.
+void verifyImported(const MaterialDocument& original, const MaterialDocument& imported, const fs::path& root)
+{
+    Material expected = original.material;
+    for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        TextureRef& t = expected.textures[i];
+        if (t.empty())
+            continue;
+        const std::string inArchive = (root / "textures" / (std::string(textureSlotName(TextureSlot(i))) + ".png")).string();
+        QCOMPARE(readAll(inArchive), readAll(t.path));
+        t.path = inArchive;
+    }
+    QVERIFY(imported.material == expected);
+    QVERIFY2(imported.unknownFields == original.unknownFields, imported.unknownFields.dump().c_str());
+    QVERIFY(imported.missingTextures.empty());
+}
+
+std::string makeZip(const fs::path& path, const std::vector<std::pair<std::string, std::string>>& entries)
+{
+    int code = 0;
+    zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
+    if (!z)
+        return "zip_open failed";
+    for (const auto& [name, data] : entries)
+        zip_file_add(z, name.c_str(), zip_source_buffer(z, data.data(), data.size(), 0), 0);
+    return zip_close(z) == 0 ? std::string() : std::string("zip_close failed");
+}
+
+} // namespace
+
+class MaterialArchive : public QObject {
+    Q_OBJECT
+private slots:
+    void folderRoundTrip()
+    {
+        test::TempDir dir;
+        const MaterialDocument doc = sampleDocument(dir);
+        QCOMPARE(exportMaterialFolder(doc, dir.file("out")), std::string());
+        const json written = json::parse(readAll(dir.file("out/material.json")));
+        QVERIFY2(written["textures"]["height"]["path"] == "textures/height.png", written.dump().c_str());
+        std::string error;
+        const auto imported = importMaterialFolder(dir.file("out"), &error);
+        QVERIFY2(imported, error.c_str());
+        verifyImported(doc, *imported, dir.file("out"));
+    }
+
+    void zipRoundTrip()
+    {
+        test::TempDir dir;
+        const MaterialDocument doc = sampleDocument(dir);
+        QCOMPARE(exportMaterialArchive(doc, dir.file("m.zip")), std::string());
+        std::string error;
+        const auto imported = importMaterialArchive(dir.file("m.zip"), dir.file("unpacked"), &error);
+        QVERIFY2(imported, error.c_str());
+        verifyImported(doc, *imported, dir.file("unpacked"));
+        // Textures are stored, not deflated again.
+        int code = 0;
+        zip_t* z = zip_open(dir.file("m.zip").c_str(), ZIP_RDONLY, &code);
+        QVERIFY(z);
+        zip_stat_t st;
+        QCOMPARE(zip_stat(z, "textures/orm.png", 0, &st), 0);
+        QCOMPARE(int(st.comp_method), ZIP_CM_STORE);
+        zip_discard(z);
+    }
+
+    void exportRefusesMissingTextureAndKeepsTheOldArchive()
+    {
+        test::TempDir dir;
+        MaterialDocument doc = sampleDocument(dir);
+        QCOMPARE(exportMaterialArchive(doc, dir.file("m.zip")), std::string());
+        const std::string before = readAll(dir.file("m.zip"));
+        doc.material.texture(TextureSlot::Normal).path = dir.file("src/gone.png");
+        const std::string error = exportMaterialArchive(doc, dir.file("m.zip"));
+        QCOMPARE(error, dir.file("m.zip") + ": textures.normal: file not found: " + dir.file("src/gone.png"));
+        QCOMPARE(readAll(dir.file("m.zip")), before);
+        QVERIFY(exportMaterialFolder(doc, dir.file("f")).find("textures.normal: file not found") != std::string::npos);
+    }
+
+    void importRefusesEntriesOutsideTheDestination()
+    {
+        test::TempDir dir;
+        QCOMPARE(makeZip(dir.file("evil.zip"), {{"material.json", R"({"schemaVersion": 1})"}, {"../escaped.txt", "x"}}),
+                 std::string());
+        std::string error;
+        QVERIFY(!importMaterialArchive(dir.file("evil.zip"), dir.file("dest"), &error));
+        QCOMPARE(error, dir.file("evil.zip") +
+                            ": entry \"../escaped.txt\": refused, it would be written outside the destination folder");
+        QVERIFY(!fs::exists(dir.file("escaped.txt")));
+        QVERIFY(!fs::exists(dir.file("dest/material.json"))); // nothing written before the check
+        QCOMPARE(makeZip(dir.file("abs.zip"), {{"material.json", "{}"}, {"/tmp/abs.txt", "x"}}), std::string());
+        QVERIFY(!importMaterialArchive(dir.file("abs.zip"), dir.file("dest"), &error));
+        QVERIFY2(error.find("refused") != std::string::npos, error.c_str());
+    }
+
+    void importRefusesBrokenArchives()
+    {
+        test::TempDir dir;
+        writeText(dir.file("junk.zip"), "this is not a zip file at all");
+        std::string error;
+        QVERIFY(!importMaterialArchive(dir.file("junk.zip"), dir.file("d"), &error));
+        QVERIFY2(error.find(dir.file("junk.zip") + ": not a readable .zip archive") == 0, error.c_str());
+        QCOMPARE(makeZip(dir.file("empty.zip"), {{"readme.txt", "no material"}}), std::string());
+        QVERIFY(!importMaterialArchive(dir.file("empty.zip"), dir.file("d"), &error));
+        QCOMPARE(error, dir.file("empty.zip") + ": no material.json at the top of the archive");
+        QVERIFY(!importMaterialArchive(dir.file("none.zip"), dir.file("d"), &error));
+        QCOMPARE(error, dir.file("none.zip") + ": file not found");
+        // A broken material inside is reported as the extracted file's field error.
+        QCOMPARE(makeZip(dir.file("bad.zip"), {{"material.json", R"({"schemaVersion": 1, "metallic": "no"})"}}),
+                 std::string());
+        QVERIFY(!importMaterialArchive(dir.file("bad.zip"), dir.file("d"), &error));
+        QVERIFY2(error.find("material.json: metallic: expected a number") != std::string::npos, error.c_str());
+    }
+};
+
+QTEST_GUILESS_MAIN(MaterialArchive)
+#include "test_material_archive.moc"
