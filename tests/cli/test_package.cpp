@@ -1,6 +1,6 @@
 // The Debian package as a user gets it: made by CPack from this build tree, unpacked with
 // `dpkg-deb -x` into a temporary root and run from there with no source tree to fall back on
-// (LOOKBENCH_NO_SOURCE_FALLBACK=1, LOOKBENCH_DATA_DIR unset, no display server).
+// (LOOKBENCH_NO_SOURCE_FALLBACK=1, LOOKBENCH_DATA_DIR and OCIO unset, no display server).
 //
 // The install tree is staged with `cmake --install --strip` and handed to CPack as an installed
 // directory: the same install rules and CPack settings as `cpack -G DEB`, but without its
@@ -81,6 +81,7 @@ class Package : public QObject {
     {
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.remove("LOOKBENCH_DATA_DIR");
+        env.remove("OCIO");
         env.remove("DISPLAY");
         env.remove("WAYLAND_DISPLAY");
         env.insert("LOOKBENCH_NO_SOURCE_FALLBACK", "1");
@@ -152,7 +153,8 @@ private slots:
         const QString depends = field("Depends");
         // From dpkg-shlibdeps on the binary (Debian 12 package names, minus the soname version)...
         for (const char* package : {"libqt6core6", "libqt6gui6", "libqt6widgets6", "libqt6openglwidgets6",
-                                    "libepoxy0", "libopenimageio", "libopencolorio", "libc6", "libstdc++6"})
+                                    "libepoxy0", "libopenimageio", "libopencolorio", "libtinygltf", "libc6",
+                                    "libstdc++6"})
             QVERIFY2(depends.contains(package), qPrintable(QString("%1 missing from Depends: %2").arg(package, depends)));
         // ...and the ones loaded with dlopen, listed by hand.
         for (const char* package : {"qt6-qpa-plugins", "libegl1", "libgl1-mesa-dri"})
@@ -246,6 +248,37 @@ private slots:
             QVERIFY2(passes.contains(name), qPrintable(passes.join(',')));
         for (const char* file : {"irradiance.exr", "prefilter_0.exr", "prefilter_3.exr", "brdf_lut.exr"})
             QVERIFY2(QFileInfo::exists(out + "/" + file), file);
+    }
+
+    // `tonemap --display` with $OCIO unset reads Lookbench's own OCIO config through the data-path
+    // search, so it shows which share/lookbench the unpacked binary uses. "Brighter" is a look only
+    // that config defines.
+    void tonemapReadsTheUnpackedOcioConfig()
+    {
+        const QString hdri = m_prefix + "/share/lookbench/hdri/studio.exr";
+        const QString png = QString::fromStdString(m_temp.file("studio.png"));
+        const Run r = runInstalled({"tonemap", hdri, png, "--display", "sRGB", "--look", "Brighter"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.describe()));
+        QVERIFY2(r.out.contains("OCIO sRGB / Standard look Brighter"), qPrintable(r.out));
+        QVERIFY2(QFileInfo(png).size() > 0, qPrintable(png));
+    }
+
+    // With the unpacked share/lookbench moved away nothing else may stand in for it: not the build
+    // tree, not the source tree's resources/.
+    void withoutItsShareFolderTheBinaryFindsNoData()
+    {
+        const QString share = m_prefix + "/share/lookbench";
+        const QString moved = share + ".moved";
+        QVERIFY(QDir().rename(share, moved));
+        struct Restore {
+            QString from, to;
+            ~Restore() { QDir().rename(from, to); }
+        } restore{moved, share};
+        const Run r = runInstalled({"tonemap", moved + "/hdri/studio.exr",
+                                    QString::fromStdString(m_temp.file("none.png")), "--display", "sRGB"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("ocio/config.ocio not found in: " + share), qPrintable(r.err));
+        QVERIFY2(!r.err.contains(LOOKBENCH_SOURCE_RESOURCES), qPrintable(r.err));
     }
 };
 
