@@ -5,6 +5,7 @@
 
 #include <epoxy/gl.h>
 
+#include <chrono>
 #include <utility>
 
 namespace lookbench::gl {
@@ -120,6 +121,34 @@ public:
 
 private:
     Query m_query;
+};
+
+// Times one pass of offline work (a bake, a LUT): glFinish before and after, so the wall-clock
+// interval is the time the GL implementation took to complete it, and a GL_TIME_ELAPSED query
+// alongside. The fences stall the pipeline, so never use this per frame. Mesa's llvmpipe runs
+// compute dispatches outside its timer-query bookkeeping (its TIME_ELAPSED reads ~0 for them), so
+// the fenced time is the number to report; the query is kept for drivers where both agree.
+class FencedPassTimer {
+public:
+    void begin()
+    {
+        glFinish();
+        m_query.begin();
+        m_start = std::chrono::steady_clock::now();
+    }
+    void end()
+    {
+        m_query.end();
+        glFinish();
+        m_wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_start).count();
+    }
+    double wallMilliseconds() const { return m_wallMs; }
+    double queryMilliseconds() const { return m_query.milliseconds(); }
+
+private:
+    GpuTimer m_query;
+    std::chrono::steady_clock::time_point m_start;
+    double m_wallMs = 0.0;
 };
 
 } // namespace lookbench::gl

@@ -35,7 +35,7 @@ gl::Texture createCube(int size, int levels)
 // Pairs each pass with its timer so results are read only after all passes are queued.
 struct TimedPass {
     PassReport report;
-    std::unique_ptr<gl::GpuTimer> timer = std::make_unique<gl::GpuTimer>();
+    std::unique_ptr<gl::FencedPassTimer> timer = std::make_unique<gl::FencedPassTimer>();
 };
 
 } // namespace
@@ -152,7 +152,7 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
     maps.prefiltered = createCube(s.prefilterSize, levels);
     maps.prefilterSize = s.prefilterSize;
     maps.prefilterLevels = levels;
-    const float maxEnvLod = float(log2Int(s.cubeSize));
+    const float maxEnvLod = float(std::max(0, log2Int(s.cubeSize) - log2Int(std::max(1, s.prefilterMinSourceFace))));
     const GLuint program = m_shaders.compute("ibl/prefilter.comp.glsl");
     gl::Buffer samples = gl::createBuffer();
     glNamedBufferStorage(samples.id(), GLsizeiptr(s.prefilterSamples) * 4 * sizeof(float), nullptr,
@@ -173,7 +173,7 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
                                GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, size, size, 6);
             report.samples = 1;
         } else {
-            const auto set = prefilterSamples(roughness, unsigned(s.prefilterSamples), s.cubeSize, maxEnvLod);
+            const auto set = prefilterSamples(roughness, unsigned(s.prefilterSamples), s.cubeSize, maxEnvLod, s.prefilterLodBias);
             std::vector<float> packed;
             packed.reserve(set.size() * 4);
             for (const auto& p : set)
@@ -194,7 +194,8 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
         passes[m].timer->end();
     }
     for (auto& p : passes) {
-        p.report.gpuMs = p.timer->milliseconds();
+        p.report.gpuMs = p.timer->wallMilliseconds();
+        p.report.timerQueryMs = p.timer->queryMilliseconds();
         if (reports)
             reports->push_back(p.report);
     }
@@ -204,6 +205,12 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
 {
     // Filtered lookups across face edges; core GL leaves it off by default.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    // Compile (or fetch from the cache) every program first, so pass timings hold only GPU work.
+    for (const char* path : {"ibl/equirect_to_cube.comp.glsl", "ibl/sh_project.comp.glsl", "ibl/sh_reduce.comp.glsl",
+                             "ibl/irradiance_from_sh.comp.glsl", "ibl/prefilter.comp.glsl"})
+        m_shaders.compute(path);
+    if (s.irradianceMethod == IrradianceMethod::CosineConvolution)
+        m_shaders.compute("ibl/irradiance_convolve.comp.glsl");
     EnvironmentMaps maps;
     TimedPass environment, irradiance;
     environment.timer->begin();
@@ -218,11 +225,13 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
     environment.report.name = "environment";
     environment.report.resolution = cubeResolution(s.cubeSize) + " +mips";
     environment.report.samples = 1;
-    environment.report.gpuMs = environment.timer->milliseconds();
+    environment.report.gpuMs = environment.timer->wallMilliseconds();
+    environment.report.timerQueryMs = environment.timer->queryMilliseconds();
     irradiance.report.name = "irradiance";
     irradiance.report.resolution = cubeResolution(s.irradianceSize);
     irradiance.report.samples = 6LL * s.irradianceSourceSize * s.irradianceSourceSize;
-    irradiance.report.gpuMs = irradiance.timer->milliseconds();
+    irradiance.report.gpuMs = irradiance.timer->wallMilliseconds();
+    irradiance.report.timerQueryMs = irradiance.timer->queryMilliseconds();
     if (reports) {
         reports->push_back(environment.report);
         reports->push_back(irradiance.report);
@@ -258,7 +267,7 @@ std::vector<float> IblBaker::computeBrdfLutOnGpu(int size, unsigned samples, dou
     gl::Texture lut = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(lut.id(), 1, GL_RG32F, size, size);
     const GLuint program = m_shaders.compute("ibl/brdf_lut.comp.glsl");
-    gl::GpuTimer timer;
+    gl::FencedPassTimer timer;
     timer.begin();
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "u_size"), size);
@@ -270,7 +279,7 @@ std::vector<float> IblBaker::computeBrdfLutOnGpu(int size, unsigned samples, dou
     std::vector<float> table(size_t(size) * size * 2);
     glGetTextureImage(lut.id(), 0, GL_RG, GL_FLOAT, GLsizei(table.size() * sizeof(float)), table.data());
     if (gpuMs)
-        *gpuMs = timer.milliseconds();
+        *gpuMs = timer.wallMilliseconds();
     return table;
 }
 

@@ -23,6 +23,13 @@ struct BakeSettings {
     int prefilterSize = 256;     // prefiltered cube face edge at roughness 0, power of two <= cubeSize
     int prefilterLevels = 0;     // 0: down to 4x4 faces, i.e. log2(prefilterSize) - 1
     int prefilterSamples = 64;   // GGX samples per texel (filtered importance sampling)
+    // Filtered importance sampling reads environment mip 0.5 log2(omega_s / omega_p) + lodBias
+    // (Colbert & Krivanek use +1: one level blurrier than the sample footprint, against fireflies).
+    float prefilterLodBias = 1.0f;
+    // Coarsest environment mip a sample may read, as a face edge: box-filtered cube mips below 4x4
+    // represent a linear gradient across a face poorly (measured: 4x4 faces give 2x the error of 8x8
+    // on a linear environment), so rough lobes read no coarser than 8x8.
+    int prefilterMinSourceFace = 8;
     int irradianceSize = 32;     // irradiance cube face edge
     IrradianceMethod irradianceMethod = IrradianceMethod::SphericalHarmonics;
     int irradianceSourceSize = 32; // face edge of the environment mip that SH projection / convolution reads
@@ -36,7 +43,8 @@ struct PassReport {
     std::string name;        // "environment", "irradiance", "prefilter_3"
     std::string resolution;  // "256x256x6"
     long long samples = 0;   // samples per texel
-    double gpuMs = 0.0;      // GL_TIME_ELAPSED
+    double gpuMs = 0.0;      // time to complete the pass: wall clock between glFinish fences
+    double timerQueryMs = 0.0; // GL_TIME_ELAPSED of the same commands (unreliable for compute on llvmpipe)
     double maxAbsError = -1; // against the CPU reference; -1 when not measured
     double rmsError = -1;
     double maxRelError = -1; // |gpu - ref| / max(ref, 1e-3 * mean of the source)

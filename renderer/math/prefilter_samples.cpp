@@ -9,7 +9,8 @@
 
 namespace lookbench {
 
-std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, int environmentSize, float maxLod)
+std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, int environmentSize, float maxLod,
+                                              float lodBias)
 {
     const double alpha = roughness * roughness;
     // Solid angle of one environment texel at mip 0 (the mean over the cube).
@@ -27,7 +28,7 @@ std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, 
         if (alpha > 0.0) {
             const double pdf = brdf::distributionGgx(NdotH, alpha) * 0.25;
             const double omegaSample = 1.0 / (double(count) * pdf);
-            lod = 0.5 * std::log2(omegaSample / omegaTexel) + 1.0;
+            lod = 0.5 * std::log2(omegaSample / omegaTexel) + lodBias;
         }
         samples.push_back({glm::vec3(L), float(std::clamp(lod, 0.0, double(maxLod)))});
     }

@@ -16,6 +16,7 @@ struct PrefilterSample {
 
 // `count` Hammersley samples of the GGX lobe for `roughness`, those below the horizon dropped.
 // environmentSize is the face edge of the environment's mip 0; maxLod its last mip.
-std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, int environmentSize, float maxLod);
+std::vector<PrefilterSample> prefilterSamples(double roughness, unsigned count, int environmentSize, float maxLod,
+                                              float lodBias = 1.0f);
 
 } // namespace lookbench
