@@ -2,6 +2,7 @@
 
 #include "gltf/gltf_accessors.h"
 #include "gltf/gltf_images.h"
+#include "gltf/gltf_json_check.h"
 #include "gltf/gltf_materials.h"
 #include "gltf/gltf_primitives.h"
 #include "gltf/gltf_scene_graph.h"
@@ -143,6 +144,11 @@ private:
         std::string err, warn;
         const std::string baseDir = std::filesystem::path(m_path).parent_path().string();
         const bool binary = file.size() >= 4 && std::memcmp(file.data(), "glTF", 4) == 0;
+        const JsonChunk chunk = binary ? glbJsonChunk(file.data(), file.size())
+                                       : JsonChunk{reinterpret_cast<const char*>(file.data()), file.size()};
+        if (chunk.data)
+            if (std::string shape = checkGltfJsonShape(chunk.data, chunk.size); !shape.empty())
+                throw LoadFailure{"not a valid glTF file: " + shape};
         const bool ok = binary ? parser.LoadBinaryFromMemory(&m_model, &err, &warn, file.data(),
                                                              static_cast<unsigned int>(file.size()), baseDir)
                                : parser.LoadASCIIFromString(&m_model, &err, &warn,

@@ -1,0 +1,100 @@
+#include "gltf/gltf_json_check.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <cstring>
+
+namespace lookbench {
+
+namespace {
+
+using json = nlohmann::json;
+
+std::string article(const json& v)
+{
+    const std::string t = v.type_name();
+    const bool vowel = !t.empty() && std::strchr("aeiou", t[0]);
+    return std::string(vowel ? "an " : "a ") + t;
+}
+
+std::string checkArrayOfObjects(const json& parent, const char* key, const std::string& where)
+{
+    const auto it = parent.find(key);
+    if (it == parent.end())
+        return {};
+    const std::string name = where.empty() ? "'" + std::string(key) + "'" : where + "." + key;
+    if (!it->is_array())
+        return name + " must be an array (it is " + article(*it) + ")";
+    for (size_t i = 0; i < it->size(); ++i)
+        if (!(*it)[i].is_object())
+            return (where.empty() ? std::string(key) : name) + "[" + std::to_string(i) + "] must be an object (it is " +
+                   article((*it)[i]) + ")";
+    return {};
+}
+
+} // namespace
+
+std::string checkGltfJsonShape(const char* text, size_t size)
+{
+    const json doc = json::parse(text, text + size, nullptr, /*allow_exceptions=*/false);
+    if (doc.is_discarded() || !doc.is_object())
+        return {};
+    static const char* arrays[] = {"accessors", "animations", "buffers", "bufferViews", "cameras", "images",
+                                   "materials", "meshes",     "nodes",   "samplers",    "scenes",  "skins",
+                                   "textures"};
+    for (const char* key : arrays)
+        if (std::string err = checkArrayOfObjects(doc, key, ""); !err.empty())
+            return err;
+    for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
+        const auto it = doc.find(key);
+        if (it == doc.end())
+            continue;
+        if (!it->is_array())
+            return "'" + std::string(key) + "' must be an array (it is " + article(*it) + ")";
+        for (const json& e : *it)
+            if (!e.is_string())
+                return "'" + std::string(key) + "' must hold strings (one is " + article(e) + ")";
+    }
+    if (const auto it = doc.find("scene"); it != doc.end() && !it->is_number_integer() && !it->is_number_unsigned())
+        return "'scene' must be an integer (it is " + article(*it) + ")";
+    if (const auto it = doc.find("asset"); it == doc.end() || !it->is_object())
+        return "'asset' is missing or not an object (every glTF file has one with its version)";
+    if (const auto meshes = doc.find("meshes"); meshes != doc.end())
+        for (size_t m = 0; m < meshes->size(); ++m) {
+            const json& mesh = (*meshes)[m];
+            const auto prims = mesh.find("primitives");
+            const std::string where = "meshes[" + std::to_string(m) + "]";
+            if (prims == mesh.end())
+                return where + " has no 'primitives'";
+            if (std::string err = checkArrayOfObjects(mesh, "primitives", where); !err.empty())
+                return err;
+            for (size_t p = 0; p < prims->size(); ++p) {
+                const auto attrs = (*prims)[p].find("attributes");
+                if (attrs != (*prims)[p].end() && !attrs->is_object())
+                    return where + ".primitives[" + std::to_string(p) + "].attributes must be an object (it is " +
+                           article(*attrs) + ")";
+            }
+        }
+    if (const auto nodes = doc.find("nodes"); nodes != doc.end())
+        for (size_t n = 0; n < nodes->size(); ++n) {
+            const auto children = (*nodes)[n].find("children");
+            if (children != (*nodes)[n].end() && !children->is_array())
+                return "nodes[" + std::to_string(n) + "].children must be an array (it is " + article(*children) + ")";
+        }
+    return {};
+}
+
+JsonChunk glbJsonChunk(const unsigned char* file, size_t size)
+{
+    if (size < 20)
+        return {};
+    std::uint32_t chunkLength = 0, chunkType = 0;
+    std::memcpy(&chunkLength, file + 12, 4);
+    std::memcpy(&chunkType, file + 16, 4);
+    if (chunkType != 0x4E4F534A || chunkLength > size - 20) // "JSON"
+        return {};
+    return {reinterpret_cast<const char*>(file + 20), chunkLength};
+}
+
+} // namespace lookbench
