@@ -1,0 +1,211 @@
+// lookbench render: one frame of the scene renderer, headless, to PNG (display-encoded) or EXR
+// (scene-linear). Every input file is checked before the GL work starts; a bad one exits 1 naming it.
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+
+#include "core/data_paths.h"
+#include "display/display_image.h"
+#include "gltf/gltf_loader.h"
+#include "ibl/ibl_baker.h"
+#include "image/hdr_image.h"
+#include "material/material_json.h"
+#include "render/scene_renderer.h"
+#include "scene/camera.h"
+#include "scene/transform.h"
+
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace lookbench::cli {
+namespace {
+
+const char* kCommand = "render";
+
+QString tonemapperList()
+{
+    QStringList names;
+    for (int t = int(Tonemapper::Linear); t <= int(Tonemapper::Hable); ++t)
+        names << QString::fromUtf8(tonemapperName(Tonemapper(t)).data(), int(tonemapperName(Tonemapper(t)).size()));
+    return names.join(", ");
+}
+
+std::string lowerSuffix(const QString& path)
+{
+    return QFileInfo(path).suffix().toLower().toStdString();
+}
+
+// Places the camera for the chosen geometry: the sphere fills most of the frame, the plane is seen
+// from 35 degrees above, a model is framed by its world bounds.
+void frameScene(SceneDescription& scene, const ModelData* model, float aspect)
+{
+    if (model) {
+        glm::vec3 lo, hi;
+        transformBounds(toMatrix(scene.objects.modelTransform), model->boundsMin, model->boundsMax, &lo, &hi);
+        frameBounds(scene.camera, lo, hi, aspect);
+    } else if (scene.objects.showPlane) {
+        scene.camera.target = scene.objects.planeTransform.position;
+        scene.camera.pitchDegrees = 35.0f;
+        scene.camera.distance = 3.0f;
+    }
+}
+
+} // namespace
+
+int runRender(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.addOption({"material", "Material JSON to shade with (default: the built-in grey material).", "M.json"});
+    parser.addOption({"hdri", "Lat-long HDRI to light with (default: the shipped studio.exr).", "FILE"});
+    parser.addOption({"geometry", "sphere (default), plane, or a .gltf / .glb file.", "WHAT"});
+    parser.addOption({"tonemapper", "Display tonemapper: " + tonemapperList() + " (default pbr-neutral).", "NAME"});
+    parser.addOption({"exposure", "Camera exposure in EV (2^EV multiplier, default 0).", "EV"});
+    parser.addOption({"size", "Image size in pixels, WxH (default 800x600).", "WxH"});
+    parser.addOption({"samples", "MSAA samples (1, 2, 4, 8; default 4).", "N"});
+    parser.addOption({"no-light", "Leave the point light off (image-based lighting only)."});
+    parser.addOption({"out", "Output: .png (exposure, tonemapper, sRGB: what the viewport shows) or .exr "
+                             "(scene-linear RGB times 2^exposure, no tonemapper). Written atomically.",
+                      "OUT"});
+    if (auto exit = parseOrExit(parser, kCommand, args,
+                                "Render the preview scene (sphere, plane or glTF model) headless to an image."))
+        return *exit;
+    if (!parser.isSet("out"))
+        return fail(kCommand, "--out OUT.png|OUT.exr is required (see 'lookbench render --help')");
+    const QString out = parser.value("out");
+    const std::string format = lowerSuffix(out);
+    if (format != "png" && format != "exr")
+        return fail(kCommand, out + ": the output must end in .png or .exr");
+
+    int width = 800, height = 600;
+    if (parser.isSet("size")) {
+        const auto m = QRegularExpression(R"(^(\d{1,5})[xX](\d{1,5})$)").match(parser.value("size"));
+        if (!m.hasMatch())
+            return fail(kCommand, "--size must be WxH, e.g. 800x600, got '" + parser.value("size") + "'");
+        width = m.captured(1).toInt();
+        height = m.captured(2).toInt();
+        if (width < 1 || height < 1 || width > 16384 || height > 16384)
+            return fail(kCommand, "--size must be between 1x1 and 16384x16384");
+    }
+    const auto exposure = doubleOption(parser, "exposure", 0.0, -30.0, 30.0, kCommand);
+    const auto samples = intOption(parser, "samples", 4, 1, 16, kCommand);
+    if (!exposure || !samples)
+        return 1;
+
+    SceneDescription scene;
+    scene.display.exposureEV = float(*exposure);
+    scene.options.msaaSamples = *samples;
+    scene.light.enabled = !parser.isSet("no-light");
+    if (parser.isSet("tonemapper")) {
+        const auto t = tonemapperFromName(parser.value("tonemapper").toStdString());
+        if (!t)
+            return fail(kCommand, "unknown tonemapper '" + parser.value("tonemapper") + "' (one of " +
+                                      tonemapperList() + ")");
+        scene.display.tonemapper = *t;
+    }
+
+    std::string error;
+    if (parser.isSet("material")) {
+        const auto doc = loadMaterial(parser.value("material").toStdString(), &error);
+        if (!doc)
+            return fail(kCommand, QString::fromStdString(error));
+        if (!doc->missingTextures.empty())
+            return fail(kCommand, parser.value("material") + ": texture not found: " +
+                                      QString::fromStdString(doc->missingTextures.front().path));
+        scene.material = doc->material;
+    }
+
+    const QString geometry = parser.isSet("geometry") ? parser.value("geometry") : "sphere";
+    std::optional<ModelData> model;
+    if (geometry == "plane") {
+        scene.objects.showSphere = false;
+        scene.objects.showPlane = true;
+    } else if (geometry != "sphere") {
+        const std::string suffix = lowerSuffix(geometry);
+        if (suffix != "gltf" && suffix != "glb")
+            return fail(kCommand, "--geometry must be sphere, plane or a .gltf/.glb file, got '" + geometry + "'");
+        model = loadGltf(geometry.toStdString(), GltfLoadOptions{}, &error);
+        if (!model)
+            return fail(kCommand, QString::fromStdString(error));
+        for (const auto& w : model->warnings)
+            std::fprintf(stderr, "lookbench render: %s\n", w.c_str());
+        scene.objects.showSphere = false;
+        scene.objects.showModel = true;
+        scene.objects.modelPath = geometry.toStdString();
+        // A material given on the command line is what the user wants to see on the model.
+        scene.objects.applyMaterialToModel = parser.isSet("material");
+    }
+
+    frameScene(scene, model ? &*model : nullptr, float(width) / float(height));
+
+    std::string hdriPath;
+    try {
+        hdriPath = parser.isSet("hdri") ? parser.value("hdri").toStdString() : dataFile("hdri/studio.exr").string();
+    } catch (const std::exception& e) {
+        return fail(kCommand, e.what());
+    }
+    scene.environment.hdriPath = parser.isSet("hdri") ? hdriPath : std::string();
+    HdrLoadReport loadReport;
+    const auto hdri = loadHdri(hdriPath, &loadReport, &error);
+    if (!hdri)
+        return fail(kCommand, QString::fromStdString(error));
+
+    auto context = createContextOrReport(kCommand);
+    if (!context)
+        return 1;
+    try {
+        ShaderLibrary shaders;
+        IblBaker baker(shaders);
+        auto environment = std::make_shared<EnvironmentMaps>(baker.bake(*hdri, BakeSettings{}));
+        // The renderer goes first: its GL objects must die while the context is current.
+        SceneRenderer renderer(shaders);
+        renderer.setEnvironment(environment);
+        if (model)
+            renderer.setModel(std::make_shared<const ModelData>(std::move(*model)));
+
+        gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(colour.id(), 1, GL_RGBA32F, width, height);
+        gl::Framebuffer fbo = gl::createFramebuffer();
+        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+        renderer.render(scene, RenderTarget{fbo.id(), width, height});
+        const auto problems = renderer.takeTextureErrors();
+        for (const auto& p : problems)
+            std::fprintf(stderr, "lookbench render: %s\n", p.c_str());
+        if (!problems.empty())
+            return fail(kCommand, QString::fromStdString(problems.front()));
+
+        std::vector<float> rgb;
+        if (format == "exr") {
+            int w = 0, h = 0;
+            rgb = renderer.readHdrPixels(&w, &h);
+            const float scale = std::exp2(scene.display.exposureEV);
+            for (float& v : rgb)
+                v *= scale;
+            error = writeExr(out.toStdString(), w, h, rgb.data(), false,
+                             {{"lookbench:hdri", hdriPath}, {"lookbench:exposureEV", std::to_string(*exposure)}});
+        } else {
+            std::vector<float> gl(size_t(width) * size_t(height) * 3);
+            glPixelStorei(GL_PACK_ALIGNMENT, 4);
+            glGetTextureImage(colour.id(), 0, GL_RGB, GL_FLOAT, GLsizei(gl.size() * sizeof(float)), gl.data());
+            rgb.resize(gl.size());
+            const size_t row = size_t(width) * 3;
+            for (int y = 0; y < height; ++y) // GL rows start at the bottom, files at the top
+                std::memcpy(rgb.data() + size_t(y) * row, gl.data() + size_t(height - 1 - y) * row, row * sizeof(float));
+            error = writePng8(out.toStdString(), width, height, rgb.data());
+        }
+        if (!error.empty())
+            return fail(kCommand, QString::fromStdString(error));
+        std::printf("Rendered %dx%d (%s, %s) to %s\n", width, height, geometry.toUtf8().constData(),
+                    QFileInfo(QString::fromStdString(hdriPath)).fileName().toUtf8().constData(),
+                    out.toUtf8().constData());
+    } catch (const ShaderError& e) {
+        return fail(kCommand, e.what());
+    } catch (const std::exception& e) {
+        return fail(kCommand, e.what());
+    }
+    return 0;
+}
+
+} // namespace lookbench::cli
