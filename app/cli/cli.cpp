@@ -12,7 +12,10 @@ namespace lookbench::cli {
 namespace {
 
 constexpr Command kCommands[] = {
+    {"bake", "bake an HDRI's IBL maps (irradiance, prefiltered specular, BRDF LUT) to EXR files", runBake},
     {"gl-info", "print the headless OpenGL context Lookbench gets on this machine", runGlInfo},
+    {"render", "render the preview scene (sphere, plane or glTF) headless to a PNG or EXR", runRender},
+    {"tonemap", "run the display pass (exposure, tonemapper, sRGB/gamma/OCIO) on an image", runTonemap},
 };
 
 const Command* find(const char* name)

@@ -4,5 +4,8 @@
 #include <QStringList>
 
 namespace lookbench::cli {
+int runBake(const QStringList& args);
 int runGlInfo(const QStringList& args);
+int runRender(const QStringList& args);
+int runTonemap(const QStringList& args);
 } // namespace lookbench::cli
