@@ -7,8 +7,9 @@ namespace lookbench {
 
 // Sets every vertex normal of an indexed triangle mesh to the normalised sum of the normals of the
 // triangles that share the vertex (by index), each weighted by the triangle's area and by the angle of
-// its corner at that vertex. Angle weighting keeps the result independent of how a polygon is split
-// into triangles; area weighting keeps thin slivers from tilting the normal. Vertices that share a
+// its corner at that vertex (the product of both). Angle weighting keeps a fan of many thin triangles
+// on one side from outvoting a single triangle on the other; area weighting keeps small slivers of
+// a coarse mesh from tilting the normal. Vertices that share a
 // position but not an index stay separate (that is how files mark hard edges), so an unindexed mesh
 // gets flat normals, as the glTF specification asks for.
 // Vertices touched only by zero-area triangles, or by none, get +Y: never NaN.
