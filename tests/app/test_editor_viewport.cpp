@@ -1,0 +1,432 @@
+// The editor end to end under Xvfb: the main window is shown, driven through its public API and its
+// panels, and the viewport's frames are read back (display pixels through grabFramebuffer, scene-
+// linear pixels through the renderer) and checked against what the edit implies.
+#include "editor/document/scene_document.h"
+#include "editor/main_window.h"
+#include "editor/panels/environment_panel.h"
+#include "editor/panels/ibl_maps_panel.h"
+#include "editor/panels/light_panel.h"
+#include "editor/panels/material_panel.h"
+#include "editor/panels/object_panel.h"
+#include "editor/panels/texture_slot_widget.h"
+#include "editor/viewport/environment_loader.h"
+#include "editor/viewport/viewport_widget.h"
+#include "editor/widgets/float_control.h"
+#include "editor/widgets/vec3_control.h"
+#include "image/hdr_image.h"
+
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace lookbench;
+using namespace lookbench::editor;
+
+namespace {
+constexpr int kW = 160, kH = 120;
+
+struct Frame {
+    std::vector<float> rgb; // kW x kH, rows from the top
+    glm::vec3 at(int x, int y) const
+    {
+        const size_t i = (size_t(y) * kW + size_t(x)) * 3;
+        return {rgb[i], rgb[i + 1], rgb[i + 2]};
+    }
+    float luminance(int x, int y) const { return glm::dot(at(x, y), glm::vec3(0.2126f, 0.7152f, 0.0722f)); }
+};
+
+// Mean absolute difference over a pixel rectangle, per channel averaged.
+float meanDiff(const Frame& a, const Frame& b, int x0, int y0, int x1, int y1)
+{
+    double sum = 0.0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const glm::vec3 d = glm::abs(a.at(x, y) - b.at(x, y));
+            sum += double(d.r + d.g + d.b) / 3.0;
+        }
+    return float(sum / double((x1 - x0) * (y1 - y0)));
+}
+
+// Writes a PNG so the test needs no binary fixtures: stripes (as a height map: 0 and 1) or a checker.
+QString writePattern(const QString& path, bool checker)
+{
+    QImage image(64, 64, QImage::Format_RGB32);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool on = checker ? ((x / 8) + (y / 8)) % 2 : (x / 8) % 2;
+            image.setPixel(x, y, on ? qRgb(230, 230, 230) : qRgb(25, 25, 25));
+        }
+    image.save(path);
+    return path;
+}
+} // namespace
+
+class EditorViewportTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    std::shared_ptr<QSettings> m_settings;
+    std::unique_ptr<MainWindow> m_window;
+
+    SceneDocument* doc() { return m_window->document(); }
+    ViewportWidget* view() { return m_window->viewport(); }
+    Frame render()
+    {
+        Frame f{view()->renderHdrImage(kW, kH)};
+        if (f.rgb.size() != size_t(kW) * kH * 3)
+            qFatal("renderHdrImage returned %zu floats", f.rgb.size());
+        return f;
+    }
+    void edit(const std::function<void(SceneDescription&)>& change) { doc()->edit("test", change); }
+    void waitForEnvironment()
+    {
+        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
+    }
+    void undoAll()
+    {
+        while (doc()->undoStack()->canUndo())
+            doc()->undoStack()->undo();
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_window = std::make_unique<MainWindow>(nullptr, m_settings);
+        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(view()->rendererReady(), 30000);
+        waitForEnvironment();
+        // The built-in default scene: the shipped default HDRI and the sphere.
+        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+        QVERIFY(doc()->scene().objects.showSphere);
+    }
+    void cleanup()
+    {
+        if (m_window) // the last test closes it
+            undoAll();
+    }
+
+    void sphereIsLitAndFinite()
+    {
+        const Frame f = render();
+        for (float v : f.rgb)
+            QVERIFY2(std::isfinite(v) && v >= 0.0f, "every scene-linear pixel is finite and non-negative");
+        // The sphere (radius 1 at 3.2 m, fov 40) covers the centre; lit by the studio HDRI and the light.
+        QVERIFY2(f.luminance(kW / 2, kH / 2) > 0.02f, qPrintable(QString::number(f.luminance(kW / 2, kH / 2))));
+        // The displayed frame, too: grabbed from the widget's framebuffer, not black at the centre.
+        const QImage shown = view()->grabFramebuffer();
+        const qreal dpr = view()->devicePixelRatioF();
+        QCOMPARE(shown.width(), int(std::lround(view()->width() * dpr)));
+        const QColor centre = shown.pixelColor(shown.width() / 2, shown.height() / 2);
+        QVERIFY2(centre.red() + centre.green() + centre.blue() > 30, qPrintable(centre.name()));
+    }
+
+    void lowerRoughnessGivesSharperHighlight()
+    {
+        // Driven through the Material panel's controls as a user would.
+        auto highlight = [this](double roughness) {
+            m_window->materialPanel()->roughness()->spinBox()->setValue(roughness);
+            const Frame f = render();
+            float peak = 0.0f;
+            for (int y = 0; y < kH; ++y)
+                for (int x = kW / 4; x < 3 * kW / 4; ++x)
+                    peak = std::max(peak, f.luminance(x, y));
+            int bright = 0; // pixels within half of the peak: the highlight's area
+            for (int y = 0; y < kH; ++y)
+                for (int x = kW / 4; x < 3 * kW / 4; ++x)
+                    bright += f.luminance(x, y) > 0.5f * peak;
+            return std::pair{peak, bright};
+        };
+        const auto [roughPeak, roughArea] = highlight(0.7);
+        const auto [sharpPeak, sharpArea] = highlight(0.08);
+        QCOMPARE(doc()->scene().material.roughness, 0.08f);
+        QVERIFY2(sharpPeak > 1.5f * roughPeak, qPrintable(QString("%1 vs %2").arg(sharpPeak).arg(roughPeak)));
+        QVERIFY2(sharpArea < roughArea, qPrintable(QString("%1 vs %2").arg(sharpArea).arg(roughArea)));
+    }
+
+    void heightMapChangesThePlane()
+    {
+        m_window->objectPanel()->setShown(SceneObject::Sphere, false);
+        m_window->objectPanel()->setShown(SceneObject::Plane, true);
+        Camera top = doc()->scene().camera;
+        top.pitchDegrees = 50.0f;
+        top.target = glm::vec3(0.0f, -1.0f, 0.0f);
+        doc()->setCamera(top);
+        edit([](SceneDescription& s) { s.material.parallaxScale = 0.1f; });
+        // Parallax moves UVs: only a textured surface shows it, so the plane gets a checker first.
+        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::BaseColor)->tryLoad(
+            writePattern(m_dir.filePath("checker.png"), true)));
+        const Frame flat = render();
+        const QString height = writePattern(m_dir.filePath("stripes.png"), false);
+        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::Height)->tryLoad(height));
+        QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::Height).path), height);
+        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
+        const Frame bumped = render();
+        const float d = meanDiff(flat, bumped, 0, kH / 3, kW, kH);
+        QVERIFY2(d > 0.002f, qPrintable(QString::number(d)));
+        // Undo of the texture load brings the flat plane back exactly.
+        doc()->undoStack()->undo();
+        QVERIFY(doc()->scene().material.texture(TextureSlot::Height).empty());
+        QVERIFY(!m_window->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
+        QVERIFY(meanDiff(flat, render(), 0, 0, kW, kH) < 1e-6f);
+        doc()->setCamera(Camera{});
+    }
+
+    void invalidTextureIsRefusedAndSlotKeepsItsMap()
+    {
+        const QString good = writePattern(m_dir.filePath("good.png"), true);
+        TextureSlotWidget* slot = m_window->materialPanel()->slotWidget(TextureSlot::BaseColor);
+        QVERIFY(slot->tryLoad(good));
+        QFile bad(m_dir.filePath("broken.png"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("this is not a PNG");
+        bad.close();
+        const int steps = doc()->undoStack()->count();
+        QVERIFY(!slot->tryLoad(bad.fileName()));
+        QVERIFY2(slot->errorText().contains("broken.png"), qPrintable(slot->errorText()));
+        QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::BaseColor).path), good);
+        QCOMPARE(doc()->undoStack()->count(), steps);
+        QVERIFY(!slot->tryLoad(m_dir.filePath("does-not-exist.png")));
+        QVERIFY(slot->errorText().contains("does-not-exist.png"));
+    }
+
+    void rotatingTheEnvironmentMovesTheReflection()
+    {
+        edit([](SceneDescription& s) {
+            s.material.metallic = 1.0f;
+            s.material.roughness = 0.05f;
+            s.light.enabled = false;
+        });
+        const Frame before = render();
+        m_window->environmentPanel()->rotation()->spinBox()->setValue(90.0);
+        QCOMPARE(doc()->scene().environment.rotationDegrees, 90.0f);
+        const Frame after = render();
+        // The sphere's centre region: a mirror shows a different part of the studio.
+        const float d = meanDiff(before, after, kW / 2 - 20, kH / 2 - 20, kW / 2 + 20, kH / 2 + 20);
+        QVERIFY2(d > 0.01f, qPrintable(QString::number(d)));
+        // A full turn is where it started (the same texels, so within RGBA16F rounding).
+        m_window->environmentPanel()->rotation()->spinBox()->setValue(0.0);
+        QVERIFY(meanDiff(before, render(), 0, 0, kW, kH) < 1e-4f);
+    }
+
+    void backgroundModesDiffer()
+    {
+        edit([](SceneDescription& s) { s.objects.showSphere = false; });
+        auto withMode = [this](int index) {
+            QComboBox* box = m_window->environmentPanel()->backgroundBox();
+            box->setCurrentIndex(index);
+            emit box->activated(index);
+            return render();
+        };
+        const Frame sharp = withMode(0);
+        const Frame blurred = withMode(1);
+        const Frame solid = withMode(2);
+        QCOMPARE(doc()->scene().environment.background, BackgroundMode::SolidColor);
+        QVERIFY2(meanDiff(sharp, blurred, 0, 0, kW, kH) > 0.005f, qPrintable(QString::number(meanDiff(sharp, blurred, 0, 0, kW, kH))));
+        // Solid colour is the linear background colour itself (not scaled by the environment's EV).
+        const glm::vec3 c = doc()->scene().environment.backgroundColor;
+        QVERIFY(glm::length(solid.at(5, 5) - c) < 2e-3f);
+        QVERIFY(glm::length(solid.at(kW - 5, kH / 2) - c) < 2e-3f);
+        QVERIFY(meanDiff(sharp, solid, 0, 0, kW, kH) > 0.01f);
+    }
+
+    void resizingAndHidingDocksKeepRenderingCorrect()
+    {
+        for (QDockWidget* dock : m_window->docks())
+            dock->hide();
+        m_window->resize(900, 640);
+        QTRY_COMPARE_WITH_TIMEOUT(view()->width(), m_window->centralWidget()->width(), 5000);
+        const int frames = view()->framesRendered();
+        const QImage shown = view()->grabFramebuffer();
+        QVERIFY(view()->framesRendered() > frames);
+        const qreal dpr = view()->devicePixelRatioF();
+        QCOMPARE(shown.width(), int(std::lround(view()->width() * dpr)));
+        QCOMPARE(shown.height(), int(std::lround(view()->height() * dpr)));
+        int w = 0, h = 0;
+        const std::vector<float> hdr = view()->lastHdrFrame(&w, &h);
+        QCOMPARE(w, shown.width());
+        QCOMPARE(h, shown.height());
+        const size_t centre = (size_t(h / 2) * size_t(w) + size_t(w / 2)) * 3;
+        QVERIFY(std::isfinite(hdr[centre]) && hdr[centre] > 0.02f);
+        for (QDockWidget* dock : m_window->docks())
+            dock->show();
+    }
+
+    void idleEditorRendersNothing()
+    {
+        view()->update();
+        QTest::qWait(300); // let the pending frame (and any queued resize) be drawn
+        const int frames = view()->framesRendered();
+        QTest::qWait(1000);
+        QCOMPARE(view()->framesRendered(), frames);
+        // An edit asks for exactly the frames it needs, and then it is quiet again.
+        edit([](SceneDescription& s) { s.material.roughness = 0.3f; });
+        QTRY_VERIFY_WITH_TIMEOUT(view()->framesRendered() > frames, 5000);
+        const int after = view()->framesRendered();
+        QTest::qWait(1000);
+        QCOMPARE(view()->framesRendered(), after);
+    }
+
+    void undoRedoOfEachPanelEdit()
+    {
+        const SceneDescription start = doc()->scene();
+        const Frame startFrame = render();
+        m_window->materialPanel()->metallic()->spinBox()->setValue(1.0);
+        m_window->environmentPanel()->exposure()->spinBox()->setValue(1.0);
+        m_window->lightPanel()->intensity()->spinBox()->setValue(80.0);
+        m_window->objectPanel()->position()->component(1)->setValue(0.5);
+        m_window->objectPanel()->setShown(SceneObject::Plane, true);
+        QCOMPARE(doc()->undoStack()->count(), 5);
+        QVERIFY(m_window->isWindowModified());
+        QVERIFY(meanDiff(startFrame, render(), 0, 0, kW, kH) > 0.01f);
+        undoAll();
+        QVERIFY(doc()->scene() == start);
+        // The panels show the document again.
+        QCOMPARE(m_window->materialPanel()->metallic()->value(), double(start.material.metallic));
+        QCOMPARE(m_window->lightPanel()->intensity()->value(), double(start.light.intensity));
+        QVERIFY(!m_window->isWindowModified());
+        QVERIFY(meanDiff(startFrame, render(), 0, 0, kW, kH) < 1e-6f);
+        while (doc()->undoStack()->canRedo())
+            doc()->undoStack()->redo();
+        QCOMPARE(doc()->scene().light.intensity, 80.0f);
+        QCOMPARE(doc()->scene().objects.sphereTransform.position.y, 0.5f);
+        QVERIFY(doc()->scene().objects.showPlane);
+    }
+
+    void iblMapsPanelShowsLabelledMips()
+    {
+        IblMapsPanel* panel = m_window->iblMapsPanel();
+        const int levels = view()->prefilterLevels();
+        QVERIFY(levels >= 2);
+        const int last = panel->mapBox()->findData(levels - 1);
+        QVERIFY(last >= 0);
+        QVERIFY(panel->mapBox()->itemText(last).contains("roughness 1.000"));
+        const int irradiance = panel->mapBox()->findData(-2);
+        panel->mapBox()->setCurrentIndex(irradiance);
+        emit panel->mapBox()->activated(irradiance);
+        const HdrImage& image = panel->shownImage();
+        QCOMPARE(image.width, 256);
+        // E/pi of a real HDRI is positive and smooth; its value readout names the texel.
+        QVERIFY(image.at(128, 10).g > 0.0f);
+        QVERIFY(panel->valueText(128, 10).startsWith("(128, 10): "));
+        const int lut = panel->mapBox()->findData(-3);
+        panel->mapBox()->setCurrentIndex(lut);
+        emit panel->mapBox()->activated(lut);
+        // CONVENTIONS: the bottom-right texel (NdotV = 1, roughness 0) holds (1, 0).
+        const HdrImage& table = panel->shownImage();
+        const glm::vec3 corner = table.at(table.width - 1, table.height - 1);
+        QVERIFY2(std::abs(corner.r - 1.0f) < 0.02f && corner.g < 0.02f, qPrintable(QString::number(corner.r)));
+    }
+
+    void switchingHdriKeepsOldUntilReadyAndReportsErrors()
+    {
+        const QString sunset = QFileInfo(defaultHdriPath()).dir().filePath("sunset.exr");
+        const Frame studio = render();
+        m_window->openHdri(sunset);
+        QVERIFY(m_window->environmentLoader()->isBusy() || m_window->environmentLoader()->bakedPath() == sunset);
+        waitForEnvironment();
+        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        QVERIFY(meanDiff(studio, render(), 0, 0, kW, kH) > 0.01f);
+
+        QFile bad(m_dir.filePath("corrupt.exr"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("not an exr");
+        bad.close();
+        const Frame beforeBad = render();
+        m_window->openHdri(bad.fileName());
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->environmentLoader()->isBusy(), 30000);
+        QVERIFY2(m_window->environmentPanel()->statusText().contains("corrupt.exr"),
+                 qPrintable(m_window->environmentPanel()->statusText()));
+        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        QVERIFY(meanDiff(beforeBad, render(), 0, 0, kW, kH) < 1e-6f);
+        undoAll();
+        waitForEnvironment();
+        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+    }
+
+    void exportPngAndExr()
+    {
+        const QString png = m_dir.filePath("shot.png");
+        QString error;
+        QVERIFY2(m_window->exportImage(png, 200, 150, &error), qPrintable(error));
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(200, 150));
+        const QColor centre = image.pixelColor(100, 75);
+        QVERIFY(centre.red() + centre.green() + centre.blue() > 30);
+        const QString exr = m_dir.filePath("shot.exr");
+        QVERIFY2(m_window->exportImage(exr, 200, 150, &error), qPrintable(error));
+        HdrLoadReport report;
+        std::string loadError;
+        const auto hdr = loadHdri(exr.toStdString(), &report, &loadError);
+        QVERIFY2(hdr, loadError.c_str());
+        QCOMPARE(hdr->width, 200);
+        QCOMPARE(report.nanCount + report.infCount + report.negativeCount, 0LL);
+        QVERIFY(hdr->at(100, 75).g > 0.02f);
+        // Scene-linear: the same pixels the renderer holds, before exposure and tonemapping.
+        const std::vector<float> direct = view()->renderHdrImage(200, 150);
+        const size_t i = (75 * 200 + 100) * 3;
+        QVERIFY(std::abs(hdr->at(100, 75).g - direct[i + 1]) < 1e-3f * std::max(1.0f, direct[i + 1]));
+        QVERIFY(!m_window->exportImage(m_dir.filePath("shot.bmp"), 10, 10, &error));
+        QVERIFY(error.contains("shot.bmp"));
+    }
+
+    void saveOpenAndTheModifiedFlag()
+    {
+        edit([](SceneDescription& s) {
+            s.material.name = "Brushed";
+            s.material.roughness = 0.2f;
+        });
+        QVERIFY(m_window->isWindowModified());
+        QVERIFY(m_window->windowTitle().contains("[*]"));
+        const QString path = m_dir.filePath("brushed.json");
+        QString error;
+        QVERIFY2(m_window->saveMaterialAs(path, &error), qPrintable(error));
+        QVERIFY(!m_window->isWindowModified());
+        QVERIFY(m_window->windowTitle().startsWith("brushed.json"));
+        QCOMPARE(m_window->recentMaterials().first(), QFileInfo(path).absoluteFilePath());
+        edit([](SceneDescription& s) { s.material.roughness = 0.9f; });
+        QVERIFY(m_window->isWindowModified());
+        QVERIFY(m_window->openMaterial(path, &error));
+        QCOMPARE(doc()->scene().material.roughness, 0.2f);
+        QCOMPARE(m_window->materialPanel()->roughness()->value(), 0.2);
+        QVERIFY(!m_window->isWindowModified());
+        QVERIFY(!m_window->openMaterial(m_dir.filePath("missing.json"), &error));
+        QVERIFY(error.contains("missing.json"));
+        QCOMPARE(doc()->materialPath(), QFileInfo(path).absoluteFilePath());
+    }
+
+    void closeAsksAboutUnsavedChangesAndLayoutPersists()
+    {
+        edit([](SceneDescription& s) { s.material.metallic = 0.5f; });
+        int asked = 0;
+        m_window->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Cancel; });
+        QVERIFY(!m_window->close());
+        QCOMPARE(asked, 1);
+        QVERIFY(m_window->isVisible());
+        m_window->docks().at(0)->hide(); // the material dock
+        m_window->environmentPanel()->rotation()->spinBox()->setValue(33.0);
+        m_window->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Discard; });
+        QVERIFY(m_window->close());
+        QCOMPARE(asked, 2);
+        m_window.reset();
+
+        MainWindow again(nullptr, m_settings);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(!again.docks().at(0)->isVisible());
+        QVERIFY(again.docks().at(1)->isVisible());
+        QCOMPARE(again.document()->scene().environment.rotationDegrees, 33.0f);
+        QVERIFY(!again.isWindowModified());
+        QTRY_VERIFY_WITH_TIMEOUT(again.viewport()->hasEnvironment() && !again.environmentLoader()->isBusy(), 180000);
+    }
+};
+
+QTEST_MAIN(EditorViewportTest)
+#include "test_editor_viewport.moc"
