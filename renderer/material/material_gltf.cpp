@@ -196,14 +196,16 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
     tinygltf::ExtensionMap uvTransform;
     if (transformed)
         uvTransform["KHR_texture_transform"] =
-            toValue(json{{"scale", {m.uvTiling.x, m.uvTiling.y}}, {"offset", {m.uvOffset.x, m.uvOffset.y}}});
+            toValue(json{{"scale", {shortestDouble(m.uvTiling.x), shortestDouble(m.uvTiling.y)}},
+                          {"offset", {shortestDouble(m.uvOffset.x), shortestDouble(m.uvOffset.y)}}});
     auto slotTexture = [&](TextureSlot s) { return textureOf[size_t(s)]; };
 
     tinygltf::Material mat;
     mat.name = m.name;
-    mat.pbrMetallicRoughness.baseColorFactor = {m.baseColor.r, m.baseColor.g, m.baseColor.b, 1.0};
-    mat.pbrMetallicRoughness.metallicFactor = m.metallic;
-    mat.pbrMetallicRoughness.roughnessFactor = m.roughness;
+    mat.pbrMetallicRoughness.baseColorFactor = {shortestDouble(m.baseColor.r), shortestDouble(m.baseColor.g),
+                                                shortestDouble(m.baseColor.b), 1.0};
+    mat.pbrMetallicRoughness.metallicFactor = shortestDouble(m.metallic);
+    mat.pbrMetallicRoughness.roughnessFactor = shortestDouble(m.roughness);
     if (int t = slotTexture(TextureSlot::BaseColor); t >= 0) {
         mat.pbrMetallicRoughness.baseColorTexture.index = t;
         mat.pbrMetallicRoughness.baseColorTexture.extensions = uvTransform;
@@ -212,39 +214,40 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
         mat.pbrMetallicRoughness.metallicRoughnessTexture.index = t;
         mat.pbrMetallicRoughness.metallicRoughnessTexture.extensions = uvTransform;
         mat.occlusionTexture.index = t;
-        mat.occlusionTexture.strength = m.aoStrength;
+        mat.occlusionTexture.strength = shortestDouble(m.aoStrength);
         mat.occlusionTexture.extensions = uvTransform;
     }
     if (int t = slotTexture(TextureSlot::Normal); t >= 0) {
         mat.normalTexture.index = t;
-        mat.normalTexture.scale = m.normalStrength;
+        mat.normalTexture.scale = shortestDouble(m.normalStrength);
         mat.normalTexture.extensions = uvTransform;
     }
     if (int t = slotTexture(TextureSlot::Emissive); t >= 0) {
         mat.emissiveTexture.index = t;
         mat.emissiveTexture.extensions = uvTransform;
     }
-    mat.emissiveFactor = {m.emissiveColor.r, m.emissiveColor.g, m.emissiveColor.b};
+    mat.emissiveFactor = {shortestDouble(m.emissiveColor.r), shortestDouble(m.emissiveColor.g),
+                          shortestDouble(m.emissiveColor.b)};
     std::vector<std::string> used;
     auto useExtension = [&](const std::string& name, const json& value) {
         mat.extensions[name] = toValue(value);
         used.push_back(name);
     };
     if (m.emissiveStrength != 1.0f)
-        useExtension("KHR_materials_emissive_strength", {{"emissiveStrength", m.emissiveStrength}});
+        useExtension("KHR_materials_emissive_strength", {{"emissiveStrength", shortestDouble(m.emissiveStrength)}});
     if (m.ior != 1.5f)
-        useExtension("KHR_materials_ior", {{"ior", m.ior}});
+        useExtension("KHR_materials_ior", {{"ior", shortestDouble(m.ior)}});
     if (m.transmission > 0.0f)
-        useExtension("KHR_materials_transmission", {{"transmissionFactor", m.transmission}});
+        useExtension("KHR_materials_transmission", {{"transmissionFactor", shortestDouble(m.transmission)}});
     if (transformed)
         used.push_back("KHR_texture_transform");
     model.extensionsUsed = used;
 
-    json lookbench = {{"parallaxScale", m.parallaxScale},
+    json lookbench = {{"parallaxScale", shortestDouble(m.parallaxScale)},
                       {"parallaxMinSteps", m.parallaxMinSteps},
                       {"parallaxMaxSteps", m.parallaxMaxSteps},
                       {"parallaxShadows", m.parallaxShadows},
-                      {"specularOcclusion", m.specularOcclusion}};
+                      {"specularOcclusion", shortestDouble(m.specularOcclusion)}};
     if (!uriOf[size_t(TextureSlot::Height)].empty())
         lookbench["heightTexture"] = uriOf[size_t(TextureSlot::Height)];
     mat.extras = toValue(json{{"lookbench", lookbench}});

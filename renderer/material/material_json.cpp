@@ -2,7 +2,9 @@
 
 #include "core/atomic_file.h"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -241,15 +243,27 @@ std::string syntaxError(const std::string& text, const json::parse_error& e)
            ": syntax error: " + reason;
 }
 
+// Relative to `folder`, unless the two only share the filesystem root: "../../../../usr/share/x.png"
+// helps nobody, and an absolute path survives moving the JSON file alone.
+std::string portablePath(const std::string& path, const fs::path& folder)
+{
+    if (path.empty() || !fs::path(path).is_absolute())
+        return path;
+    const fs::path relative = fs::path(path).lexically_relative(folder);
+    if (relative.empty())
+        return path;
+    size_t up = 0, depth = 0;
+    for (const auto& part : relative)
+        up += part == "..";
+    for (const auto& part : folder.relative_path())
+        depth += !part.empty();
+    return up >= depth && depth > 0 ? path : relative.generic_string();
+}
+
 json textureToJson(const TextureRef& t, const json& unknown, const fs::path& folder)
 {
     json out = unknown.is_object() ? unknown : json::object();
-    std::string path = t.path;
-    if (!path.empty() && fs::path(path).is_absolute()) {
-        const fs::path relative = fs::path(path).lexically_relative(folder);
-        if (!relative.empty())
-            path = relative.generic_string();
-    }
+    const std::string path = portablePath(t.path, folder);
     out["path"] = path;
     out["colorSpace"] = colorSpaceName(t.colorSpace);
     if (t.colorSpace == TextureColorSpace::Ocio || !t.ocioColorSpace.empty())
@@ -258,6 +272,13 @@ json textureToJson(const TextureRef& t, const json& unknown, const fs::path& fol
 }
 
 } // namespace
+
+double shortestDouble(float value)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::strtod(std::string(buffer, result.ptr).c_str(), nullptr);
+}
 
 const char* textureSlotName(TextureSlot slot)
 {
@@ -343,22 +364,22 @@ std::string materialToJson(const MaterialDocument& document, const fs::path& fol
     json out = document.unknownFields.is_object() ? document.unknownFields : json::object();
     out["schemaVersion"] = kMaterialSchemaVersion;
     out["name"] = m.name;
-    out["baseColor"] = {m.baseColor.r, m.baseColor.g, m.baseColor.b};
-    out["metallic"] = m.metallic;
-    out["roughness"] = m.roughness;
-    out["aoStrength"] = m.aoStrength;
-    out["normalStrength"] = m.normalStrength;
-    out["parallaxScale"] = m.parallaxScale;
+    out["baseColor"] = {shortestDouble(m.baseColor.r), shortestDouble(m.baseColor.g), shortestDouble(m.baseColor.b)};
+    out["metallic"] = shortestDouble(m.metallic);
+    out["roughness"] = shortestDouble(m.roughness);
+    out["aoStrength"] = shortestDouble(m.aoStrength);
+    out["normalStrength"] = shortestDouble(m.normalStrength);
+    out["parallaxScale"] = shortestDouble(m.parallaxScale);
     out["parallaxMinSteps"] = m.parallaxMinSteps;
     out["parallaxMaxSteps"] = m.parallaxMaxSteps;
     out["parallaxShadows"] = m.parallaxShadows;
-    out["emissiveColor"] = {m.emissiveColor.r, m.emissiveColor.g, m.emissiveColor.b};
-    out["emissiveStrength"] = m.emissiveStrength;
-    out["ior"] = m.ior;
-    out["transmission"] = m.transmission;
-    out["specularOcclusion"] = m.specularOcclusion;
-    out["uvTiling"] = {m.uvTiling.x, m.uvTiling.y};
-    out["uvOffset"] = {m.uvOffset.x, m.uvOffset.y};
+    out["emissiveColor"] = {shortestDouble(m.emissiveColor.r), shortestDouble(m.emissiveColor.g), shortestDouble(m.emissiveColor.b)};
+    out["emissiveStrength"] = shortestDouble(m.emissiveStrength);
+    out["ior"] = shortestDouble(m.ior);
+    out["transmission"] = shortestDouble(m.transmission);
+    out["specularOcclusion"] = shortestDouble(m.specularOcclusion);
+    out["uvTiling"] = {shortestDouble(m.uvTiling.x), shortestDouble(m.uvTiling.y)};
+    out["uvOffset"] = {shortestDouble(m.uvOffset.x), shortestDouble(m.uvOffset.y)};
     out["normalConvention"] = m.normalConvention == NormalConvention::DirectX ? "directx" : "opengl";
 
     json textures = out.contains("textures") && out["textures"].is_object() ? out["textures"] : json::object();

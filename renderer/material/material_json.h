@@ -56,7 +56,7 @@ std::optional<MaterialDocument> parseMaterial(const std::string& text, const std
                                               std::string* error);
 
 // The JSON text of `document` with texture paths relative to `folder` (absolute when there is no
-// relative form).
+// relative form, or when the two share nothing but the filesystem root).
 std::string materialToJson(const MaterialDocument& document, const std::filesystem::path& folder);
 
 // Called with the complete temporary file just before it is renamed over the target. Returns "" to
@@ -67,6 +67,10 @@ using BeforeRenameHook = std::function<std::string(const std::filesystem::path& 
 // untouched and no temporary file is left. Returns "" or "<file>: <reason>".
 std::string saveMaterial(const MaterialDocument& document, const std::filesystem::path& path,
                          const BeforeRenameHook& beforeRename = {});
+
+// The double whose shortest decimal form is `value`'s, so files say 0.002 and not
+// 0.0020000000949949026; reading it back as a float gives `value` exactly.
+double shortestDouble(float value);
 
 // `path` made absolute against `folder` and lexically normalised; "" stays "".
 std::string resolveTexturePath(const std::string& path, const std::filesystem::path& folder);

@@ -127,6 +127,20 @@ private slots:
         QVERIFY2(saved["textures"]["baseColor"]["note"] == json("from the scan"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["clearcoat"]["path"] == json("tex/cc.png"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["height"]["path"] == json("../shared/height.png"), saved.dump().c_str());
+        // Floats are written in their shortest form, not as the nearest double's digits.
+        const std::string text = readAll(dir.file("b.json"));
+        QVERIFY2(text.find("\"parallaxScale\": 0.04,") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("\"ior\": 1.33,") != std::string::npos, text.c_str());
+    }
+
+    void pathsSharingOnlyTheRootStayAbsolute()
+    {
+        test::TempDir dir;
+        MaterialDocument doc;
+        doc.material.texture(TextureSlot::Height).path = "/usr/share/lookbench-test/height.png";
+        QCOMPARE(saveMaterial(doc, dir.file("m.json")), std::string());
+        const json saved = json::parse(readAll(dir.file("m.json")));
+        QVERIFY2(saved["textures"]["height"]["path"] == json("/usr/share/lookbench-test/height.png"), saved.dump().c_str());
     }
 
     void saveRewritesPathsRelativeToTheNewFolder()
