@@ -14,7 +14,11 @@
 set(LOOKBENCH_APP_ID io.github.lookbench.Lookbench)
 
 # Data files. The trailing slash installs the folder's contents, not a folder named resources.
-install(DIRECTORY ${LOOKBENCH_SOURCE_RESOURCES}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lookbench)
+# resources/presets/<name>.json are the generator's input: app/CMakeLists.txt installs the complete
+# presets (presets/<name>/<name>.json beside their generated textures), so a flat copy of the JSON
+# files, whose relative texture paths point nowhere, stays out.
+install(DIRECTORY ${LOOKBENCH_SOURCE_RESOURCES}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lookbench
+        REGEX "/presets/[^/]+\\.json$" EXCLUDE)
 
 # Desktop integration. The desktop file is named after the AppStream id so software centres can pair
 # the two (AppStream's launchable desktop-id).

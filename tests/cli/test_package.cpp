@@ -8,6 +8,8 @@
 // Paths come from packaging/CMakeLists.txt (LOOKBENCH_BUILD_DIR, LOOKBENCH_CMAKE_COMMAND, ...).
 #include "support/test_support.h"
 
+#include "image/hdr_image.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -167,11 +169,14 @@ private slots:
                                  "share/applications/io.github.lookbench.Lookbench.desktop",
                                  "share/icons/hicolor/scalable/apps/lookbench.svg",
                                  "share/metainfo/io.github.lookbench.Lookbench.metainfo.xml",
-                                 "share/man/man1/lookbench.1.gz"})
+                                 "share/man/man1/lookbench.1.gz", "share/lookbench/ocio/config.ocio",
+                                 "share/lookbench/presets/gold/gold.json", "share/lookbench/presets/gold/albedo.png"})
             QVERIFY2(QFileInfo::exists(m_prefix + "/" + file), file);
         QVERIFY(QFileInfo(m_prefix + "/bin/lookbench").isExecutable());
         // Shaders are embedded in the binary; a shaders folder here would mean a stale install rule.
         QVERIFY(!QFileInfo::exists(m_prefix + "/share/lookbench/shaders"));
+        // Presets ship as folders; the generator's flat input JSON would have no textures beside it.
+        QVERIFY(!QFileInfo::exists(m_prefix + "/share/lookbench/presets/gold.json"));
     }
 
     void desktopAndMetainfoFilesValidate()
@@ -248,6 +253,33 @@ private slots:
             QVERIFY2(passes.contains(name), qPrintable(passes.join(',')));
         for (const char* file : {"irradiance.exr", "prefilter_0.exr", "prefilter_3.exr", "brdf_lut.exr"})
             QVERIFY2(QFileInfo::exists(out + "/" + file), file);
+    }
+
+    // No --hdri: render lights with the default studio.exr found through the data-path search, so
+    // this only passes if the unpacked share/lookbench is found. The installed gold preset (JSON and
+    // generated textures) shades the sphere.
+    void renderRunsFromTheUnpackedTree()
+    {
+        const QString exr = QString::fromStdString(m_temp.file("gold.exr"));
+        const Run r = runInstalled({"render", "--out", exr, "--size", "64x48", "--samples", "1", "--material",
+                                    m_prefix + "/share/lookbench/presets/gold/gold.json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.describe()));
+        QVERIFY2(r.out.contains("studio.exr"), qPrintable(r.out));
+
+        std::string error;
+        lookbench::HdrLoadReport report;
+        const auto image = lookbench::loadHdri(exr.toStdString(), &report, &error);
+        QVERIFY2(image, error.c_str());
+        QCOMPARE(image->width, 64);
+        QCOMPARE(image->height, 48);
+        // The sphere fills the centre and faces the camera there, so Fresnel is close to gold's F0
+        // (1, 0.766, 0.336): red must clearly exceed blue. The corner is the lit studio background.
+        const glm::vec3 centre = image->pixels[size_t(24) * 64 + 32];
+        const glm::vec3 corner = image->pixels[0];
+        const QString values = QString("centre %1 %2 %3, corner %4 %5 %6").arg(centre.r).arg(centre.g).arg(centre.b)
+                                   .arg(corner.r).arg(corner.g).arg(corner.b);
+        QVERIFY2(centre.b > 0.0f && centre.r > 1.5f * centre.b, qPrintable(values));
+        QVERIFY2(corner.r + corner.g + corner.b > 0.0f, qPrintable(values));
     }
 
     // `tonemap --display` with $OCIO unset reads Lookbench's own OCIO config through the data-path
