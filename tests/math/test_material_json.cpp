@@ -326,6 +326,28 @@ private slots:
         QCOMPARE(reloaded->material.name, std::string("Test brick"));
     }
 
+    void schemaAgreesWithTheReader()
+    {
+        const json schema = json::parse(readAll(test::resourcePath("schema/material.schema.json")));
+        // The schema's defaults are the reader's defaults.
+        json defaults = {{"schemaVersion", 1}};
+        for (const auto& [key, property] : schema["properties"].items())
+            if (property.contains("default"))
+                defaults[key] = property["default"];
+        QVERIFY(defaults.size() > 15);
+        std::string error;
+        const auto doc = parseMaterial(defaults.dump(), "/x/defaults.json", &error);
+        QVERIFY2(doc, error.c_str());
+        QVERIFY(doc->material == Material{});
+        QVERIFY2(doc->unknownFields.empty(), doc->unknownFields.dump().c_str()); // every key was read
+        // Everything the writer emits is described by the schema.
+        const json written = json::parse(materialToJson(MaterialDocument{}, "/x"));
+        for (const auto& [key, value] : written.items())
+            QVERIFY2(schema["properties"].contains(key), key.c_str());
+        for (size_t i = 0; i < kTextureSlotCount; ++i)
+            QVERIFY(schema["properties"]["textures"]["properties"].contains(textureSlotName(TextureSlot(i))));
+    }
+
     void slotNamesRoundTrip()
     {
         for (size_t i = 0; i < kTextureSlotCount; ++i)
