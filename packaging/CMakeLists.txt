@@ -67,9 +67,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://github.com/lookbench/lookbench")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# qt6-qpa-plugins: the editor's xcb platform plugin. libegl1: libepoxy opens libEGL.so.1 at run time,
-# so the binary has no NEEDED entry for it. libgl1-mesa-dri: the llvmpipe software driver the headless
-# commands fall back to on machines without a GPU driver.
+# qt6-qpa-plugins: the editor's xcb platform plugin and the offscreen one `lookbench report` draws
+# with. libegl1: libepoxy opens libEGL.so.1 at run time, so the binary has no NEEDED entry for it.
+# libgl1-mesa-dri: the llvmpipe software driver the headless commands fall back to on machines
+# without a GPU driver.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libegl1, libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # The long description; CPack puts the summary line first and indents these lines as Debian's control
