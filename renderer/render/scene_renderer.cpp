@@ -129,7 +129,10 @@ struct SceneRenderer::Impl {
     long long frameIndex = 0;
     std::vector<DrawItem> opaque, blended;
     MaterialTextures editedTextures;
+    std::array<TextureRef, kTextureSlotCount> editedTextureRefs;
+    bool editedTexturesValid = false;
     std::string lastKey;
+    std::uint32_t lastKeyBits = 0;
     int drawCalls = 0;
     int gizmoSlot = -1;
     std::string lastDisplayError;
@@ -211,7 +214,12 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
     sceneKey.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
 
     // The edited material: shared by the sphere, the plane and (when applied) the model.
-    editedTextures = resolveMaterialTextures(scene.material, textures);
+    // Texture look-ups build cache keys (strings): only redo them when the material's maps changed.
+    if (!editedTexturesValid || editedTextureRefs != scene.material.textures) {
+        editedTextures = resolveMaterialTextures(scene.material, textures);
+        editedTextureRefs = scene.material.textures;
+        editedTexturesValid = true;
+    }
     const MaterialUniforms editedUniforms = materialUniforms(scene.material);
     const int editedSlot = materials.add(&editedUniforms);
     const ShaderKey editedKey = materialKey(sceneKey, scene.material, editedTextures);
@@ -285,7 +293,10 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
         o.color = glm::vec4(scene.light.color / peak * kGizmoBrightness, 1.0f);
         gizmoSlot = objects.add(&o);
     }
-    lastKey = shownKey.toString();
+    if (shownKey.bits() != lastKeyBits || lastKey.empty()) {
+        lastKey = shownKey.toString();
+        lastKeyBits = shownKey.bits();
+    }
     objects.upload();
     materials.upload();
 }
@@ -461,6 +472,7 @@ std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
 
 void SceneRenderer::setOcioConfig(std::shared_ptr<const OcioConfig> config)
 {
+    m_impl->editedTexturesValid = false; // the cache may drop its textures
     m_impl->display.setOcioConfig(config);
     m_impl->textures.setOcioConfig(std::move(config));
 }

@@ -1,0 +1,134 @@
+// glTF models in the scene renderer, from ModelData built in code: the model's own materials with
+// their alpha modes (mask cutoff, premultiplied blend), double-sidedness, and the edited material
+// applied instead. Values are read back from the HDR result against exact expectations.
+#include "geometry/primitives.h"
+#include "gltf/model_data.h"
+#include "render/scene_renderer.h"
+#include "support/test_support.h"
+#include "test_scene_support.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <QTest>
+
+using namespace lookbench;
+using namespace lookbench::test;
+
+namespace {
+constexpr int kSize = 64;
+// Half-float storage of values up to 1: 2^-11 relative, plus one rounding of the blend.
+constexpr float kTol = 2e-3f;
+const glm::vec3 kBackground(0.0f, 0.0f, 1.0f);
+
+// A 2 x 2 quad facing +Z (or -Z when `facingAway`), emitting white, with one material.
+std::shared_ptr<ModelData> quadModel(AlphaMode mode, float alpha, bool doubleSided, bool facingAway = false)
+{
+    auto m = std::make_shared<ModelData>();
+    ModelPrimitive p;
+    p.mesh = makeGroundPlane(1, 1.0f);
+    p.material = 0;
+    m->primitives.push_back(p);
+    ModelMaterial mat;
+    mat.material.baseColor = glm::vec3(0.0f);
+    mat.material.emissiveColor = glm::vec3(1.0f);
+    mat.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, alpha);
+    mat.alphaMode = mode;
+    mat.alphaCutoff = 0.5f;
+    mat.doubleSided = doubleSided;
+    m->materials.push_back(mat);
+    ModelInstance inst;
+    inst.primitive = 0;
+    inst.world = glm::rotate(glm::mat4(1.0f), glm::radians(facingAway ? -90.0f : 90.0f), glm::vec3(1, 0, 0)) *
+                 glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+    m->instances.push_back(inst);
+    m->boundsMin = glm::vec3(-1.0f, -1.0f, 0.0f);
+    m->boundsMax = glm::vec3(1.0f, 1.0f, 0.0f);
+    return m;
+}
+
+SceneDescription modelScene()
+{
+    SceneDescription s = bareScene();
+    s.objects.showSphere = false;
+    s.objects.showModel = true;
+    s.environment.background = BackgroundMode::SolidColor;
+    s.environment.backgroundColor = kBackground;
+    return s;
+}
+
+glm::vec3 centreWith(std::shared_ptr<ModelData> model, const SceneDescription& scene)
+{
+    ShaderLibrary shaders;
+    SceneRenderer renderer(shaders);
+    renderer.setModel(std::move(model));
+    const glm::vec3 c = renderHdr(renderer, scene, kSize, kSize).centre();
+    return c;
+}
+
+bool near(const glm::vec3& a, const glm::vec3& b)
+{
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(kTol)));
+}
+QByteArray str(const glm::vec3& v)
+{
+    return QByteArray::number(v.r) + ", " + QByteArray::number(v.g) + ", " + QByteArray::number(v.b);
+}
+} // namespace
+
+class SceneModelTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<HeadlessContext> m_context;
+
+private slots:
+    void initTestCase() { m_context = requireContext(); }
+
+    void opaqueModelShowsItsOwnMaterial()
+    {
+        const glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false), modelScene());
+        QVERIFY2(near(c, glm::vec3(1.0f)), str(c)); // emissive 1, nothing else lights it
+    }
+
+    void maskDiscardsBelowTheCutoff()
+    {
+        glm::vec3 c = centreWith(quadModel(AlphaMode::Mask, 0.3f, false), modelScene());
+        QVERIFY2(near(c, kBackground), str(c));
+        c = centreWith(quadModel(AlphaMode::Mask, 0.7f, false), modelScene());
+        QVERIFY2(near(c, glm::vec3(1.0f)), str(c));
+    }
+
+    void blendIsPremultipliedOver()
+    {
+        // out = alpha * emissive + (1 - alpha) * background.
+        const glm::vec3 c = centreWith(quadModel(AlphaMode::Blend, 0.25f, false), modelScene());
+        QVERIFY2(near(c, 0.25f * glm::vec3(1.0f) + 0.75f * kBackground), str(c));
+    }
+
+    void backFacesNeedDoubleSided()
+    {
+        glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false, true), modelScene());
+        QVERIFY2(near(c, kBackground), str(c));
+        c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, true, true), modelScene());
+        QVERIFY2(near(c, glm::vec3(1.0f)), str(c));
+    }
+
+    void editedMaterialCanReplaceTheModels()
+    {
+        SceneDescription scene = modelScene();
+        scene.objects.applyMaterialToModel = true;
+        scene.material.baseColor = glm::vec3(0.0f);
+        scene.material.emissiveColor = glm::vec3(0.0f, 0.5f, 0.0f);
+        const glm::vec3 c = centreWith(quadModel(AlphaMode::Blend, 0.25f, false), scene);
+        QVERIFY2(near(c, glm::vec3(0.0f, 0.5f, 0.0f)), str(c)); // opaque: the edited material has no alpha
+    }
+
+    void hidingTheModelShowsTheBackground()
+    {
+        SceneDescription scene = modelScene();
+        scene.objects.showModel = false;
+        const glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false), scene);
+        QVERIFY2(near(c, kBackground), str(c));
+    }
+};
+
+QTEST_GUILESS_MAIN(SceneModelTest)
+#include "test_scene_model.moc"
