@@ -51,6 +51,7 @@ inline void writePng(const std::string& path, int w, int h, const std::vector<st
 {
     auto out = OIIO::ImageOutput::create(path);
     OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1); // write the bytes as given (OIIO would un-premultiply)
     out->open(path, spec);
     out->write_image(OIIO::TypeDesc::UINT8, rgba.data());
     out->close();
