@@ -192,6 +192,10 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
     m_lastError.clear();
     if (targetWidth <= 0 || targetHeight <= 0)
         return;
+    if (hdrTexture == 0 || !glIsTexture(hdrTexture)) {
+        m_lastError = "display pass: no HDR texture to draw (name " + std::to_string(hdrTexture) + ")";
+        return;
+    }
     GLint textureWidth = 0, textureHeight = 0;
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_WIDTH, &textureWidth);
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_HEIGHT, &textureHeight);

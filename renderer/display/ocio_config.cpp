@@ -157,6 +157,23 @@ std::string OcioConfig::convertToWorkingSpace(const std::string& colourSpace, fl
     return {};
 }
 
+std::string OcioConfig::defaultTextureColourSpace() const
+{
+    if (auto cs = m_config->getColorSpace(OCIO::ROLE_TEXTURE_PAINT))
+        return cs->getName();
+    if (auto cs = m_config->getColorSpace("sRGB - Texture"))
+        return cs->getName();
+    return workingSpace();
+}
+
+std::string OcioConfig::convertTexture(TextureUsage usage, const std::string& colourSpace, float* rgb,
+                                       size_t pixelCount) const
+{
+    if (usage == TextureUsage::NonColour)
+        return {};
+    return convertToWorkingSpace(colourSpace.empty() ? defaultTextureColourSpace() : colourSpace, rgb, pixelCount);
+}
+
 OCIO::ConstProcessorRcPtr OcioConfig::displayProcessor(const std::string& display, const std::string& view,
                                                        const std::string& look, std::string* error) const
 {

@@ -17,6 +17,10 @@ namespace lookbench {
 
 namespace OCIO = OCIO_NAMESPACE;
 
+// What a texture holds (CONVENTIONS.md, "Colour"): colour (base colour / albedo, emissive) is converted
+// from its colour space; non-colour data (normal, ORM, height) never is, whatever space it names.
+enum class TextureUsage { Colour, NonColour };
+
 class OcioConfig {
 public:
     // Each returns nullptr and sets *error to "<source>: <OCIO's message>" when the config fails to
@@ -47,6 +51,14 @@ public:
     // spaces and the working space itself leave the pixels untouched. Returns "" or the error (unknown
     // colour space, OCIO's message).
     std::string convertToWorkingSpace(const std::string& colourSpace, float* rgb, size_t pixelCount) const;
+
+    // For the texture loader: converts a texture's packed RGB in place to the working space by its usage.
+    // An empty colourSpace means defaultTextureColourSpace(). Returns "" or the error.
+    std::string convertTexture(TextureUsage usage, const std::string& colourSpace, float* rgb,
+                               size_t pixelCount) const;
+    // The colour space assumed for colour textures that name none: the texture_paint role, else
+    // "sRGB - Texture", else the working space.
+    std::string defaultTextureColourSpace() const;
 
     // The display pipeline for one display/view (look: "" for the view's own looks, else replaces them):
     // working space -> exposure (dynamic, EV) -> display/view [look] -> display gamma (dynamic).

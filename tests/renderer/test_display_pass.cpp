@@ -225,6 +225,15 @@ private slots:
         QVERIFY(m_shaders->anyProgramDefines("TONEMAP_REINHARD_EXTENDED"));
     }
 
+    void missingTextureIsReported()
+    {
+        FloatTarget target(4, 4);
+        target.clear(glm::vec4(0.25f));
+        m_pass->draw(0, target.fbo.id(), 4, 4, DisplaySettings{});
+        QVERIFY(m_pass->lastError().find("no HDR texture") != std::string::npos);
+        QCOMPARE(target.read()[0], glm::vec4(0.25f)); // nothing drawn
+    }
+
     void stretchedToALargerTarget()
     {
         // Bilinear upscaling of a constant image is the constant: the pass samples the whole texture.

@@ -157,6 +157,18 @@ private slots:
                  error.c_str());
     }
 
+    void textureUsageDecidesConversion()
+    {
+        QCOMPARE(m_builtin->defaultTextureColourSpace(), std::string("sRGB - Texture"));
+        std::vector<float> albedo = {0.5f, 0.5f, 0.5f};
+        QCOMPARE(m_builtin->convertTexture(TextureUsage::Colour, "", albedo.data(), 1), std::string());
+        QVERIFY(std::abs(albedo[1] - 0.214041f) <= 1e-5f);
+        // A normal map stays raw even when a colour space is (wrongly) named for it.
+        std::vector<float> normal = {0.5f, 0.5f, 1.0f};
+        QCOMPARE(m_builtin->convertTexture(TextureUsage::NonColour, "sRGB - Texture", normal.data(), 1), std::string());
+        QCOMPARE(normal, (std::vector<float>{0.5f, 0.5f, 1.0f}));
+    }
+
     void brokenConfigIsReportedAndPreviousStays()
     {
         test::TempDir dir;
