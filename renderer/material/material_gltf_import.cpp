@@ -7,6 +7,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
 
 namespace lookbench {
@@ -67,8 +69,9 @@ std::string decodeUri(const std::string& uri)
 {
     std::string out;
     for (size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '%' && i + 2 < uri.size()) {
-            out.push_back(char(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit((unsigned char)uri[i + 1]) &&
+            std::isxdigit((unsigned char)uri[i + 2])) {
+            out.push_back(char(std::strtol(uri.substr(i + 1, 2).c_str(), nullptr, 16)));
             i += 2;
         } else {
             out.push_back(uri[i]);
@@ -190,8 +193,9 @@ std::optional<std::vector<std::string>> gltfMaterialNames(const fs::path& path, 
     return names;
 }
 
-std::optional<MaterialDocument> importGltfMaterial(const fs::path& path, int materialIndex, std::string* error,
-                                                   const fs::path& extractFolder)
+namespace {
+std::optional<MaterialDocument> importMaterial(const fs::path& path, int materialIndex, std::string* error,
+                                               const fs::path& extractFolder)
 {
     tinygltf::Model model;
     if (!loadModel(path, model, error))
@@ -263,6 +267,22 @@ std::optional<MaterialDocument> importGltfMaterial(const fs::path& path, int mat
     }
     doc.missingTextures = findMissingTextures(m);
     return doc;
+}
+
+} // namespace
+
+std::optional<MaterialDocument> importGltfMaterial(const fs::path& path, int materialIndex, std::string* error,
+                                                   const fs::path& extractFolder)
+{
+    // Extension values of the wrong type (a string where glTF wants a number array) throw from
+    // nlohmann's accessors; they are a bad file, not a crash.
+    try {
+        return importMaterial(path, materialIndex, error, extractFolder);
+    } catch (const std::exception& e) {
+        if (error)
+            *error = path.string() + ": malformed material extension or extras: " + e.what();
+        return std::nullopt;
+    }
 }
 
 } // namespace lookbench

@@ -215,6 +215,23 @@ private slots:
         std::ofstream(dir.file("one.gltf")) << R"({"asset": {"version": "2.0"}, "materials": [{"name": "only"}]})";
         QVERIFY(!importGltfMaterial(dir.file("one.gltf"), 3, &error));
         QCOMPARE(error, dir.file("one.gltf") + ": materials[3]: no such material (the file has 1)");
+        // A transform of the wrong type is a bad file, not a crash; a stray '%' in a URI stays literal.
+        const json odd = {{"asset", {{"version", "2.0"}}},
+                          {"images", {{{"uri", "100%zz.png"}}}},
+                          {"textures", {{{"source", 0}}}},
+                          {"materials", {{{"pbrMetallicRoughness",
+                                           {{"baseColorTexture",
+                                             {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", "big"}}}}}}}}}}}}};
+        std::ofstream(dir.file("odd.gltf")) << odd.dump();
+        QVERIFY(!importGltfMaterial(dir.file("odd.gltf"), 0, &error));
+        QVERIFY2(error.find(dir.file("odd.gltf") + ": malformed material extension or extras: ") == 0, error.c_str());
+        std::ofstream(dir.file("percent.gltf"))
+            << R"({"asset": {"version": "2.0"}, "images": [{"uri": "100%zz.png"}], "textures": [{"source": 0}],
+                  "materials": [{"emissiveTexture": {"index": 0}}]})";
+        const auto percent = importGltfMaterial(dir.file("percent.gltf"), 0, &error);
+        QVERIFY2(percent, error.c_str());
+        QCOMPARE(percent->material.texture(TextureSlot::Emissive).path, dir.file("100%zz.png"));
+        QCOMPARE(percent->missingTextures.size(), size_t(1)); // reported, path kept
         MaterialDocument missing;
         missing.material.texture(TextureSlot::Height).path = dir.file("gone.png");
         QCOMPARE(exportMaterialGltf(missing, dir.file("x.gltf")),
