@@ -33,4 +33,9 @@ std::optional<MaterialDocument> importGltfMaterial(const std::filesystem::path& 
                                                    std::string* error,
                                                    const std::filesystem::path& extractFolder = {});
 
+// importGltfMaterial() then exportMaterialFolder(): material `materialIndex` of `gltfPath` becomes a
+// self-contained preset folder (material.json + textures/). Returns "" or "<path>: <reason>".
+std::string importGltfMaterialAsPreset(const std::filesystem::path& gltfPath, int materialIndex,
+                                       const std::filesystem::path& presetFolder);
+
 } // namespace lookbench

@@ -2,6 +2,7 @@
 #include "material/material_gltf.h"
 
 #include "core/atomic_file.h"
+#include "material/material_archive.h"
 #include "material/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -283,6 +284,19 @@ std::optional<MaterialDocument> importGltfMaterial(const fs::path& path, int mat
             *error = path.string() + ": malformed material extension or extras: " + e.what();
         return std::nullopt;
     }
+}
+
+std::string importGltfMaterialAsPreset(const fs::path& gltfPath, int materialIndex, const fs::path& presetFolder)
+{
+    // Embedded images are extracted to a scratch folder, copied into textures/, then dropped.
+    const fs::path scratch = presetFolder / ".gltf-import";
+    std::string error;
+    auto doc = importGltfMaterial(gltfPath, materialIndex, &error, scratch);
+    if (doc)
+        error = exportMaterialFolder(*doc, presetFolder);
+    std::error_code ec;
+    fs::remove_all(scratch, ec);
+    return error;
 }
 
 } // namespace lookbench

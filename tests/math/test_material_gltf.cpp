@@ -203,6 +203,29 @@ private slots:
         QCOMPARE(doc->material.emissiveColor, glm::vec3(1.0f));
     }
 
+    void gltfMaterialBecomesAPresetFolder()
+    {
+        test::TempDir dir;
+        writePng(dir.file("src.png"), glm::vec3(0.2f, 0.4f, 0.6f));
+        const std::string png = readAll(dir.file("src.png"));
+        const json gltf = {{"asset", {{"version", "2.0"}}},
+                           {"images", {{{"uri", "data:image/png;base64," + base64(png)}, {"mimeType", "image/png"}}}},
+                           {"textures", {{{"source", 0}}}},
+                           {"materials", {{{"name", "Imported"}, {"pbrMetallicRoughness",
+                                            {{"baseColorTexture", {{"index", 0}}}, {"roughnessFactor", 0.25}}}}}}};
+        std::ofstream(dir.file("model.gltf")) << gltf.dump();
+        QCOMPARE(importGltfMaterialAsPreset(dir.file("model.gltf"), 0, dir.file("preset")), std::string());
+        std::string error;
+        const auto preset = loadMaterial(dir.file("preset/material.json"), &error);
+        QVERIFY2(preset, error.c_str());
+        QCOMPARE(preset->material.name, std::string("Imported"));
+        QCOMPARE(preset->material.roughness, 0.25f);
+        QCOMPARE(preset->material.texture(TextureSlot::BaseColor).path, dir.file("preset/textures/baseColor.png"));
+        QCOMPARE(readAll(dir.file("preset/textures/baseColor.png")), png);
+        QVERIFY(!fs::exists(dir.file("preset/.gltf-import"))); // scratch extraction removed
+        QVERIFY(importGltfMaterialAsPreset(dir.file("model.gltf"), 1, dir.file("p2")).find("materials[1]") != std::string::npos);
+    }
+
     void badInputIsRefused()
     {
         test::TempDir dir;
