@@ -2,6 +2,7 @@
 // follow the height field (OpenGL +Y), files are written in the documented formats, and every
 // built-in preset JSON loads with all of its textures generated.
 #include "material/material_json.h"
+#include "material/preset_library.h"
 #include "material/procedural/noise.h"
 #include "material/procedural/preset_generators.h"
 #include "support/test_support.h"
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 using namespace lookbench;
 using namespace lookbench::procedural;
@@ -193,6 +195,28 @@ private slots:
         }
         QVERIFY(count >= 14);
         QCOMPARE(size_t(textured), presetGeneratorNames().size());
+    }
+
+    void presetLibraryListsGeneratedFoldersOnly()
+    {
+        test::TempDir dir;
+        for (const char* id : {"b_second", "a_first"}) {
+            fs::create_directories(dir.file(std::string("presets/") + id));
+            std::ofstream(dir.file(std::string("presets/") + id + "/" + id + ".json")) << R"({"schemaVersion": 1})";
+        }
+        fs::create_directories(dir.file("presets/not_a_preset"));
+        std::ofstream(dir.file("presets/flat.json")) << R"({"schemaVersion": 1})"; // source-tree layout: ignored
+        qputenv("LOOKBENCH_DATA_DIR", QByteArray::fromStdString(dir.path()));
+        std::string error;
+        const auto presets = builtInPresets(&error);
+        QCOMPARE(presets.size(), size_t(2));
+        QCOMPARE(presets[0].id, std::string("a_first"));
+        QCOMPARE(presets[1].jsonPath, fs::path(dir.file("presets/b_second/b_second.json")));
+        fs::remove_all(dir.file("presets/a_first"));
+        fs::remove_all(dir.file("presets/b_second"));
+        QVERIFY(builtInPresets(&error).empty());
+        QVERIFY2(error.find("no generated presets") != std::string::npos, error.c_str());
+        qunsetenv("LOOKBENCH_DATA_DIR");
     }
 };
 
