@@ -415,8 +415,11 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
         glDisable(GL_BLEND);
     }
     glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
     d.targets.resolve();
+    // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
+    // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
     glBindVertexArray(0);
     glUseProgram(0);
 

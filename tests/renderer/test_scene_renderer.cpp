@@ -7,6 +7,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace lookbench;
 using namespace lookbench::test;
@@ -209,6 +210,31 @@ private slots:
         // white dielectric shows the diffuse irradiance of the +Z face (blue).
         QVERIFY2(clear.b < 0.3f && clear.r > 0.8f && clear.g > 0.8f, str(clear));
         QVERIFY2(opaque.b > opaque.r, str(opaque));
+    }
+
+    void frameEndsWithTheDisplayPass()
+    {
+        // Solid background 0.25, linear tonemapper, sRGB encoding: the target holds the sRGB code
+        // value of 0.25 (0.5371), read back from an RGBA32F target (no 8-bit rounding in the way).
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        SceneDescription scene = bareScene();
+        scene.objects.showSphere = false;
+        scene.environment.background = BackgroundMode::SolidColor;
+        scene.environment.backgroundColor = glm::vec3(0.25f);
+        scene.display.tonemapper = Tonemapper::Linear;
+        scene.display.encoding = DisplayEncoding::Srgb;
+        gl::Framebuffer fbo = gl::createFramebuffer();
+        gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(colour.id(), 1, GL_RGBA32F, 16, 16);
+        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+        renderer.render(scene, RenderTarget{fbo.id(), 16, 16});
+        std::vector<float> px(16 * 16 * 4);
+        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+        const float expected = 1.055f * std::pow(0.25f, 1.0f / 2.4f) - 0.055f;
+        QVERIFY2(std::abs(px[0] - expected) < 1e-3f && std::abs(px[8 * 16 * 4 + 8 * 4 + 1] - expected) < 1e-3f,
+                 qPrintable(QString::number(px[0])));
+        QVERIFY(renderer.takeTextureErrors().empty());
     }
 
     void msaaSmoothsTheSilhouette()
