@@ -8,7 +8,7 @@ file(GLOB_RECURSE LOOKBENCH_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOU
 
 add_library(lookbench_cli STATIC ${LOOKBENCH_CLI_SOURCES})
 target_include_directories(lookbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lookbench_cli PUBLIC lookbench_renderer Qt6::Core)
+target_link_libraries(lookbench_cli PUBLIC lookbench_renderer Qt6::Core Qt6::Gui)
 
 add_library(lookbench_editor STATIC ${LOOKBENCH_EDITOR_SOURCES})
 target_include_directories(lookbench_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

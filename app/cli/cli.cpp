@@ -3,6 +3,9 @@
 #include "cli/commands.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
+
+#include <memory>
 
 #include <cstdio>
 #include <cstring>
@@ -13,6 +16,7 @@ namespace {
 
 constexpr Command kCommands[] = {
     {"bake", "bake an HDRI's IBL maps (irradiance, prefiltered specular, BRDF LUT) to EXR files", runBake},
+    {"report", "sweep sample counts and methods: error against run time as CSV and a PNG plot", runReport, true},
     {"gl-info", "print the headless OpenGL context Lookbench gets on this machine", runGlInfo},
     {"render", "render the preview scene (sphere, plane or glTF) headless to a PNG or EXR", runRender},
     {"tonemap", "run the display pass (exposure, tonemapper, sRGB/gamma/OCIO) on an image", runTonemap},
@@ -60,11 +64,17 @@ int run(int argc, char** argv)
         std::printf("lookbench %s\n", LOOKBENCH_VERSION);
         return 0;
     }
-    // A core application only: no platform plugin, so no display server is touched.
-    QCoreApplication app(argc, argv);
+    const Command* command = find(first);
+    // A core application only unless the command paints text: no display server is ever touched.
+    std::unique_ptr<QCoreApplication> app;
+    if (command->paintsText) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName("lookbench");
     QCoreApplication::setApplicationVersion(LOOKBENCH_VERSION);
-    const Command* command = find(first);
     QStringList args = QCoreApplication::arguments().mid(2);
     return command->run(args);
 }

@@ -15,6 +15,9 @@ struct Command {
     const char* name;
     const char* summary;
     int (*run)(const QStringList& args);
+    // Draws text into images (plots): needs a QGuiApplication, made on Qt's offscreen platform so no
+    // display server is touched (Lookbench's GL never goes through Qt's platform either way).
+    bool paintsText = false;
 };
 
 } // namespace lookbench::cli

@@ -32,7 +32,7 @@ int runBake(const QStringList& args)
     parser.addOption({"hdri", "Lat-long HDRI to bake (.hdr, .exr, .tif, .png, .jpg).", "FILE"});
     parser.addOption({"out", "Folder for irradiance.exr, prefilter_<m>.exr, brdf_lut.exr, report.json.", "DIR"});
     parser.addOption({"cube-size", "Environment cube face size, a power of two (default 256).", "N"});
-    parser.addOption({"prefilter-size", "Prefiltered cube face size at roughness 0 (default: cube size).", "N"});
+    parser.addOption({"prefilter-size", "Prefiltered cube face size at roughness 0 (default 128, at most the cube size).", "N"});
     parser.addOption({"samples", "GGX samples per prefilter texel (default 64).", "N"});
     parser.addOption({"irradiance", "Irradiance method: sh9 (default) or convolution.", "METHOD"});
     if (auto exit = parseOrExit(parser, "bake", args,
@@ -52,7 +52,7 @@ int runBake(const QStringList& args)
     const auto samples = intOption(parser, "samples", settings.prefilterSamples, 1, 65536, "bake");
     if (!prefilterSize || !samples)
         return 1;
-    settings.prefilterSize = parser.isSet("prefilter-size") ? *prefilterSize : settings.cubeSize;
+    settings.prefilterSize = *prefilterSize;
     settings.prefilterSamples = *samples;
     settings.irradianceSourceSize = std::min(settings.irradianceSourceSize, settings.cubeSize);
     if (parser.isSet("irradiance")) {

@@ -76,14 +76,15 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
     glTextureParameteri(source.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(source.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(source.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    if (sourceLevels > 1)
-        glGenerateTextureMipmap(source.id());
 
     const int cubeLevels = log2Int(s.cubeSize) + 1;
     maps.environment = createCube(s.cubeSize, cubeLevels);
     maps.environmentSize = s.cubeSize;
     // A cube texel spans about (pi / 2) / size radians; a source pixel 2 pi / width at the equator.
     const float sourceLod = std::max(0.0f, std::log2(float(image.width) / (4.0f * float(s.cubeSize))));
+    // Source mips only matter when the HDRI has several pixels per cube texel.
+    if (sourceLod > 0.0f && sourceLevels > 1)
+        glGenerateTextureMipmap(source.id());
     const GLuint program = m_shaders.compute("ibl/equirect_to_cube.comp.glsl");
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "u_size"), s.cubeSize);
@@ -91,8 +92,18 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
     glBindTextureUnit(0, source.id());
     glBindImageTexture(0, maps.environment.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(s.cubeSize), groupsFor(s.cubeSize), 6);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-    glGenerateTextureMipmap(maps.environment.id());
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    const GLuint downsample = m_shaders.compute("ibl/downsample_cube.comp.glsl");
+    glUseProgram(downsample);
+    for (int level = 1; level < cubeLevels; ++level) {
+        const int size = std::max(1, s.cubeSize >> level);
+        glUniform1i(glGetUniformLocation(downsample, "u_targetSize"), size);
+        glBindImageTexture(0, maps.environment.id(), level - 1, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, maps.environment.id(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glDispatchCompute(groupsFor(size), groupsFor(size), 6);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }
 
 void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
@@ -206,7 +217,7 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
     // Filtered lookups across face edges; core GL leaves it off by default.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     // Compile (or fetch from the cache) every program first, so pass timings hold only GPU work.
-    for (const char* path : {"ibl/equirect_to_cube.comp.glsl", "ibl/sh_project.comp.glsl", "ibl/sh_reduce.comp.glsl",
+    for (const char* path : {"ibl/equirect_to_cube.comp.glsl", "ibl/downsample_cube.comp.glsl", "ibl/sh_project.comp.glsl", "ibl/sh_reduce.comp.glsl",
                              "ibl/irradiance_from_sh.comp.glsl", "ibl/prefilter.comp.glsl"})
         m_shaders.compute(path);
     if (s.irradianceMethod == IrradianceMethod::CosineConvolution)

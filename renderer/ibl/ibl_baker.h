@@ -20,7 +20,10 @@ enum class IrradianceMethod {
 
 struct BakeSettings {
     int cubeSize = 256;          // environment cube face edge (mip 0), a power of two in [8, 2048]
-    int prefilterSize = 256;     // prefiltered cube face edge at roughness 0, power of two <= cubeSize
+    // Prefiltered cube face edge at roughness 0, a power of two <= cubeSize. 128 (as the classic
+    // tutorial pipeline) keeps the bake of a new HDRI within budget on llvmpipe (256 costs 4x in
+    // the dominant mip 1); `lookbench bake --prefilter-size 256` for sharper mirrors.
+    int prefilterSize = 128;
     int prefilterLevels = 0;     // 0: down to 4x4 faces, i.e. log2(prefilterSize) - 1
     int prefilterSamples = 64;   // GGX samples per texel (filtered importance sampling)
     // Filtered importance sampling reads environment mip 0.5 log2(omega_s / omega_p) + lodBias
