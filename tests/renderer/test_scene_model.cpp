@@ -121,6 +121,52 @@ private slots:
         QVERIFY2(near(c, glm::vec3(0.0f, 0.5f, 0.0f)), str(c)); // opaque: the edited material has no alpha
     }
 
+    void derivativeTangentFrameMatchesVertexTangents()
+    {
+        // A normal map tilted toward +u on a lit quad: the frame built from screen-space derivatives
+        // (primitive without tangents) must shade like the vertex tangents of the same flat quad.
+        const auto litQuad = [](bool withTangents) {
+            auto m = quadModel(AlphaMode::Opaque, 1.0f, false);
+            ModelMaterial& mat = m->materials[0];
+            mat.material.emissiveColor = glm::vec3(0.0f);
+            mat.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+            mat.material.roughness = 0.8f;
+            auto image = std::make_shared<ModelImage>();
+            image->width = image->height = 4;
+            image->pixels.assign(4 * 4 * 4, 0);
+            for (size_t i = 0; i < 16; ++i) {
+                image->pixels[i * 4 + 0] = 204; // x = +0.6: toward +u (+X on this quad)
+                image->pixels[i * 4 + 1] = 128;
+                image->pixels[i * 4 + 2] = 230;
+                image->pixels[i * 4 + 3] = 255;
+            }
+            ModelTexture tex;
+            tex.image = image;
+            m->textures.push_back(tex);
+            mat.normal.texture = 0;
+            m->primitives[0].mesh.hasTangents = withTangents;
+            return m;
+        };
+        SceneDescription scene = modelScene();
+        scene.light.enabled = true;
+        scene.light.position = glm::vec3(3.0f, 0.0f, 1.0f);
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setModel(litQuad(true));
+        const HdrFrame vertex = renderHdr(renderer, scene, kSize, kSize);
+        renderer.setModel(litQuad(false));
+        const HdrFrame derived = renderHdr(renderer, scene, kSize, kSize);
+        renderer.setModel(nullptr);
+        scene.light.position = glm::vec3(-3.0f, 0.0f, 1.0f);
+        renderer.setModel(litQuad(false));
+        const HdrFrame otherSide = renderHdr(renderer, scene, kSize, kSize);
+        QVERIFY(shaders.anyProgramDefines("HAS_NORMAL_MAP") && shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
+        const glm::vec3 a = vertex.centre(), b = derived.centre(), c = otherSide.centre();
+        // Derivatives of a flat quad are exact up to fp32 rounding: 1e-3 relative is generous.
+        QVERIFY2(near(a, b) || glm::length(a - b) < 1e-3f * glm::length(a), str(a) + " vs " + str(b));
+        QVERIFY2(luminance(b) > 1.5f * luminance(c), str(b) + " vs " + str(c)); // tilt is toward +X
+    }
+
     void hidingTheModelShowsTheBackground()
     {
         SceneDescription scene = modelScene();
