@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -35,8 +36,35 @@ std::string checkArrayOfObjects(const json& parent, const char* key, const std::
 
 } // namespace
 
+size_t jsonNestingDepth(const char* text, size_t size)
+{
+    size_t depth = 0, deepest = 0;
+    bool inString = false;
+    for (size_t i = 0; i < size; ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\')
+                ++i; // skip the escaped character
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
 std::string checkGltfJsonShape(const char* text, size_t size)
 {
+    // tinygltf converts JSON values (extras, extensions) recursively: a file nested thousands of
+    // levels deep would overflow the stack. Real files stay far below this.
+    if (const size_t depth = jsonNestingDepth(text, size); depth > kMaxGltfJsonDepth)
+        return "the JSON nests " + std::to_string(depth) + " levels deep, more than the limit of " +
+               std::to_string(kMaxGltfJsonDepth);
     const json doc = json::parse(text, text + size, nullptr, /*allow_exceptions=*/false);
     if (doc.is_discarded() || !doc.is_object())
         return {};

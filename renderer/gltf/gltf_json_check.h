@@ -7,10 +7,16 @@
 
 namespace lookbench {
 
+// Deepest nesting of arrays and objects accepted (see checkGltfJsonShape).
+constexpr size_t kMaxGltfJsonDepth = 128;
+
+// Deepest nesting of [ and { outside strings, by a linear scan (no parse, no recursion).
+size_t jsonNestingDepth(const char* text, size_t size);
+
 // `json` is the text of a .gltf, or the JSON chunk of a .glb. Returns "" when the document's
 // top-level members have the types glTF requires, else e.g. "'meshes' must be an array (it is an
-// object)" or "meshes[2].primitives must be an array (it is a string)". Syntax errors return ""
-// (tinygltf reports those with line and column).
+// object)" or "meshes[2].primitives must be an array (it is a string)", or the nesting depth when it
+// exceeds kMaxGltfJsonDepth. Syntax errors return "" (tinygltf reports those with line and column).
 std::string checkGltfJsonShape(const char* json, size_t size);
 
 // The JSON chunk of a binary glTF, or an empty view when the header is not readable (tinygltf then

@@ -242,6 +242,19 @@ private slots:
         QCOMPARE(m->boundsMax, glm::vec3(1, 1, 0));
     }
 
+    void absurdJsonNestingIsRefused()
+    {
+        test::TempDir dir;
+        Builder b = quadModel();
+        std::string path = b.write(dir.path(), "nest");
+        const std::vector<std::uint8_t> bytes = readFile(path);
+        std::string text(bytes.begin(), bytes.end());
+        text.insert(text.size() - 1, ",\"extras\":" + std::string(100000, '[') + std::string(100000, ']'));
+        writeFile(path, text.data(), text.size());
+        QCOMPARE(loadError(path), path + ": not a valid glTF file: the JSON nests 100001 levels deep, more than the "
+                                         "limit of 128");
+    }
+
     void recursiveNodeGraphIsCut()
     {
         test::TempDir dir;
