@@ -7,6 +7,7 @@
 #   <prefix>/share/icons/hicolor/scalable/apps/lookbench.svg
 #   <prefix>/share/metainfo/io.github.lookbench.Lookbench.metainfo.xml
 #   <prefix>/share/man/man1/lookbench.1.gz
+#   <prefix>/share/doc/lookbench/changelog.gz             (points at the metainfo release notes)
 #
 # Shaders are embedded in the binary, so they are not installed.
 # `cpack -G DEB` in the build folder (or packaging/dev.sh package) writes lookbench_<version>_<arch>.deb.
@@ -30,10 +31,12 @@ install(FILES ${LOOKBENCH_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATAD
 # The newest <release> in the metainfo file must be this version, so a version bump cannot ship with
 # stale release notes.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${LOOKBENCH_APP_ID}.metainfo.xml LOOKBENCH_METAINFO)
-string(REGEX MATCH "<release version=\"([^\"]+)\"" _release "${LOOKBENCH_METAINFO}")
+string(REGEX MATCH "<release version=\"([^\"]+)\" date=\"([0-9-]+)\"" _release "${LOOKBENCH_METAINFO}")
+set(LOOKBENCH_RELEASE_DATE "${CMAKE_MATCH_2}")
 if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
   message(FATAL_ERROR "packaging/${LOOKBENCH_APP_ID}.metainfo.xml: the first <release> is "
-                      "'${CMAKE_MATCH_1}' but the project version is ${PROJECT_VERSION}; add a <release> entry")
+                      "'${CMAKE_MATCH_1}' but the project version is ${PROJECT_VERSION}; add a <release> entry "
+                      "(version=\"X.Y.Z\" date=\"YYYY-MM-DD\")")
 endif()
 
 # Man page with the version filled in, gzipped as Debian policy asks. Made at configure time
@@ -49,10 +52,25 @@ if(NOT _gzip_result EQUAL 0)
 endif()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lookbench.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
-# CPack: one Debian package. Run-time library dependencies come from dpkg-shlibdeps on the installed
-# binary; the Depends line below adds what is loaded with dlopen and so is invisible to it.
 set(LOOKBENCH_PACKAGE_MAINTAINER "Lookbench developers <lookbench@users.noreply.github.com>"
     CACHE STRING "Maintainer field of the Debian package")
+# Debian wants a changelog in every package; the release notes live in the metainfo file, so this one
+# points there, dated by the release (not the build) to keep the package reproducible.
+execute_process(COMMAND date -u -R -d "${LOOKBENCH_RELEASE_DATE}" OUTPUT_VARIABLE _release_rfc2822
+                OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _date_result)
+if(NOT _date_result EQUAL 0)
+  message(FATAL_ERROR "packaging/${LOOKBENCH_APP_ID}.metainfo.xml: release date '${LOOKBENCH_RELEASE_DATE}' is not YYYY-MM-DD")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/changelog
+     "lookbench (${PROJECT_VERSION}) unstable; urgency=medium\n\n"
+     "  * Release ${PROJECT_VERSION}: see /usr/share/metainfo/${LOOKBENCH_APP_ID}.metainfo.xml.\n\n"
+     " -- ${LOOKBENCH_PACKAGE_MAINTAINER}  ${_release_rfc2822}\n")
+execute_process(COMMAND ${GZIP_EXECUTABLE} -9 -n -c ${CMAKE_CURRENT_BINARY_DIR}/changelog
+                OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# CPack: one Debian package. Run-time library dependencies come from dpkg-shlibdeps on the installed
+# binary; the Depends line below adds what is loaded with dlopen and so is invisible to it.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME lookbench)
 set(CPACK_PACKAGE_VENDOR "Lookbench")

@@ -169,7 +169,8 @@ private slots:
                                  "share/applications/io.github.lookbench.Lookbench.desktop",
                                  "share/icons/hicolor/scalable/apps/lookbench.svg",
                                  "share/metainfo/io.github.lookbench.Lookbench.metainfo.xml",
-                                 "share/man/man1/lookbench.1.gz", "share/lookbench/ocio/config.ocio",
+                                 "share/man/man1/lookbench.1.gz", "share/doc/lookbench/changelog.gz",
+                                 "share/lookbench/ocio/config.ocio",
                                  "share/lookbench/presets/gold/gold.json", "share/lookbench/presets/gold/albedo.png"})
             QVERIFY2(QFileInfo::exists(m_prefix + "/" + file), file);
         QVERIFY(QFileInfo(m_prefix + "/bin/lookbench").isExecutable());
