@@ -63,7 +63,7 @@ if(NOT _date_result EQUAL 0)
 endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/changelog
      "lookbench (${PROJECT_VERSION}) unstable; urgency=medium\n\n"
-     "  * Release ${PROJECT_VERSION}: see /usr/share/metainfo/${LOOKBENCH_APP_ID}.metainfo.xml.\n\n"
+     "  * Release ${PROJECT_VERSION}; the notes are in its AppStream metainfo file.\n\n"
      " -- ${LOOKBENCH_PACKAGE_MAINTAINER}  ${_release_rfc2822}\n")
 execute_process(COMMAND ${GZIP_EXECUTABLE} -9 -n -c ${CMAKE_CURRENT_BINARY_DIR}/changelog
                 OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
