@@ -22,34 +22,43 @@ float linearToSrgb(float l)
     return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
 }
 
-void sanitiseImage(HdrImage& image, HdrLoadReport* report)
+namespace {
+// Zeroes a NaN, Inf or negative channel value, counting it. Shared by loading and sanitiseImage.
+template <typename T>
+void sanitiseValue(T& v, HdrLoadReport& report)
 {
-    long long nan = 0, inf = 0, negative = 0;
-    float maxValue = 0.0f;
+    if (std::isnan(v)) {
+        ++report.nanCount;
+        v = 0;
+    } else if (std::isinf(v)) {
+        ++report.infCount;
+        v = 0;
+    } else if (v < 0) {
+        ++report.negativeCount;
+        v = 0;
+    }
+}
+
+std::string sanitiseNote(const HdrLoadReport& r)
+{
+    return "set " + std::to_string(r.nanCount) + " NaN, " + std::to_string(r.infCount) + " Inf and " +
+           std::to_string(r.negativeCount) + " negative channel values to 0";
+}
+} // namespace
+
+void sanitiseImage(HdrImage& image, HdrLoadReport* reportOut)
+{
+    HdrLoadReport local;
+    HdrLoadReport& report = reportOut ? *reportOut : local;
+    const long long before = report.nanCount + report.infCount + report.negativeCount;
+    report.maxValue = 0.0f;
     for (auto& p : image.pixels)
         for (int c = 0; c < 3; ++c) {
-            float& v = p[c];
-            if (std::isnan(v)) {
-                ++nan;
-                v = 0.0f;
-            } else if (std::isinf(v)) {
-                ++inf;
-                v = 0.0f;
-            } else if (v < 0.0f) {
-                ++negative;
-                v = 0.0f;
-            }
-            maxValue = std::max(maxValue, v);
+            sanitiseValue(p[c], report);
+            report.maxValue = std::max(report.maxValue, p[c]);
         }
-    if (report) {
-        report->nanCount += nan;
-        report->infCount += inf;
-        report->negativeCount += negative;
-        report->maxValue = maxValue;
-        if (nan + inf + negative > 0)
-            report->notes.push_back("set " + std::to_string(nan) + " NaN, " + std::to_string(inf) + " Inf and " +
-                                    std::to_string(negative) + " negative channel values to 0");
-    }
+    if (report.nanCount + report.infCount + report.negativeCount > before)
+        report.notes.push_back(sanitiseNote(report));
 }
 
 std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportOut, std::string* error)
@@ -117,18 +126,8 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
                         for (int c = 0; c < 3; ++c)
                             v[c] = srgbToLinear(float(v[c]));
                     // Non-finite values are zeroed before averaging so one NaN does not spread over a block.
-                    for (int c = 0; c < 3; ++c) {
-                        if (std::isnan(v[c])) {
-                            ++report.nanCount;
-                            v[c] = 0.0;
-                        } else if (std::isinf(v[c])) {
-                            ++report.infCount;
-                            v[c] = 0.0;
-                        } else if (v[c] < 0.0) {
-                            ++report.negativeCount;
-                            v[c] = 0.0;
-                        }
-                    }
+                    for (int c = 0; c < 3; ++c)
+                        sanitiseValue(v[c], report);
                     sum += v;
                 }
             image.at(x, y) = glm::vec3(sum / double(factor * factor));
@@ -139,8 +138,7 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     for (const auto& p : image.pixels)
         report.maxValue = std::max({report.maxValue, p.r, p.g, p.b});
     if (report.nanCount + report.infCount + report.negativeCount > 0)
-        report.notes.push_back("set " + std::to_string(report.nanCount) + " NaN, " + std::to_string(report.infCount) +
-                               " Inf and " + std::to_string(report.negativeCount) + " negative channel values to 0");
+        report.notes.push_back(sanitiseNote(report));
     if (spec.nchannels < 3)
         report.notes.push_back(std::to_string(spec.nchannels) + "-channel image used as grey");
     if (report.decodedFromSrgb)
