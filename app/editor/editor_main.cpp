@@ -8,7 +8,7 @@
 
 namespace lookbench::editor {
 
-int run(int argc, char** argv)
+void configureSurfaceFormat()
 {
     // Must precede QApplication so every context (and QOpenGLWidget's) is 4.5 core.
     QSurfaceFormat format;
@@ -19,7 +19,11 @@ int run(int argc, char** argv)
     QSurfaceFormat::setDefaultFormat(format);
     // Per-monitor scale factors: the viewport renders at device pixels (width * devicePixelRatio).
     QApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
+}
 
+int run(int argc, char** argv)
+{
+    configureSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setApplicationName("Lookbench");
     QApplication::setOrganizationName("Lookbench");

@@ -2,6 +2,7 @@
 // and on a texture slot, and the viewport's mouse and keyboard navigation, checked on the document
 // and on the pixels the viewport renders.
 #include "editor/document/scene_document.h"
+#include "editor/editor_main.h"
 #include "editor/main_window.h"
 #include "editor/panels/material_panel.h"
 #include "editor/panels/texture_slot_widget.h"
@@ -178,5 +179,7 @@ private slots:
     }
 };
 
+// The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.
+Q_CONSTRUCTOR_FUNCTION(configureSurfaceFormat)
 QTEST_MAIN(EditorInteractionTest)
 #include "test_editor_interaction.moc"

@@ -2,6 +2,7 @@
 // panels, and the viewport's frames are read back (display pixels through grabFramebuffer, scene-
 // linear pixels through the renderer) and checked against what the edit implies.
 #include "editor/document/scene_document.h"
+#include "editor/editor_main.h"
 #include "editor/main_window.h"
 #include "editor/panels/environment_panel.h"
 #include "editor/panels/ibl_maps_panel.h"
@@ -359,7 +360,7 @@ private slots:
         const QImage image(png);
         QCOMPARE(image.size(), QSize(200, 150));
         const QColor centre = image.pixelColor(100, 75);
-        QVERIFY(centre.red() + centre.green() + centre.blue() > 30);
+        QVERIFY2(centre.red() + centre.green() + centre.blue() > 30, qPrintable(centre.name()));
         const QString exr = m_dir.filePath("shot.exr");
         QVERIFY2(m_window->exportImage(exr, 200, 150, &error), qPrintable(error));
         HdrLoadReport report;
@@ -373,6 +374,21 @@ private slots:
         const std::vector<float> direct = view()->renderHdrImage(200, 150);
         const size_t i = (75 * 200 + 100) * 3;
         QVERIFY(std::abs(hdr->at(100, 75).g - direct[i + 1]) < 1e-3f * std::max(1.0f, direct[i + 1]));
+        // At the viewport's own size the export is the frame on screen, the right way up.
+        const QImage shown = view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+        const QString same = m_dir.filePath("same.png");
+        QVERIFY(m_window->exportImage(same, shown.width(), shown.height(), &error));
+        const QImage exported = QImage(same).convertToFormat(QImage::Format_RGB888);
+        QCOMPARE(exported.size(), shown.size());
+        double diff = 0.0;
+        for (int y = 0; y < shown.height(); y += 4)
+            for (int x = 0; x < shown.width(); x += 4) {
+                const QRgb a = shown.pixel(x, y), b = exported.pixel(x, y);
+                diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+            }
+        diff /= 3.0 * (shown.height() / 4) * (shown.width() / 4);
+        qInfo("export vs screen: mean |difference| %.3f of 255", diff);
+        QVERIFY2(diff < 1.0, qPrintable(QString::number(diff))); // identical renders; MSAA resolve may differ by a level
         QVERIFY(!m_window->exportImage(m_dir.filePath("shot.bmp"), 10, 10, &error));
         QVERIFY(error.contains("shot.bmp"));
     }
@@ -428,5 +444,7 @@ private slots:
     }
 };
 
+// The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.
+Q_CONSTRUCTOR_FUNCTION(configureSurfaceFormat)
 QTEST_MAIN(EditorViewportTest)
 #include "test_editor_viewport.moc"

@@ -17,6 +17,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <limits>
 
 namespace lookbench::editor {
 namespace {
@@ -163,7 +164,11 @@ QImage ViewportWidget::renderDisplayImage(int width, int height)
         // Qt's own FBO wrapper: the app never issues GL calls itself.
         QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
         m_renderer->render(m_document->scene(), RenderTarget{fbo.handle(), width, height});
-        image = fbo.toImage(false).convertToFormat(QImage::Format_RGB888);
+        // The renderer binds framebuffers behind Qt's back, so Qt's idea of the bound one is stale:
+        // bind ours through Qt before reading it back.
+        fbo.bind();
+        image = fbo.toImage().convertToFormat(QImage::Format_RGB888);
+        fbo.release();
     }
     doneCurrent();
     update(); // the renderer's targets were resized for the export; the viewport redraws at its size
