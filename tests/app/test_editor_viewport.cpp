@@ -148,6 +148,8 @@ private slots:
         const auto [roughPeak, roughArea] = highlight(0.7);
         const auto [sharpPeak, sharpArea] = highlight(0.08);
         QCOMPARE(doc()->scene().material.roughness, 0.08f);
+        qInfo("highlight peak luminance %.3f (r 0.08) vs %.3f (r 0.7); area %d vs %d px", sharpPeak, roughPeak,
+              sharpArea, roughArea);
         QVERIFY2(sharpPeak > 1.5f * roughPeak, qPrintable(QString("%1 vs %2").arg(sharpPeak).arg(roughPeak)));
         QVERIFY2(sharpArea < roughArea, qPrintable(QString("%1 vs %2").arg(sharpArea).arg(roughArea)));
     }
@@ -211,6 +213,7 @@ private slots:
         const Frame after = render();
         // The sphere's centre region: a mirror shows a different part of the studio.
         const float d = meanDiff(before, after, kW / 2 - 20, kH / 2 - 20, kW / 2 + 20, kH / 2 + 20);
+        qInfo("mean |difference| on the mirror sphere after a 90 degree turn: %.4f", d);
         QVERIFY2(d > 0.01f, qPrintable(QString::number(d)));
         // A full turn is where it started (the same texels, so within RGBA16F rounding).
         m_window->environmentPanel()->rotation()->spinBox()->setValue(0.0);
