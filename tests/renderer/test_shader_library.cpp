@@ -1,0 +1,110 @@
+// The shader library: #include with #line, errors that name the real file and line, permutations
+// cached by key (equal define sets share a program, different ones do not).
+#include "support/test_support.h"
+
+#include "gl/shader_library.h"
+
+#include <QTest>
+
+#include <map>
+
+using namespace lookbench;
+
+namespace {
+ShaderLibrary::SourceLoader loaderFor(std::map<std::string, std::string> files)
+{
+    return [files](const std::string& path) -> std::optional<std::string> {
+        auto it = files.find(path);
+        if (it == files.end())
+            return std::nullopt;
+        return it->second;
+    };
+}
+
+const std::map<std::string, std::string> kFiles = {
+    {"common/math.glsl", "float twice(float x) { return 2.0 * x; }\n"},
+    {"common/broken.glsl", "float ok() { return 1.0; }\nfloat broken() { return undefinedThing; }\n"},
+    {"pass/good.comp.glsl",
+     "#include \"../common/math.glsl\"\nlayout(local_size_x = 1) in;\nlayout(std430, binding = 0) buffer B { float v[]; };\n"
+     "void main() {\n#ifdef USE_TWICE\n  v[0] = twice(v[0]);\n#else\n  v[0] = v[0];\n#endif\n}\n"},
+    {"pass/bad_include.comp.glsl", "layout(local_size_x = 1) in;\n\n#include \"../common/broken.glsl\"\nvoid main() {}\n"},
+    {"pass/missing.comp.glsl", "layout(local_size_x = 1) in;\n#include \"nope.glsl\"\nvoid main() {}\n"},
+    {"pass/recursive.comp.glsl", "#include \"recursive.comp.glsl\"\n"},
+};
+} // namespace
+
+class ShaderLibraryTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<HeadlessContext> m_context;
+
+private slots:
+    void initTestCase() { m_context = test::requireContext(); }
+    void cleanupTestCase() { m_context.reset(); }
+
+    void includesEmitLineDirectives()
+    {
+        ShaderLibrary library(loaderFor(kFiles));
+        const auto pre = library.preprocess("pass/good.comp.glsl", {{"USE_TWICE", "1"}});
+        QVERIFY(pre.text.rfind("#version 450 core\n#define USE_TWICE 1\n#line 1 0\n", 0) == 0);
+        QCOMPARE(pre.fileNames, (std::vector<std::string>{"pass/good.comp.glsl", "common/math.glsl"}));
+        // After the included file, numbering resumes at the including file's next line.
+        QVERIFY(pre.text.find("#line 1 1\nfloat twice") != std::string::npos);
+        QVERIFY(pre.text.find("#line 2 0\nlayout(local_size_x") != std::string::npos);
+    }
+
+    void compileErrorsNameFileAndLine()
+    {
+        ShaderLibrary library(loaderFor(kFiles));
+        try {
+            library.compute("pass/bad_include.comp.glsl");
+            QFAIL("a shader using an undefined identifier compiled");
+        } catch (const ShaderError& e) {
+            const QString message = e.what();
+            // Line 2 of common/broken.glsl holds the error; Mesa and NVIDIA formats are both rewritten.
+            QVERIFY2(message.contains("common/broken.glsl:2"), qPrintable(message));
+        }
+    }
+
+    void missingAndRecursiveIncludesAreErrors()
+    {
+        ShaderLibrary library(loaderFor(kFiles));
+        try {
+            library.compute("pass/missing.comp.glsl");
+            QFAIL("missing include accepted");
+        } catch (const ShaderError& e) {
+            QCOMPARE(QString(e.what()), QString("pass/missing.comp.glsl:2: #include file not found: nope.glsl"));
+        }
+        try {
+            library.compute("pass/recursive.comp.glsl");
+            QFAIL("recursive include accepted");
+        } catch (const ShaderError& e) {
+            QVERIFY2(QString(e.what()).contains("recursive #include"), e.what());
+        }
+        QVERIFY_THROWS_EXCEPTION(ShaderError, library.compute("pass/no_such_file.comp.glsl"));
+    }
+
+    void permutationsAreCachedByKey()
+    {
+        ShaderLibrary library(loaderFor(kFiles));
+        const GLuint plain = library.compute("pass/good.comp.glsl");
+        QCOMPARE(library.compiledProgramCount(), size_t(1));
+        QCOMPARE(library.compute("pass/good.comp.glsl"), plain);
+        const GLuint twice = library.compute("pass/good.comp.glsl", {{"USE_TWICE", "1"}});
+        QVERIFY(twice != plain);
+        QCOMPARE(library.compute("pass/good.comp.glsl", {{"USE_TWICE", "1"}}), twice);
+        QCOMPARE(library.compiledProgramCount(), size_t(2));
+        QVERIFY(library.anyProgramDefines("USE_TWICE"));
+        QVERIFY(!library.anyProgramDefines("HAS_HEIGHT_MAP"));
+    }
+
+    // The embedded table holds every shaders/*.glsl file under its path relative to shaders/.
+    void embeddedShadersAreFound()
+    {
+        QVERIFY(embeddedShader("ibl/prefilter.comp.glsl").has_value());
+        QVERIFY(embeddedShader("common/brdf.glsl")->find("D_GGX") != std::string::npos);
+        QVERIFY(!embeddedShader("ibl/none.glsl").has_value());
+    }
+};
+
+QTEST_GUILESS_MAIN(ShaderLibraryTest)
+#include "test_shader_library.moc"
