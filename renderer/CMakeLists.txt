@@ -14,7 +14,7 @@ file(GLOB_RECURSE LOOKBENCH_RENDERER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/display/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/material/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/preview/*.cpp)
 add_library(lookbench_renderer STATIC ${LOOKBENCH_RENDERER_SOURCES})
 target_link_libraries(lookbench_renderer PUBLIC lookbench_math PkgConfig::EPOXY PkgConfig::EGL
                       PkgConfig::OIIO PkgConfig::OCIO nlohmann_json::nlohmann_json
