@@ -119,6 +119,10 @@ struct SceneRenderer::Impl {
     GpuMesh skybox{makeSkyboxCube()};
     GpuMesh gizmo{makeUvSphere(1.0f, 16, 8)};
     gl::Texture blackCube = makeConstantCube(glm::vec4(0.0f));
+    // The parallax march samples the height map up to 2 x 128 times per pixel: trilinear only, as
+    // anisotropic filtering there multiplies the cost (llvmpipe filters it in software) for no gain
+    // in a depth value.
+    gl::Sampler heightSampler = gl::createSampler();
     gl::Buffer frameUbo = gl::createBuffer();
     SlotBuffer objects, materials;
     std::unordered_map<std::uint32_t, GLuint> pbrPrograms; // ShaderKey bits -> program
@@ -126,6 +130,7 @@ struct SceneRenderer::Impl {
     GLuint gizmoProgram = 0;
     std::array<gl::Query, kTimerQueries> timers;
     std::array<bool, kTimerQueries> timerPending{};
+    std::array<bool, kTimerQueries> timerCompiled{};
     long long frameIndex = 0;
     std::vector<DrawItem> opaque, blended;
     MaterialTextures editedTextures;
@@ -197,7 +202,17 @@ FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, 
                               blur * maxLod, float(int(scene.environment.background)));
     f.backgroundColor = glm::vec4(scene.environment.backgroundColor, 1.0f);
     f.lightPosition = glm::vec4(scene.light.position, 1.0f);
-    f.lightRadiance = glm::vec4(scene.light.color * scene.light.intensity, 0.0f);
+    // A disabled first light still leaves the punctual loop on when extra lights are enabled.
+    f.lightRadiance = scene.light.enabled ? glm::vec4(scene.light.color * scene.light.intensity, 0.0f) : glm::vec4(0.0f);
+    int extra = 0;
+    for (const PointLight& l : scene.extraLights) {
+        if (!l.enabled || extra == kMaxExtraPointLights)
+            continue;
+        f.extraLightPosition[extra] = glm::vec4(l.position, 1.0f);
+        f.extraLightRadiance[extra] = glm::vec4(l.color * l.intensity, 0.0f);
+        ++extra;
+    }
+    f.extraLightCount = glm::vec4(float(extra), 0.0f, 0.0f, 0.0f);
     return f;
 }
 
@@ -210,7 +225,9 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
 
     ShaderKey sceneKey;
     sceneKey.set(ShaderFeature::UseIbl, environment && environment->valid());
-    sceneKey.set(ShaderFeature::UsePunctualLight, scene.light.enabled);
+    const bool anyExtraLight =
+        std::any_of(scene.extraLights.begin(), scene.extraLights.end(), [](const PointLight& l) { return l.enabled; });
+    sceneKey.set(ShaderFeature::UsePunctualLight, scene.light.enabled || anyExtraLight);
     sceneKey.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
 
     // The edited material: shared by the sphere, the plane and (when applied) the model.
@@ -337,6 +354,11 @@ SceneRenderer::SceneRenderer(ShaderLibrary& shaders) : m_impl(std::make_unique<I
     m_impl->objects.init(sizeof(ObjectUniforms), alignment);
     m_impl->materials.init(sizeof(MaterialUniforms), alignment);
     glNamedBufferData(m_impl->frameUbo.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
+    const GLuint hs = m_impl->heightSampler.id();
+    glSamplerParameteri(hs, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glSamplerParameteri(hs, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(hs, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glSamplerParameteri(hs, GL_TEXTURE_WRAP_T, GL_REPEAT);
     for (auto& q : m_impl->timers)
         q = gl::createQuery(GL_TIME_ELAPSED);
     m_impl->gizmoProgram = shaders.program({{GL_VERTEX_SHADER, "scene/gizmo.vert.glsl"},
@@ -387,6 +409,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     // Filtering across cube faces: without it rough reflections show the cube's edges.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     d.bindEnvironment();
+    glBindSampler(kUnitHeight, d.heightSampler.id());
 
     d.drawItems(d.opaque);
 
@@ -416,6 +439,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     }
     glDepthMask(GL_TRUE);
     d.targets.resolve();
+    glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
     glDisable(GL_DEPTH_TEST);
@@ -434,6 +458,9 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
 
     glEndQuery(GL_TIME_ELAPSED);
     d.timerPending[size_t(slot)] = true;
+    // A frame that compiled programs measures the compiler, not the frame (and llvmpipe returns
+    // nonsense, ~1e12 ns, for the first frame of a context): its result is read but not reported.
+    d.timerCompiled[size_t(slot)] = d.shaders.compiledProgramCount() != programsBefore;
     // Read the oldest query that has finished; never wait for the GPU.
     const int oldest = int((d.frameIndex + 1) % kTimerQueries);
     if (d.timerPending[size_t(oldest)]) {
@@ -442,7 +469,8 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
         if (available) {
             GLuint64 ns = 0;
             glGetQueryObjectui64v(d.timers[size_t(oldest)].id(), GL_QUERY_RESULT, &ns);
-            m_stats.gpuMs = double(ns) * 1e-6;
+            if (!d.timerCompiled[size_t(oldest)])
+                m_stats.gpuMs = double(ns) * 1e-6;
             d.timerPending[size_t(oldest)] = false;
         }
     }
