@@ -34,6 +34,9 @@ struct FrameUniforms {
     glm::vec4 backgroundColor{0.0f};
     glm::vec4 lightPosition{0.0f};
     glm::vec4 lightRadiance{0.0f};
+    glm::vec4 extraLightPosition[3]{};  // SceneDescription::extraLights (kMaxExtraPointLights)
+    glm::vec4 extraLightRadiance[3]{};
+    glm::vec4 extraLightCount{0.0f};    // x: how many of the extra lights are enabled
 };
 
 struct ObjectUniforms {
@@ -51,7 +54,7 @@ struct MaterialUniforms {
     glm::vec4 uvTransform{1.0f, 1.0f, 0.0f, 0.0f};
 };
 
-static_assert(sizeof(FrameUniforms) == 5 * 64 + 5 * 16);
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 5 * 16 + 7 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
 static_assert(sizeof(MaterialUniforms) == 6 * 16);
 

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <string>
+#include <vector>
 
 namespace lookbench {
 
@@ -69,10 +70,16 @@ struct RenderOptions {
     bool operator==(const RenderOptions&) const = default;
 };
 
+// The scene's first point light is `light` (the one the editor edits, with a gizmo and parallax
+// shadows); `extraLights` adds up to this many more, shaded the same way but with neither (the
+// benchmark's 7 x 7 sphere grid is lit by 4 lights in all).
+constexpr int kMaxExtraPointLights = 3;
+
 struct SceneDescription {
     Material material;
     EnvironmentSettings environment;
     PointLight light;
+    std::vector<PointLight> extraLights; // at most kMaxExtraPointLights are drawn, the rest are ignored
     SceneObjects objects;
     Camera camera;
     DisplaySettings display;

@@ -90,7 +90,14 @@ void main()
     vec3 lightTs = vec3(dot(L, tbn[0]), dot(L, tbn[1]), dot(L, tbn[2]));
     shadow = parallaxShadow(uv, hitDepth, lightTs, uvDx, uvDy);
 #endif
-    color += punctualBrdfCosine(m, N, V, L, directEnergyCompensation(m.f0, lut)) * radiance * shadow;
+    vec3 compensation = directEnergyCompensation(m.f0, lut);
+    color += punctualBrdfCosine(m, N, V, L, compensation) * radiance * shadow;
+    // Extra lights cast no parallax shadows (the benchmark grid's lights; the editor has one light).
+    int extraLights = int(uExtraLightCount.x);
+    for (int i = 0; i < extraLights; ++i) {
+        radiance = extraPointLightRadiance(i, vWorldPosition, L);
+        color += punctualBrdfCosine(m, N, V, L, compensation) * radiance;
+    }
 #endif
 
     color += m.emissive;

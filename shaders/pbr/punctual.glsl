@@ -11,6 +11,14 @@ vec3 pointLightRadiance(vec3 worldPosition, out vec3 L)
     return uLightRadiance.rgb / d2;
 }
 
+vec3 extraPointLightRadiance(int i, vec3 worldPosition, out vec3 L)
+{
+    vec3 toLight = uExtraLightPosition[i].xyz - worldPosition;
+    float d2 = max(dot(toLight, toLight), 1e-8);
+    L = toLight * inversesqrt(d2);
+    return uExtraLightRadiance[i].rgb / d2;
+}
+
 // Reflected radiance for unit incoming radiance, times NdotL: (kd diffuse / pi + D G F / (4 NdotV NdotL)) NdotL.
 vec3 punctualBrdfCosine(MaterialInfo m, vec3 N, vec3 V, vec3 L, vec3 specularCompensation)
 {

@@ -11,6 +11,9 @@ layout(std140, binding = 0) uniform FrameUniforms {
     vec4 uBackgroundColor;   // rgb, linear
     vec4 uLightPosition;     // xyz, world
     vec4 uLightRadiance;     // rgb: colour * intensity (radiance at distance 1)
+    vec4 uExtraLightPosition[3]; // further point lights (SceneDescription::extraLights), xyz world
+    vec4 uExtraLightRadiance[3];
+    vec4 uExtraLightCount;   // x: how many of the extra lights are in use
 };
 
 // Per-draw data (UBO binding 1).
