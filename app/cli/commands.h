@@ -5,8 +5,10 @@
 
 namespace lookbench::cli {
 int runBake(const QStringList& args);
+int runBench(const QStringList& args);
 int runGlInfo(const QStringList& args);
 int runReport(const QStringList& args);
 int runRender(const QStringList& args);
+int runThumbnails(const QStringList& args);
 int runTonemap(const QStringList& args);
 } // namespace lookbench::cli

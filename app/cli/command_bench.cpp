@@ -1,0 +1,129 @@
+// lookbench bench: IBL bake per pass, HDRI switch, frame times of the benchmark scenes, shader
+// compile time, GPU memory, pay-only-for-what-is-used features and stiff cases, as JSON and a table.
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+
+#include "bench/bench_runner.h"
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "gl/shader_library.h"
+
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace lookbench::cli {
+namespace {
+
+const char* kCommand = "bench";
+
+void printSummary(const nlohmann::json& r)
+{
+    const auto ms = [](const nlohmann::json& s) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%9.2f (%.2f-%.2f)", s["median"].get<double>(), s["min"].get<double>(),
+                      s["max"].get<double>());
+        return std::string(buf);
+    };
+    std::printf("GL: %s\n\nIBL bake (ms, median (min-max) over %d runs):\n",
+                r["machine"]["glRenderer"].get<std::string>().c_str(), r["settings"]["frames"].get<int>());
+    for (const auto& p : r["bake"]["passes"])
+        std::printf("  %-22s %s\n", p["name"].get<std::string>().c_str(), ms(p["ms"]).c_str());
+    std::printf("  %-22s %s\n", "total (fenced)", ms(r["bake"]["totalMs"]).c_str());
+    std::printf("  %-22s %s\n", "HDRI switch -> lit", ms(r["hdriSwitch"]["totalMs"]).c_str());
+    std::printf("  %-22s %9.2f (embedded table)\n", "BRDF LUT per HDRI", r["brdfLut"]["perHdriMs"].get<double>());
+    std::printf("\nFrames (ms, median (min-max)):\n  %-15s %-10s %4s %28s %28s\n", "scene", "size", "msaa",
+                "wall (glFinish)", "GPU (timer query)");
+    for (const auto& f : r["frames"])
+        std::printf("  %-15s %-10s %4d %28s %28s\n", f["scene"].get<std::string>().c_str(),
+                    f["size"].get<std::string>().c_str(), f["msaa"].get<int>(), ms(f["wallMs"]).c_str(),
+                    ms(f["gpuMs"]).c_str());
+    std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
+    for (const auto& f : r["features"])
+        std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),
+                    ms(f["absent"]["wallMs"]).c_str(), ms(f["presentZeroStrength"]["wallMs"]).c_str(),
+                    f["ratio"].get<double>());
+    std::printf("\nStiff cases (1e5 sun bake %s ms, finite: %s):\n", ms(r["stiff"]["bakeMs"]).c_str(),
+                r["stiff"]["bakeFinite"].get<bool>() ? "yes" : "NO");
+    for (const auto& c : r["stiff"]["cases"])
+        std::printf("  %-28s %s  finite: %s\n", c["case"].get<std::string>().c_str(), ms(c["wallMs"]).c_str(),
+                    c["finite"].get<bool>() ? "yes" : "NO");
+    std::printf("\nShader permutations: %.1f ms compile+link in all; IBL textures %.1f MiB\n",
+                r["shaderCompile"]["totalCompileLinkMs"].get<double>(),
+                double(r["gpuMemory"]["iblTotalBytes"].get<size_t>()) / (1024.0 * 1024.0));
+}
+
+} // namespace
+
+int runBench(const QStringList& args)
+{
+    QCommandLineParser parser;
+    parser.addOption({"size", "Frame size WxH (default: both 1280x720 and 1920x1080).", "WxH"});
+    parser.addOption({"frames", "Timed frames per measurement, and bake / HDRI switch repetitions (default 10).", "N"});
+    parser.addOption({"hdri", "HDRI to bake and switch between (repeatable; default the shipped studio, sunset "
+                              "and forest).",
+                      "FILE"});
+    parser.addOption({"json", "Write every measurement to this JSON file (atomically).", "OUT"});
+    if (auto exit = parseOrExit(parser, kCommand, args,
+                                "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
+                                "cases on this machine."))
+        return *exit;
+
+    bench::BenchOptions options;
+    if (parser.isSet("size")) {
+        const auto m = QRegularExpression(R"(^(\d{1,5})[xX](\d{1,5})$)").match(parser.value("size"));
+        if (!m.hasMatch())
+            return fail(kCommand, "--size must be WxH, e.g. 1280x720, got '" + parser.value("size") + "'");
+        const int w = m.captured(1).toInt(), h = m.captured(2).toInt();
+        if (w < 16 || h < 16 || w > 8192 || h > 8192)
+            return fail(kCommand, "--size must be between 16x16 and 8192x8192");
+        options.sizes = {{w, h}};
+    }
+    const auto frames = intOption(parser, "frames", options.frames, 1, 1000, kCommand);
+    if (!frames)
+        return 1;
+    options.frames = *frames;
+    try {
+        if (parser.isSet("hdri")) {
+            for (const QString& h : parser.values("hdri"))
+                options.hdris.push_back(h.toStdString());
+        } else {
+            for (const char* name : {"hdri/studio.exr", "hdri/sunset.exr", "hdri/forest.exr"})
+                options.hdris.push_back(dataFile(name).string());
+        }
+    } catch (const std::exception& e) {
+        return fail(kCommand, e.what());
+    }
+    QTemporaryDir work;
+    if (!work.isValid())
+        return fail(kCommand, "cannot create a temporary folder: " + work.errorString());
+    options.workDir = work.path().toStdString();
+
+    // Cold shader compiles are part of what is measured: Mesa's on-disk cache would hide them on
+    // every run after the first. Set before the context exists; an explicit setting wins.
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+    auto context = createContextOrReport(kCommand);
+    if (!context)
+        return 1;
+    options.glRenderer = context->rendererName();
+    options.glVersion = context->versionString();
+    try {
+        const nlohmann::json report = bench::runBench(options);
+        printSummary(report);
+        if (parser.isSet("json")) {
+            const std::string path = parser.value("json").toStdString();
+            if (const std::string e = writeFileAtomically(path, report.dump(2) + "\n"); !e.empty())
+                return fail(kCommand, QString::fromStdString(e));
+            std::printf("\nWrote %s\n", path.c_str());
+        }
+    } catch (const ShaderError& e) {
+        return fail(kCommand, e.what());
+    } catch (const std::exception& e) {
+        return fail(kCommand, e.what());
+    }
+    return 0;
+}
+
+} // namespace lookbench::cli

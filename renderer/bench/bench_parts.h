@@ -1,0 +1,69 @@
+#pragma once
+// The sections of runBench (bench_runner.h), one file each; internal to renderer/bench.
+
+#include "bench/bench_scenes.h"
+#include "bench/bench_stats.h"
+#include "gl/shader_library.h"
+#include "ibl/environment_maps.h"
+#include "ibl/ibl_baker.h"
+#include "render/scene_renderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lookbench::bench {
+
+// An offscreen RGBA8 colour target the display pass ends in (what a window would show).
+struct OffscreenTarget {
+    OffscreenTarget(int width, int height);
+    gl::Texture colour;
+    gl::Framebuffer fbo;
+    RenderTarget target;
+};
+
+// Wall-clock milliseconds of `work` between glFinish fences.
+double fencedMs(const std::function<void()>& work);
+
+// bench_bake.cpp: per-pass bake times of `image` (runs repetitions), their total, the BRDF LUT.
+nlohmann::json benchBake(IblBaker& baker, const HdrImage& image, int runs);
+nlohmann::json benchBrdfLut(IblBaker& baker, int runs);
+// New HDRI -> load, bake, first frame of the sphere scene, finished (cycling through `hdris`).
+nlohmann::json benchHdriSwitch(ShaderLibrary& shaders, IblBaker& baker, const std::vector<std::string>& hdris,
+                               int runs);
+
+// bench_frames.cpp
+struct FrameTiming {
+    Stats wallMs, gpuMs;
+    double firstFrameMs = 0.0;  // includes shader compilation and llvmpipe's JIT of the draw state
+    int drawCalls = 0;
+    std::string shaderKey;
+    bool finite = true;          // the last frame's HDR pixels are all finite
+    float maxValue = 0.0f;       // brightest HDR channel value of the last frame
+};
+// Renders `setup` `frames` times (after warm-up) into a width x height target.
+FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, int width, int height, int frames,
+                       bool checkPixels = false);
+nlohmann::json toJson(const FrameTiming& t);
+nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                           const std::vector<BenchSceneSetup>& scenes, const std::vector<BenchScene>& kinds,
+                           const std::vector<std::pair<int, int>>& sizes, int frames);
+nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                             const std::string& workDir, int width, int height, int frames);
+nlohmann::json benchInvalidation(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                 const std::string& heightMap, int width, int height, int frames);
+nlohmann::json benchStiff(ShaderLibrary& shaders, IblBaker& baker, const std::string& heightMap, int width,
+                          int height, int frames);
+// Compile + link time of every PBR permutation the bench scenes use, in a fresh ShaderLibrary.
+nlohmann::json benchShaderCompile(const std::vector<BenchSceneSetup>& scenes,
+                                  std::shared_ptr<const EnvironmentMaps> env);
+
+// bench_memory.cpp: bytes of the GL textures (every level; cube maps x 6), from GL's own sizes.
+size_t textureBytes(GLuint texture, GLenum target);
+nlohmann::json gpuMemory(const EnvironmentMaps& env, const std::vector<std::pair<int, int>>& sizes, int msaa,
+                         const std::vector<BenchSceneSetup>& scenes);
+
+} // namespace lookbench::bench

@@ -1,0 +1,58 @@
+#include "bench/bench_runner.h"
+
+#include "bench/bench_parts.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+namespace lookbench::bench {
+
+nlohmann::json runBench(const BenchOptions& o)
+{
+    if (o.hdris.empty())
+        throw std::runtime_error("bench: no HDRI to bake");
+    if (o.sizes.empty() || o.frames < 1)
+        throw std::runtime_error("bench: needs at least one size and one frame");
+    const int runs = o.frames;
+    std::string error;
+    const auto image = loadHdri(o.hdris.front(), nullptr, &error);
+    if (!image)
+        throw std::runtime_error(error);
+    const std::string heightMap = (std::filesystem::path(o.workDir) / "bench_height.png").string();
+    if (const std::string e = writeBenchHeightMap(heightMap, 512); !e.empty())
+        throw std::runtime_error(e);
+
+    ShaderLibrary shaders;
+    IblBaker baker(shaders);
+    nlohmann::json report;
+    report["machine"] = {{"glRenderer", o.glRenderer},
+                         {"glVersion", o.glVersion},
+                         {"hardwareThreads", std::thread::hardware_concurrency()}};
+    nlohmann::json sizes = nlohmann::json::array();
+    for (const auto& [w, h] : o.sizes)
+        sizes.push_back(std::to_string(w) + "x" + std::to_string(h));
+    report["settings"] = {{"frames", o.frames}, {"sizes", sizes}, {"hdri", o.hdris.front()}};
+
+    report["bake"] = benchBake(baker, *image, runs);
+    report["brdfLut"] = benchBrdfLut(baker, runs);
+    report["hdriSwitch"] = benchHdriSwitch(shaders, baker, o.hdris, runs);
+
+    auto env = std::make_shared<EnvironmentMaps>(baker.bake(*image, BakeSettings{}));
+    const std::vector<BenchScene> kinds = allBenchScenes();
+    std::vector<BenchSceneSetup> scenes;
+    const float aspect = float(o.sizes.front().first) / float(o.sizes.front().second);
+    for (BenchScene k : kinds)
+        scenes.push_back(makeBenchScene(k, heightMap, aspect));
+
+    report["frames"] = benchFrames(shaders, env, scenes, kinds, o.sizes, o.frames);
+    report["shaderCompile"] = benchShaderCompile(scenes, env);
+    report["gpuMemory"] = gpuMemory(*env, o.sizes, 4, scenes);
+    const auto [w0, h0] = o.sizes.front();
+    report["features"] = benchFeatures(shaders, env, o.workDir, w0, h0, o.frames);
+    report["invalidation"] = benchInvalidation(shaders, env, heightMap, w0, h0, o.frames);
+    report["stiff"] = benchStiff(shaders, baker, heightMap, w0, h0, o.frames);
+    return report;
+}
+
+} // namespace lookbench::bench

@@ -1,0 +1,171 @@
+// `lookbench bench` as a user runs it, on a tiny frame: the JSON has every section, every number in
+// it is finite, the scenes and cases are all there, and edits compile nothing. Timings are never
+// asserted (they belong to the benchmark, and this machine is shared).
+#include "support/test_support.h"
+
+#include <nlohmann/json.hpp>
+
+#include <QTest>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+using lookbench::test::runLookbench;
+using nlohmann::json;
+
+namespace {
+
+// Every number anywhere in `j` is finite; returns the path of the first that is not.
+std::string firstNonFinite(const json& j, const std::string& path = "")
+{
+    if (j.is_number_float() && !std::isfinite(j.get<double>()))
+        return path;
+    if (j.is_object())
+        for (auto it = j.begin(); it != j.end(); ++it)
+            if (auto p = firstNonFinite(it.value(), path + "." + it.key()); !p.empty())
+                return p;
+    if (j.is_array())
+        for (size_t i = 0; i < j.size(); ++i)
+            if (auto p = firstNonFinite(j[i], path + "[" + std::to_string(i) + "]"); !p.empty())
+                return p;
+    return {};
+}
+
+void checkStats(const json& s, const char* what)
+{
+    QVERIFY2(s.contains("median") && s.contains("min") && s.contains("max") && s.contains("runs"), what);
+    QVERIFY2(s["min"].get<double>() <= s["median"].get<double>(), what);
+    QVERIFY2(s["median"].get<double>() <= s["max"].get<double>(), what);
+    QVERIFY2(s["min"].get<double>() >= 0.0, what);
+}
+
+} // namespace
+
+class TestBenchCli : public QObject {
+    Q_OBJECT
+private slots:
+    void smallRunHasEverySectionWithFiniteNumbers()
+    {
+        lookbench::test::TempDir dir;
+        const std::string out = dir.file("bench.json");
+        const auto r = runLookbench({"bench", "--frames", "2", "--size", "64x64", "--json", QString::fromStdString(out)},
+                                    900000);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        std::ifstream in(out);
+        QVERIFY(in.good());
+        const json j = json::parse(in);
+        for (const char* section : {"machine", "settings", "bake", "brdfLut", "hdriSwitch", "frames", "shaderCompile",
+                                    "gpuMemory", "features", "invalidation", "stiff"})
+            QVERIFY2(j.contains(section), section);
+        const std::string bad = firstNonFinite(j);
+        QVERIFY2(bad.empty(), bad.c_str());
+        QCOMPARE(j["settings"]["frames"].get<int>(), 2);
+
+        // Bake: the environment, irradiance and one pass per prefilter mip (6 at the defaults).
+        std::set<std::string> passes;
+        for (const auto& p : j["bake"]["passes"]) {
+            passes.insert(p["name"].get<std::string>());
+            checkStats(p["ms"], p["name"].get<std::string>().c_str());
+            QCOMPARE(p["ms"]["runs"].get<int>(), 2);
+        }
+        for (const char* p : {"environment", "irradiance", "prefilter_0", "prefilter_5"})
+            QVERIFY2(passes.count(p), p);
+        checkStats(j["bake"]["totalMs"], "bake total");
+        QVERIFY(j["bake"]["totalMs"]["median"].get<double>() > 0.0);
+        QCOMPARE(j["brdfLut"]["perHdriMs"].get<double>(), 0.0);
+        checkStats(j["hdriSwitch"]["totalMs"], "switch");
+        QCOMPARE(j["hdriSwitch"]["hdris"].size(), size_t(3));
+
+        // Frames: 4 scenes x 1 size x {1, 4} samples.
+        QCOMPARE(j["frames"].size(), size_t(8));
+        std::set<std::string> scenes;
+        for (const auto& f : j["frames"]) {
+            scenes.insert(f["scene"].get<std::string>());
+            QCOMPARE(f["size"].get<std::string>(), std::string("64x64"));
+            checkStats(f["wallMs"], "frame wall");
+            checkStats(f["gpuMs"], "frame gpu");
+            QCOMPARE(f["wallMs"]["runs"].get<int>(), 2);
+            if (f["scene"] == "grid_7x7") {
+                // 49 spheres + skybox + the first light's gizmo, lit by the point-light loop.
+                QCOMPARE(f["drawCalls"].get<int>(), 51);
+                QVERIFY(f["shaderKey"].get<std::string>().find("USE_PUNCTUAL_LIGHT") != std::string::npos);
+            }
+            if (f["scene"] == "plane_parallax")
+                QVERIFY(f["shaderKey"].get<std::string>().find("HAS_HEIGHT_MAP") != std::string::npos);
+            if (f["scene"] == "sphere")
+                QVERIFY(f["shaderKey"].get<std::string>().find("HAS_HEIGHT_MAP") == std::string::npos);
+        }
+        QCOMPARE(scenes, (std::set<std::string>{"sphere", "plane_parallax", "grid_7x7", "model_1m"}));
+
+        QCOMPARE(j["shaderCompile"]["permutations"].size(), size_t(4));
+        for (const auto& p : j["shaderCompile"]["permutations"])
+            QVERIFY(p["programsCompiled"].get<int>() >= 1); // a fresh library compiles at least the PBR program
+
+        // Memory: the default bake's environment cube is 256^2 x 6 RGBA32F with a full mip chain.
+        const double cubeBytes = 256.0 * 256 * 6 * 16 * 4.0 / 3.0;
+        QVERIFY(std::abs(j["gpuMemory"]["environmentBytes"].get<double>() - cubeBytes) < 0.01 * cubeBytes ||
+                std::abs(j["gpuMemory"]["environmentBytes"].get<double>() - cubeBytes / 2) < 0.01 * cubeBytes);
+        QVERIFY(j["gpuMemory"]["largestSceneTotalBytes"].get<double>() > j["gpuMemory"]["iblTotalBytes"].get<double>());
+
+        // Features: absent leaves the define out; zero strength keeps the map (and its cost) in.
+        std::set<std::string> features;
+        for (const auto& f : j["features"]) {
+            const std::string name = f["feature"].get<std::string>();
+            features.insert(name);
+            const std::string absent = f["absent"]["shaderKey"].get<std::string>();
+            const std::string zero = f["presentZeroStrength"]["shaderKey"].get<std::string>();
+            if (name == "height_map") {
+                QVERIFY(absent.find("HAS_HEIGHT_MAP") == std::string::npos);
+                QVERIFY(zero.find("HAS_HEIGHT_MAP") != std::string::npos);
+            }
+            if (name == "normal_map") {
+                QVERIFY(absent.find("HAS_NORMAL_MAP") == std::string::npos);
+                QVERIFY(zero.find("HAS_NORMAL_MAP") != std::string::npos);
+            }
+            if (name == "point_light") {
+                QVERIFY(absent.find("USE_PUNCTUAL_LIGHT") == std::string::npos);
+                QVERIFY(zero.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
+            }
+        }
+        QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission"}));
+
+        // Edits: a material slider, a colour or the environment rotation compile nothing.
+        QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
+        for (const auto& c : j["invalidation"]["changes"]) {
+            QCOMPARE(c["programsCompiled"].get<int>(), 0);
+            QCOMPARE(c["rebakes"].get<int>(), 0);
+        }
+
+        // Stiff cases: a 1e5 sun bakes to finite maps, its energy reaches the irradiance map (within
+        // 15 %: SH9's truncation of the clamped cosine for a near-point source is ~10 % at the peak,
+        // and the 64 x 32 read-back misses the exact sun direction), every case renders finite pixels.
+        QVERIFY(j["stiff"]["bakeFinite"].get<bool>());
+        const double irradiance = j["stiff"]["irradianceMaxValue"].get<double>();
+        const double reference = j["stiff"]["irradianceReferenceTowardSun"].get<double>();
+        QVERIFY2(std::abs(irradiance / reference - 1.0) < 0.15, qPrintable(QString::number(irradiance / reference)));
+        QVERIFY(j["stiff"]["prefilterMaxValue"].get<double>() > 1.0);
+        QCOMPARE(j["stiff"]["cases"].size(), size_t(5));
+        for (const auto& c : j["stiff"]["cases"])
+            QVERIFY2(c["finite"].get<bool>(), c["case"].get<std::string>().c_str());
+        QVERIFY(r.out.contains("IBL bake"));
+    }
+
+    void badOptionsNameTheProblem()
+    {
+        auto r = runLookbench({"bench", "--size", "64"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--size must be WxH"), qPrintable(r.err));
+        r = runLookbench({"bench", "--frames", "0"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("frames"), qPrintable(r.err));
+        lookbench::test::TempDir dir;
+        const std::string missing = dir.file("missing.exr");
+        r = runLookbench({"bench", "--frames", "1", "--size", "32x32", "--hdri", QString::fromStdString(missing)});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(QString::fromStdString(missing)), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBenchCli)
+#include "test_bench_cli.moc"
