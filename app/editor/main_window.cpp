@@ -20,6 +20,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QScrollArea>
@@ -152,6 +153,21 @@ void MainWindow::buildMenus()
             return;
         const qreal dpr = m_viewport->devicePixelRatioF();
         exportImage(path, int(m_viewport->width() * dpr), int(m_viewport->height() * dpr));
+    });
+    file->addAction(tr("Export &comparison..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export comparison"), {}, tr("PNG (*.png)"));
+        if (path.isEmpty())
+            return;
+        const qreal dpr = m_viewport->devicePixelRatioF();
+        const QString asked = QInputDialog::getText(
+            this, tr("Export comparison"), tr("Size in pixels (width x height)"), QLineEdit::Normal,
+            QStringLiteral("%1 x %2").arg(int(m_viewport->width() * dpr)).arg(int(m_viewport->height() * dpr)));
+        const QStringList parts = asked.split('x', Qt::SkipEmptyParts);
+        if (asked.isEmpty())
+            return;
+        const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
+        const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
+        exportComparison(path, w, h); // a size that does not parse is 0 x 0, reported as outside the range
     });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);

@@ -56,6 +56,9 @@ public:
     void openHdri(const QString& path);
     // PNG: display-encoded; EXR: scene-linear. Size in pixels.
     bool exportImage(const QString& path, int width, int height, QString* error = nullptr);
+    // The comparison (Display panel > Compare) as one PNG: the panes as the viewport shows them at
+    // width x height, with their labels painted in. Written atomically; fails when the comparison is off.
+    bool exportComparison(const QString& path, int width, int height, QString* error = nullptr);
     // What a drop of these files onto the window does (material JSON, glTF, HDRI, image -> base colour).
     void openDroppedFiles(const QStringList& paths);
     QStringList recentMaterials() const;

@@ -6,6 +6,7 @@
 #include "editor/panels/material_panel.h"
 #include "editor/panels/texture_slot_widget.h"
 #include "editor/settings/recent_files.h"
+#include "editor/viewport/compare_overlay.h"
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/viewport_widget.h"
 #include "image/hdr_image.h"
@@ -15,6 +16,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMimeData>
+#include <QSaveFile>
 #include <QSettings>
 
 namespace lookbench::editor {
@@ -121,6 +123,35 @@ bool MainWindow::exportImage(const QString& path, int width, int height, QString
         return fail(error, message);
     }
     showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(width).arg(height), false);
+    return true;
+}
+
+bool MainWindow::exportComparison(const QString& path, int width, int height, QString* error)
+{
+    QString message;
+    if (m_document->scene().compare.mode == CompareView::Mode::Off)
+        message = tr("%1: no comparison to export (choose Wipe or Quad under Display > Compare)").arg(path);
+    else if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+        message = tr("%1: the size %2 x %3 is outside 1..16384").arg(path).arg(width).arg(height);
+    else if (QFileInfo(path).suffix().toLower() != "png")
+        message = tr("%1: a comparison is exported as .png").arg(path);
+    QImage image;
+    if (message.isEmpty()) {
+        image = m_viewport->renderDisplayImage(width, height); // the renderer draws the panes itself
+        if (image.isNull())
+            message = tr("%1: the viewport could not render").arg(path);
+    }
+    if (message.isEmpty()) {
+        paintCompareLabels(image, m_document->scene());
+        QSaveFile file(path);
+        if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit())
+            message = tr("%1: could not write the file (%2)").arg(path, file.errorString());
+    }
+    if (!message.isEmpty()) {
+        showMessage(message, true);
+        return fail(error, message);
+    }
+    showMessage(tr("Exported comparison %1 (%2 x %3)").arg(path).arg(width).arg(height), false);
     return true;
 }
 

@@ -449,8 +449,11 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
 
     // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch, e.g. a
     // target of 0 x 0 when only the HDR result is wanted, is the display pass's to handle).
+    // A comparison (scene.compare) re-runs only the display pass per pane on the same HDR texture;
+    // with it off, comparePanes() is the one whole-target pane of scene.display.
     if (target.width > 0 && target.height > 0)
-        d.display.draw(d.targets.resolvedTexture(), target.framebuffer, target.width, target.height, scene.display);
+        d.display.drawPanes(d.targets.resolvedTexture(), target.framebuffer, target.width, target.height,
+                            comparePanes(scene));
     if (!d.display.lastError().empty() && d.display.lastError() != d.lastDisplayError) {
         d.lastDisplayError = d.display.lastError();
         d.displayErrors.push_back("display: " + d.lastDisplayError);

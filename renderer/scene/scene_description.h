@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,18 @@ struct RenderOptions {
     bool operator==(const RenderOptions&) const = default;
 };
 
+// A side-by-side comparison of display looks on one HDR frame: the scene is rendered once and only the
+// display pass runs per pane. Pane 0 is always `SceneDescription::display` (the Display panel's main
+// settings, so turning the comparison on keeps the look the user was working on); `otherPanes` hold
+// panes 1..3 (a wipe uses pane 1 on the right, a quad panes 1..3 in reading order after the top-left).
+struct CompareView {
+    enum class Mode { Off, Wipe, Quad };
+    Mode mode = Mode::Off;
+    float divider = 0.5f; // wipe: fraction of the width where the right pane starts
+    std::array<DisplaySettings, 3> otherPanes{};
+    bool operator==(const CompareView&) const = default;
+};
+
 // The scene's first point light is `light` (the one the editor edits, with a gizmo and parallax
 // shadows); `extraLights` adds up to this many more, shaded the same way but with neither (the
 // benchmark's 7 x 7 sphere grid is lit by 4 lights in all).
@@ -83,8 +97,29 @@ struct SceneDescription {
     SceneObjects objects;
     Camera camera;
     DisplaySettings display;
+    CompareView compare;
     RenderOptions options;
     bool operator==(const SceneDescription&) const = default;
 };
+
+// The display settings of comparison pane `index` (0..3; 0 is scene.display).
+inline const DisplaySettings& comparePaneSettings(const SceneDescription& scene, int index)
+{
+    return index <= 0 ? scene.display : scene.compare.otherPanes[size_t(std::min(index, 3) - 1)];
+}
+
+// The panes the display pass draws for `scene`: one whole-target pane when the comparison is off.
+inline std::vector<DisplayPane> comparePanes(const SceneDescription& scene)
+{
+    switch (scene.compare.mode) {
+    case CompareView::Mode::Wipe:
+        return wipePanes(scene.display, scene.compare.otherPanes[0], scene.compare.divider);
+    case CompareView::Mode::Quad:
+        return quadPanes({scene.display, scene.compare.otherPanes[0], scene.compare.otherPanes[1],
+                          scene.compare.otherPanes[2]});
+    case CompareView::Mode::Off: break;
+    }
+    return {DisplayPane{0.0f, 1.0f, 0.0f, 1.0f, scene.display}};
+}
 
 } // namespace lookbench

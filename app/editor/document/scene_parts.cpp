@@ -15,7 +15,7 @@ SceneParts differingParts(const SceneDescription& a, const SceneDescription& b)
         parts |= ScenePart::Objects;
     if (!(a.camera == b.camera))
         parts |= ScenePart::Camera;
-    if (!(a.display == b.display))
+    if (!(a.display == b.display) || !(a.compare == b.compare))
         parts |= ScenePart::Display;
     if (!(a.options == b.options))
         parts |= ScenePart::Options;

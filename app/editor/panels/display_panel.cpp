@@ -7,6 +7,8 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
 #include <QSignalBlocker>
 
 namespace lookbench::editor {
@@ -15,6 +17,19 @@ void selectData(QComboBox* box, const QVariant& data)
 {
     const QSignalBlocker block(box);
     box->setCurrentIndex(box->findData(data));
+}
+
+void addTonemappers(QComboBox* box)
+{
+    for (Tonemapper t : allTonemappers())
+        box->addItem(QString::fromLatin1(tonemapperName(t).data(), qsizetype(tonemapperName(t).size())), int(t));
+}
+
+void addViews(QComboBox* box)
+{
+    box->addItem(QObject::tr("Image"), int(DisplayView::Image));
+    box->addItem(QObject::tr("False colour (stops)"), int(DisplayView::FalseColour));
+    box->addItem(QObject::tr("Clipping"), int(DisplayView::Clipping));
 }
 } // namespace
 
@@ -26,8 +41,7 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
 {
     auto* form = new QFormLayout(this);
     form->addRow(tr("Exposure (EV)"), m_exposure);
-    for (Tonemapper t : allTonemappers())
-        m_tonemapper->addItem(QString::fromLatin1(tonemapperName(t).data(), qsizetype(tonemapperName(t).size())), int(t));
+    addTonemappers(m_tonemapper);
     form->addRow(tr("Tonemapper"), m_tonemapper);
     form->addRow(tr("White point"), m_whitePoint);
     m_encoding->addItem(tr("sRGB"), int(DisplayEncoding::Srgb));
@@ -39,10 +53,9 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
     form->addRow(tr("OCIO display"), m_ocioDisplay);
     form->addRow(tr("OCIO view"), m_ocioView);
     form->addRow(tr("OCIO look"), m_ocioLook);
-    m_viewMode->addItem(tr("Image"), int(DisplayView::Image));
-    m_viewMode->addItem(tr("False colour (stops)"), int(DisplayView::FalseColour));
-    m_viewMode->addItem(tr("Clipping"), int(DisplayView::Clipping));
+    addViews(m_viewMode);
     form->addRow(tr("View"), m_viewMode);
+    form->addRow(buildCompareSection());
     if (m_ocio) {
         for (const std::string& d : m_ocio->displays())
             m_ocioDisplay->addItem(QString::fromStdString(d), QString::fromStdString(d));
@@ -103,6 +116,76 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
     refresh(kAllSceneParts);
 }
 
+QWidget* DisplayPanel::buildCompareSection()
+{
+    auto* group = new QGroupBox(tr("Compare"), this);
+    auto* form = new QFormLayout(group);
+    m_compareMode = new QComboBox(group);
+    m_compareMode->addItem(tr("Off"), int(CompareView::Mode::Off));
+    m_compareMode->addItem(tr("Wipe (2 panes)"), int(CompareView::Mode::Wipe));
+    m_compareMode->addItem(tr("Quad (4 panes)"), int(CompareView::Mode::Quad));
+    form->addRow(tr("Mode"), m_compareMode);
+    m_compareDivider = new FloatControl(0, 1, 3, group);
+    form->addRow(tr("Divider"), m_compareDivider);
+    connect(m_compareMode, &QComboBox::activated, this, [this](int i) {
+        const auto mode = CompareView::Mode(m_compareMode->itemData(i).toInt());
+        m_document->edit(tr("Comparison mode"), [&](SceneDescription& d) { d.compare.mode = mode; });
+    });
+    connect(m_compareDivider, &FloatControl::valueEdited, this, [this](double v) {
+        m_document->edit(tr("Move comparison divider"), [&](SceneDescription& d) { d.compare.divider = float(v); },
+                         SceneDocument::mergeKeyFor("compareDivider"));
+    });
+    connect(m_compareDivider, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+
+    for (size_t i = 0; i < m_panes.size(); ++i) {
+        PaneControls& p = m_panes[i];
+        p.row = new QWidget(group);
+        auto* rowForm = new QFormLayout(p.row);
+        rowForm->setContentsMargins(0, 0, 0, 0);
+        p.tonemapper = new QComboBox(p.row);
+        addTonemappers(p.tonemapper);
+        p.exposure = new FloatControl(-10, 10, 2, p.row);
+        p.view = new QComboBox(p.row);
+        addViews(p.view);
+        rowForm->addRow(tr("Tonemapper"), p.tonemapper);
+        rowForm->addRow(tr("Exposure (EV)"), p.exposure);
+        rowForm->addRow(tr("View"), p.view);
+        form->addRow(new QLabel(tr("Pane %1").arg(QChar('B' + int(i))), group));
+        form->addRow(p.row);
+        const QByteArray exposureKey = "compareExposure" + QByteArray::number(qsizetype(i));
+        connect(p.tonemapper, &QComboBox::activated, this, [this, i](int index) {
+            const auto t = Tonemapper(m_panes[i].tonemapper->itemData(index).toInt());
+            m_document->edit(tr("Pane tonemapper"), [&](SceneDescription& d) { d.compare.otherPanes[i].tonemapper = t; });
+        });
+        connect(p.view, &QComboBox::activated, this, [this, i](int index) {
+            const auto v = DisplayView(m_panes[i].view->itemData(index).toInt());
+            m_document->edit(tr("Pane view"), [&](SceneDescription& d) { d.compare.otherPanes[i].view = v; });
+        });
+        connect(p.exposure, &FloatControl::valueEdited, this, [this, i, exposureKey](double v) {
+            m_document->edit(tr("Pane exposure"), [&](SceneDescription& d) { d.compare.otherPanes[i].exposureEV = float(v); },
+                             SceneDocument::mergeKeyFor(exposureKey.constData()));
+        });
+        connect(p.exposure, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+    }
+    return group;
+}
+
+void DisplayPanel::refreshCompare()
+{
+    const CompareView& c = m_document->scene().compare;
+    selectData(m_compareMode, int(c.mode));
+    m_compareDivider->setValue(double(c.divider));
+    m_compareDivider->setEnabled(c.mode == CompareView::Mode::Wipe);
+    const size_t shown = c.mode == CompareView::Mode::Wipe ? 1 : c.mode == CompareView::Mode::Quad ? 3 : 0;
+    for (size_t i = 0; i < m_panes.size(); ++i) {
+        const DisplaySettings& s = c.otherPanes[i];
+        selectData(m_panes[i].tonemapper, int(s.tonemapper));
+        selectData(m_panes[i].view, int(s.view));
+        m_panes[i].exposure->setValue(double(s.exposureEV));
+        m_panes[i].row->setEnabled(i < shown);
+    }
+}
+
 void DisplayPanel::fillOcioViews(const std::string& display)
 {
     const QSignalBlocker block(m_ocioView);
@@ -135,6 +218,7 @@ void DisplayPanel::refresh(SceneParts parts)
     m_gamma->setEnabled(d.encoding == DisplayEncoding::Gamma);
     for (QComboBox* box : {m_ocioDisplay, m_ocioView, m_ocioLook})
         box->setEnabled(ocio);
+    refreshCompare();
 }
 
 } // namespace lookbench::editor

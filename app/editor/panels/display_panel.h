@@ -1,11 +1,13 @@
 #pragma once
 // Display dock: exposure, tonemapper, encoding (sRGB / gamma / OCIO display-view-look) and the
-// false-colour and clipping views.
+// false-colour and clipping views; a Compare section splits the viewport into a wipe (2 panes) or a
+// quad (4), pane A being the settings above and panes B..D each with its own tonemapper, exposure, view.
 
 #include "editor/document/scene_parts.h"
 
 #include <QWidget>
 
+#include <array>
 #include <memory>
 
 class QComboBox;
@@ -31,10 +33,24 @@ public:
     QComboBox* ocioDisplayBox() const { return m_ocioDisplay; }
     QComboBox* ocioViewBox() const { return m_ocioView; }
     FloatControl* exposure() const { return m_exposure; }
+    QComboBox* compareModeBox() const { return m_compareMode; }
+    FloatControl* compareDivider() const { return m_compareDivider; }
+    // Controls of comparison pane `pane` = 1..3 (B..D; pane 0 is the main settings above).
+    QComboBox* compareTonemapperBox(int pane) const { return m_panes[size_t(pane - 1)].tonemapper; }
+    FloatControl* compareExposure(int pane) const { return m_panes[size_t(pane - 1)].exposure; }
+    QComboBox* compareViewBox(int pane) const { return m_panes[size_t(pane - 1)].view; }
 
 private:
     void refresh(SceneParts parts);
     void fillOcioViews(const std::string& display);
+    QWidget* buildCompareSection();
+    void refreshCompare();
+    struct PaneControls {
+        QComboBox* tonemapper = nullptr;
+        FloatControl* exposure = nullptr;
+        QComboBox* view = nullptr;
+        QWidget* row = nullptr;
+    };
     SceneDocument* m_document;
     std::shared_ptr<const OcioConfig> m_ocio;
     FloatControl* m_exposure;
@@ -46,6 +62,9 @@ private:
     QComboBox* m_ocioView;
     QComboBox* m_ocioLook;
     QComboBox* m_viewMode;
+    QComboBox* m_compareMode = nullptr;
+    FloatControl* m_compareDivider = nullptr;
+    std::array<PaneControls, 3> m_panes{};
 };
 
 } // namespace lookbench::editor

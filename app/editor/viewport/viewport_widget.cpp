@@ -6,6 +6,7 @@
 
 #include "editor/camera/camera_input.h"
 #include "editor/document/scene_document.h"
+#include "editor/viewport/compare_overlay.h"
 #include "gltf/model_data.h"
 #include "scene/camera.h"
 #include "scene/transform.h"
@@ -41,10 +42,12 @@ void growBounds(glm::vec3& lo, glm::vec3& hi, const glm::mat4& world, glm::vec3 
 }
 } // namespace
 
-ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent) : QOpenGLWidget(parent), m_document(document)
+ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
+    : QOpenGLWidget(parent), m_document(document), m_compareOverlay(new CompareOverlay(this))
 {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true); // the cursor changes over the wipe divider
     connect(m_document, &SceneDocument::changed, this, &ViewportWidget::onDocumentChanged);
 }
 
@@ -71,7 +74,10 @@ void ViewportWidget::initializeGL()
     }
 }
 
-void ViewportWidget::resizeGL(int, int) {}
+void ViewportWidget::resizeGL(int, int)
+{
+    m_compareOverlay->sync(m_document->scene());
+}
 
 void ViewportWidget::paintGL()
 {
@@ -245,8 +251,10 @@ void ViewportWidget::resetView()
     m_document->setCamera(c);
 }
 
-void ViewportWidget::onDocumentChanged(SceneParts)
+void ViewportWidget::onDocumentChanged(SceneParts parts)
 {
+    if (parts & ScenePart::Display)
+        m_compareOverlay->sync(m_document->scene());
     update();
 }
 
@@ -255,7 +263,10 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
     m_lastMouse = event->position();
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool ctrl = event->modifiers() & Qt::ControlModifier;
-    if (event->button() == Qt::LeftButton)
+    if (event->button() == Qt::LeftButton && !ctrl && !shift &&
+        m_compareOverlay->nearDivider(m_document->scene(), event->position()))
+        m_drag = Drag::Divider;
+    else if (event->button() == Qt::LeftButton)
         m_drag = ctrl ? Drag::Light : shift ? Drag::Pan : Drag::Orbit;
     else if (event->button() == Qt::MiddleButton)
         m_drag = Drag::Pan;
@@ -266,8 +277,19 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
 {
-    if (m_drag == Drag::None)
+    if (m_drag == Drag::None) {
+        if (m_compareOverlay->nearDivider(m_document->scene(), event->position()))
+            setCursor(Qt::SplitHCursor);
+        else
+            unsetCursor();
         return;
+    }
+    if (m_drag == Drag::Divider) {
+        const float divider = std::clamp(float(event->position().x() / std::max(width(), 1)), 0.0f, 1.0f);
+        m_document->edit(tr("Move comparison divider"), [&](SceneDescription& d) { d.compare.divider = divider; },
+                         SceneDocument::mergeKeyFor("compareDivider"));
+        return;
+    }
     const QPointF delta = event->position() - m_lastMouse;
     m_lastMouse = event->position();
     Camera c = m_document->scene().camera;
@@ -286,14 +308,15 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
                          SceneDocument::mergeKeyFor("lightDrag"));
         return;
     }
-    case Drag::None: return;
+    case Drag::None:
+    case Drag::Divider: return;
     }
     m_document->setCamera(c);
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent*)
 {
-    if (m_drag == Drag::Light)
+    if (m_drag == Drag::Light || m_drag == Drag::Divider)
         m_document->endMerge();
     m_drag = Drag::None;
 }

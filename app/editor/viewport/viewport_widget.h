@@ -3,7 +3,8 @@
 // bakes, exports and map previews, inside makeCurrent/doneCurrent) and never calls GL itself;
 // update() is called only when the document changed, so an idle editor draws nothing.
 // Mouse: left drag orbits, middle (or Shift+left) drag pans, right drag or the wheel zooms,
-// Ctrl+left drag moves the point light in the view plane. Keys: arrows orbit, +/- zoom,
+// Ctrl+left drag moves the point light in the view plane; in a wipe comparison a left drag near the
+// divider moves it (one undo step). Keys: arrows orbit, +/- zoom,
 // F frames the visible objects, Home resets the view.
 
 #include "editor/document/scene_parts.h"
@@ -27,6 +28,7 @@ struct BakeSettings;
 
 namespace lookbench::editor {
 
+class CompareOverlay;
 class SceneDocument;
 
 // Which baked map a preview shows (IBL maps dock).
@@ -61,6 +63,9 @@ public:
     void frameVisible();
     void resetView();
 
+    // Pane labels and the wipe divider of a comparison (child widgets over the GL image).
+    CompareOverlay* compareOverlay() const { return m_compareOverlay; }
+
 signals:
     void textureErrors(const QStringList& messages);
     void renderError(const QString& message);
@@ -78,11 +83,12 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, Zoom, Light };
+    enum class Drag { None, Orbit, Pan, Zoom, Light, Divider };
     void releaseRenderer();
     void onDocumentChanged(SceneParts parts);
 
     SceneDocument* m_document;
+    CompareOverlay* m_compareOverlay;
     std::unique_ptr<ShaderLibrary> m_shaders;
     std::unique_ptr<SceneRenderer> m_renderer;
     std::unique_ptr<IblBaker> m_baker;
