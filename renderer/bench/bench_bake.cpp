@@ -31,13 +31,20 @@ nlohmann::json benchBake(IblBaker& baker, const HdrImage& image, int runs)
     // Pass name -> its time in every run, in first-seen order for the report.
     std::vector<std::string> order;
     std::map<std::string, std::vector<double>> passMs;
-    std::vector<double> totals, prefilterTotals;
+    std::vector<double> totals, prefilterTotals, freshTotals;
+    // Textures the baker allocates anew each time (nothing recycled): what a caller that drops its
+    // old maps without IblBaker::recycle() pays.
+    for (int run = 0; run < runs; ++run)
+        freshTotals.push_back(fencedMs([&] { baker.bake(image, settings); }));
     // One unmeasured bake first: program compilation and first-touch allocations are not per-HDRI costs.
-    baker.bake(image, settings);
+    baker.recycle(baker.bake(image, settings));
     for (int run = 0; run < runs; ++run) {
         std::vector<PassReport> reports;
         double prefilter = 0.0;
-        const double wall = fencedMs([&] { baker.bake(image, settings, &reports); });
+        EnvironmentMaps maps;
+        const double wall = fencedMs([&] { maps = baker.bake(image, settings, &reports); });
+        // The editor's steady state: the maps a new bake replaces go back to the baker.
+        baker.recycle(std::move(maps));
         for (const PassReport& r : reports) {
             if (!passMs.count(r.name))
                 order.push_back(r.name);
@@ -62,7 +69,8 @@ nlohmann::json benchBake(IblBaker& baker, const HdrImage& image, int runs)
             {"passes", passes},
             {"prefilterMs", toJson(summarize(prefilterTotals))},
             // Upload to last pass finished, one glFinish before and after the whole bake.
-            {"totalMs", toJson(summarize(totals))}};
+            {"totalMs", toJson(summarize(totals))},
+            {"totalMsFreshTextures", toJson(summarize(freshTotals))}};
 }
 
 nlohmann::json benchBrdfLut(IblBaker& baker, int runs)
@@ -93,6 +101,7 @@ nlohmann::json benchHdriSwitch(ShaderLibrary& shaders, IblBaker& baker, const st
     // Warm: programs compiled, targets allocated; what remains is what a new HDRI costs.
     renderer.render(setup.scene, out.target);
     std::vector<double> loadMs, bakeMs, frameMs, totalMs;
+    std::shared_ptr<EnvironmentMaps> previous;
     for (int run = 0; run < runs; ++run) {
         const std::string& path = hdris[size_t(run) % hdris.size()];
         std::optional<HdrImage> image;
@@ -107,6 +116,10 @@ nlohmann::json benchHdriSwitch(ShaderLibrary& shaders, IblBaker& baker, const st
             renderer.setEnvironment(maps);
             renderer.render(setup.scene, out.target);
         }));
+        // The replaced environment goes back to the baker for the next switch.
+        if (previous && previous.use_count() == 1)
+            baker.recycle(std::move(*previous));
+        previous = maps;
         totalMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     nlohmann::json names = nlohmann::json::array();

@@ -68,28 +68,37 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
 {
     // The source as a mipmapped 2D texture; its mips let the cube read a pre-averaged texel when
     // the HDRI has many more pixels per cube texel (no aliasing of small bright features).
-    const int sourceLevels = log2Int(std::max(image.width, image.height)) + 1;
-    gl::Texture source = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(source.id(), sourceLevels, GL_RGB32F, image.width, image.height);
-    glTextureSubImage2D(source.id(), 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.pixels.data());
-    glTextureParameteri(source.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(source.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(source.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(source.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-
-    const int cubeLevels = log2Int(s.cubeSize) + 1;
-    maps.environment = createCube(s.cubeSize, cubeLevels);
-    maps.environmentSize = s.cubeSize;
     // A cube texel spans about (pi / 2) / size radians; a source pixel 2 pi / width at the equator.
     const float sourceLod = std::max(0.0f, std::log2(float(image.width) / (4.0f * float(s.cubeSize))));
-    // Source mips only matter when the HDRI has several pixels per cube texel.
-    if (sourceLod > 0.0f && sourceLevels > 1)
-        glGenerateTextureMipmap(source.id());
+    // Source mips only matter when the HDRI has several pixels per cube texel, and trilinear reads
+    // at sourceLod touch levels floor(sourceLod) and the one below: the rest are never allocated.
+    const int sourceLevels = sourceLod > 0.0f
+                                 ? std::min(log2Int(std::max(image.width, image.height)) + 1, int(sourceLod) + 2)
+                                 : 1;
+    if (!m_source || m_sourceWidth != image.width || m_sourceHeight != image.height || m_sourceLevels != sourceLevels) {
+        m_source = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_source.id(), sourceLevels, GL_RGB32F, image.width, image.height);
+        glTextureParameteri(m_source.id(), GL_TEXTURE_MIN_FILTER, sourceLevels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTextureParameteri(m_source.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(m_source.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTextureParameteri(m_source.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_sourceWidth = image.width;
+        m_sourceHeight = image.height;
+        m_sourceLevels = sourceLevels;
+    }
+    const GLuint source = m_source.id();
+    glTextureSubImage2D(source, 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.pixels.data());
+    if (sourceLevels > 1)
+        glGenerateTextureMipmap(source);
+
+    const int cubeLevels = log2Int(s.cubeSize) + 1;
+    maps.environment = takeCube(s.cubeSize, cubeLevels);
+    maps.environmentSize = s.cubeSize;
     const GLuint program = m_shaders.compute("ibl/equirect_to_cube.comp.glsl");
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "u_size"), s.cubeSize);
     glUniform1f(glGetUniformLocation(program, "u_sourceLod"), sourceLod);
-    glBindTextureUnit(0, source.id());
+    glBindTextureUnit(0, source);
     glBindImageTexture(0, maps.environment.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(s.cubeSize), groupsFor(s.cubeSize), 6);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -108,7 +117,7 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
 
 void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
 {
-    maps.irradiance = createCube(s.irradianceSize, 1);
+    maps.irradiance = takeCube(s.irradianceSize, 1);
     maps.irradianceSize = s.irradianceSize;
     const int sourceLevel = log2Int(s.cubeSize / s.irradianceSourceSize);
     const int sourceSize = s.irradianceSourceSize;
@@ -160,7 +169,7 @@ void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
 void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports)
 {
     const int levels = s.resolvedPrefilterLevels();
-    maps.prefiltered = createCube(s.prefilterSize, levels);
+    maps.prefiltered = takeCube(s.prefilterSize, levels);
     maps.prefilterSize = s.prefilterSize;
     maps.prefilterLevels = levels;
     const float maxEnvLod = float(std::max(0, log2Int(s.cubeSize) - log2Int(std::max(1, s.prefilterMinSourceFace))));
@@ -249,6 +258,32 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
         reports->insert(reports->end(), prefilterReports.begin(), prefilterReports.end());
     }
     return maps;
+}
+
+gl::Texture IblBaker::takeCube(int size, int levels)
+{
+    for (auto it = m_spareCubes.begin(); it != m_spareCubes.end(); ++it)
+        if (it->size == size && it->levels == levels) {
+            gl::Texture t = std::move(it->texture);
+            m_spareCubes.erase(it);
+            return t; // every level is rewritten by the pass that takes it
+        }
+    return createCube(size, levels);
+}
+
+void IblBaker::recycle(EnvironmentMaps&& maps)
+{
+    const auto keep = [&](gl::Texture& t, int size, int levels) {
+        if (t && size > 0)
+            m_spareCubes.push_back({std::move(t), size, levels});
+    };
+    keep(maps.environment, maps.environmentSize, log2Int(std::max(maps.environmentSize, 1)) + 1);
+    keep(maps.prefiltered, maps.prefilterSize, maps.prefilterLevels);
+    keep(maps.irradiance, maps.irradianceSize, 1);
+    constexpr size_t kMaxSpares = 6; // two bakes' worth: the maps in use and the ones being replaced
+    while (m_spareCubes.size() > kMaxSpares)
+        m_spareCubes.erase(m_spareCubes.begin());
+    maps = EnvironmentMaps{};
 }
 
 HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)

@@ -63,6 +63,12 @@ public:
     // timings go to *reports when given.
     EnvironmentMaps bake(const HdrImage& image, const BakeSettings& settings, std::vector<PassReport>* reports = nullptr);
 
+    // Hands back maps that nothing draws with any more (e.g. the environment a new bake replaced):
+    // the next bakes of the same sizes write into their textures instead of allocating. On llvmpipe
+    // a fresh 8 MiB cube costs 50-100 ms of first-touch page faults, a reused one nothing. Keeps at
+    // most two bakes' worth of textures.
+    void recycle(EnvironmentMaps&& maps);
+
     // Resamples mip `lod` of a cube map into a width x height lat-long image (GPU, bilinear).
     HdrImage cubeToLatLong(GLuint cube, int lod, int width, int height);
 
@@ -73,7 +79,18 @@ private:
     void environmentPass(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps);
     void irradiancePass(const BakeSettings& s, EnvironmentMaps& maps);
     void prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports);
+    gl::Texture takeCube(int size, int levels);
     ShaderLibrary& m_shaders;
+    struct SpareCube {
+        gl::Texture texture;
+        int size = 0;
+        int levels = 0;
+    };
+    std::vector<SpareCube> m_spareCubes;
+    // The lat-long source of the last bake, kept for the next HDRI of the same size (the upload
+    // overwrites it; its allocation is what costs).
+    gl::Texture m_source;
+    int m_sourceWidth = 0, m_sourceHeight = 0, m_sourceLevels = 0;
 };
 
 } // namespace lookbench
