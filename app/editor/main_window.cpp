@@ -8,6 +8,7 @@
 #include "editor/panels/light_panel.h"
 #include "editor/panels/material_panel.h"
 #include "editor/panels/object_panel.h"
+#include "editor/panels/preset_library_panel.h"
 #include "editor/settings/recent_files.h"
 #include "editor/settings/scene_settings.h"
 #include "editor/viewport/environment_loader.h"
@@ -122,6 +123,14 @@ void MainWindow::buildDocks()
     tabifyDockWidget(light, ibl);
     environment->raise();
     tabifyDockWidget(material, object);
+    // Preset library: a click, or a drop on the viewport, opens the preset as File > Open does.
+    auto* presets = new PresetLibraryPanel;
+    tabifyDockWidget(object, addDock(presets, tr("Presets"), "presetDock", Qt::RightDockWidgetArea));
+    connect(presets, &PresetLibraryPanel::presetApplied, this, [this](const QString& path) {
+        if (maybeSave())
+            openMaterial(path);
+    });
+    connect(presets, &PresetLibraryPanel::message, this, [this](const QString& m) { showMessage(m, true); });
     material->raise();
     if (!ocio)
         showMessage(tr("OCIO unavailable: %1").arg(QString::fromStdString(ocioError)), true);

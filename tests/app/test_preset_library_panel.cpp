@@ -1,0 +1,219 @@
+// The preset library dock: thumbnails of every built-in preset rendered under the fixed rig on the
+// panel's worker thread, cached by content hash and reloaded from the cache; the search field
+// filters by name; a click and a drop on the viewport apply the preset to the editor's document.
+#include "editor/document/scene_document.h"
+#include "editor/editor_main.h"
+#include "editor/main_window.h"
+#include "editor/panels/preset_library_panel.h"
+#include "editor/viewport/viewport_widget.h"
+#include "material/material_json.h"
+#include "material/preset_library.h"
+
+#include <QDockWidget>
+#include <QDir>
+#include <QFile>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <map>
+
+using namespace lookbench;
+using namespace lookbench::editor;
+
+namespace {
+constexpr int kThumb = 48; // small: the panel's rendering is what is tested, not its resolution
+
+std::map<QString, QString> presetNames(const std::vector<PresetEntry>& presets)
+{
+    std::map<QString, QString> names;
+    for (const PresetEntry& p : presets) {
+        std::string error;
+        const auto doc = loadMaterial(p.jsonPath, &error);
+        names[QString::fromStdString(p.id)] = doc ? QString::fromStdString(doc->material.name) : QString();
+    }
+    return names;
+}
+
+QColor at(const QImage& image, int x, int y)
+{
+    return image.pixelColor(x, y);
+}
+
+int colourDistance(const QColor& a, const QColor& b)
+{
+    return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+}
+} // namespace
+
+class PresetLibraryPanelTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    std::vector<PresetEntry> m_presets;
+
+    QString jsonOf(const char* id) const
+    {
+        for (const PresetEntry& p : m_presets)
+            if (p.id == id)
+                return QString::fromStdString(p.jsonPath.string());
+        return {};
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true); // the main window's dock caches under ~/.qttest
+        std::string error;
+        m_presets = builtInPresets(&error);
+        QVERIFY2(!m_presets.empty(), error.c_str());
+    }
+
+    void thumbnailsAreRenderedThenLoadedFromTheCache()
+    {
+        const QString cache = m_dir.filePath("cache");
+        {
+            PresetLibraryPanel panel(nullptr, m_presets, cache, kThumb);
+            QSignalSpy finished(&panel, &PresetLibraryPanel::thumbnailsFinished);
+            QSignalSpy messages(&panel, &PresetLibraryPanel::message);
+            QVERIFY(panel.thumbnailsPending());
+            QVERIFY(finished.wait(120000));
+            QCOMPARE(messages.count(), 0);
+            QCOMPARE(panel.thumbnailsRendered(), int(m_presets.size()));
+            QCOMPARE(panel.thumbnailsFromCache(), 0);
+            QImage background;
+            for (const PresetEntry& p : m_presets) {
+                const QString id = QString::fromStdString(p.id);
+                const QImage image = panel.thumbnail(id);
+                QCOMPARE(image.size(), QSize(kThumb, kThumb));
+                // The rig's background in the corner, the same for all; the sphere differs from it.
+                if (background.isNull())
+                    background = image;
+                QCOMPARE(at(image, 0, 0), at(background, 0, 0));
+                QVERIFY2(colourDistance(at(image, kThumb / 2, kThumb / 2), at(image, 0, 0)) > 10, qPrintable(id));
+                QVERIFY(!panel.itemFor(id)->icon().isNull());
+                // The cache file holds exactly what is shown.
+                const QString file = QDir(cache).filePath(PresetLibraryPanel::cacheFileName(QString::fromStdString(p.jsonPath.string()), kThumb));
+                QCOMPARE(QImage(file).convertToFormat(QImage::Format_RGB888), image.convertToFormat(QImage::Format_RGB888));
+            }
+        }
+        PresetLibraryPanel again(nullptr, m_presets, cache, kThumb);
+        QVERIFY(!again.thumbnailsPending());
+        QCOMPARE(again.thumbnailsFromCache(), int(m_presets.size()));
+        QCOMPARE(again.thumbnailsRendered(), 0);
+        QVERIFY(!again.thumbnail("gold").isNull());
+    }
+
+    void cacheKeyFollowsTheFileContentAndSize()
+    {
+        const QString gold = jsonOf("gold");
+        QVERIFY(!gold.isEmpty());
+        const QString copy = m_dir.filePath("copy.json");
+        QVERIFY(QFile::copy(gold, copy));
+        const QString key = PresetLibraryPanel::cacheFileName(gold, 96);
+        QVERIFY(key.endsWith(".png") && key.size() == 40 + 4);
+        QCOMPARE(PresetLibraryPanel::cacheFileName(copy, 96), key); // content, not path
+        QVERIFY(PresetLibraryPanel::cacheFileName(gold, 64) != key);
+        QFile f(copy);
+        QVERIFY(f.open(QIODevice::Append));
+        f.write(" ");
+        f.close();
+        QVERIFY(PresetLibraryPanel::cacheFileName(copy, 96) != key);
+        QVERIFY(PresetLibraryPanel::cacheFileName(m_dir.filePath("absent.json"), 96).isEmpty());
+    }
+
+    void searchFiltersByName()
+    {
+        PresetLibraryPanel panel(nullptr, m_presets, m_dir.filePath("cache"), kThumb);
+        const auto names = presetNames(m_presets);
+        QCOMPARE(panel.visiblePresetIds().size(), int(m_presets.size()));
+
+        QTest::keyClicks(panel.searchField(), "GOLD");
+        QCOMPARE(panel.visiblePresetIds(), QStringList{"gold"});
+
+        for (const QString needle : {"metal", "plastic", "zzz"}) {
+            panel.searchField()->clear();
+            QTest::keyClicks(panel.searchField(), needle);
+            QStringList expected;
+            for (const auto& [id, name] : names)
+                if (id.contains(needle, Qt::CaseInsensitive) || name.contains(needle, Qt::CaseInsensitive))
+                    expected << id;
+            QCOMPARE(panel.visiblePresetIds(), expected);
+        }
+        QVERIFY(panel.visiblePresetIds().isEmpty()); // "zzz"
+        panel.setFilter("");
+        QCOMPARE(panel.searchField()->text(), QString());
+        QCOMPARE(panel.visiblePresetIds().size(), int(m_presets.size()));
+    }
+
+    void unreadablePresetIsReportedNamingItsFile()
+    {
+        const QString broken = m_dir.filePath("broken/broken.json");
+        QVERIFY(QDir().mkpath(m_dir.filePath("broken")));
+        QFile f(broken);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"schemaVersion\": 1, \"roughness\": ");
+        f.close();
+        PresetLibraryPanel panel(nullptr, {{"broken", broken.toStdString()}}, m_dir.filePath("cache2"), kThumb);
+        QSignalSpy messages(&panel, &PresetLibraryPanel::message);
+        QVERIFY(messages.wait(5000));
+        QVERIFY2(messages.front().front().toString().contains("broken.json"), qPrintable(messages.front().front().toString()));
+        QVERIFY(!(panel.itemFor("broken")->flags() & Qt::ItemIsEnabled));
+        QVERIFY(!panel.thumbnailsPending());
+    }
+
+    void clickAndDropOnTheViewportApplyThePreset()
+    {
+        auto settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        MainWindow window(nullptr, settings);
+        window.setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* panel = window.findChild<PresetLibraryPanel*>();
+        QVERIFY(panel);
+        auto* dock = window.findChild<QDockWidget*>("presetDock");
+        QVERIFY(dock);
+        dock->raise();
+        QTRY_VERIFY(panel->list()->isVisible());
+        const auto names = presetNames(m_presets);
+
+        // A click on the gold item.
+        QListWidgetItem* gold = panel->itemFor("gold");
+        QVERIFY(gold);
+        panel->list()->scrollToItem(gold);
+        const QRect rect = panel->list()->visualItemRect(gold);
+        QVERIFY(!rect.isEmpty());
+        QTest::mouseClick(panel->list()->viewport(), Qt::LeftButton, {}, rect.center());
+        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("gold"));
+        QCOMPARE(window.document()->materialPath(), QFileInfo(jsonOf("gold")).absoluteFilePath());
+
+        // What a drag of the chrome item carries, as the list's model produces it for a real drag.
+        QListWidgetItem* chrome = panel->itemFor("chrome");
+        QVERIFY(chrome);
+        std::unique_ptr<QMimeData> mime(panel->list()->model()->mimeData({panel->list()->indexFromItem(chrome)}));
+        QVERIFY(mime && mime->hasUrls());
+        QCOMPARE(mime->urls().front().toLocalFile().section('/', -1), QString("chrome.json"));
+
+        // Dropped on the viewport: Qt hands the drag to the nearest ancestor accepting drops.
+        ViewportWidget* view = window.viewport();
+        const QPoint centre = view->rect().center();
+        QDragEnterEvent enter(centre, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(centre), Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &drop);
+        QVERIFY(drop.isAccepted());
+        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("chrome"));
+        QVERIFY(!window.document()->isModified());
+        QCOMPARE(window.document()->materialPath(), QFileInfo(jsonOf("chrome")).absoluteFilePath());
+    }
+};
+
+// The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.
+Q_CONSTRUCTOR_FUNCTION(configureSurfaceFormat)
+QTEST_MAIN(PresetLibraryPanelTest)
+#include "test_preset_library_panel.moc"
