@@ -170,8 +170,10 @@ private slots:
         QLabel* a = view()->compareOverlay()->label(0);
         QLabel* b = view()->compareOverlay()->label(1);
         QVERIFY(a->isVisible() && b->isVisible() && !view()->compareOverlay()->label(2)->isVisible());
-        QVERIFY2(a->text().contains("reinhard") && a->text().contains("+1.0 EV"), qPrintable(a->text()));
-        QVERIFY2(b->text().contains("aces-narkowicz"), qPrintable(b->text()));
+        // The full label is the tooltip; the text is elided only when a pane is too narrow for it.
+        QVERIFY2(a->toolTip() == "A  reinhard  +1.0 EV", qPrintable(a->toolTip()));
+        QVERIFY2(b->toolTip() == "B  aces-narkowicz  +1.0 EV", qPrintable(b->toolTip()));
+        QVERIFY(a->text().startsWith("A") && b->text().startsWith("B"));
         QVERIFY(b->geometry().left() >= view()->width() / 2);
         QVERIFY(view()->compareOverlay()->divider()->isVisible());
     }
@@ -193,7 +195,8 @@ private slots:
         const int target = w / 4;
         for (int x : {w / 2 - 20, w / 3, target}) {
             const QPointF p(x, start.y());
-            QMouseEvent drag(QEvent::MouseMove, p, view()->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QMouseEvent drag(QEvent::MouseMove, p, view()->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
             QApplication::sendEvent(view(), &drag);
         }
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, QPoint(target, start.y()));
@@ -245,7 +248,8 @@ private slots:
         for (int i = 0; i < 4; ++i) {
             const DisplaySettings& settings = comparePaneSettings(s, i);
             const float err = maxError(d, quarters[i], settings);
-            qInfo("quad pane %c (%s): max error %.2f code values", 'A' + i, tonemapperName(settings.tonemapper).data(), err);
+            qInfo("quad pane %c (%s): max error %.2f code values", 'A' + i,
+                  tonemapperName(settings.tonemapper).data(), err);
             QVERIFY2(err <= kTolerance, qPrintable(QString("pane %1: %2").arg(i).arg(err)));
             // Each quarter's reference differs from its neighbour's there, so a swapped pane fails.
             const DisplaySettings& other = comparePaneSettings(s, (i + 1) % 4);

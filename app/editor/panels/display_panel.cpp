@@ -155,14 +155,16 @@ QWidget* DisplayPanel::buildCompareSection()
         const QByteArray exposureKey = "compareExposure" + QByteArray::number(qsizetype(i));
         connect(p.tonemapper, &QComboBox::activated, this, [this, i](int index) {
             const auto t = Tonemapper(m_panes[i].tonemapper->itemData(index).toInt());
-            m_document->edit(tr("Pane tonemapper"), [&](SceneDescription& d) { d.compare.otherPanes[i].tonemapper = t; });
+            m_document->edit(tr("Pane tonemapper"),
+                             [&](SceneDescription& d) { d.compare.otherPanes[i].tonemapper = t; });
         });
         connect(p.view, &QComboBox::activated, this, [this, i](int index) {
             const auto v = DisplayView(m_panes[i].view->itemData(index).toInt());
             m_document->edit(tr("Pane view"), [&](SceneDescription& d) { d.compare.otherPanes[i].view = v; });
         });
         connect(p.exposure, &FloatControl::valueEdited, this, [this, i, exposureKey](double v) {
-            m_document->edit(tr("Pane exposure"), [&](SceneDescription& d) { d.compare.otherPanes[i].exposureEV = float(v); },
+            m_document->edit(tr("Pane exposure"),
+                             [&](SceneDescription& d) { d.compare.otherPanes[i].exposureEV = float(v); },
                              SceneDocument::mergeKeyFor(exposureKey.constData()));
         });
         connect(p.exposure, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });

@@ -88,7 +88,8 @@ std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& sce
     return boxes;
 }
 
-CompareOverlay::CompareOverlay(QWidget* viewport) : QObject(viewport), m_viewport(viewport), m_divider(new QWidget(viewport))
+CompareOverlay::CompareOverlay(QWidget* viewport)
+    : QObject(viewport), m_viewport(viewport), m_divider(new QWidget(viewport))
 {
     for (QLabel*& label : m_labels) {
         label = new QLabel(viewport);
@@ -111,7 +112,10 @@ void CompareOverlay::sync(const SceneDescription& scene)
             label->hide();
             continue;
         }
-        label->setText(comparePaneLabel(comparePaneSettings(scene, int(i)), int(i)));
+        // A narrow pane gets an elided label rather than one that runs into its neighbour.
+        const QString text = comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+        label->setText(label->fontMetrics().elidedText(text, Qt::ElideRight, std::max(panes[i].width() - 24, 20)));
+        label->setToolTip(text);
         label->adjustSize();
         label->move(panes[i].topLeft() + QPoint(6, 6));
         label->show();
