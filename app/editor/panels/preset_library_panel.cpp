@@ -31,6 +31,8 @@ public:
 
 protected:
     QStringList mimeTypes() const override { return {"text/uri-list", "text/plain"}; }
+    // Copy only: a drop accepted as a move would make the view delete the dragged item.
+    void startDrag(Qt::DropActions) override { QListWidget::startDrag(Qt::CopyAction); }
     QMimeData* mimeData(const QList<QListWidgetItem*>& items) const override
     {
         return items.isEmpty() ? nullptr : m_panel->createDragData(items.front()->data(Qt::UserRole).toString());
@@ -208,7 +210,9 @@ void PresetLibraryPanel::showThumbnail(int index, const QImage& image, const QSt
     if (image.isNull()) {
         if (item)
             item->setToolTip(error);
-        emit message(error);
+        if (error != m_lastError) // no context or no HDRI fails every preset alike: say it once
+            emit message(error);
+        m_lastError = error;
     } else {
         preset.thumbnail = image;
         ++m_rendered;

@@ -79,6 +79,7 @@ private:
     int m_fromCache = 0;
     int m_rendered = 0;
     int m_pending = 0;
+    QString m_lastError;
     std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
     QFuture<void> m_worker;
 };
