@@ -102,10 +102,10 @@ private slots:
         for (const auto& p : j["shaderCompile"]["permutations"])
             QVERIFY(p["programsCompiled"].get<int>() >= 1); // a fresh library compiles at least the PBR program
 
-        // Memory: the default bake's environment cube is 256^2 x 6 RGBA32F with a full mip chain.
+        // Memory: the default bake's environment cube is 256^2 x 6 RGBA32F (a 1e5 sun needs float32)
+        // with a full mip chain, 4/3 of the base level within 1 % (the chain ends at 1x1).
         const double cubeBytes = 256.0 * 256 * 6 * 16 * 4.0 / 3.0;
-        QVERIFY(std::abs(j["gpuMemory"]["environmentBytes"].get<double>() - cubeBytes) < 0.01 * cubeBytes ||
-                std::abs(j["gpuMemory"]["environmentBytes"].get<double>() - cubeBytes / 2) < 0.01 * cubeBytes);
+        QVERIFY(std::abs(j["gpuMemory"]["environmentBytes"].get<double>() - cubeBytes) < 0.01 * cubeBytes);
         QVERIFY(j["gpuMemory"]["largestSceneTotalBytes"].get<double>() > j["gpuMemory"]["iblTotalBytes"].get<double>());
 
         // Features: absent leaves the define out; zero strength keeps the map (and its cost) in.
