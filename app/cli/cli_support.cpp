@@ -1,5 +1,7 @@
 #include "cli/cli_support.h"
 
+#include <QCoreApplication>
+
 #include <cstdio>
 
 namespace lookbench::cli {
@@ -23,7 +25,10 @@ std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& comman
         return 1;
     }
     if (parser.isSet(help)) {
-        std::printf("%s", qPrintable(parser.helpText()));
+        // Qt names the binary's path in the usage line; users type "lookbench <command>".
+        QString help = parser.helpText();
+        help.replace(QCoreApplication::applicationFilePath(), "lookbench " + command);
+        std::printf("%s", qPrintable(help));
         return 0;
     }
     return std::nullopt;

@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "ibl/brdf_lut.h"
 
+#include <charconv>
 #include <filesystem>
 #include <system_error>
 
@@ -17,6 +18,14 @@ std::vector<float> flatten(const HdrImage& image)
     for (const auto& p : image.pixels)
         rgb.insert(rgb.end(), {p.r, p.g, p.b});
     return rgb;
+}
+
+// Shortest text that reads back as the same double (1/3 must not become "0.333333").
+std::string roundTripString(double v)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
 }
 
 const char* methodName(IrradianceMethod m)
@@ -78,7 +87,7 @@ std::string writeBakeOutput(IblBaker& baker, const EnvironmentMaps& maps, const 
         HdrImage level = baker.cubeToLatLong(maps.prefiltered.id(), m, std::max(8, 4 * face), std::max(4, 2 * face));
         if (auto e = writeExr((dir / ("prefilter_" + std::to_string(m) + ".exr")).string(), level.width, level.height,
                               flatten(level).data(), false,
-                              {{"lookbench:roughness", std::to_string(roughness)}, {"lookbench:mip", std::to_string(m)}});
+                              {{"lookbench:roughness", roundTripString(roughness)}, {"lookbench:mip", std::to_string(m)}});
             !e.empty())
             return e;
     }
