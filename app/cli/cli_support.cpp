@@ -27,7 +27,7 @@ std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& comman
     if (parser.isSet(help)) {
         // Qt names the binary's path in the usage line; users type "lookbench <command>".
         QString help = parser.helpText();
-        help.replace(QCoreApplication::applicationFilePath(), "lookbench " + command);
+        help.replace(QCoreApplication::arguments().constFirst(), "lookbench " + command);
         std::printf("%s", qPrintable(help));
         return 0;
     }
