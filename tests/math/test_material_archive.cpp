@@ -16,19 +16,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void writeText(const fs::path& p, const std::string& text)
-{
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-}
+std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
+void writeText(const fs::path& p, const std::string& text) { test::writeTextFile(p.string(), text); }
 
 // A document whose four texture files exist (contents are distinct bytes: archives copy, never decode).
 MaterialDocument sampleDocument(const test::TempDir& dir)

@@ -17,13 +17,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
 
 // A size x size RGB 8-bit PNG of one colour.
 void writePng(const fs::path& path, glm::vec3 rgb, int size = 4)

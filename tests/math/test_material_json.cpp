@@ -17,18 +17,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void writeText(const fs::path& p, const std::string& text)
-{
-    std::ofstream(p, std::ios::binary) << text;
-}
+std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
+void writeText(const fs::path& p, const std::string& text) { test::writeTextFile(p.string(), text); }
 
 std::vector<std::string> folderEntries(const fs::path& folder)
 {

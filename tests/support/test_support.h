@@ -35,6 +35,10 @@ private:
     std::string m_path;
 };
 
+// A whole file as bytes ("" if it cannot be read), and a text file written whole (its folder created).
+std::string readFileBytes(const std::string& path);
+void writeTextFile(const std::string& path, const std::string& text);
+
 // The source tree's resources/ and tests/data folders.
 std::string resourcePath(const std::string& relative);
 std::string testDataPath(const std::string& relative);
