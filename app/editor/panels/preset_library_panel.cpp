@@ -42,7 +42,7 @@ private:
     const PresetLibraryPanel* m_panel;
 };
 
-QIcon placeholderIcon(int size)
+QIcon pendingThumbnailIcon(int size)
 {
     QPixmap pixmap(size, size);
     pixmap.fill(QColor(118, 118, 118)); // the rig's 0.18 grey background as PBR Neutral shows it, roughly
@@ -115,7 +115,7 @@ PresetLibraryPanel::PresetLibraryPanel(QWidget* parent, std::vector<PresetEntry>
     connect(m_list, &QListWidget::itemClicked, this,
             [this](QListWidgetItem* item) { applyPreset(item->data(Qt::UserRole).toString()); });
 
-    const QIcon placeholder = placeholderIcon(m_size);
+    const QIcon pending = pendingThumbnailIcon(m_size);
     std::vector<int> toRender;
     for (const PresetEntry& entry : presets) {
         Preset preset;
@@ -129,7 +129,7 @@ PresetLibraryPanel::PresetLibraryPanel(QWidget* parent, std::vector<PresetEntry>
             preset.cachePath = QDir(cacheFolder).filePath(key);
 
         const int index = int(m_presets.size());
-        auto* item = new QListWidgetItem(placeholder, preset.name, m_list);
+        auto* item = new QListWidgetItem(pending, preset.name, m_list);
         item->setData(Qt::UserRole, preset.id);
         item->setData(kIndexRole, index);
         item->setToolTip(preset.jsonPath);
