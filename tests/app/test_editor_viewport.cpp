@@ -22,6 +22,7 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <cmath>
 
@@ -333,9 +334,19 @@ private slots:
     {
         const QString sunset = QFileInfo(defaultHdriPath()).dir().filePath("sunset.exr");
         const Frame studio = render();
+        // The bake runs in a shared context on its own thread: the UI's event loop keeps turning
+        // (a 1 ms timer fires) while the new HDRI loads and bakes.
+        QVERIFY(view()->bakesOffUiThread());
+        int ticks = 0;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
+        ticker.start(1);
         m_window->openHdri(sunset);
         QVERIFY(m_window->environmentLoader()->isBusy() || m_window->environmentLoader()->bakedPath() == sunset);
         waitForEnvironment();
+        ticker.stop();
+        qInfo("UI timer ticks while sunset.exr loaded and baked: %d", ticks);
+        QVERIFY(ticks > 5);
         QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
         QVERIFY(meanDiff(studio, render(), 0, 0, kW, kH) > 0.01f);
 

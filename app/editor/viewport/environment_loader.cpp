@@ -6,6 +6,7 @@
 #include "image/hdr_image.h"
 
 #include <QFileInfo>
+#include <QPointer>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace lookbench::editor {
@@ -94,14 +95,26 @@ void EnvironmentLoader::bakePending()
     const std::shared_ptr<Loaded> loaded = std::move(m_pending);
     const QString name = QFileInfo(loaded->path).fileName();
     emit progress(tr("Baking %1...").arg(name), 60);
-    const std::string error = m_viewport->bakeEnvironment(*loaded->image, name.toStdString());
-    m_requested.clear();
+    // Off the UI thread: the old environment stays on screen until the new maps arrive.
+    auto image = std::make_shared<const HdrImage>(std::move(*loaded->image));
+    QPointer<EnvironmentLoader> self(this);
+    m_viewport->bakeEnvironmentInBackground(std::move(image), name.toStdString(),
+                                            [self, path = loaded->path, name](const std::string& error) {
+                                                if (self)
+                                                    self->onBaked(path, name, error);
+                                            });
+}
+
+void EnvironmentLoader::onBaked(const QString& path, const QString& name, const std::string& error)
+{
+    if (m_requested == path)
+        m_requested.clear();
     if (!error.empty()) {
-        m_failedPath = loaded->path;
+        m_failedPath = path;
         emit finished(tr("Could not bake the environment: %1").arg(QString::fromStdString(error)), false);
         return;
     }
-    m_bakedPath = loaded->path;
+    m_bakedPath = path;
     m_failedPath.clear();
     emit finished(tr("Environment: %1").arg(name), true);
     sync(); // the document may have moved on while this one baked

@@ -1,6 +1,7 @@
 #pragma once
 // Keeps the viewport's environment in step with the document: when the HDRI path changes, the file
-// is loaded and sanitised on a worker thread (QtConcurrent), then baked in the viewport's GL context.
+// is loaded and sanitised on a worker thread (QtConcurrent), then baked on the viewport's bake thread
+// (a shared GL context; BackgroundBaker), falling back to the viewport's own context.
 // The old environment stays on screen until the new one is complete; a newer request supersedes an
 // older one still loading; failures name the file.
 
@@ -11,6 +12,7 @@
 #include <QString>
 
 #include <memory>
+#include <string>
 
 namespace lookbench::editor {
 
@@ -38,6 +40,7 @@ private:
     void start(const QString& path);
     void onLoaded();
     void bakePending();
+    void onBaked(const QString& path, const QString& name, const std::string& error);
 
     SceneDocument* m_document;
     ViewportWidget* m_viewport;

@@ -1,5 +1,6 @@
 // The renderer headers bring in libepoxy, which must precede every Qt OpenGL header.
 #include "ibl/ibl_baker.h"
+#include "editor/viewport/background_baker.h"
 #include "render/scene_renderer.h"
 
 #include "editor/viewport/viewport_widget.h"
@@ -66,6 +67,9 @@ void ViewportWidget::initializeGL()
         m_shaders = std::make_unique<ShaderLibrary>();
         m_renderer = std::make_unique<SceneRenderer>(*m_shaders);
         m_baker = std::make_unique<IblBaker>(*m_shaders);
+        m_backgroundBaker = std::make_unique<BackgroundBaker>(context());
+        if (!m_backgroundBaker->isValid())
+            m_backgroundBaker.reset();
         m_renderer->setModel(m_model);
         emit rendererInitialized();
     } catch (const std::exception& e) {
@@ -104,6 +108,8 @@ void ViewportWidget::paintGL()
 
 void ViewportWidget::releaseRenderer()
 {
+    // First: it waits for a running bake and frees its objects in its own context.
+    m_backgroundBaker.reset();
     if (!m_renderer && !m_environment && !m_baker)
         return;
     // GL objects die with the renderer and the maps: their context must be current.
@@ -120,6 +126,30 @@ void ViewportWidget::releaseRenderer()
     m_shaders.reset();
     if (current)
         doneCurrent();
+}
+
+void ViewportWidget::bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
+                                                 std::function<void(const std::string& error)> done)
+{
+    if (!m_backgroundBaker) {
+        done(bakeEnvironment(*image, name));
+        return;
+    }
+    m_backgroundBaker->bake(std::move(image), editorBakeSettings(),
+                            [this, name, done](std::shared_ptr<EnvironmentMaps> maps, const std::string& error) {
+                                if (!error.empty() || !m_renderer) {
+                                    done(error.empty() ? name + ": the viewport has no GL context" : name + ": bake failed: " + error);
+                                    return;
+                                }
+                                maps->sourceName = name;
+                                makeCurrent(); // the replaced maps are deleted here, in the share group
+                                m_environment = std::move(maps);
+                                m_renderer->setEnvironment(m_environment);
+                                doneCurrent();
+                                update();
+                                emit environmentChanged();
+                                done({});
+                            });
 }
 
 bool ViewportWidget::hasEnvironment() const

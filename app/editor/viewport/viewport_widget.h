@@ -13,6 +13,7 @@
 #include <QImage>
 #include <QOpenGLWidget>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ namespace lookbench {
 class SceneRenderer;
 class ShaderLibrary;
 class IblBaker;
+class BackgroundBaker;
 struct EnvironmentMaps;
 struct ModelData;
 struct BakeSettings;
@@ -46,6 +48,11 @@ public:
     // Bakes `image` in this widget's context and swaps it in; the old environment stays until then.
     // Returns "" or the error ("<name>: <reason>").
     std::string bakeEnvironment(const HdrImage& image, const std::string& name);
+    // The same off the UI thread (in a shared context) when one could be made, else as above;
+    // `done` runs on the UI thread with "" or the error, after the new maps are on screen.
+    bool bakesOffUiThread() const { return m_backgroundBaker != nullptr; }
+    void bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
+                                     std::function<void(const std::string& error)> done);
     void setModel(std::shared_ptr<const ModelData> model);
 
     // Renders the current scene at width x height device pixels off screen. PNG: display-encoded
@@ -92,6 +99,7 @@ private:
     std::unique_ptr<ShaderLibrary> m_shaders;
     std::unique_ptr<SceneRenderer> m_renderer;
     std::unique_ptr<IblBaker> m_baker;
+    std::unique_ptr<BackgroundBaker> m_backgroundBaker;
     std::shared_ptr<const EnvironmentMaps> m_environment;
     std::shared_ptr<const ModelData> m_model;
     int m_framesRendered = 0;
