@@ -32,6 +32,8 @@ function(lookbench_add_tests group)
     if(group STREQUAL "cli")
       add_dependencies(${target} lookbench)
     endif()
+    # Preset tests read the generated preset library; a partial build must generate it first.
+    add_dependencies(${target} lookbench_preset_textures)
     set_tests_properties(${target} PROPERTIES TIMEOUT 600)
   endforeach()
 endfunction()
