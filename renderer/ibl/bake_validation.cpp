@@ -63,6 +63,21 @@ PassReport* find(std::vector<PassReport>& reports, const std::string& name)
     return nullptr;
 }
 
+// Compares the cube texels nearest to `directions` with reference(texel direction).
+template <typename Reference>
+void measureCubeLevel(const std::vector<glm::vec3>& texels, int size, const std::vector<glm::dvec3>& directions,
+                      double floor, PassReport& report, const Reference& reference)
+{
+    ErrorAccumulator acc;
+    acc.floor = floor;
+    for (const auto& d : directions) {
+        const CubeTexel t = cubeTexelForDirection(d, size);
+        acc.add(glm::dvec3(texels[(size_t(t.face) * size + t.y) * size + t.x]),
+                reference(cubeTexelDirection(t.face, t.x, t.y, size)));
+    }
+    acc.store(report, int(directions.size()));
+}
+
 double meanRadiance(const HdrImage& image)
 {
     double sum = 0.0;
@@ -86,15 +101,8 @@ void measureBakeErrors(const HdrImage& source, const EnvironmentMaps& maps, cons
         // The GPU read the source mip at this LOD; the reference reads the same pyramid level.
         const float lod = std::max(0.0f, std::log2(float(source.width) / (4.0f * float(size))));
         const size_t level = std::min(pyramid.size() - 1, size_t(std::lround(lod)));
-        ErrorAccumulator acc;
-        acc.floor = floor;
-        for (const auto& d : directions) {
-            const CubeTexel t = cubeTexelForDirection(d, size);
-            const glm::dvec3 texelDir = cubeTexelDirection(t.face, t.x, t.y, size);
-            acc.add(glm::dvec3(texels[(size_t(t.face) * size + t.y) * size + t.x]),
-                    sampleLatLongBilinear(pyramid[level], texelDir));
-        }
-        acc.store(*r, count);
+        measureCubeLevel(texels, size, directions, floor, *r,
+                         [&](const glm::dvec3& dir) { return sampleLatLongBilinear(pyramid[level], dir); });
     }
     if (PassReport* r = find(reports, "irradiance")) {
         const int size = maps.irradianceSize;
@@ -103,14 +111,8 @@ void measureBakeErrors(const HdrImage& source, const EnvironmentMaps& maps, cons
         size_t level = 0;
         while (level + 1 < pyramid.size() && pyramid[level].width > 512)
             ++level;
-        ErrorAccumulator acc;
-        acc.floor = floor;
-        for (const auto& d : directions) {
-            const CubeTexel t = cubeTexelForDirection(d, size);
-            acc.add(glm::dvec3(texels[(size_t(t.face) * size + t.y) * size + t.x]),
-                    irradianceReference(pyramid[level], cubeTexelDirection(t.face, t.x, t.y, size)));
-        }
-        acc.store(*r, count);
+        measureCubeLevel(texels, size, directions, floor, *r,
+                         [&](const glm::dvec3& n) { return irradianceReference(pyramid[level], n); });
     }
     for (int m = 0; m < maps.prefilterLevels; ++m) {
         PassReport* r = find(reports, "prefilter_" + std::to_string(m));
@@ -122,16 +124,9 @@ void measureBakeErrors(const HdrImage& source, const EnvironmentMaps& maps, cons
         // Roughness 0 is the environment at the prefilter's size: compare like the environment pass.
         const float lod = std::max(0.0f, std::log2(float(source.width) / (4.0f * float(size))));
         const size_t level0 = std::min(pyramid.size() - 1, size_t(std::lround(lod)));
-        ErrorAccumulator acc;
-        acc.floor = floor;
-        for (const auto& d : directions) {
-            const CubeTexel t = cubeTexelForDirection(d, size);
-            const glm::dvec3 R = cubeTexelDirection(t.face, t.x, t.y, size);
-            const glm::dvec3 ref = m == 0 ? sampleLatLongBilinear(pyramid[level0], R)
-                                          : prefilterReference(pyramid, R, roughness);
-            acc.add(glm::dvec3(texels[(size_t(t.face) * size + t.y) * size + t.x]), ref);
-        }
-        acc.store(*r, count);
+        measureCubeLevel(texels, size, directions, floor, *r, [&](const glm::dvec3& R) {
+            return m == 0 ? sampleLatLongBilinear(pyramid[level0], R) : prefilterReference(pyramid, R, roughness);
+        });
     }
     (void)settings;
 }
