@@ -8,7 +8,8 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HasHeightMap,     ShaderFeature::HasEmissiveMap,   ShaderFeature::HasVertexTangents,
     ShaderFeature::UsePunctualLight, ShaderFeature::UseIbl,           ShaderFeature::UseMultiScatter,
     ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
-    ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,
+    ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
+    ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
 };
 } // namespace
 
@@ -29,6 +30,9 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::AlphaMask: return "ALPHA_MASK";
     case ShaderFeature::AlphaBlend: return "ALPHA_BLEND";
     case ShaderFeature::DoubleSided: return "DOUBLE_SIDED";
+    case ShaderFeature::HasOcclusionMap: return "HAS_OCCLUSION_MAP";
+    case ShaderFeature::HasTextureTransforms: return "HAS_TEXTURE_TRANSFORMS";
+    case ShaderFeature::HasUv1: return "HAS_UV1";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -47,6 +51,9 @@ ShaderKey ShaderKey::normalised() const
         k.set(ShaderFeature::MaterialTransmission, false);
     if (has(ShaderFeature::AlphaBlend))
         k.set(ShaderFeature::AlphaMask, false);
+    // The second UV set is only read through the per-slot transforms.
+    if (!has(ShaderFeature::HasTextureTransforms))
+        k.set(ShaderFeature::HasUv1, false);
     return k;
 }
 

@@ -26,6 +26,9 @@ enum class ShaderFeature : std::uint32_t {
     AlphaMask = 1u << 11,          // glTF alphaMode MASK: discard below the cutoff
     AlphaBlend = 1u << 12,         // glTF alphaMode BLEND: premultiplied output, sorted back to front
     DoubleSided = 1u << 13,        // flip the normal on back faces
+    HasOcclusionMap = 1u << 14,    // occlusion from its own texture (glTF), not from the ORM map's R
+    HasTextureTransforms = 1u << 15, // per-slot UV matrix and UV set (glTF KHR_texture_transform, texCoord)
+    HasUv1 = 1u << 16,             // some slot reads TEXCOORD_1 (needs HasTextureTransforms)
 };
 
 class ShaderKey {
