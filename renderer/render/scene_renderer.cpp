@@ -142,17 +142,24 @@ struct SceneRenderer::Impl {
     int gizmoSlot = -1;
     std::string lastDisplayError;
     std::vector<std::string> displayErrors;
+    bool referenceIbl = false; // renderHdrOnly(..., true): REFERENCE_IBL programs
+    bool hdrOnly = false;      // renderHdrOnly: no display pass
 
     GLuint pbrProgram(const ShaderKey& key)
     {
         const ShaderKey k = key.normalised();
-        auto it = pbrPrograms.find(k.bits());
+        // The reference permutation is not a ShaderKey feature (no material selects it): top bit.
+        const std::uint32_t cacheKey = k.bits() | (referenceIbl ? 0x80000000u : 0u);
+        auto it = pbrPrograms.find(cacheKey);
         if (it != pbrPrograms.end())
             return it->second;
+        ShaderDefines defines = k.defines();
+        if (referenceIbl)
+            defines.emplace("REFERENCE_IBL", "1");
         const GLuint p = shaders.program({{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"},
                                           {GL_FRAGMENT_SHADER, "pbr/pbr.frag.glsl"}},
-                                         k.defines());
-        pbrPrograms.emplace(k.bits(), p);
+                                         defines);
+        pbrPrograms.emplace(cacheKey, p);
         return p;
     }
     GLuint skyboxProgram(bool useIbl)
@@ -370,12 +377,27 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::setEnvironment(std::shared_ptr<const EnvironmentMaps> environment)
 {
     m_impl->environment = std::move(environment);
+    ++m_resourceGeneration;
 }
 
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
 {
     m_impl->model = std::move(model);
     m_impl->modelGpu = m_impl->model ? std::make_unique<ModelGpu>(*m_impl->model) : nullptr;
+    ++m_resourceGeneration;
+}
+
+void SceneRenderer::renderHdrOnly(const SceneDescription& scene, int width, int height, bool referenceIbl)
+{
+    m_impl->hdrOnly = true;
+    m_impl->referenceIbl = referenceIbl;
+    try {
+        render(scene, RenderTarget{0, width, height});
+    } catch (...) {
+        m_impl->hdrOnly = m_impl->referenceIbl = false;
+        throw;
+    }
+    m_impl->hdrOnly = m_impl->referenceIbl = false;
 }
 
 void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& target)
@@ -451,7 +473,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     // target of 0 x 0 when only the HDR result is wanted, is the display pass's to handle).
     // A comparison (scene.compare) re-runs only the display pass per pane on the same HDR texture;
     // with it off, comparePanes() is the one whole-target pane of scene.display.
-    if (target.width > 0 && target.height > 0)
+    if (target.width > 0 && target.height > 0 && !d.hdrOnly)
         d.display.drawPanes(d.targets.resolvedTexture(), target.framebuffer, target.width, target.height,
                             comparePanes(scene));
     if (!d.display.lastError().empty() && d.display.lastError() != d.lastDisplayError) {
@@ -507,6 +529,7 @@ std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
 void SceneRenderer::setOcioConfig(std::shared_ptr<const OcioConfig> config)
 {
     m_impl->editedTexturesValid = false; // the cache may drop its textures
+    ++m_resourceGeneration;
     m_impl->display.setOcioConfig(config);
     m_impl->textures.setOcioConfig(std::move(config));
 }

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,13 @@ public:
     // and colour space) on first use; a texture that fails to load is reported by textureErrors()
     // and treated as absent.
     void render(const SceneDescription& scene, const RenderTarget& target);
+    // Reference mode (issue 7, render/reference_renderer.h): renders only the scene-linear HDR frame
+    // (hdrTexture(), no display pass) at width x height; with referenceIbl the environment term is the
+    // per-pixel Monte Carlo estimate (REFERENCE_IBL programs, reading ReferenceUniforms at UBO binding
+    // 3, which the caller binds) instead of the split-sum, and objects write alpha 2 (coverage mark).
+    void renderHdrOnly(const SceneDescription& scene, int width, int height, bool referenceIbl);
+    // Changes whenever setEnvironment / setModel / setOcioConfig replaced what frames are made of.
+    std::uint64_t resourceGeneration() const { return m_resourceGeneration; }
 
     // The last frame's scene-linear HDR image (after MSAA resolve, before exposure), RGB float,
     // rows from the TOP; for EXR export and the tests.
@@ -76,6 +84,7 @@ private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
     FrameStats m_stats;
+    std::uint64_t m_resourceGeneration = 0;
 };
 
 } // namespace lookbench

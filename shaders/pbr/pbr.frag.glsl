@@ -12,6 +12,11 @@
 #ifdef HAS_HEIGHT_MAP
 #include "pbr/parallax.glsl"
 #endif
+#ifdef REFERENCE_IBL
+// Last, and only here: files are included once per program, so an include inside a disabled block
+// would swallow a later file's include of the same dependency.
+#include "reference/environment_estimator.glsl"
+#endif
 
 in vec3 vWorldPosition;
 in vec3 vNormal;
@@ -64,7 +69,9 @@ void main()
     vec2 lut = brdfLut(NdotV, m.perceptualRoughness);
     vec3 color = vec3(0.0);
 
-#ifdef USE_IBL
+#if defined(USE_IBL) && defined(REFERENCE_IBL)
+    color += referenceEnvironmentLighting(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
+#elif defined(USE_IBL)
     SplitSumWeights w = splitSumWeights(m.f0, m.perceptualRoughness, NdotV, lut);
     vec3 irradiance = iblIrradiance(N);
     vec3 R = reflect(-V, N);
@@ -103,6 +110,10 @@ void main()
     color += m.emissive;
 #ifdef ALPHA_BLEND
     outColor = vec4(color * m.opacity, m.opacity); // premultiplied: blended with ONE, ONE_MINUS_SRC_ALPHA
+#elif defined(REFERENCE_IBL)
+    // Alpha 2 marks object coverage (the sky and the clear write 1): after the MSAA resolve, alpha - 1
+    // is the pixel's object fraction, which the reference's RMS difference is weighted by.
+    outColor = vec4(color, 2.0);
 #else
     outColor = vec4(color, 1.0);
 #endif

@@ -1,0 +1,237 @@
+#include "render/reference_renderer.h"
+
+#include "display/display_pass.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace lookbench {
+namespace {
+constexpr GLuint kReferenceUniformBinding = 3; // shaders/reference/reference_uniforms.glsl
+constexpr int kAccumulateGroup = 8;            // accumulate.comp.glsl local size
+constexpr int kRmsGroup = 16;                  // difference_rms.comp.glsl local size
+
+// std140 mirror of ReferenceUniforms.
+struct ReferenceUniforms {
+    glm::uvec4 reference{0u}; // frame seed, samples this frame
+};
+static_assert(sizeof(ReferenceUniforms) == 16);
+
+// Each renderer draws its seeds from its own range, so two means of one scene (a test's converged
+// reference and the run it judges) are independent.
+std::atomic<std::uint32_t> g_seedRanges{0};
+
+int groups(int size, int local) { return (size + local - 1) / local; }
+
+// Display and comparison settings only re-run the display pass: they must not restart the mean.
+SceneDescription frameContent(const SceneDescription& scene)
+{
+    SceneDescription s = scene;
+    s.display = DisplaySettings{};
+    s.compare = CompareView{};
+    return s;
+}
+
+std::vector<float> readRgbRowsFromTop(GLuint texture, int w, int h)
+{
+    if (!texture || w <= 0 || h <= 0)
+        return {};
+    std::vector<float> rgba(size_t(w) * size_t(h) * 4);
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)), rgba.data());
+    std::vector<float> out(size_t(w) * size_t(h) * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t src = (size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4; // GL row 0 is the bottom
+            const size_t dst = (size_t(y) * size_t(w) + size_t(x)) * 3;
+            std::memcpy(&out[dst], &rgba[src], 3 * sizeof(float));
+        }
+    return out;
+}
+} // namespace
+
+ReferenceRenderer::ReferenceRenderer(ShaderLibrary& shaders, SceneRenderer& renderer)
+    : m_shaders(shaders), m_renderer(renderer), m_uniforms(gl::createBuffer()), m_partialSums(gl::createBuffer()),
+      m_emptyVao(gl::createVertexArray())
+{
+    m_frameSeed = g_seedRanges.fetch_add(1) << 20;
+    glNamedBufferData(m_uniforms.id(), sizeof(ReferenceUniforms), nullptr, GL_DYNAMIC_DRAW);
+}
+
+ReferenceRenderer::~ReferenceRenderer() = default;
+
+void ReferenceRenderer::setSettings(const ReferenceSettings& settings)
+{
+    m_settings = settings;
+    m_settings.samplesPerFrame = std::max(settings.samplesPerFrame, 1);
+    m_settings.maxSamplesPerPixel = std::max(settings.maxSamplesPerPixel, 1);
+    m_stats.converged = m_stats.samplesPerPixel >= m_settings.maxSamplesPerPixel;
+}
+
+void ReferenceRenderer::reset()
+{
+    m_scene.reset();
+    m_stats = {};
+}
+
+bool ReferenceRenderer::sameFrameContent(const SceneDescription& scene, int width, int height) const
+{
+    return m_scene && width == m_width && height == m_height && m_generation == m_renderer.resourceGeneration() &&
+           *m_scene == frameContent(scene);
+}
+
+bool ReferenceRenderer::wantsMoreFrames(const SceneDescription& scene, int width, int height) const
+{
+    return !sameFrameContent(scene, width, height) || m_stats.samplesPerPixel < m_settings.maxSamplesPerPixel;
+}
+
+void ReferenceRenderer::restart(const SceneDescription& scene, int width, int height)
+{
+    m_stats = {};
+    m_scene = frameContent(scene);
+    m_generation = m_renderer.resourceGeneration();
+    if (width != m_width || height != m_height || !m_mean) {
+        m_width = width;
+        m_height = height;
+        m_mean = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_mean.id(), 1, GL_RGBA32F, width, height);
+        m_realtime = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_realtime.id(), 1, GL_RGBA16F, width, height);
+        for (GLuint t : {m_mean.id(), m_realtime.id()}) {
+            glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        const GLsizeiptr partials =
+            GLsizeiptr(groups(width, kRmsGroup)) * groups(height, kRmsGroup) * GLsizeiptr(4 * sizeof(float));
+        glNamedBufferData(m_partialSums.id(), partials, nullptr, GL_DYNAMIC_READ);
+    }
+    // The split-sum frame the difference is taken against: once per restart, it does not change.
+    m_renderer.renderHdrOnly(scene, width, height, false);
+    glCopyImageSubData(m_renderer.hdrTexture(), GL_TEXTURE_2D, 0, 0, 0, 0, m_realtime.id(), GL_TEXTURE_2D, 0, 0, 0,
+                       0, width, height, 1);
+}
+
+void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int samples)
+{
+    ReferenceUniforms u;
+    u.reference = glm::uvec4(m_frameSeed++, std::uint32_t(samples), 0u, 0u);
+    glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kReferenceUniformBinding, m_uniforms.id());
+    m_renderer.renderHdrOnly(scene, m_width, m_height, true);
+
+    const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
+    glUseProgram(program);
+    const float weight = float(samples) / float(m_stats.samplesPerPixel + samples);
+    glProgramUniform1f(program, 0, weight);
+    glBindTextureUnit(0, m_renderer.hdrTexture());
+    glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(m_height, kAccumulateGroup)), 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glUseProgram(0);
+    m_stats.samplesPerPixel += samples;
+    ++m_stats.frames;
+}
+
+void ReferenceRenderer::measureDifference()
+{
+    const GLuint program = m_shaders.compute("reference/difference_rms.comp.glsl");
+    glUseProgram(program);
+    glBindTextureUnit(0, m_realtime.id());
+    glBindTextureUnit(1, m_mean.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m_partialSums.id());
+    const int gx = groups(m_width, kRmsGroup), gy = groups(m_height, kRmsGroup);
+    glDispatchCompute(GLuint(gx), GLuint(gy), 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glUseProgram(0);
+    std::vector<float> partial(size_t(gx) * size_t(gy) * 4);
+    glGetNamedBufferSubData(m_partialSums.id(), 0, GLsizeiptr(partial.size() * sizeof(float)), partial.data());
+    double sq = 0.0, rel = 0.0, coverage = 0.0;
+    for (size_t i = 0; i < partial.size(); i += 4) {
+        sq += partial[i];
+        rel += partial[i + 1];
+        coverage += partial[i + 2];
+    }
+    m_stats.objectPixels = coverage;
+    m_stats.rmsDifference = coverage > 0.0 ? std::sqrt(sq / coverage) : 0.0;
+    m_stats.rmsRelativeDifference = coverage > 0.0 ? std::sqrt(rel / coverage) : 0.0;
+}
+
+void ReferenceRenderer::render(const SceneDescription& scene, const RenderTarget& target)
+{
+    const int width = std::max(target.width, 1), height = std::max(target.height, 1);
+    const auto start = std::chrono::steady_clock::now();
+    bool added = false;
+    if (!sameFrameContent(scene, width, height)) {
+        restart(scene, width, height);
+        added = true; // the restart's real-time frame counts toward the run time
+    }
+    if (m_stats.samplesPerPixel < m_settings.maxSamplesPerPixel) {
+        accumulateFrame(scene, std::min(m_settings.samplesPerFrame, m_settings.maxSamplesPerPixel - m_stats.samplesPerPixel));
+        measureDifference(); // reads back a few floats: the frame is finished after this
+        added = true;
+    }
+    m_stats.converged = m_stats.samplesPerPixel >= m_settings.maxSamplesPerPixel;
+    if (added) {
+        glFinish();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        m_stats.lastFrameMs = ms;
+        m_stats.totalMs += ms;
+    }
+    if (target.width <= 0 || target.height <= 0)
+        return;
+    if (m_settings.view == ReferenceView::Difference)
+        drawDifference(target);
+    else
+        m_renderer.displayPass().drawPanes(m_mean.id(), target.framebuffer, target.width, target.height,
+                                           comparePanes(scene));
+}
+
+void ReferenceRenderer::drawDifference(const RenderTarget& target)
+{
+    const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "display/fullscreen.vert.glsl"},
+                                              {GL_FRAGMENT_SHADER, "reference/difference.frag.glsl"}});
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB); // the heat map's values are display code values already
+    glUseProgram(program);
+    glProgramUniform4f(program, 0, m_settings.differenceRange, float(target.width), float(target.height), 0.0f);
+    glBindTextureUnit(0, m_realtime.id());
+    glBindTextureUnit(1, m_mean.id());
+    glBindSampler(0, 0);
+    glBindSampler(1, 0);
+    glBindVertexArray(m_emptyVao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+std::vector<float> ReferenceRenderer::readReferencePixels(int* width, int* height) const
+{
+    if (width)
+        *width = m_mean ? m_width : 0;
+    if (height)
+        *height = m_mean ? m_height : 0;
+    return readRgbRowsFromTop(m_mean.id(), m_width, m_height);
+}
+
+std::vector<float> ReferenceRenderer::readRealtimePixels(int* width, int* height) const
+{
+    if (width)
+        *width = m_realtime ? m_width : 0;
+    if (height)
+        *height = m_realtime ? m_height : 0;
+    return readRgbRowsFromTop(m_realtime.id(), m_width, m_height);
+}
+
+} // namespace lookbench

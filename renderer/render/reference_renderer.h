@@ -1,0 +1,99 @@
+#pragma once
+// The viewport's reference mode (issue 7): the same scene (geometry, camera, materials with every
+// texture slot, parallax, normal maps, the point lights) rendered by the SceneRenderer with the
+// environment term estimated per pixel by Monte Carlo from the environment cube's base level
+// (REFERENCE_IBL, shaders/reference/environment_estimator.glsl), accumulated over frames into an
+// RGBA32F running mean, and a difference view between it and the real-time (split-sum) frame.
+//
+// The accumulation restarts whenever anything a frame is made of changes: the SceneDescription
+// (display and comparison settings excepted: they only re-run the display pass), the renderer's
+// environment / model / OCIO config (SceneRenderer::resourceGeneration) or the size. The real-time
+// frame it is compared with is rendered once per restart.
+//
+// Needs a current GL 4.5 context, like the SceneRenderer it draws with.
+
+#include "gl/gl_objects.h"
+#include "gl/shader_library.h"
+#include "render/scene_renderer.h"
+#include "scene/scene_description.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace lookbench {
+
+enum class ReferenceView {
+    Reference,  // the accumulated Monte Carlo image through the display pass (comparison panes too)
+    Difference, // signed relative luminance error of the real-time frame against it, as a heat map
+};
+
+struct ReferenceSettings {
+    int samplesPerFrame = 8;        // per pixel per frame; each is one specular and one diffuse direction
+    int maxSamplesPerPixel = 1024;  // the accumulation stops here: render() then only redisplays
+    ReferenceView view = ReferenceView::Reference;
+    float differenceRange = 0.25f;  // relative luminance error shown at full heat-map colour (+-)
+    bool operator==(const ReferenceSettings&) const = default;
+};
+
+struct ReferenceStats {
+    int samplesPerPixel = 0;      // accumulated so far (0 before the first frame)
+    int frames = 0;               // reference frames in the mean
+    double lastFrameMs = 0.0;     // wall clock of the last render() that added samples (GL finished)
+    double totalMs = 0.0;         // since the last restart, the real-time frame included
+    double rmsDifference = 0.0;   // RMS of real-time - reference over object pixels and RGB, scene-linear
+    double rmsRelativeDifference = 0.0; // RMS of the relative luminance error over object pixels
+    double objectPixels = 0.0;    // coverage-weighted count of the pixels the RMS is taken over
+    bool converged = false;       // samplesPerPixel reached maxSamplesPerPixel
+};
+
+class ReferenceRenderer {
+public:
+    ReferenceRenderer(ShaderLibrary& shaders, SceneRenderer& renderer);
+    ~ReferenceRenderer();
+    ReferenceRenderer(const ReferenceRenderer&) = delete;
+    ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+    // Samples per frame and the cap apply from the next frame (the mean weights frames by their
+    // sample counts, so mixing counts is exact); a lower cap than the samples so far stops at once.
+    void setSettings(const ReferenceSettings& settings);
+    const ReferenceSettings& settings() const { return m_settings; }
+
+    // Adds one frame of samples (restarting first if the scene changed) unless the cap is reached,
+    // then draws the chosen view into target. Throws what the SceneRenderer throws.
+    void render(const SceneDescription& scene, const RenderTarget& target);
+    // Whether render() with this scene and size would add samples (false once converged): the
+    // editor keeps scheduling frames only while this holds.
+    bool wantsMoreFrames(const SceneDescription& scene, int width, int height) const;
+    // Forgets the accumulation; the next render() starts again.
+    void reset();
+
+    const ReferenceStats& stats() const { return m_stats; }
+    // The reference mean and the real-time frame it is compared with, scene-linear RGB, rows from
+    // the TOP (empty before the first render()).
+    std::vector<float> readReferencePixels(int* width, int* height) const;
+    std::vector<float> readRealtimePixels(int* width, int* height) const;
+
+private:
+    bool sameFrameContent(const SceneDescription& scene, int width, int height) const;
+    void restart(const SceneDescription& scene, int width, int height);
+    void accumulateFrame(const SceneDescription& scene, int samples);
+    void measureDifference();
+    void drawDifference(const RenderTarget& target);
+
+    ShaderLibrary& m_shaders;
+    SceneRenderer& m_renderer;
+    ReferenceSettings m_settings;
+    ReferenceStats m_stats;
+    std::optional<SceneDescription> m_scene; // what the mean was made of (display parts neutralised)
+    std::uint64_t m_generation = 0;
+    int m_width = 0, m_height = 0;
+    std::uint32_t m_frameSeed = 0; // never reused after a restart, so a new mean gets new samples
+    gl::Texture m_mean;     // RGBA32F running mean; alpha - 1 = object coverage
+    gl::Texture m_realtime; // RGBA16F copy of the real-time frame
+    gl::Buffer m_uniforms;
+    gl::Buffer m_partialSums;
+    gl::VertexArray m_emptyVao;
+};
+
+} // namespace lookbench

@@ -1,0 +1,45 @@
+#pragma once
+// C++ twin of the reference mode's estimator (shaders/reference/environment_estimator.glsl and
+// random.glsl), in double precision for the tests: the reference BRDF, the visible-normal and cosine
+// samplers and the per-pixel rotation. Plain math, no GL.
+//
+// The reference BRDF (the punctual path's Cook-Torrance with the image-based G remapping):
+//   f(v, l) = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,
+// D = GGX(alpha = r^2), G = Smith-Schlick-GGX with k = alpha / 2, F = Fresnel-Schlick(VdotH, f0).
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace lookbench::reference {
+
+struct ReferenceSurface {
+    glm::dvec3 f0{0.04};
+    glm::dvec3 diffuseColor{0.0};
+    double perceptualRoughness = 0.5; // already clamped to the shading minimum (0.03)
+    glm::dvec3 specularCompensation{1.0}; // 1 + f0 (1 / Ess - 1) with multiple scattering, else 1
+};
+
+// f(v, l) * NdotL; 0 below either horizon. N, V, L unit, world space.
+glm::dvec3 referenceBrdfCosine(const ReferenceSurface& s, const glm::dvec3& N, const glm::dvec3& V,
+                               const glm::dvec3& L);
+
+// PCG hash (Jarzynski & Olano 2020) and the per-pixel, per-frame Cranley-Patterson offset in [0, 1)^2.
+std::uint32_t pcgHash(std::uint32_t v);
+glm::dvec2 cranleyPattersonRotation(std::uint32_t pixelX, std::uint32_t pixelY, std::uint32_t frame);
+
+// Heitz 2018 GGX visible normal around +Z for the tangent-space view ve.
+glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& ve, double alpha, const glm::dvec2& xi);
+// Exact Smith G1 of GGX.
+double smithG1Ggx(double NdotV, double alpha);
+glm::dvec3 cosineSampleHemisphere(const glm::dvec2& xi);
+
+// The estimator of the shader for one pixel (no AO, no transmission): `count` rotated Hammersley
+// points, each one visible-normal specular and one cosine diffuse direction. radiance(worldDir).
+template <typename Radiance>
+glm::dvec3 estimateEnvironmentLighting(const ReferenceSurface& s, const glm::dvec3& N, const glm::dvec3& V,
+                                       unsigned count, const glm::dvec2& rotation, Radiance&& radiance);
+
+} // namespace lookbench::reference
+
+#include "render/reference_sampling_impl.h"

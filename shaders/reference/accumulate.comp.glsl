@@ -1,0 +1,17 @@
+// Running mean of the reference frames: mean += (frame - mean) * weight, weight = this frame's
+// samples / all samples so far (1 on the first frame, so whatever the target held is replaced).
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(binding = 0) uniform sampler2D uFrame;           // the resolved HDR frame (RGBA16F)
+layout(rgba32f, binding = 0) uniform image2D uMean;      // the accumulation (RGBA32F)
+layout(location = 0) uniform float uWeight;
+
+void main()
+{
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, imageSize(uMean))))
+        return;
+    vec4 frame = texelFetch(uFrame, p, 0);
+    vec4 mean = uWeight >= 1.0 ? frame : imageLoad(uMean, p);
+    imageStore(uMean, p, mean + (frame - mean) * uWeight);
+}
