@@ -13,6 +13,7 @@
 #include "editor/settings/scene_settings.h"
 #include "editor/viewport/environment_loader.h"
 #include "editor/viewport/model_loader.h"
+#include "editor/viewport/reference_view.h"
 #include "editor/viewport/viewport_widget.h"
 
 #include <QApplication>
@@ -87,7 +88,16 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     refreshTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // Children die in ~QWidget, after this object has stopped being a MainWindow. What they emit
+    // while dying (a cancelled load, the viewport releasing its GL context) must not reach our slots
+    // and lambdas then, so the ones that emit go first, while we are still whole.
+    delete m_modelLoader;
+    delete m_environmentLoader;
+    delete m_viewport;
+    m_document->disconnect(this);
+}
 
 QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area)
 {
@@ -193,6 +203,9 @@ void MainWindow::buildMenus()
     view->addAction(tr("&Frame visible"), QKeySequence(Qt::Key_F), m_viewport, &ViewportWidget::frameVisible);
     view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), m_viewport, &ViewportWidget::resetView);
     view->addSeparator();
+    view->addAction(m_viewport->reference()->referenceAction());
+    view->addAction(m_viewport->reference()->differenceAction());
+    view->addSeparator();
     for (QDockWidget* dock : m_docks)
         view->addAction(dock->toggleViewAction());
 
@@ -211,6 +224,10 @@ void MainWindow::buildMenus()
         c.fovYDegrees = float(v);
         m_document->setCamera(c);
     });
+    QToolBar* reference = addToolBar(tr("Reference"));
+    reference->setObjectName("referenceToolBar");
+    reference->addAction(m_viewport->reference()->referenceAction());
+    reference->addAction(m_viewport->reference()->differenceAction());
     refreshRecentMenu();
 }
 

@@ -8,6 +8,7 @@
 #include "editor/camera/camera_input.h"
 #include "editor/document/scene_document.h"
 #include "editor/viewport/compare_overlay.h"
+#include "editor/viewport/reference_view.h"
 #include "gltf/model_data.h"
 #include "scene/camera.h"
 #include "scene/transform.h"
@@ -44,8 +45,10 @@ void growBounds(glm::vec3& lo, glm::vec3& hi, const glm::mat4& world, glm::vec3 
 } // namespace
 
 ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
-    : QOpenGLWidget(parent), m_document(document), m_compareOverlay(new CompareOverlay(this))
+    : QOpenGLWidget(parent), m_document(document), m_compareOverlay(new CompareOverlay(this)),
+      m_reference(new ReferenceViewController(this))
 {
+    connect(m_reference, &ReferenceViewController::modeChanged, this, [this] { update(); });
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true); // the cursor changes over the wipe divider
@@ -54,7 +57,11 @@ ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
 
 ViewportWidget::~ViewportWidget()
 {
+    // ~QOpenGLWidget destroys the context after this object has stopped being a ViewportWidget, so
+    // its aboutToBeDestroyed must not reach our member slot then: release here, while we still are.
     // The context may already be gone (aboutToBeDestroyed ran); releaseRenderer copes with both.
+    if (QOpenGLContext* c = context())
+        disconnect(c, nullptr, this, nullptr);
     releaseRenderer();
 }
 
@@ -71,6 +78,7 @@ void ViewportWidget::initializeGL()
         if (!m_backgroundBaker->isValid())
             m_backgroundBaker.reset();
         m_renderer->setModel(m_model);
+        m_reference->create(*m_shaders, *m_renderer);
         emit rendererInitialized();
     } catch (const std::exception& e) {
         m_renderer.reset();
@@ -81,6 +89,7 @@ void ViewportWidget::initializeGL()
 void ViewportWidget::resizeGL(int, int)
 {
     m_compareOverlay->sync(m_document->scene());
+    m_reference->syncOverlay();
 }
 
 void ViewportWidget::paintGL()
@@ -92,7 +101,10 @@ void ViewportWidget::paintGL()
     const RenderTarget target{GLuint(defaultFramebufferObject()), int(std::lround(width() * dpr)),
                               int(std::lround(height() * dpr))};
     try {
-        m_renderer->render(m_document->scene(), target);
+        if (!m_reference->active())
+            m_renderer->render(m_document->scene(), target);
+        else if (m_reference->render(m_document->scene(), target))
+            update(); // accumulating: the next frame adds samples (none once the cap is reached)
     } catch (const std::exception& e) {
         emit renderError(QString::fromUtf8(e.what()));
         return;
@@ -120,6 +132,7 @@ void ViewportWidget::releaseRenderer()
         r->setEnvironment(nullptr);
         r->setModel(nullptr);
     }
+    m_reference->release();
     m_renderer.reset();
     m_baker.reset();
     m_environment.reset();
