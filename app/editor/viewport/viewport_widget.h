@@ -31,6 +31,7 @@ struct BakeSettings;
 namespace lookbench::editor {
 
 class CompareOverlay;
+class ReferenceViewController;
 class SceneDocument;
 
 // Which baked map a preview shows (IBL maps dock).
@@ -72,6 +73,9 @@ public:
 
     // Pane labels and the wipe divider of a comparison (child widgets over the GL image).
     CompareOverlay* compareOverlay() const { return m_compareOverlay; }
+    // Reference mode (issue 7): its View toggles, settings and live stats. While it is on, paintGL
+    // draws the Monte Carlo reference (or the difference view) and keeps drawing until the cap.
+    ReferenceViewController* reference() const { return m_reference; }
 
 signals:
     void textureErrors(const QStringList& messages);
@@ -96,6 +100,7 @@ private:
 
     SceneDocument* m_document;
     CompareOverlay* m_compareOverlay;
+    ReferenceViewController* m_reference;
     std::unique_ptr<ShaderLibrary> m_shaders;
     std::unique_ptr<SceneRenderer> m_renderer;
     std::unique_ptr<IblBaker> m_baker;

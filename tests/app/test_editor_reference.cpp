@@ -1,0 +1,143 @@
+// The editor's reference mode under Xvfb: the View toggles switch the viewport to the Monte Carlo
+// reference, frames keep coming while the accumulation grows and stop at the cap (render on demand
+// again), a Material slider restarts it, the difference view shows its heat scale with numbers, and
+// turning it off returns to the real-time frame.
+#include "editor/document/scene_document.h"
+#include "editor/main_window.h"
+#include "editor/panels/material_panel.h"
+#include "editor/viewport/environment_loader.h"
+#include "editor/viewport/reference_overlay.h"
+#include "editor/viewport/reference_view.h"
+#include "editor/viewport/viewport_widget.h"
+#include "editor/widgets/float_control.h"
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace lookbench;
+using namespace lookbench::editor;
+
+namespace {
+constexpr int kSamplesPerFrame = 4;
+constexpr int kCap = 24;
+} // namespace
+
+class EditorReferenceTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    std::shared_ptr<QSettings> m_settings;
+    std::unique_ptr<MainWindow> m_window;
+
+    ViewportWidget* view() { return m_window->viewport(); }
+    ReferenceViewController* reference() { return view()->reference(); }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
+        m_window = std::make_unique<MainWindow>(nullptr, m_settings);
+        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+        m_window->resize(900, 640); // keeps a llvmpipe reference frame at a fraction of a second
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(view()->rendererReady(), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
+        ReferenceSettings s;
+        s.samplesPerFrame = kSamplesPerFrame;
+        s.maxSamplesPerPixel = kCap;
+        reference()->setSettings(s);
+    }
+
+    void togglesAreInTheViewMenu()
+    {
+        QStringList texts;
+        for (QAction* menu : m_window->menuBar()->actions())
+            if (menu->menu() && menu->text().contains("View"))
+                for (QAction* a : menu->menu()->actions())
+                    texts << a->text();
+        QVERIFY2(texts.contains(reference()->referenceAction()->text()), qPrintable(texts.join(", ")));
+        QVERIFY(texts.contains(reference()->differenceAction()->text()));
+        QCOMPARE(reference()->referenceAction()->shortcut(), QKeySequence(Qt::Key_R));
+    }
+
+    void accumulatesUpToTheCapThenIdles()
+    {
+        QVERIFY(!reference()->active());
+        reference()->referenceAction()->trigger();
+        QCOMPARE(reference()->mode(), ReferenceMode::Reference);
+        // Samples grow frame by frame (each frame adds kSamplesPerFrame) ...
+        QTRY_VERIFY_WITH_TIMEOUT(reference()->stats().samplesPerPixel >= 2 * kSamplesPerFrame, 60000);
+        QVERIFY(reference()->stats().samplesPerPixel % kSamplesPerFrame == 0);
+        // ... until the cap, where they stop.
+        QTRY_VERIFY_WITH_TIMEOUT(reference()->stats().converged, 120000);
+        QCOMPARE(reference()->stats().samplesPerPixel, kCap);
+        QCOMPARE(reference()->stats().frames, kCap / kSamplesPerFrame);
+        const ReferenceStats s = reference()->stats();
+        qInfo("reference at the cap: %d spp in %d frames, last %.1f ms, total %.1f ms, RMS %.5f (%.2f %% luminance)",
+              s.samplesPerPixel, s.frames, s.lastFrameMs, s.totalMs, s.rmsDifference, 100.0 * s.rmsRelativeDifference);
+        QVERIFY(s.totalMs > 0.0 && s.rmsDifference > 0.0);
+        // Render on demand again: no more frames arrive while nothing changes.
+        QTest::qWait(100); // let the frame that found the cap finish
+        const int frames = view()->framesRendered();
+        QTest::qWait(600);
+        QCOMPARE(view()->framesRendered(), frames);
+        QCOMPARE(reference()->stats().samplesPerPixel, kCap);
+        // The live line says what the stats say.
+        const QLabel* label = reference()->overlay()->statsLabel();
+        QVERIFY(label->isVisible());
+        QVERIFY2(label->text().contains(QString("%1 / %2 spp").arg(kCap).arg(kCap)), qPrintable(label->text()));
+    }
+
+    void sliderChangeRestartsTheAccumulation()
+    {
+        QVERIFY(reference()->stats().converged);
+        int lowest = reference()->stats().samplesPerPixel;
+        const auto c = connect(reference(), &ReferenceViewController::statsChanged, this,
+                               [&](const ReferenceStats& s) { lowest = std::min(lowest, s.samplesPerPixel); });
+        m_window->materialPanel()->roughness()->spinBox()->setValue(0.2);
+        QCOMPARE(m_window->document()->scene().material.roughness, 0.2f);
+        QTRY_VERIFY_WITH_TIMEOUT(lowest == kSamplesPerFrame, 60000); // restarted: one frame's samples
+        QTRY_VERIFY_WITH_TIMEOUT(reference()->stats().converged, 120000); // and accumulates to the cap again
+        QCOMPARE(reference()->stats().samplesPerPixel, kCap);
+        disconnect(c);
+    }
+
+    void differenceViewShowsTheHeatScale()
+    {
+        reference()->differenceAction()->trigger();
+        QCOMPARE(reference()->mode(), ReferenceMode::Difference);
+        QVERIFY(!reference()->referenceAction()->isChecked());
+        // Switching the view keeps the mean (it is the same accumulation), and shows the scale.
+        QTRY_VERIFY(reference()->overlay()->scaleBar()->isVisible());
+        QCOMPARE(reference()->stats().samplesPerPixel, kCap);
+        QCOMPARE(reference()->overlay()->scaleBar()->tickLabels(),
+                 QStringList({"-25 %", "-12.5 %", "0", "+12.5 %", "+25 %"}));
+        // Sky pixels have no object coverage: the flat grey 0.12 (code value 31) of the view.
+        const QImage shown = view()->grabFramebuffer();
+        const QColor corner = shown.pixelColor(4, 4);
+        QVERIFY2(std::abs(corner.red() - 31) <= 1 && corner.red() == corner.green() && corner.green() == corner.blue(),
+                 qPrintable(corner.name()));
+    }
+
+    void turningItOffReturnsToRealTime()
+    {
+        reference()->differenceAction()->trigger(); // unchecks: off
+        QCOMPARE(reference()->mode(), ReferenceMode::Off);
+        QTRY_VERIFY(!reference()->overlay()->statsLabel()->isVisible());
+        QVERIFY(!reference()->overlay()->scaleBar()->isVisible());
+        const QImage shown = view()->grabFramebuffer();
+        const QColor corner = shown.pixelColor(4, 4);
+        QVERIFY2(corner != QColor(31, 31, 31), qPrintable(corner.name())); // the studio HDRI again
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+};
+
+QTEST_MAIN(EditorReferenceTest)
+#include "test_editor_reference.moc"
