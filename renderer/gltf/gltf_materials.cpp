@@ -228,6 +228,8 @@ void GltfMaterialMapper::mapOrm(const tinygltf::Material& m, const std::string& 
                                      "the metallicRoughness texture of " + what);
     ModelTextureBinding occ = binding(occInfo.index, occInfo.texCoord, occInfo.extensions, false,
                                       "the occlusion texture of " + what);
+    out->metallicRoughness = mr;
+    out->occlusion = occ;
     if (mr.texture < 0 && occ.texture < 0)
         return;
     if (mr.texture < 0 || occ.texture < 0) {
@@ -244,16 +246,15 @@ void GltfMaterialMapper::mapOrm(const tinygltf::Material& m, const std::string& 
         out->ormSharedImage = true; // the common packed ORM: nothing to combine
         return;
     }
-    if (occ.texCoord != mr.texCoord || occ.uvTransform != mr.uvTransform)
-        warn("the occlusion texture of " + what +
-             " uses other UVs than its metallicRoughness texture; it is combined with the metallicRoughness UVs");
     const auto key = std::make_pair(mr.texture, occ.texture);
     if (const auto it = m_combinedOrm.find(key); it != m_combinedOrm.end()) {
         out->orm.texture = it->second;
         return;
     }
     // Different images: one new image at the metallicRoughness resolution, R from occlusion (nearest
-    // texel), G and B from metallicRoughness, 8-bit when both are 8-bit, else float.
+    // texel), G and B from metallicRoughness, 8-bit when both are 8-bit, else float. This single-ORM
+    // view (at the metallicRoughness UVs) is for consumers that want one ORM image; the renderer
+    // samples metallicRoughness and occlusion separately with their own UVs and never uploads it.
     const ModelImage& a = *mrTex.image;
     const ModelImage& o = *occTex.image;
     auto combined = std::make_shared<ModelImage>();

@@ -60,6 +60,11 @@ struct ModelMaterial {
     bool ormHasOcclusion = false;    // false: R is not occlusion (e.g. metallicRoughness alone), ignore it
     bool ormHasMetallicRoughness = false; // false: only occlusion; G and B are not to be used
     bool ormSharedImage = false;     // the file stored occlusion and metallicRoughness in one image
+    // The file's own metallicRoughness (B metallic, G roughness) and occlusion (R) textures, each with
+    // its texCoord and transform, no pixels combined: what the renderer samples (render/model_gpu.h).
+    // When both name one image with the same UVs the renderer samples that texture once as ORM.
+    ModelTextureBinding metallicRoughness;
+    ModelTextureBinding occlusion;
     ModelTextureBinding normal;      // linear; scale is material.normalStrength
     ModelTextureBinding emissive;    // sRGB rgb
     AlphaMode alphaMode = AlphaMode::Opaque;

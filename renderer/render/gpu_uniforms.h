@@ -21,6 +21,18 @@ enum TextureUnit : unsigned {
     kUnitPrefiltered = 6,
     kUnitBrdfLut = 7,
     kUnitEnvironment = 8,
+    kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
+};
+
+// Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
+// the GLSL twins are UV_* in shaders/pbr/material_info.glsl.
+enum UvSlot : unsigned {
+    kUvBaseColor = 0,
+    kUvOrm = 1, // glTF metallicRoughness (and occlusion when it shares image and UVs)
+    kUvNormal = 2,
+    kUvEmissive = 3,
+    kUvOcclusion = 4,
+    kUvSlotCount = 5,
 };
 
 struct FrameUniforms {
@@ -52,10 +64,16 @@ struct MaterialUniforms {
     glm::vec4 emissive{0.0f};    // rgb emissive, alpha cutoff
     glm::vec4 optics{0.0f};      // IOR, transmission, specular occlusion
     glm::vec4 uvTransform{1.0f, 1.0f, 0.0f, 0.0f};
+    // Per UvSlot s, the 2 x 3 affine UV matrix as two rows (read only under HAS_TEXTURE_TRANSFORMS):
+    // uvSlots[2s] = (m00, m01, m02, UV set 0 or 1), uvSlots[2s + 1] = (m10, m11, m12, 0), so
+    // u' = dot(row0.xyz, (u, v, 1)) and v' = dot(row1.xyz, (u, v, 1)). Identity by default.
+    glm::vec4 uvSlots[2 * kUvSlotCount]{
+        {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0},
+        {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
 };
 
 static_assert(sizeof(FrameUniforms) == 5 * 64 + 5 * 16 + 7 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16);
 
 } // namespace lookbench::render

@@ -33,6 +33,9 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::HasNormalMap, t[TextureSlot::Normal] != 0);
     k.set(ShaderFeature::HasHeightMap, t[TextureSlot::Height] != 0);
     k.set(ShaderFeature::HasEmissiveMap, t[TextureSlot::Emissive] != 0);
+    k.set(ShaderFeature::HasOcclusionMap, t.occlusion != 0);
+    k.set(ShaderFeature::HasTextureTransforms, t.perSlotUvs);
+    k.set(ShaderFeature::HasUv1, t.perSlotUvs && t.uv1);
     k.set(ShaderFeature::MaterialTransmission, m.transmission > 0.0f);
     k.set(ShaderFeature::ParallaxShadows, m.parallaxShadows);
     return k;
@@ -43,6 +46,8 @@ void bindMaterialTextures(const MaterialTextures& t)
     for (size_t i = 0; i < kTextureSlotCount; ++i)
         if (t.ids[i])
             glBindTextureUnit(GLuint(kUnitBaseColor + i), t.ids[i]);
+    if (t.occlusion)
+        glBindTextureUnit(kUnitOcclusion, t.occlusion);
 }
 
 } // namespace lookbench::render

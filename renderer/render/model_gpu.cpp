@@ -1,6 +1,8 @@
 #include "render/model_gpu.h"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 
 namespace lookbench::render {
 namespace {
@@ -44,18 +46,102 @@ gl::Texture uploadTexture(const ModelTexture& t, std::size_t* bytes)
     return tex;
 }
 
+// The bindings one material samples through, in UvSlot order (texture -1: slot unused).
+struct SlotBindings {
+    std::array<ModelTextureBinding, kUvSlotCount> slot;
+};
+
+bool sameUvs(const ModelTextureBinding& a, const ModelTextureBinding& b)
+{
+    return a.texCoord == b.texCoord && a.uvTransform == b.uvTransform;
+}
+
+SlotBindings slotBindings(const ModelMaterial& mm, const std::vector<ModelTexture>& textures)
+{
+    SlotBindings s;
+    s.slot[kUvBaseColor] = mm.baseColor;
+    s.slot[kUvNormal] = mm.normal;
+    s.slot[kUvEmissive] = mm.emissive;
+    s.slot[kUvOrm] = mm.metallicRoughness;
+    const ModelTextureBinding& mr = mm.metallicRoughness;
+    const ModelTextureBinding& occ = mm.occlusion;
+    const auto imageOf = [&](const ModelTextureBinding& b) {
+        return b.texture >= 0 && size_t(b.texture) < textures.size() ? textures[size_t(b.texture)].image.get() : nullptr;
+    };
+    // Occlusion in the metallicRoughness image at the same UVs (the packed ORM of most exporters) is
+    // the ORM map's R: one fetch, no second texture. Otherwise it gets a map of its own.
+    const bool packed = imageOf(occ) && imageOf(occ) == imageOf(mr) && sameUvs(occ, mr);
+    if (!packed)
+        s.slot[kUvOcclusion] = occ;
+    return s;
+}
+
+// Scale and offset alone, the same for every sampled slot on TEXCOORD_0, fit the one tiling/offset of
+// the plain permutation; anything else (rotation, per-slot transforms, TEXCOORD_1) needs per-slot UVs.
+bool needsPerSlotUvs(const SlotBindings& s, const ModelTextureBinding** common)
+{
+    *common = nullptr;
+    for (const ModelTextureBinding& b : s.slot) {
+        if (b.texture < 0)
+            continue;
+        const glm::mat3& t = b.uvTransform;
+        if (b.texCoord != 0 || t[0][1] != 0.0f || t[1][0] != 0.0f)
+            return true;
+        if (*common && !sameUvs(**common, b))
+            return true;
+        *common = &b;
+    }
+    return false;
+}
+
+void setUvSlot(MaterialUniforms& u, unsigned slot, const ModelTextureBinding& b)
+{
+    const glm::mat3& t = b.uvTransform; // column-major: t[column][row]
+    u.uvSlots[2 * slot] = glm::vec4(t[0][0], t[1][0], t[2][0], b.texCoord == 1 ? 1.0f : 0.0f);
+    u.uvSlots[2 * slot + 1] = glm::vec4(t[0][1], t[1][1], t[2][1], 0.0f);
+}
+
 } // namespace
 
 ModelGpu::ModelGpu(const ModelData& model)
 {
+    std::vector<SlotBindings> bindings;
+    std::vector<bool> materialUsesUv1;
+    std::vector<bool> textureUsed(model.textures.size(), false);
+    for (const ModelMaterial& mm : model.materials) {
+        bindings.push_back(slotBindings(mm, model.textures));
+        bool uv1 = false;
+        for (const ModelTextureBinding& b : bindings.back().slot)
+            if (b.texture >= 0 && size_t(b.texture) < textureUsed.size()) {
+                textureUsed[size_t(b.texture)] = true;
+                uv1 = uv1 || b.texCoord == 1;
+            }
+        materialUsesUv1.push_back(uv1);
+    }
+
     m_meshes.reserve(model.primitives.size());
     for (const auto& p : model.primitives) {
-        m_meshes.emplace_back(p.mesh);
+        const bool wantsUv1 = p.material >= 0 && size_t(p.material) < materialUsesUv1.size() &&
+                              materialUsesUv1[size_t(p.material)];
+        if (wantsUv1 && !p.mesh.hasUv1) {
+            // glTF requires the attribute a texCoord names; reading zeros would smear one texel over
+            // the whole primitive, so the first set stands in (reported once per primitive).
+            MeshData copy = p.mesh;
+            for (Vertex& v : copy.vertices)
+                v.uv1 = v.uv0;
+            m_meshes.emplace_back(copy);
+            m_errors.push_back(model.path + ": " + p.name +
+                               " has no TEXCOORD_1 but its material samples it; TEXCOORD_0 used");
+        } else {
+            m_meshes.emplace_back(p.mesh);
+        }
         m_bytes += m_meshes.back().vertexBytes() + m_meshes.back().indexBytes();
     }
+    // Only textures a slot samples are uploaded (the loader's combined ORM image is not one of them).
     m_textures.reserve(model.textures.size());
-    for (const auto& t : model.textures) {
-        if (t.image && t.image->width > 0 && t.image->height > 0 && !t.image->pixels.empty())
+    for (size_t i = 0; i < model.textures.size(); ++i) {
+        const ModelTexture& t = model.textures[i];
+        if (textureUsed[i] && t.image && t.image->width > 0 && t.image->height > 0 && !t.image->pixels.empty())
             m_textures.push_back(uploadTexture(t, &m_bytes));
         else
             m_textures.emplace_back();
@@ -63,37 +149,36 @@ ModelGpu::ModelGpu(const ModelData& model)
     const auto textureId = [&](const ModelTextureBinding& b) -> GLuint {
         return b.texture >= 0 && size_t(b.texture) < m_textures.size() ? m_textures[size_t(b.texture)].id() : 0;
     };
-    bool warnedUv1 = false, warnedTransform = false;
-    for (const ModelMaterial& mm : model.materials) {
+    for (size_t i = 0; i < model.materials.size(); ++i) {
+        const ModelMaterial& mm = model.materials[i];
+        const SlotBindings& s = bindings[i];
         Material g;
         g.material = mm.material;
         g.alphaMode = mm.alphaMode;
         g.doubleSided = mm.doubleSided;
-        g.textures.ids[size_t(TextureSlot::BaseColor)] = textureId(mm.baseColor);
-        // Our ORM slot multiplies roughness by G and metallic by B, so it is bound only when it holds
-        // metallic-roughness; without occlusion in R the AO strength is zeroed.
-        if (mm.ormHasMetallicRoughness)
-            g.textures.ids[size_t(TextureSlot::Orm)] = textureId(mm.orm);
-        if (!mm.ormHasOcclusion)
+        g.textures.ids[size_t(TextureSlot::BaseColor)] = textureId(s.slot[kUvBaseColor]);
+        g.textures.ids[size_t(TextureSlot::Orm)] = textureId(s.slot[kUvOrm]);
+        g.textures.ids[size_t(TextureSlot::Normal)] = textureId(s.slot[kUvNormal]);
+        g.textures.ids[size_t(TextureSlot::Emissive)] = textureId(s.slot[kUvEmissive]);
+        g.textures.occlusion = textureId(s.slot[kUvOcclusion]);
+        // The ORM map's R is occlusion only when the file packed occlusion there; metallicRoughness
+        // alone leaves R meaningless, so its strength is zeroed (a separate occlusion map has its own).
+        const bool ormHoldsOcclusion = mm.occlusion.texture >= 0 && s.slot[kUvOcclusion].texture < 0;
+        if (g.textures[TextureSlot::Orm] && !ormHoldsOcclusion && !g.textures.occlusion)
             g.material.aoStrength = 0.0f;
-        g.textures.ids[size_t(TextureSlot::Normal)] = textureId(mm.normal);
-        g.textures.ids[size_t(TextureSlot::Emissive)] = textureId(mm.emissive);
-        // One UV transform serves every slot in our program: take the base colour's (scale and offset).
-        const glm::mat3& t = mm.baseColor.uvTransform;
-        g.material.uvTiling = glm::vec2(t[0][0], t[1][1]);
-        g.material.uvOffset = glm::vec2(t[2][0], t[2][1]);
-        if (!warnedTransform && (t[0][1] != 0.0f || t[1][0] != 0.0f)) {
-            m_errors.push_back(model.path + ": KHR_texture_transform rotation is not supported (ignored)");
-            warnedTransform = true;
+        const ModelTextureBinding* common = nullptr;
+        g.textures.perSlotUvs = needsPerSlotUvs(s, &common);
+        g.textures.uv1 = materialUsesUv1[i];
+        if (!g.textures.perSlotUvs && common) {
+            g.material.uvTiling = glm::vec2(common->uvTransform[0][0], common->uvTransform[1][1]);
+            g.material.uvOffset = glm::vec2(common->uvTransform[2][0], common->uvTransform[2][1]);
         }
-        for (const auto* b : {&mm.baseColor, &mm.orm, &mm.normal, &mm.emissive})
-            if (!warnedUv1 && b->texture >= 0 && b->texCoord != 0) {
-                m_errors.push_back(model.path + ": textures on TEXCOORD_1 are drawn with TEXCOORD_0");
-                warnedUv1 = true;
-            }
         g.uniforms = materialUniforms(g.material);
         g.uniforms.baseColorFactor = mm.baseColorFactor;
         g.uniforms.emissive.w = mm.alphaCutoff;
+        for (unsigned slot = 0; slot < kUvSlotCount; ++slot)
+            if (s.slot[slot].texture >= 0)
+                setUvSlot(g.uniforms, slot, s.slot[slot]);
         m_materials.push_back(g);
     }
     m_default.material.baseColor = glm::vec3(1.0f);

@@ -1,7 +1,10 @@
 #pragma once
-// A loaded glTF model on the GPU: one GpuMesh per primitive, one GL texture per glTF texture (with
-// the file's sampler state and sRGB decoding for colour slots), and each ModelMaterial turned into
-// the same uniforms / texture set / permutation bits the edited material uses.
+// A loaded glTF model on the GPU: one GpuMesh per primitive, one GL texture per sampled glTF texture
+// (with the file's sampler state and sRGB decoding for colour slots), and each ModelMaterial turned
+// into the same uniforms / texture set / permutation bits the edited material uses. Per slot: its
+// UV set (TEXCOORD_0 / _1) and KHR_texture_transform (offset, rotation, scale); occlusion from its own
+// texture unless it shares the metallicRoughness image and UVs (then one ORM fetch). Materials whose
+// slots all use TEXCOORD_0 with one scale + offset keep the plain permutation (no per-slot UVs).
 
 #include "gltf/model_data.h"
 #include "render/material_gpu.h"

@@ -6,6 +6,63 @@
 // never degenerates into a delta lobe; the LUT and the prefilter themselves cover roughness 0.
 const float MIN_SHADING_ROUGHNESS = 0.03;
 
+// Texture slots with their own UV set and transform (UvSlot in renderer/render/gpu_uniforms.h).
+const int UV_BASE_COLOR = 0;
+const int UV_ORM = 1;
+const int UV_NORMAL = 2;
+const int UV_EMISSIVE = 3;
+const int UV_OCCLUSION = 4;
+
+#ifdef HAS_UV1
+in vec2 vUv1;
+#endif
+
+// The UV a slot samples at: `uv` is the interpolated TEXCOORD_0 (already tiled and offset by the
+// vertex stage, or displaced by parallax, unless HAS_TEXTURE_TRANSFORMS). With per-slot transforms
+// the slot picks its set and applies KHR_texture_transform's T * R * S, stored as two matrix rows.
+vec2 slotUv(int slot, vec2 uv)
+{
+#ifdef HAS_TEXTURE_TRANSFORMS
+    vec4 row0 = uUvSlots[2 * slot];
+    vec4 row1 = uUvSlots[2 * slot + 1];
+#ifdef HAS_UV1
+    vec3 p = vec3(row0.w > 0.5 ? vUv1 : uv, 1.0);
+#else
+    vec3 p = vec3(uv, 1.0);
+#endif
+    return vec2(dot(row0.xyz, p), dot(row1.xyz, p));
+#else
+    return uv;
+#endif
+}
+
+// A vertex tangent frame (T along +u, B toward the image top, i.e. -v, of the untransformed set)
+// re-expressed for the normal map's transformed UVs uv' = A uv + t: dP/du' and dP/dv' are the columns
+// of [T, -B] A^-1, so T' ~ (a11 T + a10 B) / det A and B' = -dP/dv' ~ (a01 T + a00 B) / det A.
+// Lengths of dP/du and dP/dv are taken as equal (only directions are known from the vertex data).
+mat3 normalMapFrame(mat3 tbn)
+{
+#if defined(HAS_TEXTURE_TRANSFORMS) && defined(HAS_NORMAL_MAP)
+    vec4 row0 = uUvSlots[2 * UV_NORMAL];
+    vec4 row1 = uUvSlots[2 * UV_NORMAL + 1];
+    float det = row0.x * row1.y - row0.y * row1.x;
+    if (abs(det) < 1e-12)
+        return tbn;
+    vec3 N = tbn[2];
+    vec3 T = (row1.y * tbn[0] + row1.x * tbn[1]) / det;
+    vec3 B = (row0.y * tbn[0] + row0.x * tbn[1]) / det;
+    T = T - N * dot(N, T);
+    float lenT = length(T);
+    if (lenT < 1e-12)
+        return tbn;
+    T /= lenT;
+    vec3 Bo = cross(N, T);
+    return mat3(T, dot(Bo, B) < 0.0 ? -Bo : Bo, N);
+#else
+    return tbn;
+#endif
+}
+
 struct MaterialInfo {
     vec3 baseColor;
     float opacity;
@@ -26,7 +83,7 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     MaterialInfo m;
     vec4 base = uBaseColorFactor;
 #ifdef HAS_BASE_COLOR_MAP
-    base *= texture(uBaseColorMap, uv);
+    base *= texture(uBaseColorMap, slotUv(UV_BASE_COLOR, uv));
 #endif
     m.baseColor = base.rgb;
     m.opacity = base.a;
@@ -34,10 +91,16 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     float roughness = uSurface.y;
     m.ao = 1.0;
 #ifdef HAS_ORM_MAP
-    vec3 orm = texture(uOrmMap, uv).rgb;
+    vec3 orm = texture(uOrmMap, slotUv(UV_ORM, uv)).rgb;
+#ifndef HAS_OCCLUSION_MAP
     m.ao = mix(1.0, orm.r, uSurface.z);
+#endif
     roughness *= orm.g;
     m.metallic *= orm.b;
+#endif
+#ifdef HAS_OCCLUSION_MAP
+    // glTF: occlusion = 1 + strength * (R - 1), from its own image or UVs.
+    m.ao = mix(1.0, texture(uOcclusionMap, slotUv(UV_OCCLUSION, uv)).r, uSurface.z);
 #endif
     m.metallic = clamp(m.metallic, 0.0, 1.0);
     m.perceptualRoughness = clamp(roughness, MIN_SHADING_ROUGHNESS, 1.0);
@@ -50,7 +113,7 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     m.transmission = clamp(uOptics.y, 0.0, 1.0) * (1.0 - m.metallic);
     m.emissive = uEmissive.rgb;
 #ifdef HAS_EMISSIVE_MAP
-    m.emissive *= texture(uEmissiveMap, uv).rgb;
+    m.emissive *= texture(uEmissiveMap, slotUv(UV_EMISSIVE, uv)).rgb;
 #endif
     return m;
 }

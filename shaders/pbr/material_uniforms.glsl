@@ -6,7 +6,8 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uParallax;        // x depth scale (UV units), y min steps, z max steps, w normal-map green sign
     vec4 uEmissive;        // rgb: colour * strength, w: alpha cutoff (ALPHA_MASK)
     vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount
-    vec4 uUvTransform;     // xy tiling, zw offset
+    vec4 uUvTransform;     // xy tiling, zw offset (the vertex stage; not under HAS_TEXTURE_TRANSFORMS)
+    vec4 uUvSlots[10];     // per UV_* slot two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
@@ -14,3 +15,4 @@ layout(binding = 1) uniform sampler2D uOrmMap;       // R AO, G roughness, B met
 layout(binding = 2) uniform sampler2D uNormalMap;    // tangent space, raw
 layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; raw
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
+layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)

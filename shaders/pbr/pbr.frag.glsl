@@ -39,9 +39,9 @@ void main()
 
 #if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP)
 #ifdef HAS_VERTEX_TANGENTS
-    mat3 tbn = tangentFrame(N, vWorldPosition, uv, vTangent);
+    mat3 tbn = normalMapFrame(tangentFrame(N, vWorldPosition, uv, vTangent));
 #else
-    mat3 tbn = tangentFrame(N, vWorldPosition, uv);
+    mat3 tbn = tangentFrame(N, vWorldPosition, slotUv(UV_NORMAL, uv));
 #endif
 #endif
 
@@ -59,7 +59,7 @@ void main()
 #endif
 
 #ifdef HAS_NORMAL_MAP
-    vec3 nTs = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+    vec3 nTs = texture(uNormalMap, slotUv(UV_NORMAL, uv)).xyz * 2.0 - 1.0;
     nTs.y *= uParallax.w; // -1 for DirectX-convention maps (green down)
     nTs.xy *= uSurface.w;
     N = normalize(tbn * nTs);
