@@ -13,9 +13,16 @@ size_t ModelData::gpuBytesEstimate() const
     size_t bytes = 0;
     for (const ModelPrimitive& p : primitives)
         bytes += p.mesh.vertices.size() * sizeof(Vertex) + p.mesh.indices.size() * sizeof(std::uint32_t);
+    // The renderer uploads only textures a slot samples (the combined ORM view of separate
+    // occlusion and metallicRoughness images is not one of them).
+    std::set<int> sampled;
+    for (const ModelMaterial& m : materials)
+        for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive})
+            sampled.insert(b->texture);
     std::set<const ModelImage*> counted;
-    for (const ModelTexture& t : textures) {
-        if (!t.image || !counted.insert(t.image.get()).second)
+    for (size_t i = 0; i < textures.size(); ++i) {
+        const ModelTexture& t = textures[i];
+        if (!sampled.count(int(i)) || !t.image || !counted.insert(t.image.get()).second)
             continue;
         const size_t base = size_t(t.image->width) * size_t(t.image->height) * size_t(t.image->channels) *
                             size_t(t.image->bytesPerChannel);

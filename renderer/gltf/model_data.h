@@ -98,8 +98,10 @@ struct ModelData {
     glm::vec3 boundsMax{0.0f};
     std::vector<std::string> warnings; // skipped parts, unsupported extensions, repairs, one per line
 
-    // Bytes the GPU copy needs: vertex and index buffers plus every texture with its mip chain
-    // (4/3 of the base level) at the decoded format. Images shared by textures are counted once.
+    // Bytes the GPU copy needs: vertex and index buffers plus every texture a material slot samples,
+    // with its mip chain (4/3 of the base level) at the decoded format. Images shared by textures are
+    // counted once (ModelGpu uploads one GL texture per glTF texture, so two samplers of one image
+    // cost twice there).
     size_t gpuBytesEstimate() const;
     size_t triangleCount() const;      // over instances (what is drawn), triangles only
 };
