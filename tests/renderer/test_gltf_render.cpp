@@ -17,6 +17,7 @@
 //   LOOKBENCH_UPDATE_GOLDEN=1 build/tests/renderer_test_gltf_render texturedQuadMatchesTheGolden
 // which rewrites tests/data/gltf_golden_textured.exr and passes. Tolerances are given where used.
 #include "math/tonemap.h"
+#include "render/model_gpu.h"
 #include "render/scene_renderer.h"
 #include "test_gltf_render_support.h"
 
@@ -329,6 +330,16 @@ private slots:
         QVERIFY(ps.size() > 100);
         for (const Probe& p : ps)
             QVERIFY2(maxAbs(once.at(p), twice.at(p)) <= 1e-3f, str(once.at(p)) + " vs " + str(twice.at(p)));
+
+        // One image and texture, occlusion at other UVs: a second fetch of the same GL texture, no
+        // second upload (the GPU bytes equal the packed model's) and no pixels combined on the CPU.
+        ModelSpec otherUvs = shared;
+        otherUvs.material["occlusionTexture"] = Slot{1, {0.5f, 0.0f}, {2.0f, 2.0f}, 0.0f}.info(0);
+        const ModelData otherModel = m_files.load(otherUvs);
+        QCOMPARE(otherModel.textures.size(), sharedModel.textures.size());
+        QCOMPARE(render::ModelGpu(otherModel).gpuBytes(), render::ModelGpu(sharedModel).gpuBytes());
+        const Frame other = render(otherModel, scene, env, true);
+        QVERIFY2(other.key.find("HAS_OCCLUSION_MAP") != std::string::npos, other.key.c_str());
     }
 
     void normalMapFollowsTheRotatedFrame_data()
