@@ -88,9 +88,11 @@ void DisplayPass::setOcioConfig(std::shared_ptr<const OcioConfig> config)
     m_ocio.clear();
 }
 
-GLuint DisplayPass::builtinProgram(Tonemapper t)
+GLuint DisplayPass::builtinProgram(Tonemapper t, bool fastPath)
 {
-    return m_shaders.program(displayStages(), {{tonemapDefine(t), "1"}});
+    const GLuint general = m_shaders.program(displayStages(), {{tonemapDefine(t), "1"}});
+    const GLuint fast = m_shaders.program(displayStages(), {{tonemapDefine(t), "1"}, {"DISPLAY_FAST_PATH", "1"}});
+    return fastPath ? fast : general;
 }
 
 DisplayPass::OcioEntry* DisplayPass::ocioEntry(const DisplaySettings& s)
@@ -151,7 +153,7 @@ std::string DisplayPass::prepare(const DisplaySettings& settings)
     return m_lastError;
 }
 
-void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int targetHeight)
+void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int targetHeight, bool sameSize)
 {
     DisplaySettings s = requested;
     GLuint program = 0;
@@ -165,7 +167,8 @@ void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int
         }
     }
     if (!program)
-        program = builtinProgram(s.tonemapper);
+        program = builtinProgram(s.tonemapper, sameSize && s.view == DisplayView::Image &&
+                                                   s.encoding == DisplayEncoding::Srgb && s.encode);
 
     glProgramUniform2f(program, kTargetSize, float(targetWidth), float(targetHeight));
     glProgramUniform1f(program, kExposureScale, ocio ? 1.0f : tonemap::exposureScale(s.exposureEV));
@@ -219,7 +222,7 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
         if (x1 <= x0 || y1 <= y0)
             continue;
         glScissor(x0, y0, x1 - x0, y1 - y0);
-        drawOne(pane.settings, targetWidth, targetHeight);
+        drawOne(pane.settings, targetWidth, targetHeight, sameSize);
     }
 
     glDisable(GL_SCISSOR_TEST);

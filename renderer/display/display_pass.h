@@ -3,7 +3,9 @@
 // and a display encoding (or an OCIO display/view), whole or as several panes of one texture.
 // One program per tonemapper (#define TONEMAP_<NAME>) and one per OCIO processor, built on first use
 // and cached; exposure, white point, gamma, encoding and view are uniforms, so a slider move compiles
-// nothing.
+// nothing. Each tonemapper also gets, built with it, a branch-free program for the default case
+// (image view, sRGB encoding, texture and target of one size): on llvmpipe it is ~2 ms of a 1280x720
+// frame cheaper, because a software GPU executes every side of a uniform branch.
 
 #include "display/display_settings.h"
 #include "display/ocio_config.h"
@@ -60,9 +62,11 @@ private:
     };
     // nullptr after recording why in m_lastError.
     OcioEntry* ocioEntry(const DisplaySettings& settings);
-    GLuint builtinProgram(Tonemapper t);
+    // fastPath: the DISPLAY_FAST_PATH program (see the file comment). Both programs of `t` are built
+    // on the first call for either, so switching view or encoding later compiles nothing.
+    GLuint builtinProgram(Tonemapper t, bool fastPath = false);
     // Draws one full-viewport triangle (clipped by the caller's scissor); errors go to m_lastError.
-    void drawOne(const DisplaySettings& settings, int targetWidth, int targetHeight);
+    void drawOne(const DisplaySettings& settings, int targetWidth, int targetHeight, bool sameSize);
 
     ShaderLibrary& m_shaders;
     // OCIO's generated GLSL is not a file in shaders/: a library of our own serves it under
