@@ -123,6 +123,7 @@ struct SceneRenderer::Impl {
     // anisotropic filtering there multiplies the cost (llvmpipe filters it in software) for no gain
     // in a depth value.
     gl::Sampler heightSampler = gl::createSampler();
+    gl::Sampler skySampler = gl::createSampler();
     gl::Buffer frameUbo = gl::createBuffer();
     SlotBuffer objects, materials;
     std::unordered_map<std::uint32_t, GLuint> pbrPrograms; // ShaderKey bits -> program
@@ -162,19 +163,24 @@ struct SceneRenderer::Impl {
         pbrPrograms.emplace(cacheKey, p);
         return p;
     }
-    GLuint skyboxProgram(bool useIbl)
+    // One program per background mode, all three built on first use so switching the mode in the
+    // editor compiles nothing.
+    GLuint skyboxProgram(bool useIbl, BackgroundMode mode)
     {
-        auto it = skyboxPrograms.find(useIbl);
-        if (it != skyboxPrograms.end())
+        const auto key = [&](BackgroundMode m) { return std::uint32_t(useIbl) * 4u + std::uint32_t(m); };
+        if (auto it = skyboxPrograms.find(key(mode)); it != skyboxPrograms.end())
             return it->second;
-        ShaderDefines d;
-        if (useIbl)
-            d.emplace("USE_IBL", "1");
-        const GLuint p = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
-                                          {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
-                                         d);
-        skyboxPrograms.emplace(useIbl, p);
-        return p;
+        for (const auto& [m, define] : {std::pair{BackgroundMode::Environment, "SKY_ENVIRONMENT"},
+                                        std::pair{BackgroundMode::BlurredEnvironment, "SKY_BLURRED"},
+                                        std::pair{BackgroundMode::SolidColor, "SKY_COLOUR"}}) {
+            ShaderDefines d{{define, "1"}};
+            if (useIbl)
+                d.emplace("USE_IBL", "1");
+            skyboxPrograms[key(m)] = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+                                                      {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
+                                                     d);
+        }
+        return skyboxPrograms.at(key(mode));
     }
 
     void bindEnvironment() const
@@ -366,6 +372,12 @@ SceneRenderer::SceneRenderer(ShaderLibrary& shaders) : m_impl(std::make_unique<I
     glSamplerParameteri(hs, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glSamplerParameteri(hs, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glSamplerParameteri(hs, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    const GLuint sky = m_impl->skySampler.id();
+    glSamplerParameteri(sky, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sky, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sky, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sky, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sky, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     for (auto& q : m_impl->timers)
         q = gl::createQuery(GL_TIME_ELAPSED);
     m_impl->gizmoProgram = shaders.program({{GL_VERTEX_SHADER, "scene/gizmo.vert.glsl"},
@@ -448,8 +460,12 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
-    glUseProgram(d.skyboxProgram(d.environment && d.environment->valid()));
+    glUseProgram(d.skyboxProgram(d.environment && d.environment->valid(), scene.environment.background));
+    // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD and
+    // two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels, same result).
+    glBindSampler(kUnitEnvironment, d.skySampler.id());
     d.skybox.draw();
+    glBindSampler(kUnitEnvironment, 0);
     ++d.drawCalls;
     glDepthFunc(GL_LESS);
 

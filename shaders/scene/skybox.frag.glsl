@@ -1,5 +1,7 @@
-// Background modes: 0 environment cube (mip 0), 1 blurred (a prefilter mip), 2 solid colour. The
+// Background modes: environment cube (mip 0), blurred (a prefilter mip), solid colour. The
 // environment modes get the same rotation and 2^EV * intensity as diffuse and specular lighting.
+// The mode is a permutation (SKY_ENVIRONMENT / SKY_BLURRED / SKY_COLOUR), not a uniform branch:
+// llvmpipe runs every side of a branch, so a run-time choice paid for both cube lookups per pixel.
 #include "scene/frame_uniforms.glsl"
 
 layout(binding = 6) uniform samplerCube uPrefilteredMap;
@@ -10,18 +12,16 @@ layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    int mode = int(uEnvironment.w + 0.5);
+#if defined(SKY_COLOUR)
     vec3 color = uBackgroundColor.rgb;
-#ifdef USE_IBL
-    vec3 dir = environmentDirection(normalize(vDirection));
-    if (mode == 0)
-        color = textureLod(uEnvironmentMap, dir, 0.0).rgb * uEnvironment.x;
-    else if (mode == 1)
-        color = textureLod(uPrefilteredMap, dir, uEnvironment.z).rgb * uEnvironment.x;
+#elif defined(USE_IBL) && defined(SKY_ENVIRONMENT)
+    vec3 color = textureLod(uEnvironmentMap, environmentDirection(normalize(vDirection)), 0.0).rgb * uEnvironment.x;
+#elif defined(USE_IBL) && defined(SKY_BLURRED)
+    vec3 color = textureLod(uPrefilteredMap, environmentDirection(normalize(vDirection)), uEnvironment.z).rgb *
+                 uEnvironment.x;
 #else
     // No environment: the environment modes show black, as the lighting does.
-    if (mode != 2)
-        color = vec3(0.0);
+    vec3 color = vec3(0.0);
 #endif
     outColor = vec4(color, 1.0);
 }
