@@ -7,6 +7,7 @@
 #include "scene/shader_key.h"
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 #include <glm/gtc/constants.hpp>
@@ -20,6 +21,13 @@ constexpr int kWarmupFrames = 3;
 
 std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+double processCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 } // namespace
 
 FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, int width, int height, int frames,
@@ -28,18 +36,22 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
     OffscreenTarget out(width, height);
     renderer.setModel(setup.model);
     FrameTiming t;
-    std::vector<double> wall, gpu;
+    std::vector<double> wall, gpu, cpu;
     for (int i = 0; i < kWarmupFrames + frames; ++i) {
+        const double cpuBefore = processCpuMs();
         const double ms = fencedMs([&] { renderer.render(setup.scene, out.target); });
+        const double cpuAfter = processCpuMs();
         if (i == 0)
             t.firstFrameMs = ms;
         if (i >= kWarmupFrames) {
             wall.push_back(ms);
             gpu.push_back(renderer.lastFrame().gpuMs);
+            cpu.push_back(cpuAfter - cpuBefore);
         }
     }
     t.wallMs = summarize(wall);
     t.gpuMs = summarize(gpu);
+    t.cpuMs = summarize(cpu);
     t.drawCalls = renderer.lastFrame().drawCalls;
     t.shaderKey = renderer.lastFrame().shaderKey;
     if (checkPixels) {
@@ -56,7 +68,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
 
 nlohmann::json toJson(const FrameTiming& t)
 {
-    return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"firstFrameMs", t.firstFrameMs},
+    return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"cpuMs", toJson(t.cpuMs)}, {"firstFrameMs", t.firstFrameMs},
             {"drawCalls", t.drawCalls}, {"shaderKey", t.shaderKey}};
 }
 

@@ -38,6 +38,10 @@ nlohmann::json benchHdriSwitch(ShaderLibrary& shaders, IblBaker& baker, const st
 // bench_frames.cpp
 struct FrameTiming {
     Stats wallMs, gpuMs;
+    // CPU time of the whole process per frame (llvmpipe's raster threads included). On a software
+    // renderer this is the work itself: it barely moves when other processes share the cores, where
+    // the wall clock can double, so it is what before/after comparisons on a busy machine can use.
+    Stats cpuMs;
     double firstFrameMs = 0.0;  // includes shader compilation and llvmpipe's JIT of the draw state
     int drawCalls = 0;
     std::string shaderKey;
