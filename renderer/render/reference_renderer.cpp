@@ -1,6 +1,8 @@
 #include "render/reference_renderer.h"
 
 #include "display/display_pass.h"
+#include "ibl/environment_maps.h"
+#include "render/reference_environment_sampling.h"
 
 #include <glm/glm.hpp>
 
@@ -15,10 +17,12 @@ namespace {
 constexpr GLuint kReferenceUniformBinding = 3; // shaders/reference/reference_uniforms.glsl
 constexpr int kAccumulateGroup = 8;            // accumulate.comp.glsl local size
 constexpr int kRmsGroup = 16;                  // difference_rms.comp.glsl local size
+constexpr GLuint kEnvironmentCdfBinding = 1;   // environment_estimator.glsl
+constexpr GLuint kUnitEnvironmentDensity = 9;
 
 // std140 mirror of ReferenceUniforms.
 struct ReferenceUniforms {
-    glm::uvec4 reference{0u}; // frame seed, samples this frame
+    glm::uvec4 reference{0u}; // frame seed, samples this frame, environment sampling face size
 };
 static_assert(sizeof(ReferenceUniforms) == 16);
 
@@ -62,6 +66,37 @@ ReferenceRenderer::ReferenceRenderer(ShaderLibrary& shaders, SceneRenderer& rend
     glNamedBufferData(m_uniforms.id(), sizeof(ReferenceUniforms), nullptr, GL_DYNAMIC_DRAW);
 }
 
+void ReferenceRenderer::buildEnvironmentSampling()
+{
+    std::vector<float> texels;
+    int face = 1;
+    const auto env = m_renderer.environment();
+    if (env && env->valid()) {
+        const GLuint cube = env->environment.id();
+        GLint levels = 1, size = 1;
+        glGetTextureParameteriv(cube, GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+        glGetTextureLevelParameteriv(cube, 0, GL_TEXTURE_WIDTH, &size);
+        int level = 0;
+        while ((size >> level) > reference::kEnvironmentSamplingFace && level + 1 < levels)
+            ++level;
+        face = std::max(size >> level, 1);
+        texels.resize(size_t(face) * size_t(face) * 6 * 4);
+        glGetTextureImage(cube, level, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
+    } else {
+        texels.assign(6 * 4, 0.0f); // no environment: the uniform floor alone
+    }
+    const reference::EnvironmentDistribution d = reference::buildEnvironmentDistribution(texels, face);
+    m_environmentFace = face;
+    m_environmentCdf = gl::createBuffer();
+    glNamedBufferStorage(m_environmentCdf.id(), GLsizeiptr(d.cdf.size() * sizeof(float)), d.cdf.data(), 0);
+    m_environmentDensity = gl::createTexture(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(m_environmentDensity.id(), 1, GL_R32F, face, face);
+    glTextureSubImage3D(m_environmentDensity.id(), 0, 0, 0, 0, face, face, 6, GL_RED, GL_FLOAT, d.areaDensity.data());
+    // Nearest: the density of a direction is that of the texel it falls in, exactly what was sampled.
+    glTextureParameteri(m_environmentDensity.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(m_environmentDensity.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
 ReferenceRenderer::~ReferenceRenderer() = default;
 
 void ReferenceRenderer::setSettings(const ReferenceSettings& settings)
@@ -93,6 +128,8 @@ void ReferenceRenderer::restart(const SceneDescription& scene, int width, int he
 {
     m_stats = {};
     m_scene = frameContent(scene);
+    if (m_generation != m_renderer.resourceGeneration() || !m_environmentCdf)
+        buildEnvironmentSampling();
     m_generation = m_renderer.resourceGeneration();
     if (width != m_width || height != m_height || !m_mean) {
         m_width = width;
@@ -120,9 +157,11 @@ void ReferenceRenderer::restart(const SceneDescription& scene, int width, int he
 void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int samples)
 {
     ReferenceUniforms u;
-    u.reference = glm::uvec4(m_frameSeed++, std::uint32_t(samples), 0u, 0u);
+    u.reference = glm::uvec4(m_frameSeed++, std::uint32_t(samples), std::uint32_t(m_environmentFace), 0u);
     glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
     glBindBufferBase(GL_UNIFORM_BUFFER, kReferenceUniformBinding, m_uniforms.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEnvironmentCdfBinding, m_environmentCdf.id());
+    glBindTextureUnit(kUnitEnvironmentDensity, m_environmentDensity.id());
     m_renderer.renderHdrOnly(scene, m_width, m_height, true);
 
     const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");

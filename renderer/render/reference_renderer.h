@@ -80,6 +80,8 @@ private:
     void accumulateFrame(const SceneDescription& scene, int samples);
     void measureDifference();
     void drawDifference(const RenderTarget& target);
+    // The environment's importance-sampling distribution (render/reference_environment_sampling.h).
+    void buildEnvironmentSampling();
 
     ShaderLibrary& m_shaders;
     SceneRenderer& m_renderer;
@@ -91,6 +93,9 @@ private:
     std::uint32_t m_frameSeed = 0; // never reused after a restart, so a new mean gets new samples
     gl::Texture m_mean;     // RGBA32F running mean; alpha - 1 = object coverage
     gl::Texture m_realtime; // RGBA16F copy of the real-time frame
+    gl::Buffer m_environmentCdf;         // SSBO binding 1
+    gl::Texture m_environmentDensity;    // R32F cube, texture unit 9
+    int m_environmentFace = 0;
     gl::Buffer m_uniforms;
     gl::Buffer m_partialSums;
     gl::VertexArray m_emptyVao;

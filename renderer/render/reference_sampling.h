@@ -1,7 +1,8 @@
 #pragma once
-// C++ twin of the reference mode's estimator (shaders/reference/environment_estimator.glsl and
+// C++ twin of the reference mode's estimator pieces (shaders/reference/environment_estimator.glsl and
 // random.glsl), in double precision for the tests: the reference BRDF, the visible-normal and cosine
-// samplers and the per-pixel rotation. Plain math, no GL.
+// samplers and the per-pixel rotation. Plain math, no GL. (The shader adds a third technique,
+// environment importance sampling, under MIS; render/reference_environment_sampling.h.)
 //
 // The reference BRDF (the punctual path's Cook-Torrance with the image-based G remapping):
 //   f(v, l) = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,
@@ -34,8 +35,9 @@ glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& ve, double alpha, const glm:
 double smithG1Ggx(double NdotV, double alpha);
 glm::dvec3 cosineSampleHemisphere(const glm::dvec2& xi);
 
-// The estimator of the shader for one pixel (no AO, no transmission): `count` rotated Hammersley
-// points, each one visible-normal specular and one cosine diffuse direction. radiance(worldDir).
+// The BRDF-sampling estimator for one pixel (no AO, no transmission, no MIS): `count` rotated
+// Hammersley points, each one visible-normal specular and one cosine diffuse direction, each lobe
+// weighted by its own pdf (F G / G1 and (1 - F) diffuseColor). radiance(worldDir).
 template <typename Radiance>
 glm::dvec3 estimateEnvironmentLighting(const ReferenceSurface& s, const glm::dvec3& N, const glm::dvec3& V,
                                        unsigned count, const glm::dvec2& rotation, Radiance&& radiance);

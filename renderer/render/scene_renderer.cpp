@@ -392,6 +392,11 @@ void SceneRenderer::setEnvironment(std::shared_ptr<const EnvironmentMaps> enviro
     ++m_resourceGeneration;
 }
 
+std::shared_ptr<const EnvironmentMaps> SceneRenderer::environment() const
+{
+    return m_impl->environment;
+}
+
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
 {
     m_impl->model = std::move(model);

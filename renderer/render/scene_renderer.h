@@ -48,6 +48,7 @@ public:
     // The baked environment to light with (shared so the editor can keep the old one until a new
     // bake is ready). nullptr: black environment.
     void setEnvironment(std::shared_ptr<const EnvironmentMaps> environment);
+    std::shared_ptr<const EnvironmentMaps> environment() const;
     // A loaded glTF model (issue 6); nullptr removes it.
     void setModel(std::shared_ptr<const ModelData> model);
 

@@ -6,10 +6,14 @@
 //   f = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,
 // F = Fresnel-Schlick(VdotH, f0), G = Smith-Schlick-GGX, compensation = the punctual path's
 // multiple-scattering energy compensation (1 + f0 (1 / Ess - 1), 1 without USE_MULTISCATTER).
-// Specular: GGX visible normals (Heitz 2018), weight F G / G1(V). Diffuse: cosine sampling,
-// weight (1 - F) diffuseColor. Both lobes take their own direction from the same rotated point.
-// renderer/render/reference_sampling.h is the C++ twin (the tests' reference).
+// Three techniques per sample, combined by multiple importance sampling (Veach 1997, power
+// heuristic with beta = 2, one sample each: a direction drawn by technique i contributes
+// f L p_i / (p_ggx^2 + p_cos^2 + p_env^2)): GGX visible normals (Heitz 2018), cosine, and the
+// environment's luminance
+// (render/reference_environment_sampling.h), so small bright lights converge as fast as broad sky.
+// renderer/render/reference_sampling.h is the C++ twin of the BRDF and the BRDF samplers.
 #include "common/brdf.glsl"
+#include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
 #include "reference/random.glsl"
@@ -17,6 +21,12 @@
 #include "scene/frame_uniforms.glsl"
 
 layout(binding = 8) uniform samplerCube uEnvironmentMap;
+// Environment importance sampling: inclusive CDF over the texels of an N^2-per-face level, and per
+// texel P / texel area in face coordinates (nearest lookup: the texel a direction falls in).
+layout(std430, binding = 1) readonly buffer ReferenceEnvironmentCdf {
+    float uEnvironmentCdf[];
+};
+layout(binding = 9) uniform samplerCube uEnvironmentAreaDensity;
 
 vec3 referenceEnvironmentRadiance(vec3 worldDirection)
 {
@@ -55,6 +65,62 @@ vec3 cosineSampleHemisphere(vec2 xi)
     return vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.x, 0.0)));
 }
 
+// A world direction drawn from the environment distribution (uReference.z = N, the face size).
+vec3 sampleEnvironmentDirection(vec2 xi)
+{
+    int n = int(uReference.z);
+    int count = 6 * n * n;
+    int lo = 0, hi = count - 1;
+    while (lo < hi) { // first texel whose inclusive CDF exceeds xi.x
+        int mid = (lo + hi) / 2;
+        if (uEnvironmentCdf[mid] > xi.x)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    float c0 = lo > 0 ? uEnvironmentCdf[lo - 1] : 0.0;
+    float u = clamp((xi.x - c0) / max(uEnvironmentCdf[lo] - c0, 1e-30), 0.0, 1.0);
+    int face = lo / (n * n);
+    int texel = lo - face * n * n;
+    vec2 st = (vec2(float(texel % n), float(texel / n)) + vec2(u, xi.y)) / float(n);
+    vec3 envDirection = normalize(cubeFaceDirection(face, st));
+    return transpose(mat3(uEnvRotation)) * envDirection; // environment frame -> world
+}
+
+float environmentPdf(vec3 worldDirection)
+{
+    vec3 d = environmentDirection(worldDirection);
+    vec3 a = abs(d);
+    float major = max(a.x, max(a.y, a.z));
+    return textureLod(uEnvironmentAreaDensity, d, 0.0).r / (major * major * major);
+}
+
+// One direction's share of each lobe, drawn by technique `technique` (0 GGX, 1 cosine, 2 environment).
+// The power heuristic rather than the balance one: on a near-mirror, cosine and environment samples
+// that land in the GGX tail would otherwise keep a weight comparable to the GGX samples' (measured:
+// 1.5 % per-pixel noise at 64 spp on a r = 0.03 metal, against 0.1 % with the power heuristic).
+// Each lobe's share alone is an unbiased estimate of that lobe's integral (MIS weights sum to 1 per
+// direction whatever the integrand), so AO and specular occlusion apply per lobe as in real time.
+void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 L, float k,
+                     float g1, inout vec3 specularSum, inout vec3 diffuseSum)
+{
+    float NdotL = dot(N, L);
+    if (NdotL <= 0.0)
+        return;
+    vec3 H = normalize(L + V);
+    float NdotH = clamp(dot(N, H), 0.0, 1.0);
+    float VdotH = clamp(dot(V, H), 0.0, 1.0);
+    float D = D_GGX(NdotH, m.alphaRoughness);
+    vec3 F = F_Schlick(VdotH, m.f0);
+    // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
+    // the reflection Jacobian 1 / (4 VdotH)).
+    vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));
+    float own = technique == 0 ? pdfs.x : (technique == 1 ? pdfs.y : pdfs.z);
+    vec3 radiance = referenceEnvironmentRadiance(L) * (own / dot(pdfs, pdfs));
+    specularSum += D * G_Smith(NdotV, NdotL, k) * F / (4.0 * NdotV) * radiance; // f_s NdotL = D G F / (4 NdotV)
+    diffuseSum += (vec3(1.0) - F) * (INV_PI * NdotL) * radiance;
+}
+
 // The whole environment contribution (diffuse * ao + specular * specular AO, as the split-sum
 // path adds it). specularCompensation: directEnergyCompensation() of multiscatter.glsl.
 vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 specularCompensation)
@@ -64,8 +130,15 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
     vec3 ve = vec3(dot(V, t), dot(V, b), NdotV);
     uint count = max(uReference.y, 1u);
     vec2 rotation = cranleyPattersonRotation(uvec2(gl_FragCoord.xy), uReference.x);
+    // The environment technique gets its own rotation: the same point for all three would put the
+    // light samples in lockstep with the BRDF ones.
+    vec2 lightRotation = cranleyPattersonRotation(uvec2(gl_FragCoord.xy), uReference.x ^ 0x5bd1e995u);
     float k = smithKIbl(m.perceptualRoughness);
     float alpha = m.alphaRoughness;
+    float g1 = smithG1Ggx(NdotV, alpha);
+    // A technique with no lobe to serve is left out of the sum (its count is 0): cosine samples on a
+    // metal only add the GGX tail's noise.
+    bool useCosine = max(m.diffuseColor.r, max(m.diffuseColor.g, m.diffuseColor.b)) > 0.0;
     vec3 specular = vec3(0.0), diffuse = vec3(0.0);
 #ifdef MATERIAL_TRANSMISSION
     vec3 T = refract(-V, N, 1.0 / m.ior);
@@ -76,30 +149,22 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
     float transmittedWeight = 0.0;
 #endif
     for (uint i = 0u; i < count; ++i) {
-        vec2 xi = fract(hammersley(i, count) + rotation);
-
+        vec2 point = hammersley(i, count);
+        vec2 xi = fract(point + rotation);
         vec3 hTs = sampleGgxVisibleNormal(ve, alpha, xi);
-        vec3 H = hTs.x * t + hTs.y * b + hTs.z * N;
-        vec3 L = reflect(-V, H);
-        float NdotL = dot(N, L);
-        if (NdotL > 0.0) {
-            float VdotH = clamp(dot(V, H), 0.0, 1.0);
-            float weight = G_Smith(NdotV, NdotL, k) / smithG1Ggx(NdotV, alpha);
-            specular += referenceEnvironmentRadiance(L) * F_Schlick(VdotH, m.f0) * weight;
-        }
-
+        referenceSample(0, useCosine, m, N, V, NdotV, reflect(-V, hTs.x * t + hTs.y * b + hTs.z * N), k, g1, specular, diffuse);
         vec3 lTs = cosineSampleHemisphere(xi);
-        vec3 Ld = lTs.x * t + lTs.y * b + lTs.z * N;
-        vec3 Hd = normalize(Ld + V);
-        diffuse += referenceEnvironmentRadiance(Ld) * (vec3(1.0) - F_Schlick(clamp(dot(V, Hd), 0.0, 1.0), m.f0));
-
+        if (useCosine)
+            referenceSample(1, true, m, N, V, NdotV, lTs.x * t + lTs.y * b + lTs.z * N, k, g1, specular, diffuse);
+        referenceSample(2, useCosine, m, N, V, NdotV, sampleEnvironmentDirection(fract(point + lightRotation)), k, g1, specular,
+                        diffuse);
 #ifdef MATERIAL_TRANSMISSION
         // The real-time path's refracted lobe is the prefilter around T (Karis: N = V = T, NdotL
-        // weighted); estimated here from the base level with the same GGX lobe.
+        // weighted); estimated here from the base level with the same GGX lobe (a ratio estimate:
+        // consistent, its bias falls with the samples).
         if (refracts) {
             vec3 hT = importanceSampleGGX(xi, alpha);
-            vec3 Ht = hT.x * tt + hT.y * tb + hT.z * T;
-            vec3 Lt = reflect(-T, Ht);
+            vec3 Lt = reflect(-T, hT.x * tt + hT.y * tb + hT.z * T);
             float w = dot(T, Lt);
             if (w > 0.0) {
                 transmitted += referenceEnvironmentRadiance(Lt) * w;

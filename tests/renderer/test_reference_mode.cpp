@@ -177,12 +177,12 @@ glm::dvec3 texelIntegral(GLuint cube, int size, const reference::ReferenceSurfac
     return sum * scale;
 }
 
-std::shared_ptr<EnvironmentMaps> bakeSunset(ShaderLibrary& shaders)
+std::shared_ptr<EnvironmentMaps> bakeHdri(ShaderLibrary& shaders, const char* name)
 {
     std::string error;
-    const auto image = loadHdri(resourcePath("hdri/sunset.exr"), nullptr, &error);
+    const auto image = loadHdri(resourcePath(std::string("hdri/") + name), nullptr, &error);
     if (!image)
-        qFatal("sunset.exr: %s", error.c_str());
+        qFatal("%s: %s", name, error.c_str());
     BakeSettings s;
     s.cubeSize = 128;
     s.prefilterSize = 64;
@@ -345,7 +345,7 @@ private slots:
         scene.material.metallic = 1.0f;
         scene.material.roughness = 0.0f;
         scene.material.baseColor = glm::vec3(0.95f, 0.64f, 0.54f);
-        accumulate(reference, scene, 64);
+        accumulate(reference, scene, 512);
         const ReferenceStats& st = reference.stats();
         qInfo("mirror, constant environment: RMS %.5f, relative RMS %.5f over %.0f pixels", st.rmsDifference,
               st.rmsRelativeDifference, st.objectPixels);
@@ -354,17 +354,26 @@ private slots:
         const auto mean = reference.readReferencePixels(&w, &h);
         const auto realtime = reference.readRealtimePixels(nullptr, nullptr);
         // Away from the rim the two agree to the BRDF LUT's accuracy: its (A, B) at r = 0.03 against
-        // the exact Fresnel integral differ by up to 1.5 % at NdotV = 0.5 (measured), less above.
-        double worstInterior = 0.0;
+        // the exact Fresnel integral differ by up to 1.5 % at NdotV = 0.5 (measured), 0.1 % above 0.7.
+        double worstInterior = 0.0, signedSum = 0.0;
+        int interior = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const auto p = spherePoint(scene, w, h, x, y);
-                if (p && glm::dot(p->N, p->V) > 0.7)
-                    worstInterior = std::max(worstInterior, double(std::abs(relativeLuminanceError(
-                                                                 pixel(realtime, w, x, y), pixel(mean, w, x, y)))));
+                if (!p || glm::dot(p->N, p->V) <= 0.7)
+                    continue;
+                const double e = relativeLuminanceError(pixel(realtime, w, x, y), pixel(mean, w, x, y));
+                worstInterior = std::max(worstInterior, std::abs(e));
+                signedSum += e;
+                ++interior;
             }
-        qInfo("mirror, constant environment: worst relative error where NdotV > 0.7: %.5f", worstInterior);
-        QVERIFY2(worstInterior < 5e-3, qPrintable(QString::number(worstInterior)));
+        qInfo("mirror, constant environment, NdotV > 0.7: mean relative error %+.5f, worst %.5f (%d px)",
+              signedSum / interior, worstInterior, interior);
+        // The mean is the bias: the split-sum is exact here, so ~0. Per pixel, the estimator's noise
+        // is left: cosine and environment samples that land in the lobe's tail are rare and heavy
+        // (measured worst 2.1 % at 64 spp, 0.6 % at 512: falling as 1 / sqrt(n), so noise, not bias).
+        QVERIFY2(std::abs(signedSum / interior) < 1e-3, qPrintable(QString::number(signedSum / interior)));
+        QVERIFY2(worstInterior < 1.5e-2, qPrintable(QString::number(worstInterior)));
         // What remains is the rim, where the split-sum's roughness-aware Fresnel caps F at
         // max(1 - r, f0) = 0.97 instead of 1: a few percent over the last pixels before the silhouette.
         QVERIFY2(st.rmsRelativeDifference < 0.04, qPrintable(QString::number(st.rmsRelativeDifference)));
@@ -376,7 +385,7 @@ private slots:
     {
         ShaderLibrary shaders;
         SceneRenderer renderer(shaders);
-        renderer.setEnvironment(bakeSunset(shaders));
+        renderer.setEnvironment(bakeHdri(shaders, "sunset.exr"));
         ReferenceRenderer reference(shaders, renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
@@ -408,6 +417,45 @@ private slots:
         qInfo("mean relative error of the most grazing rows: %+.3f", sum / n);
         QVERIFY2(sum / n > 0.15, qPrintable(QString::number(sum / n)));
         QVERIFY2(grazing.rmsRelativeDifference > 0.1, qPrintable(QString::number(grazing.rmsRelativeDifference)));
+    }
+
+    // The editor's default scene (studio HDRI, grey sphere, point light, 4x MSAA): converges to about
+    // the real-time image, the split-sum's error on a smooth sphere being a few percent.
+    void defaultSceneConvergesNearRealTime()
+    {
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setEnvironment(bakeHdri(shaders, "studio.exr"));
+        ReferenceRenderer reference(shaders, renderer);
+        ReferenceSettings settings;
+        settings.samplesPerFrame = 32;
+        reference.setSettings(settings);
+        SceneDescription scene;
+        scene.objects.showModel = false;
+        double relativeRms = 0.0;
+        for (int spp : {32, 256}) {
+            accumulate(reference, scene, spp, 96);
+            const ReferenceStats& st = reference.stats();
+            relativeRms = st.rmsRelativeDifference;
+            qInfo("studio default scene, %d spp: RMS %.4f, relative RMS %.4f over %.0f px, %.1f ms total", spp,
+                  st.rmsDifference, st.rmsRelativeDifference, st.objectPixels, st.totalMs);
+        }
+        const auto mean = reference.readReferencePixels(nullptr, nullptr);
+        const auto realtime = reference.readRealtimePixels(nullptr, nullptr);
+        glm::dvec3 a(0.0), b(0.0);
+        for (int y = 36; y < 60; ++y)
+            for (int x = 36; x < 60; ++x) {
+                a += glm::dvec3(pixel(mean, 96, x, y));
+                b += glm::dvec3(pixel(realtime, 96, x, y));
+            }
+        qInfo("sphere centre mean: reference (%.4f %.4f %.4f) real-time (%.4f %.4f %.4f)", a.r / 576, a.g / 576,
+              a.b / 576, b.r / 576, b.g / 576, b.b / 576);
+        // The split-sum is within a few percent on a smooth grey sphere (measured -2.9 % in green).
+        QVERIFY2(std::abs(a.g / b.g - 1.0) < 0.06, qPrintable(QString::number(a.g / b.g)));
+        // The studio's small bright softboxes: with BRDF sampling alone the relative RMS was 1.07 at
+        // 256 spp (measured), sampling the environment's luminance brings it to ~0.13 (what is left
+        // is mostly the split-sum's own error). 0.3 fails if the environment technique is lost.
+        QVERIFY2(relativeRms < 0.3, qPrintable(QString::number(relativeRms)));
     }
 
     // (4) Anything a frame is made of restarts the mean; display settings do not.
