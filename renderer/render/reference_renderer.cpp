@@ -127,10 +127,9 @@ bool ReferenceRenderer::wantsMoreFrames(const SceneDescription& scene, int width
 void ReferenceRenderer::restart(const SceneDescription& scene, int width, int height)
 {
     m_stats = {};
-    m_scene = frameContent(scene);
+    m_scene.reset(); // set again only once the restart went through (a throw leaves it restarting)
     if (m_generation != m_renderer.resourceGeneration() || !m_environmentCdf)
         buildEnvironmentSampling();
-    m_generation = m_renderer.resourceGeneration();
     if (width != m_width || height != m_height || !m_mean) {
         m_width = width;
         m_height = height;
@@ -152,6 +151,8 @@ void ReferenceRenderer::restart(const SceneDescription& scene, int width, int he
     m_renderer.renderHdrOnly(scene, width, height, false);
     glCopyImageSubData(m_renderer.hdrTexture(), GL_TEXTURE_2D, 0, 0, 0, 0, m_realtime.id(), GL_TEXTURE_2D, 0, 0, 0,
                        0, width, height, 1);
+    m_scene = frameContent(scene);
+    m_generation = m_renderer.resourceGeneration();
 }
 
 void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int samples)

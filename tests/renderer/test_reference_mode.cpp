@@ -6,6 +6,7 @@
 #include "image/hdr_image.h"
 #include "math/cube_map.h"
 #include "math/sampling.h"
+#include "render/reference_environment_sampling.h"
 #include "render/reference_heatmap.h"
 #include "render/reference_renderer.h"
 #include "render/reference_sampling.h"
@@ -456,6 +457,46 @@ private slots:
         // 256 spp (measured), sampling the environment's luminance brings it to ~0.13 (what is left
         // is mostly the split-sum's own error). 0.3 fails if the environment technique is lost.
         QVERIFY2(relativeRms < 0.3, qPrintable(QString::number(relativeRms)));
+    }
+
+    // The environment distribution is a density over directions: it integrates to 1 over the
+    // sphere, and a bright texel gets its luminance share (plus the uniform floor).
+    void environmentDistributionIsNormalised()
+    {
+        constexpr int n = 8;
+        std::vector<float> rgba(size_t(6 * n * n * 4), 0.1f);
+        const size_t bright = size_t(2 * n * n + 3 * n + 5); // a texel of +Y
+        for (int c = 0; c < 3; ++c)
+            rgba[bright * 4 + size_t(c)] = 1000.0f;
+        const reference::EnvironmentDistribution d = reference::buildEnvironmentDistribution(rgba, n);
+        QCOMPARE(int(d.cdf.size()), 6 * n * n);
+        QCOMPARE(d.cdf.back(), 1.0f);
+        double integral = 0.0, brightShare = 0.0;
+        constexpr int kSub = 8;
+        for (int face = 0; face < 6; ++face)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) {
+                    const size_t i = size_t(face * n * n + y * n + x);
+                    double texel = 0.0;
+                    for (int sy = 0; sy < kSub; ++sy)
+                        for (int sx = 0; sx < kSub; ++sx) {
+                            const glm::dvec3 w = glm::normalize(cubeFaceDirection(
+                                face, (x + (sx + 0.5) / kSub) / n, (y + (sy + 0.5) / kSub) / n));
+                            const glm::dvec3 a = glm::abs(w);
+                            const double major = std::max({a.x, a.y, a.z});
+                            // The exact solid angle of the sub-cell, against the Jacobian |m|^3.
+                            texel += d.areaDensity[i] / (major * major * major) *
+                                     cubeTexelSolidAngle(x * kSub + sx, y * kSub + sy, n * kSub);
+                        }
+                    integral += texel;
+                    if (i == bright)
+                        brightShare = texel;
+                }
+        qInfo("environment pdf integral %.6f, bright texel share %.4f", integral, brightShare);
+        // 8 x 8 sub-directions per texel integrate the 1 / |m|^3 Jacobian to ~1e-4.
+        QVERIFY2(std::abs(integral - 1.0) < 1e-3, qPrintable(QString::number(integral)));
+        // Its luminance is ~99.5 % of the total; 95 % of the distribution follows luminance.
+        QVERIFY2(brightShare > 0.9 && brightShare < 0.96, qPrintable(QString::number(brightShare)));
     }
 
     // (4) Anything a frame is made of restarts the mean; display settings do not.
