@@ -140,6 +140,7 @@ struct SceneRenderer::Impl {
     std::string lastKey;
     std::uint32_t lastKeyBits = 0;
     int drawCalls = 0;
+    int extraLightCount = 0; // enabled SceneDescription::extraLights, as the frame uniforms count them
     int gizmoSlot = -1;
     std::string lastDisplayError;
     std::vector<std::string> displayErrors;
@@ -150,13 +151,18 @@ struct SceneRenderer::Impl {
     {
         const ShaderKey k = key.normalised();
         // The reference permutation is not a ShaderKey feature (no material selects it): top bit.
-        const std::uint32_t cacheKey = k.bits() | (referenceIbl ? 0x80000000u : 0u);
+        // The extra-light count (0..3, a scene property, not a material's) takes bits 28-29.
+        const int extras = k.has(ShaderFeature::UsePunctualLight) ? extraLightCount : 0;
+        const std::uint32_t cacheKey =
+            k.bits() | (referenceIbl ? 0x80000000u : 0u) | (std::uint32_t(extras) << 28);
         auto it = pbrPrograms.find(cacheKey);
         if (it != pbrPrograms.end())
             return it->second;
         ShaderDefines defines = k.defines();
         if (referenceIbl)
             defines.emplace("REFERENCE_IBL", "1");
+        if (extras > 0)
+            defines.emplace("EXTRA_POINT_LIGHTS", std::to_string(extras));
         const GLuint p = shaders.program({{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"},
                                           {GL_FRAGMENT_SHADER, "pbr/pbr.frag.glsl"}},
                                          defines);
@@ -241,6 +247,9 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
     const bool anyExtraLight =
         std::any_of(scene.extraLights.begin(), scene.extraLights.end(), [](const PointLight& l) { return l.enabled; });
     sceneKey.set(ShaderFeature::UsePunctualLight, scene.light.enabled || anyExtraLight);
+    extraLightCount = std::min(int(std::count_if(scene.extraLights.begin(), scene.extraLights.end(),
+                                                 [](const PointLight& l) { return l.enabled; })),
+                               kMaxExtraPointLights);
     sceneKey.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
 
     // The edited material: shared by the sphere, the plane and (when applied) the model.

@@ -18,6 +18,10 @@
 #include "reference/environment_estimator.glsl"
 #endif
 
+#ifndef EXTRA_POINT_LIGHTS
+#define EXTRA_POINT_LIGHTS 0
+#endif
+
 in vec3 vWorldPosition;
 in vec3 vNormal;
 in vec2 vUv;
@@ -97,14 +101,17 @@ void main()
     vec3 lightTs = vec3(dot(L, tbn[0]), dot(L, tbn[1]), dot(L, tbn[2]));
     shadow = parallaxShadow(uv, hitDepth, lightTs, uvDx, uvDy);
 #endif
-    vec3 compensation = directEnergyCompensation(m.f0, lut);
-    color += punctualBrdfCosine(m, N, V, L, compensation) * radiance * shadow;
+    PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
+    color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
     // Extra lights cast no parallax shadows (the benchmark grid's lights; the editor has one light).
-    int extraLights = int(uExtraLightCount.x);
-    for (int i = 0; i < extraLights; ++i) {
+    // Their number is a permutation (EXTRA_POINT_LIGHTS, set by the scene renderer): a run-time loop
+    // count cost llvmpipe one masked-off light per pixel even with no extra light.
+#if EXTRA_POINT_LIGHTS > 0
+    for (int i = 0; i < EXTRA_POINT_LIGHTS; ++i) {
         radiance = extraPointLightRadiance(i, vWorldPosition, L);
-        color += punctualBrdfCosine(m, N, V, L, compensation) * radiance;
+        color += punctualBrdfCosine(m, surface, L) * radiance;
     }
+#endif
 #endif
 
     color += m.emissive;
