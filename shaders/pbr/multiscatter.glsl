@@ -14,7 +14,8 @@ SplitSumWeights splitSumWeights(vec3 f0, float perceptualRoughness, float NdotV,
 {
     // Roughness-aware Fresnel (Fdez-Aguera 2019, eq. after Karis): rough surfaces reflect less at grazing.
     vec3 Fr = max(vec3(1.0 - perceptualRoughness), f0) - f0;
-    vec3 kS = f0 + Fr * pow(1.0 - NdotV, 5.0);
+    float x = 1.0 - NdotV, x2 = x * x;
+    vec3 kS = f0 + Fr * (x2 * x2 * x); // pow(x, 5) multiplied out: a software GPU's pow is exp2(log2)
     vec3 FssEss = kS * lut.x + lut.y;
     SplitSumWeights w;
     w.specular = FssEss;

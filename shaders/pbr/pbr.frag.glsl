@@ -89,8 +89,14 @@ void main()
         diffuse = mix(diffuse, iblPrefiltered(T, m.perceptualRoughness) * m.baseColor, m.transmission);
 #endif
     diffuse *= w.dielectric;
+#if defined(HAS_ORM_MAP) || defined(HAS_OCCLUSION_MAP)
     float specularAo = mix(1.0, specularOcclusionFromAo(NdotV, m.ao, m.alphaRoughness), m.specularOcclusion);
     color += diffuse * m.ao + specular * specularAo;
+#else
+    // No AO source leaves ao = 1 (material_info.glsl), where the specular occlusion is exactly 1
+    // (pow(NdotV + 1, e) >= 1 clamps to 1): its pow would cost every pixel for nothing.
+    color += diffuse + specular;
+#endif
 #endif
 
 #ifdef USE_PUNCTUAL_LIGHT
