@@ -1,5 +1,6 @@
 #include "ibl/ibl_baker.h"
 
+#include "image/box_downsample.h"
 #include "math/prefilter_samples.h"
 
 #include <cmath>
@@ -69,25 +70,32 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
     // The source as a mipmapped 2D texture; its mips let the cube read a pre-averaged texel when
     // the HDRI has many more pixels per cube texel (no aliasing of small bright features).
     // A cube texel spans about (pi / 2) / size radians; a source pixel 2 pi / width at the equator.
-    const float sourceLod = std::max(0.0f, std::log2(float(image.width) / (4.0f * float(s.cubeSize))));
-    // Source mips only matter when the HDRI has several pixels per cube texel, and trilinear reads
-    // at sourceLod touch levels floor(sourceLod) and the one below: the rest are never allocated.
-    const int sourceLevels = sourceLod > 0.0f
-                                 ? std::min(log2Int(std::max(image.width, image.height)) + 1, int(sourceLod) + 2)
-                                 : 1;
-    if (!m_source || m_sourceWidth != image.width || m_sourceHeight != image.height || m_sourceLevels != sourceLevels) {
+    const float fullLod = std::max(0.0f, std::log2(float(image.width) / (4.0f * float(s.cubeSize))));
+    // Trilinear reads at that LOD touch only levels floor(lod) and floor(lod) + 1. The levels above
+    // are box-reduced on the CPU before the upload (the same 2x2 box chain for power-of-two sizes),
+    // so a wide HDRI neither crosses the bus whole nor has the driver build its mip chain.
+    const int skipped = std::min(int(fullLod), log2Int(std::max(image.width, image.height)));
+    HdrImage reducedStorage;
+    if (skipped > 0)
+        reducedStorage = boxDownsample(image, skipped);
+    const HdrImage& uploaded = skipped > 0 ? reducedStorage : image;
+    const float sourceLod = std::max(0.0f, fullLod - float(skipped));
+    const int sourceLevels =
+        sourceLod > 0.0f ? std::min(log2Int(std::max(uploaded.width, uploaded.height)) + 1, 2) : 1;
+    if (!m_source || m_sourceWidth != uploaded.width || m_sourceHeight != uploaded.height ||
+        m_sourceLevels != sourceLevels) {
         m_source = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(m_source.id(), sourceLevels, GL_RGB32F, image.width, image.height);
+        glTextureStorage2D(m_source.id(), sourceLevels, GL_RGB32F, uploaded.width, uploaded.height);
         glTextureParameteri(m_source.id(), GL_TEXTURE_MIN_FILTER, sourceLevels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
         glTextureParameteri(m_source.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTextureParameteri(m_source.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
         glTextureParameteri(m_source.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        m_sourceWidth = image.width;
-        m_sourceHeight = image.height;
+        m_sourceWidth = uploaded.width;
+        m_sourceHeight = uploaded.height;
         m_sourceLevels = sourceLevels;
     }
     const GLuint source = m_source.id();
-    glTextureSubImage2D(source, 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.pixels.data());
+    glTextureSubImage2D(source, 0, 0, 0, uploaded.width, uploaded.height, GL_RGB, GL_FLOAT, uploaded.pixels.data());
     if (sourceLevels > 1)
         glGenerateTextureMipmap(source);
 

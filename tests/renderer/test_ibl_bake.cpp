@@ -212,6 +212,36 @@ private slots:
         }
     }
 
+    // A wide HDRI is box-reduced on the CPU to the level the cube reads before it is uploaded
+    // (image/box_downsample.h). Pixel-wide stripes (0 and 2, mean 1) alias to 0 or 2 if any step
+    // point-samples instead of averaging; against the reference pyramid the cube must stay within
+    // 2% (smooth inputs land near 0.1%; the 2% allows the reference's nearest-level read at a
+    // fractional LOD).
+    void wideSourceIsAveragedNotPointSampled_data()
+    {
+        QTest::addColumn<int>("width");
+        QTest::newRow("4096x2048 (LOD 4)") << 4096;
+        QTest::newRow("3000x1500 (LOD 3.55, not a power of two)") << 3000;
+    }
+    void wideSourceIsAveragedNotPointSampled()
+    {
+        QFETCH(int, width);
+        const int height = width / 2;
+        HdrImage image = makeImage(width, height, [](const glm::dvec3& w) { return glm::vec3(float(1.0 + 0.3 * w.y)); });
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x)
+                image.at(x, y) *= float(2 * (x & 1));
+        BakeSettings s = smallSettings();
+        std::vector<PassReport> reports;
+        const auto maps = m_baker->bake(image, s, &reports);
+        measureBakeErrors(image, maps, s, reports, 64);
+        const PassReport& env = reports[0];
+        qInfo("%s into a %d cube: %.2f ms, max abs %.3e, max rel %.3f%%", QTest::currentDataTag(), s.cubeSize, env.gpuMs,
+              env.maxAbsError, 100 * env.maxRelError);
+        QCOMPARE(QString::fromStdString(env.name), QString("environment"));
+        QVERIFY2(env.maxRelError <= 0.02, qPrintable(QString::number(env.maxRelError)));
+    }
+
     // Stiff inputs: finite, non-negative output everywhere, no crash.
     void stiffInputs_data()
     {
@@ -248,6 +278,10 @@ private slots:
             worstRel = std::max(worstRel, r.maxRelError);
         qInfo("%s: bake %.1f ms, finite; worst pass error vs reference %.2f%% (relative, floor 1e-3 of the mean)",
               QTest::currentDataTag(), totalMs(reports), 100 * worstRel);
+        // Smooth sources (1x1, 2x1, 8192x4096) land within 2% of the reference on every pass; the
+        // single-texel sun is the point source 64 prefilter samples cannot resolve (see README).
+        if (kind == 1)
+            QVERIFY2(worstRel <= 0.02, qPrintable(QString::number(worstRel)));
         if (kind == 2)
             QCOMPARE(solidAngleMean(readCubeLevel(maps.prefiltered.id(), 3, maps.prefilterSize >> 3),
                                     maps.prefilterSize >> 3, 0), 0.0);
