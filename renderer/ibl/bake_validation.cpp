@@ -4,6 +4,7 @@
 #include "math/brdf_lut_reference.h"
 #include "math/cube_map.h"
 #include "math/ibl_reference.h"
+#include "math/lat_long.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,6 +87,22 @@ double meanRadiance(const HdrImage& image)
     return image.pixels.empty() ? 0.0 : sum / double(image.pixels.size());
 }
 
+// The irradiance reference sums L max(0, n.w) at pixel centres, which needs many pixels per
+// hemisphere: a 1x1 or 2x1 HDRI has one pixel centre on the equator, so that rule returned 0 or twice
+// the truth (reported errors of 1e5 %). The GPU reads such a source bilinearly into the cube, so the
+// reference integrates the same bilinear reconstruction, sampled at 512 x 256.
+HdrImage bilinearResample(const HdrImage& image, int width, int height)
+{
+    HdrImage out;
+    out.width = width;
+    out.height = height;
+    out.pixels.resize(size_t(width) * size_t(height));
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            out.at(x, y) = glm::vec3(sampleLatLongBilinear(image, latLongPixelDirection(x, y, width, height)));
+    return out;
+}
+
 } // namespace
 
 void measureBakeErrors(const HdrImage& source, const EnvironmentMaps& maps, const BakeSettings& settings,
@@ -111,8 +128,10 @@ void measureBakeErrors(const HdrImage& source, const EnvironmentMaps& maps, cons
         size_t level = 0;
         while (level + 1 < pyramid.size() && pyramid[level].width > 512)
             ++level;
+        const HdrImage resampled = pyramid[level].width < 256 ? bilinearResample(pyramid[level], 512, 256) : HdrImage{};
+        const HdrImage& integrated = resampled.pixels.empty() ? pyramid[level] : resampled;
         measureCubeLevel(texels, size, directions, floor, *r,
-                         [&](const glm::dvec3& n) { return irradianceReference(pyramid[level], n); });
+                         [&](const glm::dvec3& n) { return irradianceReference(integrated, n); });
     }
     for (int m = 0; m < maps.prefilterLevels; ++m) {
         PassReport* r = find(reports, "prefilter_" + std::to_string(m));
