@@ -366,6 +366,42 @@ private slots:
         QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
     }
 
+    // A wide HDRI shows a coarse preview bake (64 cube) before its full one (256); a 1024-wide one
+    // goes straight to the full bake, which is over before a preview would be on screen.
+    void wideHdriShowsACoarsePreviewFirst()
+    {
+        const int w = 4096, h = 2048;
+        std::vector<float> rgb(size_t(w) * h * 3);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float* p = &rgb[(size_t(y) * w + x) * 3];
+                p[0] = 0.2f + 0.8f * float(y < h / 2); // bright sky, dark ground
+                p[1] = 0.3f;
+                p[2] = 0.2f + float(x) / float(w);
+            }
+        const QString wide = m_dir.filePath("wide4096.exr");
+        QCOMPARE(QString::fromStdString(writeExr(wide.toStdString(), w, h, rgb.data(), true)), QString());
+
+        std::vector<int> sizes;
+        QStringList progress;
+        const auto c1 = connect(view(), &ViewportWidget::environmentChanged, [&] { sizes.push_back(view()->environmentSize()); });
+        const auto c2 = connect(m_window->environmentLoader(), &EnvironmentLoader::progress,
+                                [&](const QString& t) { progress << t; });
+        m_window->openHdri(wide);
+        waitForEnvironment();
+        QCOMPARE(m_window->environmentLoader()->bakedPath(), wide);
+        QCOMPARE(sizes, (std::vector<int>{64, 256}));
+        QVERIFY2(progress.filter("Preview of wide4096.exr").size() == 1, qPrintable(progress.join(" | ")));
+
+        sizes.clear();
+        undoAll(); // back to the 1024-wide studio.exr
+        waitForEnvironment();
+        disconnect(c1);
+        disconnect(c2);
+        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+        QCOMPARE(sizes, (std::vector<int>{256}));
+    }
+
     void exportPngAndExr()
     {
         const QString png = m_dir.filePath("shot.png");

@@ -3,6 +3,7 @@
 #include "editor/document/scene_document.h"
 #include "editor/panels/environment_panel.h"
 #include "editor/viewport/viewport_widget.h"
+#include "image/box_downsample.h"
 #include "image/hdr_image.h"
 
 #include <QFileInfo>
@@ -11,9 +12,18 @@
 
 namespace lookbench::editor {
 
+namespace {
+// Wider HDRIs get a coarse preview bake first. Below this the full bake (llvmpipe: ~20-50 ms for a
+// 1024-wide HDRI) is over before a preview would be on screen; above it the CPU reduction and the
+// upload of the source make the full bake take hundreds of ms on a CPU-only machine.
+constexpr int kPreviewAboveWidth = 2048;
+constexpr int kPreviewWidth = 512;
+} // namespace
+
 struct EnvironmentLoader::Loaded {
     QString path;
     std::optional<HdrImage> image;
+    std::optional<HdrImage> preview; // box-reduced copy for the coarse first bake, wide HDRIs only
     std::string error;
 };
 
@@ -65,6 +75,12 @@ void EnvironmentLoader::start(const QString& path)
         loaded->path = path;
         HdrLoadReport report;
         loaded->image = loadHdri(path.toStdString(), &report, &loaded->error);
+        if (loaded->image && loaded->image->width > kPreviewAboveWidth) {
+            int levels = 0;
+            while ((loaded->image->width >> (levels + 1)) >= kPreviewWidth)
+                ++levels;
+            loaded->preview = boxDownsample(*loaded->image, levels);
+        }
         return loaded;
     }));
 }
@@ -95,9 +111,21 @@ void EnvironmentLoader::bakePending()
     const std::shared_ptr<Loaded> loaded = std::move(m_pending);
     const QString name = QFileInfo(loaded->path).fileName();
     emit progress(tr("Baking %1...").arg(name), 60);
+    QPointer<EnvironmentLoader> self(this);
+    // Bakes run in request order: the preview's coarse maps replace the old environment first, the
+    // full ones follow. Without a background context both would block the UI, so only the full one runs.
+    if (loaded->preview && m_viewport->bakesOffUiThread()) {
+        auto preview = std::make_shared<const HdrImage>(std::move(*loaded->preview));
+        m_viewport->bakeEnvironmentInBackground(
+            std::move(preview), name.toStdString(),
+            [self, path = loaded->path, name](const std::string& error) {
+                if (self && error.empty() && self->m_requested == path)
+                    emit self->progress(tr("Preview of %1 on screen; baking full quality...").arg(name), 80);
+            },
+            BakeQuality::Preview);
+    }
     // Off the UI thread: the old environment stays on screen until the new maps arrive.
     auto image = std::make_shared<const HdrImage>(std::move(*loaded->image));
-    QPointer<EnvironmentLoader> self(this);
     m_viewport->bakeEnvironmentInBackground(std::move(image), name.toStdString(),
                                             [self, path = loaded->path, name](const std::string& error) {
                                                 if (self)

@@ -26,9 +26,17 @@ namespace lookbench::editor {
 namespace {
 // Interactive bake sizes: a 256 cube and 128 prefilter bake in well under a second on llvmpipe and
 // are sharper than the viewport needs for a 1 m sphere filling a quarter of the screen.
-BakeSettings editorBakeSettings()
+BakeSettings editorBakeSettings(BakeQuality quality)
 {
     BakeSettings s;
+    if (quality == BakeQuality::Preview) {
+        // Shown for the moments a wide HDRI's full bake takes: coarse but lit the right way round.
+        s.cubeSize = 64;
+        s.prefilterSize = 64;
+        s.prefilterSamples = 16;
+        s.irradianceSourceSize = 16;
+        return s;
+    }
     s.cubeSize = 256;
     s.prefilterSize = 128;
     s.prefilterSamples = 64;
@@ -142,13 +150,14 @@ void ViewportWidget::releaseRenderer()
 }
 
 void ViewportWidget::bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
-                                                 std::function<void(const std::string& error)> done)
+                                                 std::function<void(const std::string& error)> done,
+                                                 BakeQuality quality)
 {
     if (!m_backgroundBaker) {
         done(bakeEnvironment(*image, name));
         return;
     }
-    m_backgroundBaker->bake(std::move(image), editorBakeSettings(),
+    m_backgroundBaker->bake(std::move(image), editorBakeSettings(quality),
                             [this, name, done](std::shared_ptr<EnvironmentMaps> maps, const std::string& error) {
                                 if (!error.empty() || !m_renderer) {
                                     done(error.empty() ? name + ": the viewport has no GL context" : name + ": bake failed: " + error);
@@ -170,6 +179,11 @@ bool ViewportWidget::hasEnvironment() const
     return m_environment && m_environment->valid();
 }
 
+int ViewportWidget::environmentSize() const
+{
+    return hasEnvironment() ? m_environment->environmentSize : 0;
+}
+
 std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::string& name)
 {
     if (!m_baker)
@@ -177,7 +191,7 @@ std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::st
     makeCurrent();
     std::string error;
     try {
-        auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings()));
+        auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings(BakeQuality::Full)));
         maps->sourceName = name;
         m_environment = std::move(maps);
         m_renderer->setEnvironment(m_environment);

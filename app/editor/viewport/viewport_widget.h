@@ -36,6 +36,7 @@ class SceneDocument;
 
 // Which baked map a preview shows (IBL maps dock).
 enum class IblMap { Environment, Irradiance, Prefiltered };
+enum class BakeQuality { Preview, Full };
 
 class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
@@ -51,9 +52,13 @@ public:
     std::string bakeEnvironment(const HdrImage& image, const std::string& name);
     // The same off the UI thread (in a shared context) when one could be made, else as above;
     // `done` runs on the UI thread with "" or the error, after the new maps are on screen.
+    // Preview: a coarse bake (64 cube, 16 samples) to show while the full one runs behind it.
     bool bakesOffUiThread() const { return m_backgroundBaker != nullptr; }
     void bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
-                                     std::function<void(const std::string& error)> done);
+                                     std::function<void(const std::string& error)> done,
+                                     BakeQuality quality = BakeQuality::Full);
+    // Face size of the environment cube on screen (64 while a preview shows); 0 without one.
+    int environmentSize() const;
     void setModel(std::shared_ptr<const ModelData> model);
 
     // Renders the current scene at width x height device pixels off screen. PNG: display-encoded
