@@ -59,7 +59,6 @@ ModelData makeSphereGridModel()
             m.baseColorFactor = glm::vec4(0.5f, 0.0f, 0.0f, 1.0f);
             m.material.metallic = float(row) / float(kGridSide);
             m.material.roughness = std::clamp(float(col) / float(kGridSide), 0.05f, 1.0f);
-            m.ormHasOcclusion = true; // keep aoStrength: the tutorial shades with ao = 1
             model.materials.push_back(m);
             ModelPrimitive p;
             p.mesh = sphere;

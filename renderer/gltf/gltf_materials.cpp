@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace lookbench {
 
@@ -37,25 +36,6 @@ bool vec2Of(const tinygltf::Value& v, glm::vec2* out)
         return false;
     *out = r;
     return true;
-}
-
-float channelAsFloat(const ModelImage& img, size_t pixel, int channel)
-{
-    const size_t i = pixel * 4 + size_t(channel);
-    switch (img.bytesPerChannel) {
-    case 1:
-        return float(img.pixels[i]) / 255.0f;
-    case 2: {
-        std::uint16_t v;
-        std::memcpy(&v, img.pixels.data() + 2 * i, 2);
-        return float(v) / 65535.0f;
-    }
-    default: {
-        float f;
-        std::memcpy(&f, img.pixels.data() + 4 * i, 4);
-        return f;
-    }
-    }
 }
 
 } // namespace
@@ -228,65 +208,12 @@ void GltfMaterialMapper::mapOrm(const tinygltf::Material& m, const std::string& 
                                      "the metallicRoughness texture of " + what);
     ModelTextureBinding occ = binding(occInfo.index, occInfo.texCoord, occInfo.extensions, false,
                                       "the occlusion texture of " + what);
+    // Kept as two bindings: the renderer samples a packed ORM image once when both name it at the
+    // same UVs, and two images each at their own UVs otherwise, so no pixels are ever combined.
     out->metallicRoughness = mr;
     out->occlusion = occ;
-    if (mr.texture < 0 && occ.texture < 0)
-        return;
-    if (mr.texture < 0 || occ.texture < 0) {
-        out->orm = mr.texture >= 0 ? mr : occ;
-        out->ormHasMetallicRoughness = mr.texture >= 0;
-        out->ormHasOcclusion = occ.texture >= 0;
-        return;
-    }
-    out->ormHasMetallicRoughness = out->ormHasOcclusion = true;
-    const ModelTexture& mrTex = m_out->textures[size_t(mr.texture)];
-    const ModelTexture& occTex = m_out->textures[size_t(occ.texture)];
-    out->orm = mr;
-    if (mrTex.image == occTex.image) {
-        out->ormSharedImage = true; // the common packed ORM: nothing to combine
-        return;
-    }
-    const auto key = std::make_pair(mr.texture, occ.texture);
-    if (const auto it = m_combinedOrm.find(key); it != m_combinedOrm.end()) {
-        out->orm.texture = it->second;
-        return;
-    }
-    // Different images: one new image at the metallicRoughness resolution, R from occlusion (nearest
-    // texel), G and B from metallicRoughness, 8-bit when both are 8-bit, else float. This single-ORM
-    // view (at the metallicRoughness UVs) is for consumers that want one ORM image; the renderer
-    // samples metallicRoughness and occlusion separately with their own UVs and never uploads it.
-    const ModelImage& a = *mrTex.image;
-    const ModelImage& o = *occTex.image;
-    auto combined = std::make_shared<ModelImage>();
-    combined->name = a.name + " + " + o.name;
-    combined->width = a.width;
-    combined->height = a.height;
-    combined->bytesPerChannel = a.bytesPerChannel == 1 && o.bytesPerChannel == 1 ? 1 : 4;
-    const size_t pixels = size_t(a.width) * size_t(a.height);
-    combined->pixels.resize(pixels * 4 * size_t(combined->bytesPerChannel));
-    for (int y = 0; y < a.height; ++y) {
-        const int oy = int((long long)y * o.height / a.height);
-        for (int x = 0; x < a.width; ++x) {
-            const int ox = int((long long)x * o.width / a.width);
-            const size_t p = size_t(y) * size_t(a.width) + size_t(x);
-            const size_t q = size_t(oy) * size_t(o.width) + size_t(ox);
-            if (combined->bytesPerChannel == 1) {
-                std::uint8_t* d = combined->pixels.data() + 4 * p;
-                d[0] = o.pixels[4 * q];
-                d[1] = a.pixels[4 * p + 1];
-                d[2] = a.pixels[4 * p + 2];
-                d[3] = 255;
-            } else {
-                const float v[4] = {channelAsFloat(o, q, 0), channelAsFloat(a, p, 1), channelAsFloat(a, p, 2), 1.0f};
-                std::memcpy(combined->pixels.data() + 16 * p, v, 16);
-            }
-        }
-    }
-    ModelTexture t = mrTex;
-    t.image = std::move(combined);
-    out->orm.texture = int(m_out->textures.size());
-    m_out->textures.push_back(std::move(t));
-    m_combinedOrm[key] = out->orm.texture;
+    out->ormSharedImage = mr.texture >= 0 && occ.texture >= 0 &&
+                          m_out->textures[size_t(mr.texture)].image == m_out->textures[size_t(occ.texture)].image;
 }
 
 int GltfMaterialMapper::material(int gltfIndex)

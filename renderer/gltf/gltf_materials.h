@@ -48,7 +48,6 @@ private:
     std::map<int, int> m_materials;                 // glTF material -> ours
     std::map<std::pair<int, bool>, int> m_textures; // (glTF texture, sRGB) -> ours
     std::map<int, std::shared_ptr<const ModelImage>> m_decoded; // glTF image -> pixels (null: failed)
-    std::map<std::pair<int, int>, int> m_combinedOrm; // (metallicRoughness texture, occlusion texture) -> ours
 };
 
 } // namespace lookbench

@@ -13,8 +13,8 @@ size_t ModelData::gpuBytesEstimate() const
     size_t bytes = 0;
     for (const ModelPrimitive& p : primitives)
         bytes += p.mesh.vertices.size() * sizeof(Vertex) + p.mesh.indices.size() * sizeof(std::uint32_t);
-    // The renderer uploads only textures a slot samples (the combined ORM view of separate
-    // occlusion and metallicRoughness images is not one of them).
+    // The renderer uploads only textures a material slot samples, and an image shared by several
+    // textures once per image here (the estimate ignores per-sampler duplicates: README).
     std::set<int> sampled;
     for (const ModelMaterial& m : materials)
         for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive})

@@ -53,16 +53,10 @@ struct ModelMaterial {
     Material material;
     glm::vec4 baseColorFactor{1.0f}; // rgba, linear; alpha multiplies the texture's alpha
     ModelTextureBinding baseColor;   // sRGB rgba
-    // Our ORM slot: R = occlusion, G = roughness, B = metallic. When the file's occlusion and
-    // metallicRoughness textures name the same image this is that texture (no pixels copied); when
-    // they name different images the loader builds a combined image at the metallicRoughness size.
-    ModelTextureBinding orm;
-    bool ormHasOcclusion = false;    // false: R is not occlusion (e.g. metallicRoughness alone), ignore it
-    bool ormHasMetallicRoughness = false; // false: only occlusion; G and B are not to be used
-    bool ormSharedImage = false;     // the file stored occlusion and metallicRoughness in one image
     // The file's own metallicRoughness (B metallic, G roughness) and occlusion (R) textures, each with
     // its texCoord and transform, no pixels combined: what the renderer samples (render/model_gpu.h).
     // When both name one image with the same UVs the renderer samples that texture once as ORM.
+    bool ormSharedImage = false;     // the file stored occlusion and metallicRoughness in one image
     ModelTextureBinding metallicRoughness;
     ModelTextureBinding occlusion;
     ModelTextureBinding normal;      // linear; scale is material.normalStrength

@@ -137,7 +137,7 @@ ModelGpu::ModelGpu(const ModelData& model)
         }
         m_bytes += m_meshes.back().vertexBytes() + m_meshes.back().indexBytes();
     }
-    // Only textures a slot samples are uploaded (the loader's combined ORM image is not one of them).
+    // Only textures a material slot samples are uploaded.
     m_textures.reserve(model.textures.size());
     for (size_t i = 0; i < model.textures.size(); ++i) {
         const ModelTexture& t = model.textures[i];

@@ -1,5 +1,5 @@
-// glTF materials mapped to ours: factors, sRGB flags, ORM packing without copies, combined ORM
-// pixels, KHR_texture_transform, KHR_materials_emissive_strength, texCoord sets, samplers, alpha.
+// glTF materials mapped to ours: factors, sRGB flags, metallicRoughness + occlusion kept as two
+// bindings (one shared image detected, never combined), KHR_texture_transform, emissive strength, texCoord sets, samplers, alpha.
 #include "gltf/gltf_loader.h"
 #include "support/test_support.h"
 #include "test_gltf_fixtures.h"
@@ -118,7 +118,7 @@ private slots:
         QVERIFY(base.mipmaps);
         QCOMPARE(mat.material.normalStrength, 0.7f);
         QCOMPARE(mat.material.aoStrength, 0.4f);
-        QVERIFY(mat.ormHasOcclusion && !mat.ormHasMetallicRoughness);
+        QVERIFY(mat.occlusion.texture >= 0 && mat.metallicRoughness.texture < 0 && !mat.ormSharedImage);
     }
 
     void ormSharedImageIsNotCopied()
@@ -132,17 +132,20 @@ private slots:
         b.add("textures", {{"source", 0}}); // a second texture object naming the same image
         const ModelData m = loadOk(b.write(dir.path(), "orm"));
         const ModelMaterial& mat = m.materials[0];
-        QVERIFY(mat.ormSharedImage && mat.ormHasOcclusion && mat.ormHasMetallicRoughness);
+        QVERIFY(mat.ormSharedImage);
         QCOMPARE(m.textures.size(), size_t(2));
         QVERIFY(m.textures[0].image == m.textures[1].image);
-        QCOMPARE(mat.orm.texture, 0);
+        QCOMPARE(mat.metallicRoughness.texture, 0);
+        QCOMPARE(mat.occlusion.texture, 1);
     }
 
-    void ormFromSeparateImagesIsCombined()
+    // Separate images stay separate: the renderer samples each at its own UVs, so nothing is combined
+    // (and no third image is made).
+    void ormFromSeparateImagesStaysSeparate()
     {
         test::TempDir dir;
         writePng(dir.file("mr.png"), 2, 1, {1, 2, 3, 255, 4, 5, 6, 255});
-        writePng(dir.file("ao.png"), 1, 1, {77, 0, 0, 255}); // smaller: nearest texel fills the whole image
+        writePng(dir.file("ao.png"), 1, 1, {77, 0, 0, 255});
         Builder b = withMaterial({{"pbrMetallicRoughness", {{"metallicRoughnessTexture", {{"index", 0}}}}},
                                   {"occlusionTexture", {{"index", 1}}}});
         b.add("images", {{"uri", "mr.png"}});
@@ -151,11 +154,11 @@ private slots:
         b.add("textures", {{"source", 1}});
         const ModelData m = loadOk(b.write(dir.path(), "orm2"));
         const ModelMaterial& mat = m.materials[0];
-        QVERIFY(!mat.ormSharedImage && mat.ormHasOcclusion && mat.ormHasMetallicRoughness);
-        const ModelImage& img = *m.textures[size_t(mat.orm.texture)].image;
-        QCOMPARE(img.width, 2);
-        QCOMPARE(img.pixels, (std::vector<std::uint8_t>{77, 2, 3, 255, 77, 5, 6, 255}));
-        QVERIFY(!m.textures[size_t(mat.orm.texture)].srgb);
+        QVERIFY(!mat.ormSharedImage);
+        QCOMPARE(m.textures.size(), size_t(2));
+        QCOMPARE(m.textures[size_t(mat.metallicRoughness.texture)].image->width, 2);
+        QCOMPARE(m.textures[size_t(mat.occlusion.texture)].image->pixels, (std::vector<std::uint8_t>{77, 0, 0, 255}));
+        QVERIFY(!m.textures[size_t(mat.occlusion.texture)].srgb);
     }
 
     void metallicRoughnessAloneHasNoOcclusion()
@@ -166,8 +169,8 @@ private slots:
         b.add("images", {{"uri", "mr.png"}});
         b.add("textures", {{"source", 0}});
         const ModelMaterial mat = loadOk(b.write(dir.path(), "mr")).materials[0];
-        QVERIFY(mat.ormHasMetallicRoughness && !mat.ormHasOcclusion && !mat.ormSharedImage);
-        QCOMPARE(mat.orm.texture, 0);
+        QVERIFY(mat.occlusion.texture < 0 && !mat.ormSharedImage);
+        QCOMPARE(mat.metallicRoughness.texture, 0);
     }
 
     void textureTransformAndTexCoordSets()
