@@ -41,28 +41,6 @@ glm::dvec2 cranleyPattersonRotation(std::uint32_t pixelX, std::uint32_t pixelY, 
     return glm::dvec2(double(h >> 8u), double(h2 >> 8u)) * (1.0 / 16777216.0);
 }
 
-glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& ve, double alpha, const glm::dvec2& xi)
-{
-    const glm::dvec3 vh = glm::normalize(glm::dvec3(alpha * ve.x, alpha * ve.y, ve.z));
-    const double lensq = vh.x * vh.x + vh.y * vh.y;
-    const glm::dvec3 t1 = lensq > 0.0 ? glm::dvec3(-vh.y, vh.x, 0.0) / std::sqrt(lensq) : glm::dvec3(1.0, 0.0, 0.0);
-    const glm::dvec3 t2 = glm::cross(vh, t1);
-    const double r = std::sqrt(xi.x);
-    const double phi = kTwoPi * xi.y;
-    const double p1 = r * std::cos(phi);
-    double p2 = r * std::sin(phi);
-    const double s = 0.5 * (1.0 + vh.z);
-    p2 = (1.0 - s) * std::sqrt(std::max(1.0 - p1 * p1, 0.0)) + s * p2;
-    const glm::dvec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
-    return glm::normalize(glm::dvec3(alpha * nh.x, alpha * nh.y, std::max(0.0, nh.z)));
-}
-
-double smithG1Ggx(double NdotV, double alpha)
-{
-    const double a2 = alpha * alpha;
-    return 2.0 * NdotV / (NdotV + std::sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
-}
-
 glm::dvec3 cosineSampleHemisphere(const glm::dvec2& xi)
 {
     const double r = std::sqrt(xi.x);

@@ -8,6 +8,8 @@
 //   f(v, l) = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,
 // D = GGX(alpha = r^2), G = Smith-Schlick-GGX with k = alpha / 2, F = Fresnel-Schlick(VdotH, f0).
 
+#include "math/brdf_lut_reference.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -29,10 +31,8 @@ glm::dvec3 referenceBrdfCosine(const ReferenceSurface& s, const glm::dvec3& N, c
 std::uint32_t pcgHash(std::uint32_t v);
 glm::dvec2 cranleyPattersonRotation(std::uint32_t pixelX, std::uint32_t pixelY, std::uint32_t frame);
 
-// Heitz 2018 GGX visible normal around +Z for the tangent-space view ve.
-glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& ve, double alpha, const glm::dvec2& xi);
-// Exact Smith G1 of GGX.
-double smithG1Ggx(double NdotV, double alpha);
+// The GGX visible-normal sampling and exact Smith G1 are the BRDF LUT reference's own
+// (math/brdf_lut_reference.h): one implementation for both CPU twins.
 glm::dvec3 cosineSampleHemisphere(const glm::dvec2& xi);
 
 // The BRDF-sampling estimator for one pixel (no AO, no transmission, no MIS): `count` rotated
