@@ -26,6 +26,25 @@ vec3 importanceSampleGGX(vec2 xi, float alpha)
     return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
 }
 
+// A GGX visible normal around +Z for the tangent-space view ve (Heitz 2018, "Sampling the GGX
+// Distribution of Visible Normals"); pdf over half vectors = G1(v) max(0, v.h) D(h) / v.z. The BRDF
+// LUT and the reference mode both sample with it; renderer/math/brdf_lut_reference.h is the twin.
+vec3 sampleGgxVisibleNormal(vec3 ve, float alpha, vec2 xi)
+{
+    vec3 vh = normalize(vec3(alpha * ve.x, alpha * ve.y, ve.z));
+    float lensq = vh.x * vh.x + vh.y * vh.y;
+    vec3 t1 = lensq > 0.0 ? vec3(-vh.y, vh.x, 0.0) * inversesqrt(lensq) : vec3(1.0, 0.0, 0.0);
+    vec3 t2 = cross(vh, t1);
+    float r = sqrt(xi.x);
+    float phi = TWO_PI * xi.y;
+    float p1 = r * cos(phi);
+    float p2 = r * sin(phi);
+    float s = 0.5 * (1.0 + vh.z);
+    p2 = (1.0 - s) * sqrt(max(1.0 - p1 * p1, 0.0)) + s * p2;
+    vec3 nh = p1 * t1 + p2 * t2 + sqrt(max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
+    return normalize(vec3(alpha * nh.x, alpha * nh.y, max(0.0, nh.z)));
+}
+
 // Orthonormal basis around unit n (Duff et al. 2017): no singularity at n = +-Y.
 void orthonormalBasis(vec3 n, out vec3 t, out vec3 b)
 {

@@ -9,21 +9,6 @@ layout(rg32f, binding = 0) uniform writeonly image2D u_lut;
 uniform int u_size;
 uniform uint u_sampleCount;
 
-vec3 sampleVisibleNormal(vec3 V, float alpha, vec2 xi)
-{
-    vec3 Vh = normalize(vec3(alpha * V.x, alpha * V.y, V.z));
-    float lensq = Vh.x * Vh.x + Vh.y * Vh.y;
-    vec3 T1 = lensq > 0.0 ? vec3(-Vh.y, Vh.x, 0.0) * inversesqrt(lensq) : vec3(1.0, 0.0, 0.0);
-    vec3 T2 = cross(Vh, T1);
-    float r = sqrt(xi.x);
-    float phi = TWO_PI * xi.y;
-    float t1 = r * cos(phi);
-    float s = 0.5 * (1.0 + Vh.z);
-    float t2 = (1.0 - s) * sqrt(max(0.0, 1.0 - t1 * t1)) + s * r * sin(phi);
-    vec3 Nh = t1 * T1 + t2 * T2 + sqrt(max(0.0, 1.0 - t1 * t1 - t2 * t2)) * Vh;
-    return normalize(vec3(alpha * Nh.x, alpha * Nh.y, max(0.0, Nh.z)));
-}
-
 void main()
 {
     ivec2 id = ivec2(gl_GlobalInvocationID.xy);
@@ -38,7 +23,7 @@ void main()
     float g1v = 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
     float A = 0.0, B = 0.0;
     for (uint i = 0u; i < u_sampleCount; ++i) {
-        vec3 H = sampleVisibleNormal(V, alpha, hammersley(i, u_sampleCount));
+        vec3 H = sampleGgxVisibleNormal(V, alpha, hammersley(i, u_sampleCount));
         float VdotH = dot(V, H);
         vec3 L = 2.0 * VdotH * H - V;
         if (L.z <= 0.0 || VdotH <= 0.0 || H.z <= 0.0)
