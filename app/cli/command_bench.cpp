@@ -118,9 +118,7 @@ int runBench(const QStringList& args)
                 return fail(kCommand, QString::fromStdString(e));
             std::printf("\nWrote %s\n", path.c_str());
         }
-    } catch (const ShaderError& e) {
-        return fail(kCommand, e.what());
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) { // ShaderError included: its message names file and line
         return fail(kCommand, e.what());
     }
     return 0;

@@ -200,9 +200,7 @@ int runRender(const QStringList& args)
         std::printf("Rendered %dx%d (%s, %s) to %s\n", width, height, geometry.toUtf8().constData(),
                     QFileInfo(QString::fromStdString(hdriPath)).fileName().toUtf8().constData(),
                     out.toUtf8().constData());
-    } catch (const ShaderError& e) {
-        return fail(kCommand, e.what());
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) { // ShaderError included: its message names file and line
         return fail(kCommand, e.what());
     }
     return 0;
