@@ -2,8 +2,6 @@
 // a message naming the file, and a failed run leaves an existing output untouched.
 #include "support/test_support.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <QFile>
 #include <QTest>
 
@@ -13,25 +11,8 @@
 using namespace lookbench::test;
 
 namespace {
-struct Image {
-    int width = 0, height = 0, channels = 0;
-    std::vector<float> px;
-    float at(int x, int y, int c) const { return px[(size_t(y) * size_t(width) + size_t(x)) * size_t(channels) + size_t(c)]; }
-};
-
-Image readImage(const std::string& path)
-{
-    Image img;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        return img;
-    img.width = in->spec().width;
-    img.height = in->spec().height;
-    img.channels = in->spec().nchannels;
-    img.px.resize(size_t(img.width) * size_t(img.height) * size_t(img.channels));
-    in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.px.data());
-    return img;
-}
+using Image = ImageFile<float>;
+Image readImage(const std::string& path) { return readImageFloat(path); }
 
 int filesIn(const std::string& dir)
 {

@@ -4,14 +4,11 @@
 #include "material/preset_library.h"
 #include "support/test_support.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <QFile>
 #include <QTest>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <vector>
 
 using namespace lookbench;
@@ -19,31 +16,8 @@ using namespace lookbench::test;
 namespace fs = std::filesystem;
 
 namespace {
-struct Png {
-    int width = 0, height = 0, channels = 0;
-    std::vector<std::uint8_t> px;
-    int at(int x, int y, int c) const { return px[(size_t(y) * size_t(width) + size_t(x)) * size_t(channels) + size_t(c)]; }
-};
-
-Png readPng(const std::string& path)
-{
-    Png img;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        return img;
-    img.width = in->spec().width;
-    img.height = in->spec().height;
-    img.channels = in->spec().nchannels;
-    img.px.resize(size_t(img.width) * size_t(img.height) * size_t(img.channels));
-    in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.px.data());
-    return img;
-}
-
-void writeText(const std::string& path, const std::string& text)
-{
-    fs::create_directories(fs::path(path).parent_path());
-    std::ofstream(path) << text;
-}
+using Png = ImageFile<std::uint8_t>;
+Png readPng(const std::string& path) { return readImageBytes(path); }
 
 QByteArray fileBytes(const std::string& path)
 {
@@ -111,9 +85,9 @@ private slots:
     void presetsFolderRendersLooseFilesAndFolders()
     {
         TempDir dir;
-        writeText(dir.file("in/red.json"), R"({"schemaVersion": 1, "name": "Red", "baseColor": [0.8, 0.02, 0.02], "roughness": 0.6})");
-        writeText(dir.file("in/blue/blue.json"), R"({"schemaVersion": 1, "name": "Blue", "baseColor": [0.02, 0.02, 0.8]})");
-        writeText(dir.file("in/notes.txt"), "not a preset");
+        writeTextFile(dir.file("in/red.json"), R"({"schemaVersion": 1, "name": "Red", "baseColor": [0.8, 0.02, 0.02], "roughness": 0.6})");
+        writeTextFile(dir.file("in/blue/blue.json"), R"({"schemaVersion": 1, "name": "Blue", "baseColor": [0.02, 0.02, 0.8]})");
+        writeTextFile(dir.file("in/notes.txt"), "not a preset");
         const std::string out = dir.file("out");
         const auto r = runLookbench({"thumbnails", q(out), "--size", "40", "--presets", q(dir.file("in"))});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -144,11 +118,11 @@ private slots:
         QFETCH(QString, json);
         QFETCH(QString, expected);
         TempDir dir;
-        writeText(dir.file("in/good.json"), R"({"schemaVersion": 1, "name": "Good"})");
-        writeText(dir.file("in/zz_bad.json"), json.toStdString());
+        writeTextFile(dir.file("in/good.json"), R"({"schemaVersion": 1, "name": "Good"})");
+        writeTextFile(dir.file("in/zz_bad.json"), json.toStdString());
         const std::string out = dir.file("out");
         // An old thumbnail must survive the failed run byte for byte.
-        writeText(out + "/good.png", "old thumbnail");
+        writeTextFile(out + "/good.png", "old thumbnail");
         const auto r = runLookbench({"thumbnails", q(out), "--presets", q(dir.file("in"))});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("zz_bad.json"), qPrintable(r.err));
@@ -178,8 +152,8 @@ private slots:
         QVERIFY2(r.err.contains("empty") && r.err.contains("no presets"), qPrintable(r.err));
 
         // The output folder's place is taken by a file.
-        writeText(dir.file("file"), "x");
-        writeText(dir.file("in/good.json"), R"({"schemaVersion": 1})");
+        writeTextFile(dir.file("file"), "x");
+        writeTextFile(dir.file("in/good.json"), R"({"schemaVersion": 1})");
         r = runLookbench({"thumbnails", q(dir.file("file")), "--presets", q(dir.file("in"))});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("file: cannot create the folder"), qPrintable(r.err));

@@ -1,5 +1,7 @@
 #include "support/test_support.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <QProcess>
 
 #include <cstdio>
@@ -75,6 +77,32 @@ std::string resourcePath(const std::string& relative)
 std::string testDataPath(const std::string& relative)
 {
     return std::string(LOOKBENCH_TEST_DATA) + "/" + relative;
+}
+
+namespace {
+template <typename T>
+ImageFile<T> readImageAs(const std::string& path, OIIO::TypeDesc type)
+{
+    ImageFile<T> img;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        return img;
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<T> px(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+    if (!in->read_image(0, 0, 0, spec.nchannels, type, px.data()))
+        return img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.px = std::move(px);
+    return img;
+}
+} // namespace
+
+ImageFile<float> readImageFloat(const std::string& path) { return readImageAs<float>(path, OIIO::TypeDesc::FLOAT); }
+ImageFile<std::uint8_t> readImageBytes(const std::string& path)
+{
+    return readImageAs<std::uint8_t>(path, OIIO::TypeDesc::UINT8);
 }
 
 } // namespace lookbench::test

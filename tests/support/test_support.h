@@ -6,8 +6,10 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lookbench::test {
 
@@ -38,6 +40,17 @@ private:
 // A whole file as bytes ("" if it cannot be read), and a text file written whole (its folder created).
 std::string readFileBytes(const std::string& path);
 void writeTextFile(const std::string& path, const std::string& text);
+
+// An image file's pixels as OpenImageIO reads them, interleaved, rows from the top; width 0 when the
+// file cannot be opened or read.
+template <typename T>
+struct ImageFile {
+    int width = 0, height = 0, channels = 0;
+    std::vector<T> px;
+    T at(int x, int y, int c) const { return px[(size_t(y) * size_t(width) + size_t(x)) * size_t(channels) + size_t(c)]; }
+};
+ImageFile<float> readImageFloat(const std::string& path);        // 8/16-bit files as 0..1
+ImageFile<std::uint8_t> readImageBytes(const std::string& path); // 8-bit code values
 
 // The source tree's resources/ and tests/data folders.
 std::string resourcePath(const std::string& relative);
