@@ -53,6 +53,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
     t.gpuMs = summarize(gpu);
     t.cpuMs = summarize(cpu);
     t.drawCalls = renderer.lastFrame().drawCalls;
+    t.culledDraws = renderer.lastFrame().culledDraws;
     t.shaderKey = renderer.lastFrame().shaderKey;
     if (checkPixels) {
         int w = 0, h = 0;
@@ -69,7 +70,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
 nlohmann::json toJson(const FrameTiming& t)
 {
     return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"cpuMs", toJson(t.cpuMs)}, {"firstFrameMs", t.firstFrameMs},
-            {"drawCalls", t.drawCalls}, {"shaderKey", t.shaderKey}};
+            {"drawCalls", t.drawCalls}, {"culledDraws", t.culledDraws}, {"shaderKey", t.shaderKey}};
 }
 
 nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,

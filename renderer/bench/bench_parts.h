@@ -44,6 +44,7 @@ struct FrameTiming {
     Stats cpuMs;
     double firstFrameMs = 0.0;  // includes shader compilation and llvmpipe's JIT of the draw state
     int drawCalls = 0;
+    int culledDraws = 0;
     std::string shaderKey;
     bool finite = true;          // the last frame's HDR pixels are all finite
     float maxValue = 0.0f;       // brightest HDR channel value of the last frame

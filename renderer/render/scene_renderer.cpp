@@ -9,6 +9,7 @@
 #include "render/render_targets.h"
 #include "render/texture_cache.h"
 #include "scene/camera.h"
+#include "scene/frustum.h"
 #include "scene/gpu_mesh.h"
 #include "scene/shader_key.h"
 #include "scene/transform.h"
@@ -140,6 +141,7 @@ struct SceneRenderer::Impl {
     std::string lastKey;
     std::uint32_t lastKeyBits = 0;
     int drawCalls = 0;
+    int culledDraws = 0; // draws of this frame outside the view frustum (not issued)
     int extraLightCount = 0; // enabled SceneDescription::extraLights, as the frame uniforms count them
     int gizmoSlot = -1;
     std::string lastDisplayError;
@@ -199,7 +201,7 @@ struct SceneRenderer::Impl {
     }
 
     FrameUniforms frameUniforms(const SceneDescription& scene, int width, int height) const;
-    void buildDrawList(const SceneDescription& scene, const glm::vec3& eye);
+    void buildDrawList(const SceneDescription& scene, const glm::vec3& eye, const glm::mat4& viewProjection);
     void drawItems(const std::vector<DrawItem>& items);
 };
 
@@ -235,10 +237,12 @@ FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, 
     return f;
 }
 
-void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm::vec3& eye)
+void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm::vec3& eye,
+                                       const glm::mat4& viewProjection)
 {
     opaque.clear();
     blended.clear();
+    culledDraws = 0;
     objects.begin();
     materials.begin();
 
@@ -272,7 +276,12 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
         item.mesh = &mesh;
         ShaderKey k = key;
         k.set(ShaderFeature::HasVertexTangents, mesh.hasTangents());
+        // The program is made even for a culled draw, so turning the camera never compiles mid-drag.
         item.program = pbrProgram(k);
+        if (boxOutsideFrustum(viewProjection * world, mesh.boundsMin(), mesh.boundsMax())) {
+            ++culledDraws;
+            return k;
+        }
         item.objectSlot = objects.add(&o);
         item.materialSlot = materialSlot;
         item.textures = tex;
@@ -438,7 +447,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     const FrameUniforms frame = d.frameUniforms(scene, d.targets.width(), d.targets.height());
     glNamedBufferSubData(d.frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, d.frameUbo.id());
-    d.buildDrawList(scene, glm::vec3(frame.cameraPosition));
+    d.buildDrawList(scene, glm::vec3(frame.cameraPosition), frame.viewProjection);
 
     glBindFramebuffer(GL_FRAMEBUFFER, d.targets.drawFramebuffer());
     glViewport(0, 0, d.targets.width(), d.targets.height());
@@ -531,6 +540,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     }
     ++d.frameIndex;
     m_stats.drawCalls = d.drawCalls;
+    m_stats.culledDraws = d.culledDraws;
     m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
     m_stats.shaderKey = d.lastKey;
 }

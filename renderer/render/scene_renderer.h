@@ -34,6 +34,7 @@ struct RenderTarget {
 struct FrameStats {
     double gpuMs = 0.0;            // GL_TIME_ELAPSED of the whole frame (previous frame's, never stalls)
     int drawCalls = 0;
+    int culledDraws = 0;           // material draws skipped as outside the view frustum
     int programsCompiledThisFrame = 0;
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
 };

@@ -87,8 +87,10 @@ private slots:
             checkStats(f["gpuMs"], "frame gpu");
             QCOMPARE(f["wallMs"]["runs"].get<int>(), 2);
             if (f["scene"] == "grid_7x7") {
-                // 49 spheres + skybox + the first light's gizmo, lit by the point-light loop.
-                QCOMPARE(f["drawCalls"].get<int>(), 51);
+                // The 3 x 3 spheres in view + skybox + the first light's gizmo, lit by the point-light
+                // loop; the other 40 spheres lie wholly outside the frustum and are not drawn.
+                QCOMPARE(f["drawCalls"].get<int>(), 11);
+                QCOMPARE(f["culledDraws"].get<int>(), 40);
                 QVERIFY(f["shaderKey"].get<std::string>().find("USE_PUNCTUAL_LIGHT") != std::string::npos);
             }
             if (f["scene"] == "plane_parallax")

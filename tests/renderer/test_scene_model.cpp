@@ -4,6 +4,7 @@
 #include "geometry/primitives.h"
 #include "gltf/model_data.h"
 #include "render/scene_renderer.h"
+#include "scene/camera.h"
 #include "support/test_support.h"
 #include "test_scene_support.h"
 
@@ -165,6 +166,46 @@ private slots:
         // Derivatives of a flat quad are exact up to fp32 rounding: 1e-3 relative is generous.
         QVERIFY2(near(a, b) || glm::length(a - b) < 1e-3f * glm::length(a), str(a) + " vs " + str(b));
         QVERIFY2(luminance(b) > 1.5f * luminance(c), str(b) + " vs " + str(c)); // tilt is toward +X
+    }
+
+    void drawsOutsideTheFrustumAreCulledWithoutChangingTheImage()
+    {
+        // The emissive quad in the middle, a copy across the right edge of the view (half of it
+        // visible), one far to the right and one behind the camera. Only the last two may be culled,
+        // and culling them must leave every pixel as it was without them.
+        SceneDescription scene = modelScene();
+        scene.camera.distance = 6.0f; // the view is 4.4 wide at the quad: room for a gap beside it
+        const float halfWidth = scene.camera.distance * std::tan(glm::radians(0.5f * scene.camera.fovYDegrees));
+        const auto withCopies = [&](std::vector<glm::vec3> offsets) {
+            auto m = quadModel(AlphaMode::Opaque, 1.0f, false);
+            const glm::mat4 base = m->instances[0].world;
+            for (const glm::vec3& o : offsets) {
+                ModelInstance inst = m->instances[0];
+                inst.world = glm::translate(glm::mat4(1.0f), o) * base;
+                m->instances.push_back(inst);
+            }
+            return m;
+        };
+        // The copy across the edge spans x from halfWidth - 0.5 to halfWidth + 1.5.
+        const glm::vec3 eye = cameraPosition(scene.camera);
+        const glm::vec3 acrossEdge(halfWidth + 0.5f, 0.0f, 0.0f), farRight(20.0f * halfWidth, 0.0f, 0.0f),
+            behindEye = 2.0f * (eye - scene.camera.target);
+
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setModel(withCopies({acrossEdge, farRight, behindEye}));
+        const HdrFrame all = renderHdr(renderer, scene, kSize, kSize);
+        QCOMPARE(renderer.lastFrame().culledDraws, 2);
+        renderer.setModel(withCopies({acrossEdge}));
+        const HdrFrame visibleOnly = renderHdr(renderer, scene, kSize, kSize);
+        QCOMPARE(renderer.lastFrame().culledDraws, 0);
+        QVERIFY(all.rgb == visibleOnly.rgb);
+        // The copy across the edge was drawn: the right-most column is lit, and the gap between the
+        // two quads (x from 1 to halfWidth - 0.5) shows the background.
+        QVERIFY2(near(all.at(kSize - 1, kSize / 2), glm::vec3(1.0f)), str(all.at(kSize - 1, kSize / 2)));
+        const float gapX = 0.5f * (1.0f + halfWidth - 0.5f);
+        const int gapColumn = int(std::lround((0.5f + 0.5f * gapX / halfWidth) * kSize));
+        QVERIFY2(near(all.at(gapColumn, kSize / 2), kBackground), str(all.at(gapColumn, kSize / 2)));
     }
 
     void hidingTheModelShowsTheBackground()

@@ -1,0 +1,15 @@
+#pragma once
+// View-frustum culling of a draw's bounds: a box whose eight corners all lie outside one clip plane
+// cannot cover a pixel, so its draw is skipped (the 7x7 benchmark grid shows 9 of its 49 spheres).
+// Conservative: a box that straddles planes without crossing the frustum may still be kept.
+
+#include <glm/glm.hpp>
+
+namespace lookbench {
+
+// `clipFromLocal` = projection * view * model, GL clip space (-w <= x, y, z <= w); the box is in the
+// model's local space. False when the box may be visible. Each test is a half-space of homogeneous
+// clip space, so corners behind the eye (w < 0) need no special case; a non-finite corner keeps the draw.
+bool boxOutsideFrustum(const glm::mat4& clipFromLocal, const glm::vec3& boxMin, const glm::vec3& boxMax);
+
+} // namespace lookbench
