@@ -40,7 +40,7 @@ struct FrameUniforms {
     glm::mat4 projection{1.0f};
     glm::mat4 viewProjection{1.0f};
     glm::mat4 skyViewProjection{1.0f};
-    glm::mat4 environmentRotation{1.0f};
+    glm::mat4 environmentRotation{1.0f}; // about +Y only: shaders read its cos (m[0][0]) and sin (m[2][0])
     glm::vec4 cameraPosition{0.0f};
     glm::vec4 environment{0.0f}; // scale, max LOD, background LOD, background mode
     glm::vec4 backgroundColor{0.0f};
@@ -62,7 +62,7 @@ struct MaterialUniforms {
     glm::vec4 surface{0.0f};     // metallic, roughness, AO strength, normal strength
     glm::vec4 parallax{0.0f};    // scale, min steps, max steps, green sign
     glm::vec4 emissive{0.0f};    // rgb emissive, alpha cutoff
-    glm::vec4 optics{0.0f};      // IOR, transmission, specular occlusion
+    glm::vec4 optics{0.0f};      // IOR, transmission, specular occlusion, dielectric f0 ((IOR - 1) / (IOR + 1))^2
     glm::vec4 uvTransform{1.0f, 1.0f, 0.0f, 0.0f};
     // Per UvSlot s, the 2 x 3 affine UV matrix as two rows (read only under HAS_TEXTURE_TRANSFORMS):
     // uvSlots[2s] = (m00, m01, m02, UV set 0 or 1), uvSlots[2s + 1] = (m10, m11, m12, 0), so

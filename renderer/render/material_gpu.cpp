@@ -13,7 +13,10 @@ MaterialUniforms materialUniforms(const Material& m)
     u.parallax = glm::vec4(m.parallaxScale, minSteps, float(std::max(m.parallaxMaxSteps, int(minSteps))),
                            m.normalConvention == NormalConvention::DirectX ? -1.0f : 1.0f);
     u.emissive = glm::vec4(m.emissiveColor * m.emissiveStrength, 0.5f);
-    u.optics = glm::vec4(m.ior, m.transmission, m.specularOcclusion, 0.0f);
+    // w: the dielectric's normal-incidence reflectance ((n - 1) / (n + 1))^2, once per material
+    // rather than a division on every pixel.
+    const float n = std::max(m.ior, 1.0f), r0 = (n - 1.0f) / (n + 1.0f);
+    u.optics = glm::vec4(m.ior, m.transmission, m.specularOcclusion, r0 * r0);
     u.uvTransform = glm::vec4(m.uvTiling, m.uvOffset);
     return u;
 }

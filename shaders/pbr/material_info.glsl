@@ -106,8 +106,7 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     m.perceptualRoughness = clamp(roughness, MIN_SHADING_ROUGHNESS, 1.0);
     m.alphaRoughness = m.perceptualRoughness * m.perceptualRoughness;
     m.ior = max(uOptics.x, 1.0);
-    float r0 = (m.ior - 1.0) / (m.ior + 1.0);
-    m.f0 = mix(vec3(r0 * r0), m.baseColor, m.metallic);
+    m.f0 = mix(vec3(uOptics.w), m.baseColor, m.metallic); // uOptics.w = ((IOR - 1) / (IOR + 1))^2
     m.diffuseColor = m.baseColor * (1.0 - m.metallic);
     m.specularOcclusion = uOptics.z;
     m.transmission = clamp(uOptics.y, 0.0, 1.0) * (1.0 - m.metallic);

@@ -5,7 +5,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uSurface;         // x metallic, y perceptual roughness, z AO strength, w normal strength
     vec4 uParallax;        // x depth scale (UV units), y min steps, z max steps, w normal-map green sign
     vec4 uEmissive;        // rgb: colour * strength, w: alpha cutoff (ALPHA_MASK)
-    vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount
+    vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount, w dielectric f0 from the IOR
     vec4 uUvTransform;     // xy tiling, zw offset (the vertex stage; not under HAS_TEXTURE_TRANSFORMS)
     vec4 uUvSlots[10];     // per UV_* slot two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
 };

@@ -23,8 +23,13 @@ layout(std140, binding = 1) uniform ObjectUniforms {
     vec4 uObjectColor;       // gizmo colour (rgb)
 };
 
-// Environment rotation applied to a world direction before any cube lookup (CONVENTIONS.md).
+// Environment rotation applied to a world direction before any cube lookup (CONVENTIONS.md). The
+// environment only turns about +Y (SceneRenderer builds uEnvRotation from rotationDegrees alone), so
+// the matrix is [c 0 s; 0 1 0; -s 0 c]: four products instead of a 3x3 product, on every pixel's
+// two or three lookups.
 vec3 environmentDirection(vec3 worldDirection)
 {
-    return mat3(uEnvRotation) * worldDirection;
+    float c = uEnvRotation[0][0], s = uEnvRotation[2][0];
+    return vec3(c * worldDirection.x + s * worldDirection.z, worldDirection.y,
+                c * worldDirection.z - s * worldDirection.x);
 }

@@ -7,7 +7,7 @@
 layout(binding = 6) uniform samplerCube uPrefilteredMap;
 layout(binding = 8) uniform samplerCube uEnvironmentMap;
 
-in vec3 vDirection;
+in vec3 vDirection; // not normalised: a cube lookup divides by the major axis itself
 layout(location = 0) out vec4 outColor;
 
 void main()
@@ -15,9 +15,9 @@ void main()
 #if defined(SKY_COLOUR)
     vec3 color = uBackgroundColor.rgb;
 #elif defined(USE_IBL) && defined(SKY_ENVIRONMENT)
-    vec3 color = textureLod(uEnvironmentMap, environmentDirection(normalize(vDirection)), 0.0).rgb * uEnvironment.x;
+    vec3 color = textureLod(uEnvironmentMap, environmentDirection(vDirection), 0.0).rgb * uEnvironment.x;
 #elif defined(USE_IBL) && defined(SKY_BLURRED)
-    vec3 color = textureLod(uPrefilteredMap, environmentDirection(normalize(vDirection)), uEnvironment.z).rgb *
+    vec3 color = textureLod(uPrefilteredMap, environmentDirection(vDirection), uEnvironment.z).rgb *
                  uEnvironment.x;
 #else
     // No environment: the environment modes show black, as the lighting does.
