@@ -21,14 +21,14 @@ constexpr int kWarmupFrames = 3;
 
 std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+} // namespace
+
 double processCpuMs()
 {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
-
-} // namespace
 
 FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, int width, int height, int frames,
                        bool checkPixels)

@@ -27,6 +27,8 @@ struct OffscreenTarget {
 
 // Wall-clock milliseconds of `work` between glFinish fences.
 double fencedMs(const std::function<void()>& work);
+// CPU time of the whole process so far (llvmpipe's raster threads included), ms (bench_frames.cpp).
+double processCpuMs();
 
 // bench_bake.cpp: per-pass bake times of `image` (runs repetitions), their total, the BRDF LUT.
 nlohmann::json benchBake(IblBaker& baker, const HdrImage& image, int runs);

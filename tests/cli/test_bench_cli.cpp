@@ -100,6 +100,17 @@ private slots:
         }
         QCOMPARE(scenes, (std::set<std::string>{"sphere", "plane_parallax", "grid_7x7", "model_1m"}));
 
+        // The tutorial's frame of the grid, rebuilt and timed in the same run, with our grid's ratio to it.
+        QCOMPARE(j["tutorialFrames"].size(), size_t(2));
+        for (const auto& t : j["tutorialFrames"]) {
+            QCOMPARE(t["size"].get<std::string>(), std::string("64x64"));
+            checkStats(t["wallMs"], "tutorial frame wall");
+            QCOMPARE(t["wallMs"]["runs"].get<int>(), 2);
+            QVERIFY(t["grid7x7OverTutorial"].get<double>() > 0.0);
+            QCOMPARE(t["grid7x7OverTutorial"].get<double>(),
+                     t["grid7x7WallMs"].get<double>() / t["wallMs"]["median"].get<double>());
+        }
+
         QCOMPARE(j["shaderCompile"]["permutations"].size(), size_t(4));
         for (const auto& p : j["shaderCompile"]["permutations"])
             QVERIFY(p["programsCompiled"].get<int>() >= 1); // a fresh library compiles at least the PBR program

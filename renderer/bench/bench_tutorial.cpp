@@ -1,0 +1,199 @@
+#include "bench/bench_tutorial.h"
+
+#include "geometry/primitives.h"
+#include "ibl/brdf_lut.h"
+#include "render/gpu_uniforms.h"
+#include "scene/camera.h"
+#include "scene/gpu_mesh.h"
+#include "scene/transform.h"
+
+namespace lookbench::bench {
+namespace {
+
+using render::FrameUniforms;
+using render::MaterialUniforms;
+using render::ObjectUniforms;
+
+constexpr int kWarmupFrames = 3;
+
+// The tutorial's 512^2 RG16F LUT, filled from our embedded table (nearest texel): its values do
+// not change what a lookup costs, its size and format might.
+gl::Texture tutorialBrdfLut()
+{
+    constexpr int kSize = 512;
+    int size = 0;
+    const std::vector<float>& table = BrdfLut::table(&size);
+    std::vector<float> texels(size_t(kSize) * kSize * 2);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            for (int c = 0; c < 2; ++c)
+                texels[(size_t(y) * kSize + size_t(x)) * 2 + size_t(c)] =
+                    table[(size_t(y * size / kSize) * size_t(size) + size_t(x * size / kSize)) * 2 + size_t(c)];
+    gl::Texture lut = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(lut.id(), 1, GL_RG16F, kSize, kSize);
+    glTextureSubImage2D(lut.id(), 0, 0, 0, kSize, kSize, GL_RG, GL_FLOAT, texels.data());
+    glTextureParameteri(lut.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(lut.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(lut.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(lut.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return lut;
+}
+
+gl::Buffer uniformBuffer(const void* data, size_t bytes, GLbitfield flags = 0)
+{
+    gl::Buffer b = gl::createBuffer();
+    glNamedBufferStorage(b.id(), GLsizeiptr(bytes), data, flags);
+    return b;
+}
+
+// A window's framebuffer: RGBA8 + depth/stencil, multisampled when samples > 1 and then resolved
+// into `resolved` (the swap's implicit resolve).
+struct TutorialTarget {
+    TutorialTarget(int width, int height, int samples) : resolved(width, height), w(width), h(height)
+    {
+        if (samples > 1) {
+            msaaColour = gl::createRenderbuffer();
+            glNamedRenderbufferStorageMultisample(msaaColour.id(), samples, GL_RGBA8, width, height);
+            msaaFbo = gl::createFramebuffer();
+            glNamedFramebufferRenderbuffer(msaaFbo.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColour.id());
+        }
+        depth = gl::createRenderbuffer();
+        if (samples > 1)
+            glNamedRenderbufferStorageMultisample(depth.id(), samples, GL_DEPTH24_STENCIL8, width, height);
+        else
+            glNamedRenderbufferStorage(depth.id(), GL_DEPTH24_STENCIL8, width, height);
+        glNamedFramebufferRenderbuffer(drawFbo(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+        if (glCheckNamedFramebufferStatus(drawFbo(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("bench: tutorial framebuffer incomplete");
+    }
+    GLuint drawFbo() const { return msaaFbo.id() ? msaaFbo.id() : resolved.fbo.id(); }
+    void resolve() const
+    {
+        if (msaaFbo.id())
+            glBlitNamedFramebuffer(msaaFbo.id(), resolved.fbo.id(), 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT,
+                                   GL_NEAREST);
+    }
+    OffscreenTarget resolved;
+    gl::Renderbuffer msaaColour, depth;
+    gl::Framebuffer msaaFbo;
+    int w, h;
+};
+
+class TutorialGridFrame {
+  public:
+    TutorialGridFrame(ShaderLibrary& shaders, IblBaker& baker, const HdrImage& image)
+        : m_sphere(makeUvSphere(1.0f, 64, 64)), m_skybox(makeSkyboxCube()), m_lut(tutorialBrdfLut())
+    {
+        BakeSettings tutorialSizes;
+        tutorialSizes.cubeSize = 512;
+        tutorialSizes.prefilterSize = 128;
+        tutorialSizes.prefilterLevels = 5;
+        tutorialSizes.irradianceSize = 32;
+        m_maps = baker.bake(image, tutorialSizes);
+        m_pbr = shaders.program(
+            {{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"}, {GL_FRAGMENT_SHADER, "bench/tutorial_pbr.frag.glsl"}});
+        m_background = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+                                        {GL_FRAGMENT_SHADER, "bench/tutorial_background.frag.glsl"}});
+        // Scene (c) exactly as ours draws it: the same grid, camera and lights.
+        const BenchSceneSetup setup = makeBenchScene(BenchScene::SphereGrid, {}, 16.0f / 9.0f);
+        m_scene = setup.scene;
+        for (const ModelInstance& inst : setup.model->instances) {
+            ObjectUniforms o;
+            o.model = inst.world;
+            o.normalMatrix = glm::mat4(normalMatrix(inst.world));
+            m_objects.push_back(uniformBuffer(&o, sizeof o));
+            const ModelMaterial& mat =
+                setup.model->materials[size_t(setup.model->primitives[size_t(inst.primitive)].material)];
+            MaterialUniforms u;
+            u.baseColorFactor = glm::vec4(mat.material.baseColor, 1.0f);
+            u.surface = glm::vec4(mat.material.metallic, mat.material.roughness, 1.0f, 1.0f);
+            u.uvTransform = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
+            m_materials.push_back(uniformBuffer(&u, sizeof u));
+        }
+    }
+
+    void render(const TutorialTarget& t)
+    {
+        FrameUniforms f;
+        f.view = viewMatrix(m_scene.camera);
+        f.projection = projectionMatrix(m_scene.camera, float(t.w) / float(t.h));
+        f.viewProjection = f.projection * f.view;
+        f.skyViewProjection = f.projection * glm::mat4(glm::mat3(f.view));
+        f.cameraPosition = glm::vec4(cameraPosition(m_scene.camera), 1.0f);
+        f.lightPosition = glm::vec4(m_scene.light.position, 1.0f);
+        f.lightRadiance = glm::vec4(m_scene.light.color * m_scene.light.intensity, 0.0f);
+        for (size_t i = 0; i < m_scene.extraLights.size() && i < 3; ++i) {
+            f.extraLightPosition[i] = glm::vec4(m_scene.extraLights[i].position, 1.0f);
+            f.extraLightRadiance[i] = glm::vec4(m_scene.extraLights[i].color * m_scene.extraLights[i].intensity, 0.0f);
+        }
+        glNamedBufferSubData(m_frame.id(), 0, sizeof f, &f);
+
+        glBindFramebuffer(GL_FRAMEBUFFER, t.drawFbo());
+        glViewport(0, 0, t.w, t.h);
+        glClearColor(0.2f, 0.3f, 0.3f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        glBindBufferBase(GL_UNIFORM_BUFFER, render::kFrameUniformBinding, m_frame.id());
+        glBindTextureUnit(render::kUnitIrradiance, m_maps.irradiance.id());
+        glBindTextureUnit(render::kUnitPrefiltered, m_maps.prefiltered.id());
+        glBindTextureUnit(render::kUnitBrdfLut, m_lut.id());
+        glBindTextureUnit(render::kUnitEnvironment, m_maps.environment.id());
+        glUseProgram(m_pbr);
+        for (size_t i = 0; i < m_objects.size(); ++i) {
+            glBindBufferBase(GL_UNIFORM_BUFFER, render::kObjectUniformBinding, m_objects[i].id());
+            glBindBufferBase(GL_UNIFORM_BUFFER, render::kMaterialUniformBinding, m_materials[i].id());
+            m_sphere.draw();
+        }
+        glUseProgram(m_background);
+        m_skybox.draw();
+        t.resolve();
+        glUseProgram(0);
+        glBindVertexArray(0);
+        glDisable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+    }
+
+  private:
+    GpuMesh m_sphere, m_skybox;
+    gl::Texture m_lut;
+    EnvironmentMaps m_maps;
+    GLuint m_pbr = 0, m_background = 0;
+    SceneDescription m_scene;
+    gl::Buffer m_frame = uniformBuffer(nullptr, sizeof(FrameUniforms), GL_DYNAMIC_STORAGE_BIT);
+    std::vector<gl::Buffer> m_objects, m_materials;
+};
+
+} // namespace
+
+nlohmann::json benchTutorialFrames(ShaderLibrary& shaders, IblBaker& baker, const HdrImage& image,
+                                   const std::vector<std::pair<int, int>>& sizes, int frames)
+{
+    TutorialGridFrame frame(shaders, baker, image);
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [w, h] : sizes)
+        for (int msaa : {1, 4}) {
+            const TutorialTarget target(w, h, msaa);
+            std::vector<double> wall, cpu;
+            for (int i = 0; i < kWarmupFrames + frames; ++i) {
+                const double cpuBefore = processCpuMs();
+                const double ms = fencedMs([&] { frame.render(target); });
+                if (i >= kWarmupFrames) {
+                    wall.push_back(ms);
+                    cpu.push_back(processCpuMs() - cpuBefore);
+                }
+            }
+            out.push_back({{"scene", "tutorial_grid_7x7"},
+                           {"size", std::to_string(w) + "x" + std::to_string(h)},
+                           {"msaa", msaa},
+                           {"wallMs", toJson(summarize(wall))},
+                           {"cpuMs", toJson(summarize(cpu))}});
+        }
+    return out;
+}
+
+} // namespace lookbench::bench
