@@ -45,9 +45,9 @@ private slots:
 
     void boxAcrossAnEdgeIsKept()
     {
-        QVERIFY(!outside({10.5f, 0.0f, -10.0f}, 1.0f));     // straddles x = 10
-        QVERIFY(!outside({0.0f, 0.0f, -100.5f}, 1.0f));     // straddles the far plane
-        QVERIFY(!outside({0.0f, 0.0f, 0.0f}, 1.0f));        // encloses the eye
+        QVERIFY(!outside({10.5f, 0.0f, -10.0f}, 1.0f)); // straddles x = 10
+        QVERIFY(!outside({0.0f, 0.0f, -100.5f}, 1.0f)); // straddles the far plane
+        QVERIFY(!outside({0.0f, 0.0f, 0.0f}, 1.0f));    // encloses the eye
     }
 
     void modelMatrixMovesTheBox()
