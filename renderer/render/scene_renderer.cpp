@@ -278,7 +278,9 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
         k.set(ShaderFeature::HasVertexTangents, mesh.hasTangents());
         // The program is made even for a culled draw, so turning the camera never compiles mid-drag.
         item.program = pbrProgram(k);
-        if (boxOutsideFrustum(viewProjection * world, mesh.boundsMin(), mesh.boundsMax())) {
+        const glm::mat4 clipFromLocal = viewProjection * world;
+        if (boxOutsideFrustum(clipFromLocal, mesh.boundsMin(), mesh.boundsMax()) ||
+            sphereOutsideFrustum(clipFromLocal, mesh.boundingCentre(), mesh.boundingRadius())) {
             ++culledDraws;
             return k;
         }

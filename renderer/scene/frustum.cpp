@@ -29,4 +29,20 @@ bool boxOutsideFrustum(const glm::mat4& clipFromLocal, const glm::vec3& boxMin, 
     return true;
 }
 
+bool sphereOutsideFrustum(const glm::mat4& clipFromLocal, const glm::vec3& centre, float radius)
+{
+    const glm::mat4 m = glm::transpose(clipFromLocal); // m[i] is row i of clipFromLocal
+    const glm::vec4 planes[6] = {m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] + m[2], m[3] - m[2]};
+    for (const glm::vec4& p : planes) {
+        // Signed distance times |n|; the plane keeps the frustum on its positive side.
+        const float distance = glm::dot(glm::vec3(p), centre) + p.w;
+        const float reach = radius * glm::length(glm::vec3(p));
+        if (!std::isfinite(distance) || !std::isfinite(reach))
+            return false;
+        if (distance < -reach)
+            return true;
+    }
+    return false;
+}
+
 } // namespace lookbench

@@ -1,6 +1,7 @@
 #include "scene/gpu_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace lookbench {
@@ -30,6 +31,13 @@ GpuMesh::GpuMesh(const MeshData& mesh)
             m_boundsMin = glm::min(m_boundsMin, v.position);
             m_boundsMax = glm::max(m_boundsMax, v.position);
         }
+        m_boundingCentre = 0.5f * (m_boundsMin + m_boundsMax);
+        float radiusSquared = 0.0f;
+        for (const Vertex& v : mesh.vertices) {
+            const glm::vec3 d = v.position - m_boundingCentre;
+            radiusSquared = std::max(radiusSquared, glm::dot(d, d));
+        }
+        m_boundingRadius = std::sqrt(radiusSquared);
     }
     // Immutable storage: meshes never change after upload, a new mesh is a new GpuMesh.
     glNamedBufferStorage(m_vertices.id(), GLsizeiptr(std::max<std::size_t>(m_vertexBytes, 1)),

@@ -26,6 +26,10 @@ public:
     std::size_t indexBytes() const { return m_indexBytes; }
     const glm::vec3& boundsMin() const { return m_boundsMin; }
     const glm::vec3& boundsMax() const { return m_boundsMax; }
+    // The smallest sphere about the box centre that holds every vertex (radius 1 for a unit UV sphere,
+    // where the box's half diagonal is 1.73): the tighter of the two bounds for round meshes.
+    const glm::vec3& boundingCentre() const { return m_boundingCentre; }
+    float boundingRadius() const { return m_boundingRadius; }
 
 private:
     gl::VertexArray m_vao;
@@ -38,6 +42,8 @@ private:
     std::size_t m_indexBytes = 0;
     glm::vec3 m_boundsMin{0.0f};
     glm::vec3 m_boundsMax{0.0f};
+    glm::vec3 m_boundingCentre{0.0f};
+    float m_boundingRadius = 0.0f;
 };
 
 } // namespace lookbench

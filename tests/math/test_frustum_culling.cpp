@@ -57,6 +57,25 @@ private slots:
         QVERIFY(!outside({-30.0f, 0.0f, -10.0f}, 1.0f, model));
     }
 
+    void sphereBeyondAPlaneIsCulledWhereItsBoxIsNot()
+    {
+        // A unit sphere at (11.8, 0, -10): its box's far corner (10.8, -11) is inside the view
+        // (|x| <= 11 at distance 11), but the sphere's centre lies 1.27 beyond the plane x = -z.
+        const glm::vec3 c(11.8f, 0.0f, -10.0f);
+        QVERIFY(!outside(c, 1.0f));
+        QVERIFY(sphereOutsideFrustum(clipFromWorld(), c, 1.0f));
+        QVERIFY(!sphereOutsideFrustum(clipFromWorld(), {11.0f, 0.0f, -10.0f}, 1.0f)); // reaches in
+        QVERIFY(!sphereOutsideFrustum(clipFromWorld(), {0.0f, 0.0f, 0.0f}, 0.5f));    // holds the eye
+        QVERIFY(sphereOutsideFrustum(clipFromWorld(), {0.0f, 0.0f, 10.0f}, 1.0f));    // behind the eye
+        QVERIFY(sphereOutsideFrustum(clipFromWorld(), {0.0f, 0.0f, -150.0f}, 1.0f));  // beyond far
+        // Under a non-uniform scale the local-space planes keep the test exact: x scaled by 3 puts a
+        // local unit sphere at x = 4 (world x from 9 to 15) across the edge, at 6 (15 to 21) outside.
+        const glm::mat4 stretch = glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 1.0f, 1.0f));
+        const glm::mat4 clip = clipFromWorld() * stretch;
+        QVERIFY(!sphereOutsideFrustum(clip, {4.0f, 0.0f, -10.0f}, 1.0f));
+        QVERIFY(sphereOutsideFrustum(clip, {6.0f, 0.0f, -10.0f}, 1.0f));
+    }
+
     void nonFiniteDataIsNeverCulled()
     {
         const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -64,6 +83,8 @@ private slots:
         glm::mat4 broken(1.0f);
         broken[3][0] = std::numeric_limits<float>::infinity();
         QVERIFY(!outside({12.5f, 0.0f, -10.0f}, 1.0f, broken));
+        QVERIFY(!sphereOutsideFrustum(clipFromWorld() * broken, {12.5f, 0.0f, -10.0f}, 1.0f));
+        QVERIFY(!sphereOutsideFrustum(clipFromWorld(), {nan, 0.0f, -10.0f}, 1.0f));
     }
 };
 
