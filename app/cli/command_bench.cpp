@@ -40,11 +40,12 @@ void printSummary(const nlohmann::json& r)
         std::printf("  %-15s %-10s %4d %28s %28s\n", f["scene"].get<std::string>().c_str(),
                     f["size"].get<std::string>().c_str(), f["msaa"].get<int>(), ms(f["wallMs"]).c_str(),
                     ms(f["gpuMs"]).c_str());
-    std::printf("\nThe classic tutorial's 7x7 frame, rebuilt and run now (wall ms, median (min-max)):\n");
+    std::printf("\nThe classic tutorial's 7x7 frame, rebuilt, alternating with our grid_7x7 frame for frame\n"
+                "(wall ms, median (min-max)):\n  %-10s %4s %28s %28s %10s\n",
+                "size", "msaa", "tutorial", "grid_7x7", "ours/tut.");
     for (const auto& t : r["tutorialFrames"])
-        std::printf("  %-15s %-10s %4d %28s   grid_7x7 / tutorial: %.2fx\n", "tutorial_grid",
-                    t["size"].get<std::string>().c_str(), t["msaa"].get<int>(), ms(t["wallMs"]).c_str(),
-                    t.value("grid7x7OverTutorial", 0.0));
+        std::printf("  %-10s %4d %28s %28s %9.2fx\n", t["size"].get<std::string>().c_str(), t["msaa"].get<int>(),
+                    ms(t["wallMs"]).c_str(), ms(t["grid7x7WallMs"]).c_str(), t["grid7x7OverTutorial"].get<double>());
     std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
     for (const auto& f : r["features"])
         std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),

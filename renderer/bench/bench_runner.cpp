@@ -3,6 +3,7 @@
 #include "bench/bench_parts.h"
 #include "bench/bench_tutorial.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -47,15 +48,10 @@ nlohmann::json runBench(const BenchOptions& o)
         scenes.push_back(makeBenchScene(k, heightMap, aspect));
 
     report["frames"] = benchFrames(shaders, env, scenes, kinds, o.sizes, o.frames);
-    report["tutorialFrames"] = benchTutorialFrames(shaders, baker, *image, o.sizes, o.frames);
     // Issue 7's goal: scene (c) at most 0.7x the tutorial's frame time with the same MSAA, both
-    // measured here, now.
-    for (nlohmann::json& t : report["tutorialFrames"])
-        for (const nlohmann::json& f : report["frames"])
-            if (f["scene"] == "grid_7x7" && f["size"] == t["size"] && f["msaa"] == t["msaa"]) {
-                t["grid7x7WallMs"] = f["wallMs"]["median"];
-                t["grid7x7OverTutorial"] = f["wallMs"]["median"].get<double>() / t["wallMs"]["median"].get<double>();
-            }
+    // measured here, frame for frame.
+    const auto grid = std::find(kinds.begin(), kinds.end(), BenchScene::SphereGrid) - kinds.begin();
+    report["tutorialFrames"] = benchTutorialFrames(shaders, baker, *image, env, scenes[size_t(grid)], o.sizes, o.frames);
     report["shaderCompile"] = benchShaderCompile(scenes, env);
     report["gpuMemory"] = gpuMemory(*env, o.sizes, 4, scenes);
     const auto [w0, h0] = o.sizes.front();

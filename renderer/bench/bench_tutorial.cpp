@@ -171,27 +171,37 @@ class TutorialGridFrame {
 } // namespace
 
 nlohmann::json benchTutorialFrames(ShaderLibrary& shaders, IblBaker& baker, const HdrImage& image,
+                                   std::shared_ptr<const EnvironmentMaps> env, const BenchSceneSetup& grid,
                                    const std::vector<std::pair<int, int>>& sizes, int frames)
 {
-    TutorialGridFrame frame(shaders, baker, image);
+    TutorialGridFrame tutorial(shaders, baker, image);
+    SceneRenderer renderer(shaders);
+    renderer.setEnvironment(std::move(env));
+    renderer.setModel(grid.model);
     nlohmann::json out = nlohmann::json::array();
     for (const auto& [w, h] : sizes)
         for (int msaa : {1, 4}) {
             const TutorialTarget target(w, h, msaa);
-            std::vector<double> wall, cpu;
+            const OffscreenTarget ours(w, h);
+            SceneDescription scene = grid.scene;
+            scene.options.msaaSamples = msaa;
+            // Alternating frames: a load change on the shared machine moves both sides of each pair.
+            std::vector<double> tutorialMs, oursMs, ratios;
             for (int i = 0; i < kWarmupFrames + frames; ++i) {
-                const double cpuBefore = processCpuMs();
-                const double ms = fencedMs([&] { frame.render(target); });
+                const double a = fencedMs([&] { renderer.render(scene, ours.target); });
+                const double b = fencedMs([&] { tutorial.render(target); });
                 if (i >= kWarmupFrames) {
-                    wall.push_back(ms);
-                    cpu.push_back(processCpuMs() - cpuBefore);
+                    oursMs.push_back(a);
+                    tutorialMs.push_back(b);
+                    ratios.push_back(a / b);
                 }
             }
             out.push_back({{"scene", "tutorial_grid_7x7"},
                            {"size", std::to_string(w) + "x" + std::to_string(h)},
                            {"msaa", msaa},
-                           {"wallMs", toJson(summarize(wall))},
-                           {"cpuMs", toJson(summarize(cpu))}});
+                           {"wallMs", toJson(summarize(tutorialMs))},
+                           {"grid7x7WallMs", toJson(summarize(oursMs))},
+                           {"grid7x7OverTutorial", summarize(ratios).median}});
         }
     return out;
 }

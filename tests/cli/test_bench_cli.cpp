@@ -100,15 +100,18 @@ private slots:
         }
         QCOMPARE(scenes, (std::set<std::string>{"sphere", "plane_parallax", "grid_7x7", "model_1m"}));
 
-        // The tutorial's frame of the grid, rebuilt and timed in the same run, with our grid's ratio to it.
+        // The tutorial's frame of the grid, rebuilt and timed frame for frame against our grid.
         QCOMPARE(j["tutorialFrames"].size(), size_t(2));
         for (const auto& t : j["tutorialFrames"]) {
             QCOMPARE(t["size"].get<std::string>(), std::string("64x64"));
             checkStats(t["wallMs"], "tutorial frame wall");
+            checkStats(t["grid7x7WallMs"], "paired grid frame wall");
             QCOMPARE(t["wallMs"]["runs"].get<int>(), 2);
-            QVERIFY(t["grid7x7OverTutorial"].get<double>() > 0.0);
-            QCOMPARE(t["grid7x7OverTutorial"].get<double>(),
-                     t["grid7x7WallMs"].get<double>() / t["wallMs"]["median"].get<double>());
+            // The median of two pair ratios lies between the two pairs' ratios.
+            const double ratio = t["grid7x7OverTutorial"].get<double>();
+            const double lo = t["grid7x7WallMs"]["min"].get<double>() / t["wallMs"]["max"].get<double>();
+            const double hi = t["grid7x7WallMs"]["max"].get<double>() / t["wallMs"]["min"].get<double>();
+            QVERIFY2(ratio >= lo && ratio <= hi, std::to_string(ratio).c_str());
         }
 
         QCOMPARE(j["shaderCompile"]["permutations"].size(), size_t(4));
