@@ -7,6 +7,8 @@
 #include "scene/gpu_mesh.h"
 #include "scene/transform.h"
 
+#include <algorithm>
+
 namespace lookbench::bench {
 namespace {
 
@@ -37,6 +39,29 @@ gl::Texture tutorialBrdfLut()
     glTextureParameteri(lut.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(lut.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return lut;
+}
+
+// A copy of `cube` (every level) in the tutorial's GL_RGB16F, with its LINEAR_MIPMAP_LINEAR filtering
+// when it has mips: what its lookups cost depends on the format, so the copy keeps it.
+gl::Texture tutorialCube(GLuint cube)
+{
+    GLint size = 0, levels = 0;
+    glGetTextureLevelParameteriv(cube, 0, GL_TEXTURE_WIDTH, &size);
+    glGetTextureParameteriv(cube, GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+    gl::Texture copy = gl::createTexture(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(copy.id(), levels, GL_RGB16F, size, size);
+    std::vector<float> texels;
+    for (int level = 0; level < levels; ++level) {
+        const int s = std::max(size >> level, 1);
+        texels.resize(size_t(s) * size_t(s) * 6 * 3);
+        glGetTextureImage(cube, level, GL_RGB, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
+        glTextureSubImage3D(copy.id(), level, 0, 0, 0, s, s, 6, GL_RGB, GL_FLOAT, texels.data());
+    }
+    glTextureParameteri(copy.id(), GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(copy.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(copy.id(), wrap, GL_CLAMP_TO_EDGE);
+    return copy;
 }
 
 gl::Buffer uniformBuffer(const void* data, size_t bytes, GLbitfield flags = 0)
@@ -89,7 +114,10 @@ class TutorialGridFrame {
         tutorialSizes.prefilterSize = 128;
         tutorialSizes.prefilterLevels = 5;
         tutorialSizes.irradianceSize = 32;
-        m_maps = baker.bake(image, tutorialSizes);
+        const EnvironmentMaps maps = baker.bake(image, tutorialSizes);
+        m_environment = tutorialCube(maps.environment.id());
+        m_irradiance = tutorialCube(maps.irradiance.id());
+        m_prefiltered = tutorialCube(maps.prefiltered.id());
         m_pbr = shaders.program(
             {{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"}, {GL_FRAGMENT_SHADER, "bench/tutorial_pbr.frag.glsl"}});
         m_background = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
@@ -139,10 +167,10 @@ class TutorialGridFrame {
         glDisable(GL_BLEND);
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
         glBindBufferBase(GL_UNIFORM_BUFFER, render::kFrameUniformBinding, m_frame.id());
-        glBindTextureUnit(render::kUnitIrradiance, m_maps.irradiance.id());
-        glBindTextureUnit(render::kUnitPrefiltered, m_maps.prefiltered.id());
+        glBindTextureUnit(render::kUnitIrradiance, m_irradiance.id());
+        glBindTextureUnit(render::kUnitPrefiltered, m_prefiltered.id());
         glBindTextureUnit(render::kUnitBrdfLut, m_lut.id());
-        glBindTextureUnit(render::kUnitEnvironment, m_maps.environment.id());
+        glBindTextureUnit(render::kUnitEnvironment, m_environment.id());
         glUseProgram(m_pbr);
         for (size_t i = 0; i < m_objects.size(); ++i) {
             glBindBufferBase(GL_UNIFORM_BUFFER, render::kObjectUniformBinding, m_objects[i].id());
@@ -161,7 +189,7 @@ class TutorialGridFrame {
   private:
     GpuMesh m_sphere, m_skybox;
     gl::Texture m_lut;
-    EnvironmentMaps m_maps;
+    gl::Texture m_environment, m_irradiance, m_prefiltered;
     GLuint m_pbr = 0, m_background = 0;
     SceneDescription m_scene;
     gl::Buffer m_frame = uniformBuffer(nullptr, sizeof(FrameUniforms), GL_DYNAMIC_STORAGE_BIT);
