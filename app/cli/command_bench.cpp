@@ -46,6 +46,11 @@ void printSummary(const nlohmann::json& r)
     for (const auto& t : r["tutorialFrames"])
         std::printf("  %-10s %4d %28s %28s %9.2fx\n", t["size"].get<std::string>().c_str(), t["msaa"].get<int>(),
                     ms(t["wallMs"]).c_str(), ms(t["grid7x7WallMs"]).c_str(), t["grid7x7OverTutorial"].get<double>());
+    std::printf("\nScene (a) against (c), alternating frame for frame (wall ms, median (min-max)):\n"
+                "  %-10s %4s %28s %28s %10s\n", "size", "msaa", "sphere", "grid_7x7", "grid/sph.");
+    for (const auto& p : r["sphereVsGrid"])
+        std::printf("  %-10s %4d %28s %28s %9.2fx\n", p["size"].get<std::string>().c_str(), p["msaa"].get<int>(),
+                    ms(p["sphereWallMs"]).c_str(), ms(p["gridWallMs"]).c_str(), p["gridOverSphere"].get<double>());
     std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
     for (const auto& f : r["features"])
         std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),

@@ -97,6 +97,47 @@ nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const Environ
     return out;
 }
 
+PairedTiming timePairs(const std::function<void()>& first, const std::function<void()>& second, int frames)
+{
+    std::vector<double> firstMs, secondMs, ratios;
+    for (int i = 0; i < kWarmupFrames + frames; ++i) {
+        const double a = fencedMs(first);
+        const double b = fencedMs(second);
+        if (i >= kWarmupFrames) {
+            firstMs.push_back(a);
+            secondMs.push_back(b);
+            ratios.push_back(b / a);
+        }
+    }
+    return {summarize(firstMs), summarize(secondMs), summarize(ratios).median};
+}
+
+nlohmann::json benchSphereVsGrid(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                 const BenchSceneSetup& sphere, const BenchSceneSetup& grid,
+                                 const std::vector<std::pair<int, int>>& sizes, int frames)
+{
+    SceneRenderer a(shaders), c(shaders);
+    a.setEnvironment(env);
+    c.setEnvironment(std::move(env));
+    a.setModel(sphere.model);
+    c.setModel(grid.model);
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [w, h] : sizes)
+        for (int msaa : {1, 4}) {
+            const OffscreenTarget target(w, h);
+            SceneDescription sphereScene = sphere.scene, gridScene = grid.scene;
+            sphereScene.options.msaaSamples = gridScene.options.msaaSamples = msaa;
+            const PairedTiming t = timePairs([&] { a.render(sphereScene, target.target); },
+                                             [&] { c.render(gridScene, target.target); }, frames);
+            out.push_back({{"size", sizeName(w, h)},
+                           {"msaa", msaa},
+                           {"sphereWallMs", toJson(t.firstMs)},
+                           {"gridWallMs", toJson(t.secondMs)},
+                           {"gridOverSphere", t.secondOverFirst}});
+        }
+    return out;
+}
+
 nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                              const std::string& workDir, int width, int height, int frames)
 {

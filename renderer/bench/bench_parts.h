@@ -58,6 +58,19 @@ nlohmann::json toJson(const FrameTiming& t);
 nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                            const std::vector<BenchSceneSetup>& scenes, const std::vector<BenchScene>& kinds,
                            const std::vector<std::pair<int, int>>& sizes, int frames);
+// Two frames timed alternately, `first` then `second`, `frames` times after warm-up: a load change on
+// the shared machine moves both sides of each pair. secondOverFirst is the median of the pairs' ratios.
+struct PairedTiming {
+    Stats firstMs, secondMs;
+    double secondOverFirst = 0.0;
+};
+PairedTiming timePairs(const std::function<void()>& first, const std::function<void()>& second, int frames);
+// Issue 7's "(a) at least 2x faster than (c)", frame for frame: each grid frame right after a
+// sphere frame, so a load change on the shared machine moves both sides of a pair; gridOverSphere
+// is the median of the pairs' ratios.
+nlohmann::json benchSphereVsGrid(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                 const BenchSceneSetup& sphere, const BenchSceneSetup& grid,
+                                 const std::vector<std::pair<int, int>>& sizes, int frames);
 nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                              const std::string& workDir, int width, int height, int frames);
 nlohmann::json benchInvalidation(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,

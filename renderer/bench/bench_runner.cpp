@@ -52,6 +52,9 @@ nlohmann::json runBench(const BenchOptions& o)
     // measured here, frame for frame.
     const auto grid = std::find(kinds.begin(), kinds.end(), BenchScene::SphereGrid) - kinds.begin();
     report["tutorialFrames"] = benchTutorialFrames(shaders, baker, *image, env, scenes[size_t(grid)], o.sizes, o.frames);
+    const auto sphere = std::find(kinds.begin(), kinds.end(), BenchScene::Sphere) - kinds.begin();
+    report["sphereVsGrid"] =
+        benchSphereVsGrid(shaders, env, scenes[size_t(sphere)], scenes[size_t(grid)], o.sizes, o.frames);
     report["shaderCompile"] = benchShaderCompile(scenes, env);
     report["gpuMemory"] = gpuMemory(*env, o.sizes, 4, scenes);
     const auto [w0, h0] = o.sizes.front();

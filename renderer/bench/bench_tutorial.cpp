@@ -16,7 +16,6 @@ using render::FrameUniforms;
 using render::MaterialUniforms;
 using render::ObjectUniforms;
 
-constexpr int kWarmupFrames = 3;
 
 // The tutorial's 512^2 RG16F LUT, filled from our embedded table (nearest texel): its values do
 // not change what a lookup costs, its size and format might.
@@ -213,23 +212,14 @@ nlohmann::json benchTutorialFrames(ShaderLibrary& shaders, IblBaker& baker, cons
             const OffscreenTarget ours(w, h);
             SceneDescription scene = grid.scene;
             scene.options.msaaSamples = msaa;
-            // Alternating frames: a load change on the shared machine moves both sides of each pair.
-            std::vector<double> tutorialMs, oursMs, ratios;
-            for (int i = 0; i < kWarmupFrames + frames; ++i) {
-                const double a = fencedMs([&] { renderer.render(scene, ours.target); });
-                const double b = fencedMs([&] { tutorial.render(target); });
-                if (i >= kWarmupFrames) {
-                    oursMs.push_back(a);
-                    tutorialMs.push_back(b);
-                    ratios.push_back(a / b);
-                }
-            }
+            const PairedTiming t =
+                timePairs([&] { tutorial.render(target); }, [&] { renderer.render(scene, ours.target); }, frames);
             out.push_back({{"scene", "tutorial_grid_7x7"},
                            {"size", std::to_string(w) + "x" + std::to_string(h)},
                            {"msaa", msaa},
-                           {"wallMs", toJson(summarize(tutorialMs))},
-                           {"grid7x7WallMs", toJson(summarize(oursMs))},
-                           {"grid7x7OverTutorial", summarize(ratios).median}});
+                           {"wallMs", toJson(t.firstMs)},
+                           {"grid7x7WallMs", toJson(t.secondMs)},
+                           {"grid7x7OverTutorial", t.secondOverFirst}});
         }
     return out;
 }

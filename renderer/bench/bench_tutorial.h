@@ -17,7 +17,7 @@
 namespace lookbench::bench {
 
 // Frame times of the tutorial frame at each size, with 1 and 4 samples, each frame paired with one
-// of our `grid` (scene (c)) right before it; grid7x7OverTutorial is the median of the pairs' ratios.
+// of our `grid` (scene (c)) right after it; grid7x7OverTutorial is the median of the pairs' ratios.
 nlohmann::json benchTutorialFrames(ShaderLibrary& shaders, IblBaker& baker, const HdrImage& image,
                                    std::shared_ptr<const EnvironmentMaps> env, const BenchSceneSetup& grid,
                                    const std::vector<std::pair<int, int>>& sizes, int frames);

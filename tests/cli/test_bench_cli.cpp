@@ -100,6 +100,17 @@ private slots:
         }
         QCOMPARE(scenes, (std::set<std::string>{"sphere", "plane_parallax", "grid_7x7", "model_1m"}));
 
+        // Scene (a) against (c), frame for frame.
+        QCOMPARE(j["sphereVsGrid"].size(), size_t(2));
+        for (const auto& p : j["sphereVsGrid"]) {
+            checkStats(p["sphereWallMs"], "paired sphere frame wall");
+            checkStats(p["gridWallMs"], "paired grid frame wall");
+            const double ratio = p["gridOverSphere"].get<double>();
+            QVERIFY2(ratio >= p["gridWallMs"]["min"].get<double>() / p["sphereWallMs"]["max"].get<double>() &&
+                         ratio <= p["gridWallMs"]["max"].get<double>() / p["sphereWallMs"]["min"].get<double>(),
+                     std::to_string(ratio).c_str());
+        }
+
         // The tutorial's frame of the grid, rebuilt and timed frame for frame against our grid.
         QCOMPARE(j["tutorialFrames"].size(), size_t(2));
         for (const auto& t : j["tutorialFrames"]) {
