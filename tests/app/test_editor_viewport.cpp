@@ -402,6 +402,36 @@ private slots:
         QCOMPARE(sizes, (std::vector<int>{256}));
     }
 
+    void replacedEnvironmentsAreReusedAndFullyRewritten()
+    {
+        // studio -> sunset -> studio -> sunset: from the second switch on, the bake writes into the
+        // textures of the environment it replaced two switches before (IblBaker::recycle, after a
+        // fence on the UI context's last frames). Each frame must be the fresh bake's, not a mix.
+        const QString sunset = QFileInfo(defaultHdriPath()).dir().filePath("sunset.exr");
+        const QString studio = QFileInfo(defaultHdriPath()).dir().filePath("studio.exr");
+        m_window->openHdri(studio);
+        waitForEnvironment();
+        const Frame studioFirst = render();
+        const int before = view()->recycledEnvironments();
+        m_window->openHdri(sunset);
+        waitForEnvironment();
+        const Frame sunsetFirst = render();
+        m_window->openHdri(studio);
+        waitForEnvironment();
+        const Frame studioAgain = render();
+        m_window->openHdri(sunset);
+        waitForEnvironment();
+        const Frame sunsetAgain = render();
+        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        QVERIFY2(view()->recycledEnvironments() >= before + 3, qPrintable(QString::number(view()->recycledEnvironments())));
+        // The bakes are deterministic: a reused texture holds exactly what a fresh one would.
+        QCOMPARE(meanDiff(studioFirst, studioAgain, 0, 0, kW, kH), 0.0f);
+        QCOMPARE(meanDiff(sunsetFirst, sunsetAgain, 0, 0, kW, kH), 0.0f);
+        QVERIFY(meanDiff(studioFirst, sunsetFirst, 0, 0, kW, kH) > 0.01f);
+        undoAll();
+        waitForEnvironment();
+    }
+
     void exportPngAndExr()
     {
         const QString png = m_dir.filePath("shot.png");

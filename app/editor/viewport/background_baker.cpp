@@ -73,4 +73,19 @@ void BackgroundBaker::bake(std::shared_ptr<const HdrImage> image, const BakeSett
     });
 }
 
+void BackgroundBaker::recycle(std::shared_ptr<EnvironmentMaps> maps, std::shared_ptr<gl::GpuFence> lastUse)
+{
+    QMetaObject::invokeMethod(m_workerAnchor, [this, maps = std::move(maps), lastUse = std::move(lastUse)] {
+        if (!m_context->makeCurrent(m_surface))
+            return;
+        lastUse->gpuWait();
+        if (m_worker->baker)
+            m_worker->baker->recycle(std::move(*maps));
+        // Released here, with a context of the share group current (the functor may outlive this call).
+        *maps = EnvironmentMaps{};
+        *lastUse = gl::GpuFence{};
+        m_context->doneCurrent();
+    });
+}
+
 } // namespace lookbench::editor

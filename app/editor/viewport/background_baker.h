@@ -3,6 +3,7 @@
 // share group (Qt creates it; app/ still makes no GL call), runs IblBaker there, and hands the
 // finished maps back on the UI thread. Textures are shared objects, so the viewport draws them as is.
 
+#include "gl/gpu_fence.h"
 #include "ibl/ibl_baker.h"
 
 #include <QObject>
@@ -31,6 +32,10 @@ public:
     // its fenced pass timers) or an error. Bakes run one after the other, in request order.
     using Done = std::function<void(std::shared_ptr<EnvironmentMaps> maps, std::string error)>;
     void bake(std::shared_ptr<const HdrImage> image, const BakeSettings& settings, Done done);
+    // Hands back maps nothing draws any more (`maps` the only reference): later bakes of the same
+    // sizes write into their textures instead of allocating (IblBaker::recycle). The worker waits
+    // on `lastUse` (fenced in the context that drew them) before anything touches them.
+    void recycle(std::shared_ptr<EnvironmentMaps> maps, std::shared_ptr<gl::GpuFence> lastUse);
 
 private:
     struct Worker;

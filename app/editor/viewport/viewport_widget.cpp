@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace lookbench::editor {
 namespace {
@@ -164,9 +165,17 @@ void ViewportWidget::bakeEnvironmentInBackground(std::shared_ptr<const HdrImage>
                                     return;
                                 }
                                 maps->sourceName = name;
-                                makeCurrent(); // the replaced maps are deleted here, in the share group
-                                m_environment = std::move(maps);
+                                makeCurrent(); // the replaced maps are released here, in the share group
+                                std::shared_ptr<EnvironmentMaps> replaced = std::exchange(m_environment, std::move(maps));
                                 m_renderer->setEnvironment(m_environment);
+                                // Nothing else holds them once the renderer let go: the bake context
+                                // reuses their textures, after the frames queued here have read them.
+                                if (replaced && replaced.use_count() == 1) {
+                                    m_backgroundBaker->recycle(
+                                        std::move(replaced),
+                                        std::make_shared<gl::GpuFence>(gl::GpuFence::afterQueuedWork()));
+                                    ++m_recycledEnvironments;
+                                }
                                 doneCurrent();
                                 update();
                                 emit environmentChanged();
@@ -193,8 +202,13 @@ std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::st
     try {
         auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings(BakeQuality::Full)));
         maps->sourceName = name;
-        m_environment = std::move(maps);
+        std::shared_ptr<EnvironmentMaps> replaced = std::exchange(m_environment, std::move(maps));
         m_renderer->setEnvironment(m_environment);
+        // Same context, in order: the next bake here writes into them after this frame's reads.
+        if (replaced && replaced.use_count() == 1) {
+            m_baker->recycle(std::move(*replaced));
+            ++m_recycledEnvironments;
+        }
     } catch (const std::exception& e) {
         error = name + ": bake failed: " + e.what();
     }

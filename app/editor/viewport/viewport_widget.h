@@ -59,6 +59,8 @@ public:
                                      BakeQuality quality = BakeQuality::Full);
     // Face size of the environment cube on screen (64 while a preview shows); 0 without one.
     int environmentSize() const;
+    // How many replaced environments went back to a baker for reuse (tests).
+    int recycledEnvironments() const { return m_recycledEnvironments; }
     void setModel(std::shared_ptr<const ModelData> model);
 
     // Renders the current scene at width x height device pixels off screen. PNG: display-encoded
@@ -110,7 +112,8 @@ private:
     std::unique_ptr<SceneRenderer> m_renderer;
     std::unique_ptr<IblBaker> m_baker;
     std::unique_ptr<BackgroundBaker> m_backgroundBaker;
-    std::shared_ptr<const EnvironmentMaps> m_environment;
+    std::shared_ptr<EnvironmentMaps> m_environment; // non-const: handed back to a baker when replaced
+    int m_recycledEnvironments = 0;
     std::shared_ptr<const ModelData> m_model;
     int m_framesRendered = 0;
     Drag m_drag = Drag::None;
