@@ -2,6 +2,7 @@
 
 #include "display/display_image.h"
 #include "geometry/primitives.h"
+#include "math/lat_long.h"
 #include "scene/camera.h"
 #include "scene/transform.h"
 
@@ -180,23 +181,14 @@ std::string writeBenchHeightMap(const std::string& path, int size)
 
 HdrImage makeSunSky(float sunRadiance)
 {
-    HdrImage img;
-    img.width = 1024;
-    img.height = 512;
-    img.pixels.resize(size_t(img.width) * size_t(img.height));
     const float sunElevation = glm::radians(30.0f), sunCos = std::cos(glm::radians(0.6f));
     const glm::vec3 sun(std::cos(sunElevation), std::sin(sunElevation), 0.0f); // toward +X
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            // Lat-long mapping of CONVENTIONS.md.
-            const float phi = 2.0f * glm::pi<float>() * ((float(x) + 0.5f) / float(img.width) - 0.5f);
-            const float elevation = glm::pi<float>() * (0.5f - (float(y) + 0.5f) / float(img.height));
-            const glm::vec3 d(std::cos(elevation) * std::cos(phi), std::sin(elevation),
-                              std::cos(elevation) * std::sin(phi));
-            const float sky = 0.6f + 0.4f * d.y;
-            img.at(x, y) = glm::dot(d, sun) > sunCos ? glm::vec3(sunRadiance) : glm::vec3(sky * 0.6f, sky * 0.8f, sky);
-        }
-    return img;
+    const int width = 1024, height = 512;
+    return makeHdrImage(width, height, [&](int x, int y) {
+        const glm::vec3 d(latLongPixelDirection(x, y, width, height)); // CONVENTIONS.md mapping
+        const float sky = 0.6f + 0.4f * d.y;
+        return glm::dot(d, sun) > sunCos ? glm::vec3(sunRadiance) : glm::vec3(sky * 0.6f, sky * 0.8f, sky);
+    });
 }
 
 } // namespace lookbench::bench

@@ -93,14 +93,9 @@ double meanRadiance(const HdrImage& image)
 // reference integrates the same bilinear reconstruction, sampled at 512 x 256.
 HdrImage bilinearResample(const HdrImage& image, int width, int height)
 {
-    HdrImage out;
-    out.width = width;
-    out.height = height;
-    out.pixels.resize(size_t(width) * size_t(height));
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            out.at(x, y) = glm::vec3(sampleLatLongBilinear(image, latLongPixelDirection(x, y, width, height)));
-    return out;
+    return makeHdrImage(width, height, [&](int x, int y) {
+        return glm::vec3(sampleLatLongBilinear(image, latLongPixelDirection(x, y, width, height)));
+    });
 }
 
 } // namespace

@@ -20,6 +20,21 @@ struct HdrImage {
     const glm::vec3& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
 };
 
+// A width x height image whose pixel (x, y) (row 0 at the top) is pixel(x, y): generated skies, test
+// patterns and resamplings.
+template <class PixelFunction>
+HdrImage makeHdrImage(int width, int height, PixelFunction&& pixel)
+{
+    HdrImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(size_t(width) * size_t(height));
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            image.at(x, y) = pixel(x, y);
+    return image;
+}
+
 // Widest lat-long image kept as is; wider ones are downsampled by an integer box filter to at most
 // this width (the environment cube is at most 1024 per face, which 4096 x 2048 already over-samples).
 constexpr int kMaxHdriWidth = 8192;

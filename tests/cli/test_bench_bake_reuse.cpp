@@ -14,15 +14,10 @@ namespace {
 
 HdrImage gradientSky(int width, int height, float tint)
 {
-    HdrImage img;
-    img.width = width;
-    img.height = height;
-    img.pixels.resize(size_t(width) * size_t(height));
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            img.at(x, y) = glm::vec3(0.2f + float(x) / float(width), tint * (1.0f - float(y) / float(height)),
-                                     (x / 7 + y / 5) % 2 ? 3.0f : 0.1f);
-    return img;
+    return makeHdrImage(width, height, [&](int x, int y) {
+        return glm::vec3(0.2f + float(x) / float(width), tint * (1.0f - float(y) / float(height)),
+                         (x / 7 + y / 5) % 2 ? 3.0f : 0.1f);
+    });
 }
 
 std::vector<float> readBack(IblBaker& baker, const EnvironmentMaps& maps)

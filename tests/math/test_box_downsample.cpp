@@ -10,14 +10,9 @@ namespace {
 
 HdrImage pattern(int w, int h)
 {
-    HdrImage image;
-    image.width = w;
-    image.height = h;
-    image.pixels.resize(size_t(w) * h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            image.at(x, y) = glm::vec3(float((x * 7 + y * 13) % 17), float(x), 1e5f * float((x ^ y) & 1));
-    return image;
+    return makeHdrImage(w, h, [](int x, int y) {
+        return glm::vec3(float((x * 7 + y * 13) % 17), float(x), 1e5f * float((x ^ y) & 1));
+    });
 }
 
 // One 2x2 box level, written independently of the code under test.

@@ -20,14 +20,7 @@ namespace {
 
 HdrImage makeImage(int w, int h, const std::function<glm::vec3(const glm::dvec3&)>& radiance)
 {
-    HdrImage image;
-    image.width = w;
-    image.height = h;
-    image.pixels.resize(size_t(w) * h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            image.at(x, y) = radiance(latLongPixelDirection(x, y, w, h));
-    return image;
+    return makeHdrImage(w, h, [&](int x, int y) { return radiance(latLongPixelDirection(x, y, w, h)); });
 }
 
 BakeSettings smallSettings()
