@@ -269,9 +269,6 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
 
     const auto addObject = [&](const GpuMesh& mesh, const glm::mat4& world, const ShaderKey& key, int materialSlot,
                                const MaterialTextures* tex, bool cull, bool blend) {
-        ObjectUniforms o;
-        o.model = world;
-        o.normalMatrix = glm::mat4(normalMatrix(world));
         DrawItem item;
         item.mesh = &mesh;
         ShaderKey k = key;
@@ -284,6 +281,9 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
             ++culledDraws;
             return k;
         }
+        ObjectUniforms o;
+        o.model = world;
+        o.normalMatrix = glm::mat4(normalMatrix(world));
         item.objectSlot = objects.add(&o);
         item.materialSlot = materialSlot;
         item.textures = tex;
