@@ -166,21 +166,28 @@ void ViewportWidget::bakeEnvironmentInBackground(std::shared_ptr<const HdrImage>
                                 }
                                 maps->sourceName = name;
                                 makeCurrent(); // the replaced maps are released here, in the share group
-                                std::shared_ptr<EnvironmentMaps> replaced = std::exchange(m_environment, std::move(maps));
-                                m_renderer->setEnvironment(m_environment);
-                                // Nothing else holds them once the renderer let go: the bake context
-                                // reuses their textures, after the frames queued here have read them.
-                                if (replaced && replaced.use_count() == 1) {
+                                // The bake context reuses the replaced textures after the frames
+                                // queued here have read them.
+                                if (auto replaced = showEnvironment(std::move(maps)))
                                     m_backgroundBaker->recycle(
                                         std::move(replaced),
                                         std::make_shared<gl::GpuFence>(gl::GpuFence::afterQueuedWork()));
-                                    ++m_recycledEnvironments;
-                                }
                                 doneCurrent();
                                 update();
                                 emit environmentChanged();
                                 done({});
                             });
+}
+
+std::shared_ptr<EnvironmentMaps> ViewportWidget::showEnvironment(std::shared_ptr<EnvironmentMaps> maps)
+{
+    std::shared_ptr<EnvironmentMaps> replaced = std::exchange(m_environment, std::move(maps));
+    m_renderer->setEnvironment(m_environment);
+    // Only maps nothing else holds (the renderer has let go) may be written into again.
+    if (!replaced || replaced.use_count() != 1)
+        return nullptr;
+    ++m_recycledEnvironments;
+    return replaced;
 }
 
 bool ViewportWidget::hasEnvironment() const
@@ -202,13 +209,9 @@ std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::st
     try {
         auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings(BakeQuality::Full)));
         maps->sourceName = name;
-        std::shared_ptr<EnvironmentMaps> replaced = std::exchange(m_environment, std::move(maps));
-        m_renderer->setEnvironment(m_environment);
         // Same context, in order: the next bake here writes into them after this frame's reads.
-        if (replaced && replaced.use_count() == 1) {
+        if (auto replaced = showEnvironment(std::move(maps)))
             m_baker->recycle(std::move(*replaced));
-            ++m_recycledEnvironments;
-        }
     } catch (const std::exception& e) {
         error = name + ": bake failed: " + e.what();
     }

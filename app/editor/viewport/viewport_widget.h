@@ -105,6 +105,10 @@ private:
     void releaseRenderer();
     void onDocumentChanged(SceneParts parts);
 
+    // Puts `maps` on screen; returns the maps it replaced when nothing else holds them (for a baker
+    // to reuse), else nullptr.
+    std::shared_ptr<EnvironmentMaps> showEnvironment(std::shared_ptr<EnvironmentMaps> maps);
+
     SceneDocument* m_document;
     CompareOverlay* m_compareOverlay;
     ReferenceViewController* m_reference;
