@@ -20,22 +20,6 @@ const std::vector<ShaderStage>& ocioStages()
     return stages;
 }
 
-const char* tonemapDefine(Tonemapper t)
-{
-    switch (t) {
-    case Tonemapper::Linear: return "TONEMAP_LINEAR";
-    case Tonemapper::Reinhard: return "TONEMAP_REINHARD";
-    case Tonemapper::ReinhardExtended: return "TONEMAP_REINHARD_EXTENDED";
-    case Tonemapper::AcesNarkowicz: return "TONEMAP_ACES_NARKOWICZ";
-    case Tonemapper::AcesNarkowiczPreExposed: return "TONEMAP_ACES_NARKOWICZ_PRE_EXPOSED";
-    case Tonemapper::AcesHill: return "TONEMAP_ACES_HILL";
-    case Tonemapper::PbrNeutral: return "TONEMAP_PBR_NEUTRAL";
-    case Tonemapper::AgX: return "TONEMAP_AGX";
-    case Tonemapper::Hable: return "TONEMAP_HABLE";
-    }
-    return "TONEMAP_LINEAR";
-}
-
 // Uniform locations, fixed in display.frag.glsl.
 enum : GLint {
     kTargetSize = 0,
@@ -80,6 +64,27 @@ DisplayPass::DisplayPass(ShaderLibrary& shaders)
 
 DisplayPass::~DisplayPass() = default;
 
+const char* tonemapperDefine(Tonemapper t)
+{
+    switch (t) {
+    case Tonemapper::Linear: return "TONEMAP_LINEAR";
+    case Tonemapper::Reinhard: return "TONEMAP_REINHARD";
+    case Tonemapper::ReinhardExtended: return "TONEMAP_REINHARD_EXTENDED";
+    case Tonemapper::AcesNarkowicz: return "TONEMAP_ACES_NARKOWICZ";
+    case Tonemapper::AcesNarkowiczPreExposed: return "TONEMAP_ACES_NARKOWICZ_PRE_EXPOSED";
+    case Tonemapper::AcesHill: return "TONEMAP_ACES_HILL";
+    case Tonemapper::PbrNeutral: return "TONEMAP_PBR_NEUTRAL";
+    case Tonemapper::AgX: return "TONEMAP_AGX";
+    case Tonemapper::Hable: return "TONEMAP_HABLE";
+    }
+    return "TONEMAP_LINEAR";
+}
+
+bool DisplayPass::isFastPath(const DisplaySettings& s)
+{
+    return s.view == DisplayView::Image && s.encoding == DisplayEncoding::Srgb && s.encode;
+}
+
 void DisplayPass::setOcioConfig(std::shared_ptr<const OcioConfig> config)
 {
     if (config == m_config)
@@ -90,8 +95,8 @@ void DisplayPass::setOcioConfig(std::shared_ptr<const OcioConfig> config)
 
 GLuint DisplayPass::builtinProgram(Tonemapper t, bool fastPath)
 {
-    const GLuint general = m_shaders.program(displayStages(), {{tonemapDefine(t), "1"}});
-    const GLuint fast = m_shaders.program(displayStages(), {{tonemapDefine(t), "1"}, {"DISPLAY_FAST_PATH", "1"}});
+    const GLuint general = m_shaders.program(displayStages(), {{tonemapperDefine(t), "1"}});
+    const GLuint fast = m_shaders.program(displayStages(), {{tonemapperDefine(t), "1"}, {"DISPLAY_FAST_PATH", "1"}});
     return fastPath ? fast : general;
 }
 
@@ -167,8 +172,7 @@ void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int
         }
     }
     if (!program)
-        program = builtinProgram(s.tonemapper, sameSize && s.view == DisplayView::Image &&
-                                                   s.encoding == DisplayEncoding::Srgb && s.encode);
+        program = builtinProgram(s.tonemapper, sameSize && isFastPath(s));
 
     glProgramUniform2f(program, kTargetSize, float(targetWidth), float(targetHeight));
     glProgramUniform1f(program, kExposureScale, ocio ? 1.0f : tonemap::exposureScale(s.exposureEV));

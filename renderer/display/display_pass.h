@@ -20,6 +20,10 @@
 
 namespace lookbench {
 
+// The TONEMAP_* define that selects `t` in display/tonemap.glsl (also for programs outside this
+// pass that fold the display in: see SceneRenderer's direct display).
+const char* tonemapperDefine(Tonemapper t);
+
 class DisplayPass {
 public:
     explicit DisplayPass(ShaderLibrary& shaders);
@@ -50,6 +54,10 @@ public:
     // wipePanes() / quadPanes() make the usual layouts). Target pixels outside every pane are left as they were.
     void drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int targetWidth, int targetHeight,
                    const std::vector<DisplayPane>& panes);
+
+    // Settings the branch-free program serves (image view, sRGB encoding; the sizes must match too):
+    // exposure, tonemapper and sRGB encoding and nothing else.
+    static bool isFastPath(const DisplaySettings& settings);
 
     // Texture units the pass uses: 0 for the HDR image, kFirstOcioUnit.. for OCIO's LUTs.
     static constexpr GLuint kFirstOcioUnit = 1;

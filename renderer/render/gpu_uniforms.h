@@ -49,6 +49,7 @@ struct FrameUniforms {
     glm::vec4 extraLightPosition[3]{};  // SceneDescription::extraLights (kMaxExtraPointLights)
     glm::vec4 extraLightRadiance[3]{};
     glm::vec4 extraLightCount{0.0f};    // x: how many of the extra lights are enabled
+    glm::vec4 display{1.0f, 1.0f, 0.0f, 0.0f}; // direct display only: exposure scale 2^EV, white point
 };
 
 struct ObjectUniforms {
@@ -72,7 +73,7 @@ struct MaterialUniforms {
         {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
 };
 
-static_assert(sizeof(FrameUniforms) == 5 * 64 + 5 * 16 + 7 * 16);
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 6 * 16 + 7 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
 static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16);
 

@@ -1,6 +1,7 @@
 #include "render/render_targets.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,7 @@ void RenderTargets::ensure(int width, int height, int samples)
     m_resolveFbo = gl::createFramebuffer();
     glNamedFramebufferTexture(m_resolveFbo.id(), GL_COLOR_ATTACHMENT0, m_resolveColor.id(), 0);
 
+    m_directFbo.reset();
     m_msaaFbo.reset();
     m_msaaColor.reset();
     m_msaaDepth.reset();
@@ -59,12 +61,76 @@ void RenderTargets::ensure(int width, int height, int samples)
     checkComplete(m_resolveFbo.id(), "resolve");
 }
 
+GLuint RenderTargets::directFramebuffer(const DisplayAttachment& colour)
+{
+    if (m_samples != 1)
+        throw std::logic_error("render targets: a direct-display frame needs 1 sample");
+    if (!m_directFbo) {
+        m_directFbo = gl::createFramebuffer();
+        glNamedFramebufferRenderbuffer(m_directFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_resolveDepth.id());
+    }
+    if (colour.type == GL_RENDERBUFFER)
+        glNamedFramebufferRenderbuffer(m_directFbo.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.name);
+    else
+        glNamedFramebufferTexture(m_directFbo.id(), GL_COLOR_ATTACHMENT0, colour.name, colour.level);
+    if (glCheckNamedFramebufferStatus(m_directFbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        detachDirect();
+        return 0;
+    }
+    return m_directFbo.id();
+}
+
+void RenderTargets::detachDirect()
+{
+    if (m_directFbo)
+        glNamedFramebufferTexture(m_directFbo.id(), GL_COLOR_ATTACHMENT0, 0, 0);
+}
+
 void RenderTargets::resolve() const
 {
     if (m_samples <= 1)
         return;
     glBlitNamedFramebuffer(m_msaaFbo.id(), m_resolveFbo.id(), 0, 0, m_width, m_height, 0, 0, m_width, m_height,
                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+std::optional<DisplayAttachment> plainDisplayAttachment(GLuint framebuffer, int width, int height)
+{
+    if (framebuffer == 0 || !glIsFramebuffer(framebuffer))
+        return std::nullopt;
+    const auto get = [&](GLenum what) {
+        GLint v = 0;
+        glGetNamedFramebufferAttachmentParameteriv(framebuffer, GL_COLOR_ATTACHMENT0, what, &v);
+        return v;
+    };
+    const GLint type = get(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE);
+    if (type != GL_TEXTURE && type != GL_RENDERBUFFER)
+        return std::nullopt;
+    DisplayAttachment a;
+    a.type = GLenum(type);
+    a.name = GLuint(get(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME));
+    GLint samples = 0, w = 0, h = 0;
+    if (a.type == GL_TEXTURE) {
+        a.level = get(GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL);
+        GLint target = 0;
+        glGetTextureParameteriv(a.name, GL_TEXTURE_TARGET, &target);
+        if (target != GL_TEXTURE_2D || get(GL_FRAMEBUFFER_ATTACHMENT_LAYERED))
+            return std::nullopt;
+        glGetTextureLevelParameteriv(a.name, a.level, GL_TEXTURE_WIDTH, &w);
+        glGetTextureLevelParameteriv(a.name, a.level, GL_TEXTURE_HEIGHT, &h);
+    } else {
+        glGetNamedRenderbufferParameteriv(a.name, GL_RENDERBUFFER_SAMPLES, &samples);
+        glGetNamedRenderbufferParameteriv(a.name, GL_RENDERBUFFER_WIDTH, &w);
+        glGetNamedRenderbufferParameteriv(a.name, GL_RENDERBUFFER_HEIGHT, &h);
+    }
+    const GLint alpha = get(GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE);
+    const bool plain = get(GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE) == 8 && get(GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE) == 8 &&
+                       get(GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE) == 8 && (alpha == 8 || alpha == 0) &&
+                       get(GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) == GL_UNSIGNED_NORMALIZED &&
+                       get(GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING) == GL_LINEAR;
+    if (!plain || samples > 1 || w != width || h != height)
+        return std::nullopt;
+    return a;
 }
 
 } // namespace lookbench::render

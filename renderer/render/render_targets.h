@@ -1,9 +1,13 @@
 #pragma once
 // The HDR targets of the forward pass: a multisampled RGBA16F colour + 32-bit float depth pair that
 // is drawn into, and a single-sample RGBA16F texture it is resolved into (what the display pass and
-// readHdrPixels read). With 1 sample the pass draws straight into the resolve texture.
+// readHdrPixels read). With 1 sample the pass draws straight into the resolve texture. A frame with
+// the display folded into its shaders (SceneRenderer's direct display, 1 sample only) draws into the
+// caller's own colour buffer instead, attached for that frame next to the 1-sample depth buffer.
 
 #include "gl/gl_objects.h"
+
+#include <optional>
 
 namespace lookbench::render {
 
@@ -17,6 +21,11 @@ public:
     void resolve() const;
 
     GLuint resolvedTexture() const { return m_resolveColor.id(); }
+    // The framebuffer of a direct-display frame: `colour` (see displayAttachment()) with the 1-sample
+    // depth buffer, or 0 if GL does not accept the pair. Attached anew each frame, because a caller's
+    // texture may be deleted and its name reused between frames; detachDirect() lets go of it.
+    GLuint directFramebuffer(const struct DisplayAttachment& colour);
+    void detachDirect();
     GLuint resolvedFramebuffer() const { return m_resolveFbo.id(); }
     int width() const { return m_width; }
     int height() const { return m_height; }
@@ -27,6 +36,19 @@ private:
     gl::Framebuffer m_msaaFbo, m_resolveFbo;
     gl::Renderbuffer m_msaaColor, m_msaaDepth, m_resolveDepth;
     gl::Texture m_resolveColor;
+    gl::Framebuffer m_directFbo;
 };
+
+// The colour buffer of a caller's framebuffer object, as a direct-display frame attaches it.
+struct DisplayAttachment {
+    GLenum type = GL_NONE; // GL_TEXTURE (level `level` of a 2D texture) or GL_RENDERBUFFER
+    GLuint name = 0;
+    GLint level = 0;
+};
+// The colour attachment 0 of `framebuffer` if a direct-display frame can draw into it and get the
+// bytes the display pass would have written: a framebuffer object (0 never qualifies), one sample,
+// 8-bit UNORM channels with linear encoding (the display pass encodes sRGB itself), a 2D texture
+// level or a renderbuffer of exactly width x height. Otherwise nothing.
+std::optional<DisplayAttachment> plainDisplayAttachment(GLuint framebuffer, int width, int height);
 
 } // namespace lookbench::render

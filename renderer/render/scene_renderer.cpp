@@ -3,6 +3,7 @@
 #include "display/display_pass.h"
 #include "geometry/primitives.h"
 #include "ibl/brdf_lut.h"
+#include "math/tonemap.h"
 #include "render/gpu_uniforms.h"
 #include "render/material_gpu.h"
 #include "render/model_gpu.h"
@@ -20,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -127,9 +129,10 @@ struct SceneRenderer::Impl {
     gl::Sampler skySampler = gl::createSampler();
     gl::Buffer frameUbo = gl::createBuffer();
     SlotBuffer objects, materials;
-    std::unordered_map<std::uint32_t, GLuint> pbrPrograms; // ShaderKey bits -> program
-    std::unordered_map<std::uint32_t, GLuint> skyboxPrograms;
-    GLuint gizmoProgram = 0;
+    // Keys: ShaderKey bits (pbr) or background mode (sky), and outputVariant() above bit 32.
+    std::unordered_map<std::uint64_t, GLuint> pbrPrograms;
+    std::unordered_map<std::uint64_t, GLuint> skyboxPrograms;
+    std::unordered_map<int, GLuint> gizmoPrograms;
     std::array<gl::Query, kTimerQueries> timers;
     std::array<bool, kTimerQueries> timerPending{};
     std::array<bool, kTimerQueries> timerCompiled{};
@@ -148,6 +151,24 @@ struct SceneRenderer::Impl {
     std::vector<std::string> displayErrors;
     bool referenceIbl = false; // renderHdrOnly(..., true): REFERENCE_IBL programs
     bool hdrOnly = false;      // renderHdrOnly: no display pass
+    // The frame being drawn writes display-encoded colour with this tonemapper (direct display);
+    // empty: scene-linear HDR for the display pass.
+    std::optional<Tonemapper> directTonemapper;
+    bool directDisplayAllowed = true; // setDirectDisplay
+    bool modelHasBlending = false;    // the model has a material with alpha mode BLEND
+    // After a direct frame the HDR target does not hold it: the scene is kept so that an HDR read
+    // (readHdrPixels, hdrTexture) can render it then.
+    bool hdrStale = false;
+    SceneDescription directScene;
+
+    int outputVariant() const { return directTonemapper ? 1 + int(*directTonemapper) : 0; }
+    void addOutputDefines(ShaderDefines& d) const
+    {
+        if (directTonemapper) {
+            d.emplace("DIRECT_DISPLAY", "1");
+            d.emplace(tonemapperDefine(*directTonemapper), "1");
+        }
+    }
 
     GLuint pbrProgram(const ShaderKey& key)
     {
@@ -155,8 +176,8 @@ struct SceneRenderer::Impl {
         // The reference permutation is not a ShaderKey feature (no material selects it): top bit.
         // The extra-light count (0..3, a scene property, not a material's) takes bits 28-29.
         const int extras = k.has(ShaderFeature::UsePunctualLight) ? extraLightCount : 0;
-        const std::uint32_t cacheKey =
-            k.bits() | (referenceIbl ? 0x80000000u : 0u) | (std::uint32_t(extras) << 28);
+        const std::uint64_t cacheKey = (k.bits() | (referenceIbl ? 0x80000000u : 0u) | (std::uint32_t(extras) << 28)) |
+                                       (std::uint64_t(outputVariant()) << 32);
         auto it = pbrPrograms.find(cacheKey);
         if (it != pbrPrograms.end())
             return it->second;
@@ -165,6 +186,7 @@ struct SceneRenderer::Impl {
             defines.emplace("REFERENCE_IBL", "1");
         if (extras > 0)
             defines.emplace("EXTRA_POINT_LIGHTS", std::to_string(extras));
+        addOutputDefines(defines);
         const GLuint p = shaders.program({{GL_VERTEX_SHADER, "pbr/pbr.vert.glsl"},
                                           {GL_FRAGMENT_SHADER, "pbr/pbr.frag.glsl"}},
                                          defines);
@@ -175,7 +197,9 @@ struct SceneRenderer::Impl {
     // editor compiles nothing.
     GLuint skyboxProgram(bool useIbl, BackgroundMode mode)
     {
-        const auto key = [&](BackgroundMode m) { return std::uint32_t(useIbl) * 4u + std::uint32_t(m); };
+        const auto key = [&](BackgroundMode m) {
+            return std::uint64_t(useIbl) * 4u + std::uint64_t(m) + (std::uint64_t(outputVariant()) << 32);
+        };
         if (auto it = skyboxPrograms.find(key(mode)); it != skyboxPrograms.end())
             return it->second;
         for (const auto& [m, define] : {std::pair{BackgroundMode::Environment, "SKY_ENVIRONMENT"},
@@ -184,11 +208,24 @@ struct SceneRenderer::Impl {
             ShaderDefines d{{define, "1"}};
             if (useIbl)
                 d.emplace("USE_IBL", "1");
+            addOutputDefines(d);
             skyboxPrograms[key(m)] = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
                                                       {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
                                                      d);
         }
         return skyboxPrograms.at(key(mode));
+    }
+
+    GLuint gizmoProgram()
+    {
+        GLuint& p = gizmoPrograms[outputVariant()];
+        if (!p) {
+            ShaderDefines d;
+            addOutputDefines(d);
+            p = shaders.program({{GL_VERTEX_SHADER, "scene/gizmo.vert.glsl"}, {GL_FRAGMENT_SHADER, "scene/gizmo.frag.glsl"}},
+                                d);
+        }
+        return p;
     }
 
     void bindEnvironment() const
@@ -203,6 +240,15 @@ struct SceneRenderer::Impl {
     FrameUniforms frameUniforms(const SceneDescription& scene, int width, int height) const;
     void buildDrawList(const SceneDescription& scene, const glm::vec3& eye, const glm::mat4& viewProjection);
     void drawItems(const std::vector<DrawItem>& items);
+    // Whether this frame can go to `target` with the display folded into the forward pass (the
+    // target's own colour buffer is checked by plainDisplayAttachment).
+    bool canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const;
+    // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
+    // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
+    // when allowDirect and canDisplayDirectly.
+    void drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay, bool allowDirect);
+    // Renders the last direct frame's scene into the HDR target if it is not there.
+    void ensureHdr();
 };
 
 FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, int width, int height) const
@@ -400,8 +446,6 @@ SceneRenderer::SceneRenderer(ShaderLibrary& shaders) : m_impl(std::make_unique<I
     glSamplerParameteri(sky, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     for (auto& q : m_impl->timers)
         q = gl::createQuery(GL_TIME_ELAPSED);
-    m_impl->gizmoProgram = shaders.program({{GL_VERTEX_SHADER, "scene/gizmo.vert.glsl"},
-                                            {GL_FRAGMENT_SHADER, "scene/gizmo.frag.glsl"}});
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -417,10 +461,20 @@ std::shared_ptr<const EnvironmentMaps> SceneRenderer::environment() const
     return m_impl->environment;
 }
 
+void SceneRenderer::setDirectDisplay(bool allowed)
+{
+    m_impl->directDisplayAllowed = allowed;
+}
+
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
 {
     m_impl->model = std::move(model);
     m_impl->modelGpu = m_impl->model ? std::make_unique<ModelGpu>(*m_impl->model) : nullptr;
+    m_impl->modelHasBlending = false;
+    if (m_impl->model)
+        for (const ModelPrimitive& p : m_impl->model->primitives)
+            if (m_impl->modelGpu->material(p.material).alphaMode == AlphaMode::Blend)
+                m_impl->modelHasBlending = true;
     ++m_resourceGeneration;
 }
 
@@ -437,71 +491,90 @@ void SceneRenderer::renderHdrOnly(const SceneDescription& scene, int width, int 
     m_impl->hdrOnly = m_impl->referenceIbl = false;
 }
 
-void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& target)
+bool SceneRenderer::Impl::canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const
 {
-    Impl& d = *m_impl;
-    const size_t programsBefore = d.shaders.compiledProgramCount();
-    d.drawCalls = 0;
-    const int slot = int(d.frameIndex % kTimerQueries);
-    glBeginQuery(GL_TIME_ELAPSED, d.timers[size_t(slot)].id());
+    // The display pass's fast path, folded into the forward pass, gives the same picture when the
+    // frame is one pane of it at the target's size in an 8-bit target: the HDR target only adds a
+    // half-float rounding (at most one 8-bit step, where a value sits on a rounding boundary).
+    // Blending composites in scene-linear light and MSAA resolves there, so both keep the HDR path.
+    if (!directDisplayAllowed || hdrOnly || referenceIbl || targets.samples() != 1 || modelHasBlending ||
+        target.width != targets.width() || target.height != targets.height())
+        return false;
+    return scene.compare.mode == CompareView::Mode::Off && DisplayPass::isFastPath(scene.display);
+}
 
-    d.targets.ensure(target.width, target.height, scene.options.msaaSamples);
-    const FrameUniforms frame = d.frameUniforms(scene, d.targets.width(), d.targets.height());
-    glNamedBufferSubData(d.frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, d.frameUbo.id());
-    d.buildDrawList(scene, glm::vec3(frame.cameraPosition), frame.viewProjection);
+void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay,
+                                    bool allowDirect)
+{
+    drawCalls = 0;
+    hdrStale = false;
+    targets.ensure(target.width, target.height, scene.options.msaaSamples);
+    GLuint framebuffer = 0;
+    if (allowDirect && showDisplay && canDisplayDirectly(scene, target))
+        if (const auto colour = plainDisplayAttachment(target.framebuffer, target.width, target.height))
+            framebuffer = targets.directFramebuffer(*colour);
+    const bool direct = framebuffer != 0;
+    if (!direct)
+        framebuffer = targets.drawFramebuffer();
+    directTonemapper = direct ? std::optional(scene.display.tonemapper) : std::nullopt;
+    FrameUniforms frame = frameUniforms(scene, targets.width(), targets.height());
+    frame.display = glm::vec4(tonemap::exposureScale(scene.display.exposureEV), scene.display.whitePoint, 0.0f, 0.0f);
+    glNamedBufferSubData(frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
+    buildDrawList(scene, glm::vec3(frame.cameraPosition), frame.viewProjection);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, d.targets.drawFramebuffer());
-    glViewport(0, 0, d.targets.width(), d.targets.height());
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, targets.width(), targets.height());
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
     const float clearColor[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     const float clearDepth = 1.0f;
-    glClearNamedFramebufferfv(d.targets.drawFramebuffer(), GL_COLOR, 0, clearColor);
-    glClearNamedFramebufferfv(d.targets.drawFramebuffer(), GL_DEPTH, 0, &clearDepth);
-    if (d.targets.samples() > 1)
+    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, clearColor);
+    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+    if (targets.samples() > 1)
         glEnable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     // Filtering across cube faces: without it rough reflections show the cube's edges.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    d.bindEnvironment();
-    glBindSampler(kUnitHeight, d.heightSampler.id());
+    bindEnvironment();
+    glBindSampler(kUnitHeight, heightSampler.id());
 
-    d.drawItems(d.opaque);
+    drawItems(opaque);
 
     // Light gizmo: opaque, so it goes before the sky and the transparent pass.
-    if (d.gizmoSlot >= 0) {
-        glUseProgram(d.gizmoProgram);
-        d.objects.bind(kObjectUniformBinding, d.gizmoSlot);
+    if (gizmoSlot >= 0) {
+        glUseProgram(gizmoProgram());
+        objects.bind(kObjectUniformBinding, gizmoSlot);
         glEnable(GL_CULL_FACE);
-        d.gizmo.draw();
-        ++d.drawCalls;
+        gizmo.draw();
+        ++drawCalls;
     }
 
     // Sky at infinity: z = w gives depth 1, drawn where nothing else is (LEQUAL), no depth writes.
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
-    glUseProgram(d.skyboxProgram(d.environment && d.environment->valid(), scene.environment.background));
+    glUseProgram(skyboxProgram(environment && environment->valid(), scene.environment.background));
     // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD and
     // two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels, same result).
-    glBindSampler(kUnitEnvironment, d.skySampler.id());
-    d.skybox.draw();
+    glBindSampler(kUnitEnvironment, skySampler.id());
+    skybox.draw();
     glBindSampler(kUnitEnvironment, 0);
-    ++d.drawCalls;
+    ++drawCalls;
     glDepthFunc(GL_LESS);
 
-    if (!d.blended.empty()) {
+    if (!blended.empty()) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour
-        d.drawItems(d.blended);
+        drawItems(blended);
         glDisable(GL_BLEND);
     }
     glDepthMask(GL_TRUE);
-    d.targets.resolve();
+    if (!direct)
+        targets.resolve();
     glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
@@ -510,13 +583,46 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     glBindVertexArray(0);
     glUseProgram(0);
 
-    // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch, e.g. a
-    // target of 0 x 0 when only the HDR result is wanted, is the display pass's to handle).
-    // A comparison (scene.compare) re-runs only the display pass per pane on the same HDR texture;
-    // with it off, comparePanes() is the one whole-target pane of scene.display.
-    if (target.width > 0 && target.height > 0 && !d.hdrOnly)
-        d.display.drawPanes(d.targets.resolvedTexture(), target.framebuffer, target.width, target.height,
-                            comparePanes(scene));
+    hdrStale = direct;
+    if (direct) {
+        // The picture is in the caller's colour buffer already. The HDR target is rendered only if
+        // someone reads it.
+        targets.detachDirect();
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+        directScene = scene;
+    } else if (showDisplay && target.width > 0 && target.height > 0) {
+        // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch is the
+        // display pass's to handle). A comparison (scene.compare) re-runs only the display pass per
+        // pane on the same HDR texture; with it off, comparePanes() is the one whole-target pane.
+        display.drawPanes(targets.resolvedTexture(), target.framebuffer, target.width, target.height,
+                          comparePanes(scene));
+    }
+    directTonemapper.reset();
+}
+
+void SceneRenderer::Impl::ensureHdr()
+{
+    if (!hdrStale)
+        return;
+    // Leave the caller's framebuffer and viewport as they were: this runs inside an HDR read.
+    GLint boundDraw = 0, boundRead = 0, viewport[4] = {};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &boundDraw);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &boundRead);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(boundDraw));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(boundRead));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& target)
+{
+    Impl& d = *m_impl;
+    const size_t programsBefore = d.shaders.compiledProgramCount();
+    const int slot = int(d.frameIndex % kTimerQueries);
+    glBeginQuery(GL_TIME_ELAPSED, d.timers[size_t(slot)].id());
+
+    d.drawFrame(scene, target, !d.hdrOnly, true);
     if (!d.display.lastError().empty() && d.display.lastError() != d.lastDisplayError) {
         d.lastDisplayError = d.display.lastError();
         d.displayErrors.push_back("display: " + d.lastDisplayError);
@@ -543,12 +649,14 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     ++d.frameIndex;
     m_stats.drawCalls = d.drawCalls;
     m_stats.culledDraws = d.culledDraws;
+    m_stats.directDisplay = d.hdrStale;
     m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
     m_stats.shaderKey = d.lastKey;
 }
 
 std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
 {
+    m_impl->ensureHdr();
     const int w = m_impl->targets.width(), h = m_impl->targets.height();
     if (width)
         *width = w;
@@ -583,6 +691,7 @@ DisplayPass& SceneRenderer::displayPass()
 
 GLuint SceneRenderer::hdrTexture() const
 {
+    m_impl->ensureHdr();
     return m_impl->targets.resolvedTexture();
 }
 

@@ -4,6 +4,13 @@
 // tonemapper, encoding) into the target. Used by the editor's viewport (inside paintGL), by
 // `lookbench render` and by the tests, always with a current GL 4.5 context.
 //
+// Direct display: where the display pass would only apply exposure, a built-in tonemapper and sRGB
+// (one pane, image view) to a 1-sample frame without blending, going to an 8-bit framebuffer object
+// of the frame's size, the forward pass does that itself (DIRECT_DISPLAY programs) and the frame is
+// copied to the target: no HDR target is written and no full-screen pass runs (on llvmpipe a fifth
+// of the preview sphere's frame). The picture is the same to one 8-bit step, where the HDR path's
+// half-float rounding moves a value across a step. An HDR read afterwards renders the HDR frame then.
+//
 // Contract between the renderer and the editor: the editor only calls what is declared here.
 
 #include "gl/shader_library.h"
@@ -37,6 +44,7 @@ struct FrameStats {
     int culledDraws = 0;           // material draws skipped as outside the view frustum
     int programsCompiledThisFrame = 0;
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
+    bool directDisplay = false;    // the frame took the direct display path (see the file comment)
 };
 
 class SceneRenderer {
@@ -66,8 +74,12 @@ public:
     std::uint64_t resourceGeneration() const { return m_resourceGeneration; }
 
     // The last frame's scene-linear HDR image (after MSAA resolve, before exposure), RGB float,
-    // rows from the TOP; for EXR export and the tests.
+    // rows from the TOP; for EXR export and the tests. After a direct-display frame this renders
+    // that frame's scene into the HDR target first (with the environment and model set now).
     std::vector<float> readHdrPixels(int* width, int* height) const;
+    // Whether frames may take the direct display path (default true). Off, every frame goes through
+    // the HDR target and the display pass: for the tests and the benchmark that compare the two.
+    void setDirectDisplay(bool allowed);
 
     const FrameStats& lastFrame() const { return m_stats; }
     // Texture load failures (naming the file), glTF parts that could not be represented, and display
@@ -79,7 +91,8 @@ public:
     void setOcioConfig(std::shared_ptr<const OcioConfig> config);
     // The display pass the frame ends with, for panes (wipe / quad comparisons) of the same HDR image.
     DisplayPass& displayPass();
-    // The resolved scene-linear HDR texture of the last frame (GL_TEXTURE_2D, RGBA16F, bottom-left origin).
+    // The resolved scene-linear HDR texture of the last frame (GL_TEXTURE_2D, RGBA16F, bottom-left
+    // origin); rendered now after a direct-display frame, as readHdrPixels does.
     GLuint hdrTexture() const;
 
 private:

@@ -17,6 +17,10 @@
 // would swallow a later file's include of the same dependency.
 #include "reference/environment_estimator.glsl"
 #endif
+#include "display/direct_display.glsl"
+#if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL))
+#error "pbr.frag.glsl: blending and the reference estimate need the HDR target, not DIRECT_DISPLAY"
+#endif
 
 #ifndef EXTRA_POINT_LIGHTS
 #define EXTRA_POINT_LIGHTS 0
@@ -128,6 +132,6 @@ void main()
     // is the pixel's object fraction, which the reference's RMS difference is weighted by.
     outColor = vec4(color, 2.0);
 #else
-    outColor = vec4(color, 1.0);
+    outColor = sceneOutput(color);
 #endif
 }

@@ -14,6 +14,7 @@ layout(std140, binding = 0) uniform FrameUniforms {
     vec4 uExtraLightPosition[3]; // further point lights (SceneDescription::extraLights), xyz world
     vec4 uExtraLightRadiance[3];
     vec4 uExtraLightCount;   // x: how many of the extra lights are in use
+    vec4 uDisplay;           // direct display only: x exposure scale 2^EV, y white point
 };
 
 // Per-draw data (UBO binding 1).

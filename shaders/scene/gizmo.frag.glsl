@@ -1,8 +1,9 @@
 #include "scene/frame_uniforms.glsl"
+#include "display/direct_display.glsl"
 
 layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    outColor = vec4(uObjectColor.rgb, 1.0);
+    outColor = sceneOutput(uObjectColor.rgb);
 }

@@ -3,6 +3,7 @@
 // The mode is a permutation (SKY_ENVIRONMENT / SKY_BLURRED / SKY_COLOUR), not a uniform branch:
 // llvmpipe runs every side of a branch, so a run-time choice paid for both cube lookups per pixel.
 #include "scene/frame_uniforms.glsl"
+#include "display/direct_display.glsl"
 
 layout(binding = 6) uniform samplerCube uPrefilteredMap;
 layout(binding = 8) uniform samplerCube uEnvironmentMap;
@@ -23,5 +24,5 @@ void main()
     // No environment: the environment modes show black, as the lighting does.
     vec3 color = vec3(0.0);
 #endif
-    outColor = vec4(color, 1.0);
+    outColor = sceneOutput(color);
 }

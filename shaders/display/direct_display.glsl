@@ -1,0 +1,21 @@
+// What a forward-pass fragment writes. Normally its scene-linear radiance, for the HDR target the
+// display pass reads. With DIRECT_DISPLAY the display pass's everyday program is folded in instead:
+// exposure, the tonemapper (one TONEMAP_* define) and the sRGB encoding, exactly as
+// display.frag.glsl's DISPLAY_FAST_PATH computes them, into an 8-bit target; no full-screen pass
+// follows. SceneRenderer chooses it only where the two give the same picture (see its header).
+// Include it after every other file: includes are once per program, and the two below are inside
+// a block that is off in the HDR programs.
+#include "scene/frame_uniforms.glsl"
+#ifdef DIRECT_DISPLAY
+#include "display/tonemap.glsl"
+#include "display/encoding.glsl"
+#endif
+
+vec4 sceneOutput(vec3 radiance)
+{
+#ifdef DIRECT_DISPLAY
+    return vec4(encodeSrgb(tonemap(guardInput(radiance * uDisplay.x), uDisplay.y)), 1.0);
+#else
+    return vec4(radiance, 1.0);
+#endif
+}
