@@ -6,6 +6,7 @@
 #include "scene/camera.h"
 #include "scene/shader_key.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -54,6 +55,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
     t.cpuMs = summarize(cpu);
     t.drawCalls = renderer.lastFrame().drawCalls;
     t.culledDraws = renderer.lastFrame().culledDraws;
+    t.directDisplay = renderer.lastFrame().directDisplay;
     t.shaderKey = renderer.lastFrame().shaderKey;
     if (checkPixels) {
         int w = 0, h = 0;
@@ -70,7 +72,8 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
 nlohmann::json toJson(const FrameTiming& t)
 {
     return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"cpuMs", toJson(t.cpuMs)}, {"firstFrameMs", t.firstFrameMs},
-            {"drawCalls", t.drawCalls}, {"culledDraws", t.culledDraws}, {"shaderKey", t.shaderKey}};
+            {"drawCalls", t.drawCalls}, {"culledDraws", t.culledDraws}, {"directDisplay", t.directDisplay},
+            {"shaderKey", t.shaderKey}};
 }
 
 nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
@@ -135,6 +138,37 @@ nlohmann::json benchSphereVsGrid(ShaderLibrary& shaders, std::shared_ptr<const E
                            {"gridWallMs", toJson(t.secondMs)},
                            {"gridOverSphere", t.secondOverFirst}});
         }
+    return out;
+}
+
+nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                 const std::vector<BenchSceneSetup>& scenes, const std::vector<BenchScene>& kinds,
+                                 const std::vector<std::pair<int, int>>& sizes, int frames)
+{
+    nlohmann::json out = nlohmann::json::array();
+    for (BenchScene kind : {BenchScene::Sphere, BenchScene::SphereGrid}) {
+        const auto at = std::find(kinds.begin(), kinds.end(), kind) - kinds.begin();
+        const BenchSceneSetup& setup = scenes[size_t(at)];
+        SceneDescription scene = setup.scene;
+        scene.options.msaaSamples = 1;
+        SceneRenderer direct(shaders), twoPass(shaders);
+        for (SceneRenderer* r : {&direct, &twoPass}) {
+            r->setEnvironment(env);
+            r->setModel(setup.model);
+        }
+        twoPass.setDirectDisplay(false);
+        for (const auto& [w, h] : sizes) {
+            const OffscreenTarget target(w, h);
+            const PairedTiming t = timePairs([&] { twoPass.render(scene, target.target); },
+                                             [&] { direct.render(scene, target.target); }, frames);
+            out.push_back({{"scene", benchSceneName(kind)},
+                           {"size", sizeName(w, h)},
+                           {"direct", direct.lastFrame().directDisplay},
+                           {"twoPassWallMs", toJson(t.firstMs)},
+                           {"directWallMs", toJson(t.secondMs)},
+                           {"directOverTwoPass", t.secondOverFirst}});
+        }
+    }
     return out;
 }
 

@@ -55,6 +55,7 @@ nlohmann::json runBench(const BenchOptions& o)
     const auto sphere = std::find(kinds.begin(), kinds.end(), BenchScene::Sphere) - kinds.begin();
     report["sphereVsGrid"] =
         benchSphereVsGrid(shaders, env, scenes[size_t(sphere)], scenes[size_t(grid)], o.sizes, o.frames);
+    report["displayPaths"] = benchDisplayPaths(shaders, env, scenes, kinds, o.sizes, o.frames);
     report["shaderCompile"] = benchShaderCompile(scenes, env);
     report["gpuMemory"] = gpuMemory(*env, o.sizes, 4, scenes);
     const auto [w0, h0] = o.sizes.front();

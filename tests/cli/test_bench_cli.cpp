@@ -56,7 +56,8 @@ private slots:
         QVERIFY(in.good());
         const json j = json::parse(in);
         for (const char* section : {"machine", "settings", "bake", "brdfLut", "hdriSwitch", "frames", "shaderCompile",
-                                    "gpuMemory", "features", "invalidation", "stiff"})
+                                    "gpuMemory", "features", "invalidation", "stiff", "sphereVsGrid", "tutorialFrames",
+                                    "displayPaths"})
             QVERIFY2(j.contains(section), section);
         const std::string bad = firstNonFinite(j);
         QVERIFY2(bad.empty(), bad.c_str());
@@ -86,6 +87,8 @@ private slots:
             checkStats(f["wallMs"], "frame wall");
             checkStats(f["gpuMs"], "frame gpu");
             QCOMPARE(f["wallMs"]["runs"].get<int>(), 2);
+            // The bench's target is RGBA8 and its scenes opaque: 1-sample frames skip the HDR target.
+            QCOMPARE(f["directDisplay"].get<bool>(), f["msaa"].get<int>() == 1);
             if (f["scene"] == "grid_7x7") {
                 // The 3 x 3 spheres in view + skybox + the first light's gizmo, lit by the point-light
                 // loop; the other 40 spheres lie wholly outside the frustum and are not drawn.
@@ -108,6 +111,18 @@ private slots:
             const double ratio = p["gridOverSphere"].get<double>();
             QVERIFY2(ratio >= p["gridWallMs"]["min"].get<double>() / p["sphereWallMs"]["max"].get<double>() &&
                          ratio <= p["gridWallMs"]["max"].get<double>() / p["sphereWallMs"]["min"].get<double>(),
+                     std::to_string(ratio).c_str());
+        }
+
+        // Direct display against the two-pass path, frame for frame, for the sphere and the grid.
+        QCOMPARE(j["displayPaths"].size(), size_t(2));
+        for (const auto& p : j["displayPaths"]) {
+            QVERIFY(p["direct"].get<bool>());
+            checkStats(p["twoPassWallMs"], "two-pass frame wall");
+            checkStats(p["directWallMs"], "direct frame wall");
+            const double ratio = p["directOverTwoPass"].get<double>();
+            QVERIFY2(ratio >= p["directWallMs"]["min"].get<double>() / p["twoPassWallMs"]["max"].get<double>() &&
+                         ratio <= p["directWallMs"]["max"].get<double>() / p["twoPassWallMs"]["min"].get<double>(),
                      std::to_string(ratio).c_str());
         }
 
