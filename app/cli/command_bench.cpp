@@ -51,13 +51,14 @@ void printSummary(const nlohmann::json& r)
     for (const auto& p : r["sphereVsGrid"])
         std::printf("  %-10s %4d %28s %28s %9.2fx\n", p["size"].get<std::string>().c_str(), p["msaa"].get<int>(),
                     ms(p["sphereWallMs"]).c_str(), ms(p["gridWallMs"]).c_str(), p["gridOverSphere"].get<double>());
-    std::printf("\nDirect display against the HDR target + display pass, 1 sample, alternating frame for frame\n"
-                "(wall ms, median (min-max)):\n  %-15s %-10s %28s %28s %10s\n", "scene", "size", "two-pass", "direct",
-                "dir./two");
+    std::printf("\nDisplay shortcuts against the resolved HDR texture + display pass, alternating frame for frame\n"
+                "(wall ms, median (min-max)):\n  %-15s %-10s %4s %-22s %28s %28s %10s\n", "scene", "size", "msaa",
+                "shortcut", "HDR path", "shortcut", "short/HDR");
     for (const auto& p : r["displayPaths"])
-        std::printf("  %-15s %-10s %28s %28s %9.2fx\n", p["scene"].get<std::string>().c_str(),
-                    p["size"].get<std::string>().c_str(), ms(p["twoPassWallMs"]).c_str(), ms(p["directWallMs"]).c_str(),
-                    p["directOverTwoPass"].get<double>());
+        std::printf("  %-15s %-10s %4d %-22s %28s %28s %9.2fx\n", p["scene"].get<std::string>().c_str(),
+                    p["size"].get<std::string>().c_str(), p["msaa"].get<int>(), p["shortcut"].get<std::string>().c_str(),
+                    ms(p["hdrPathWallMs"]).c_str(), ms(p["shortcutWallMs"]).c_str(),
+                    p["shortcutOverHdrPath"].get<double>());
     std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
     for (const auto& f : r["features"])
         std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),

@@ -56,6 +56,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
     t.drawCalls = renderer.lastFrame().drawCalls;
     t.culledDraws = renderer.lastFrame().culledDraws;
     t.directDisplay = renderer.lastFrame().directDisplay;
+    t.displayResolved = renderer.lastFrame().displayResolved;
     t.shaderKey = renderer.lastFrame().shaderKey;
     if (checkPixels) {
         int w = 0, h = 0;
@@ -73,6 +74,7 @@ nlohmann::json toJson(const FrameTiming& t)
 {
     return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"cpuMs", toJson(t.cpuMs)}, {"firstFrameMs", t.firstFrameMs},
             {"drawCalls", t.drawCalls}, {"culledDraws", t.culledDraws}, {"directDisplay", t.directDisplay},
+            {"displayResolved", t.displayResolved},
             {"shaderKey", t.shaderKey}};
 }
 
@@ -149,25 +151,30 @@ nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const E
     for (BenchScene kind : {BenchScene::Sphere, BenchScene::SphereGrid}) {
         const auto at = std::find(kinds.begin(), kinds.end(), kind) - kinds.begin();
         const BenchSceneSetup& setup = scenes[size_t(at)];
-        SceneDescription scene = setup.scene;
-        scene.options.msaaSamples = 1;
-        SceneRenderer direct(shaders), twoPass(shaders);
-        for (SceneRenderer* r : {&direct, &twoPass}) {
+        SceneRenderer shortcut(shaders), hdrPath(shaders);
+        for (SceneRenderer* r : {&shortcut, &hdrPath}) {
             r->setEnvironment(env);
             r->setModel(setup.model);
         }
-        twoPass.setDirectDisplay(false);
-        for (const auto& [w, h] : sizes) {
-            const OffscreenTarget target(w, h);
-            const PairedTiming t = timePairs([&] { twoPass.render(scene, target.target); },
-                                             [&] { direct.render(scene, target.target); }, frames);
-            out.push_back({{"scene", benchSceneName(kind)},
-                           {"size", sizeName(w, h)},
-                           {"direct", direct.lastFrame().directDisplay},
-                           {"twoPassWallMs", toJson(t.firstMs)},
-                           {"directWallMs", toJson(t.secondMs)},
-                           {"directOverTwoPass", t.secondOverFirst}});
-        }
+        hdrPath.setDirectDisplay(false);
+        for (const auto& [w, h] : sizes)
+            for (int msaa : {1, 4}) {
+                SceneDescription scene = setup.scene;
+                scene.options.msaaSamples = msaa;
+                const OffscreenTarget target(w, h);
+                const PairedTiming t = timePairs([&] { hdrPath.render(scene, target.target); },
+                                                 [&] { shortcut.render(scene, target.target); }, frames);
+                const FrameStats& s = shortcut.lastFrame();
+                out.push_back({{"scene", benchSceneName(kind)},
+                               {"size", sizeName(w, h)},
+                               {"msaa", msaa},
+                               {"shortcut", s.directDisplay     ? "direct display"
+                                            : s.displayResolved ? "display pass resolves"
+                                                                : "none"},
+                               {"hdrPathWallMs", toJson(t.firstMs)},
+                               {"shortcutWallMs", toJson(t.secondMs)},
+                               {"shortcutOverHdrPath", t.secondOverFirst}});
+            }
     }
     return out;
 }

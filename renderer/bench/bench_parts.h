@@ -49,6 +49,7 @@ struct FrameTiming {
     int culledDraws = 0;
     std::string shaderKey;
     bool directDisplay = false;  // the frames took the direct display path (SceneRenderer)
+    bool displayResolved = false; // the display pass resolved their MSAA samples itself
     bool finite = true;          // the last frame's HDR pixels are all finite
     float maxValue = 0.0f;       // brightest HDR channel value of the last frame
 };
@@ -72,9 +73,9 @@ PairedTiming timePairs(const std::function<void()>& first, const std::function<v
 nlohmann::json benchSphereVsGrid(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                                  const BenchSceneSetup& sphere, const BenchSceneSetup& grid,
                                  const std::vector<std::pair<int, int>>& sizes, int frames);
-// What the direct display path saves: the sphere and the grid at 1 sample, each frame through it
-// right after the same frame through the HDR target and the display pass (the images agree to one
-// 8-bit step: tests/renderer/test_direct_display.cpp).
+// What the display shortcuts save (direct display at 1 sample, the display pass resolving MSAA at 4):
+// the sphere and the grid, each frame right after the same frame resolved into the HDR texture and
+// shown from it (the images agree to one 8-bit step: tests/renderer/test_direct_display.cpp).
 nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                                  const std::vector<BenchSceneSetup>& scenes, const std::vector<BenchScene>& kinds,
                                  const std::vector<std::pair<int, int>>& sizes, int frames);

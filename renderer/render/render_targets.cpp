@@ -45,12 +45,12 @@ void RenderTargets::ensure(int width, int height, int samples)
     m_msaaDepth.reset();
     m_resolveDepth.reset();
     if (m_samples > 1) {
-        m_msaaColor = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(m_msaaColor.id(), m_samples, GL_RGBA16F, width, height);
+        m_msaaColor = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        glTextureStorage2DMultisample(m_msaaColor.id(), m_samples, GL_RGBA16F, width, height, GL_TRUE);
         m_msaaDepth = gl::createRenderbuffer();
         glNamedRenderbufferStorageMultisample(m_msaaDepth.id(), m_samples, GL_DEPTH_COMPONENT32F, width, height);
         m_msaaFbo = gl::createFramebuffer();
-        glNamedFramebufferRenderbuffer(m_msaaFbo.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_msaaColor.id());
+        glNamedFramebufferTexture(m_msaaFbo.id(), GL_COLOR_ATTACHMENT0, m_msaaColor.id(), 0);
         glNamedFramebufferRenderbuffer(m_msaaFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_msaaDepth.id());
         checkComplete(m_msaaFbo.id(), "MSAA");
     } else {

@@ -1,7 +1,7 @@
 #pragma once
-// The HDR targets of the forward pass: a multisampled RGBA16F colour + 32-bit float depth pair that
-// is drawn into, and a single-sample RGBA16F texture it is resolved into (what the display pass and
-// readHdrPixels read). With 1 sample the pass draws straight into the resolve texture. A frame with
+// The HDR targets of the forward pass: a multisampled RGBA16F colour texture + 32-bit float depth
+// pair that is drawn into, and a single-sample RGBA16F texture it is resolved into (what readHdrPixels
+// reads, and the display pass unless it resolves the samples itself). With 1 sample the pass draws straight into the resolve texture. A frame with
 // the display folded into its shaders (SceneRenderer's direct display, 1 sample only) draws into the
 // caller's own colour buffer instead, attached for that frame next to the 1-sample depth buffer.
 
@@ -21,6 +21,8 @@ public:
     void resolve() const;
 
     GLuint resolvedTexture() const { return m_resolveColor.id(); }
+    // The multisampled colour (GL_TEXTURE_2D_MULTISAMPLE, RGBA16F); 0 with 1 sample.
+    GLuint multisampleTexture() const { return m_msaaColor.id(); }
     // The framebuffer of a direct-display frame: `colour` (see displayAttachment()) with the 1-sample
     // depth buffer, or 0 if GL does not accept the pair. Attached anew each frame, because a caller's
     // texture may be deleted and its name reused between frames; detachDirect() lets go of it.
@@ -34,7 +36,8 @@ public:
 private:
     int m_width = 0, m_height = 0, m_samples = 0, m_requestedSamples = -1;
     gl::Framebuffer m_msaaFbo, m_resolveFbo;
-    gl::Renderbuffer m_msaaColor, m_msaaDepth, m_resolveDepth;
+    gl::Renderbuffer m_msaaDepth, m_resolveDepth;
+    gl::Texture m_msaaColor;
     gl::Texture m_resolveColor;
     gl::Framebuffer m_directFbo;
 };

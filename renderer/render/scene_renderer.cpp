@@ -160,6 +160,9 @@ struct SceneRenderer::Impl {
     // (readHdrPixels, hdrTexture) can render it then.
     bool hdrStale = false;
     SceneDescription directScene;
+    // The display pass read the multisampled target itself: the resolved HDR texture is made on
+    // the first HDR read instead.
+    bool resolvePending = false;
 
     int outputVariant() const { return directTonemapper ? 1 + int(*directTonemapper) : 0; }
     void addOutputDefines(ShaderDefines& d) const
@@ -243,6 +246,10 @@ struct SceneRenderer::Impl {
     // Whether this frame can go to `target` with the display folded into the forward pass (the
     // target's own colour buffer is checked by plainDisplayAttachment).
     bool canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const;
+    // Whether the display pass can resolve this multisampled frame as it reads it (one fast-path
+    // pane of the target's size; blending and every material are fine, the resolve is the same box
+    // filter either way).
+    bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
     // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
     // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
     // when allowDirect and canDisplayDirectly.
@@ -503,11 +510,19 @@ bool SceneRenderer::Impl::canDisplayDirectly(const SceneDescription& scene, cons
     return scene.compare.mode == CompareView::Mode::Off && DisplayPass::isFastPath(scene.display);
 }
 
+bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const
+{
+    return directDisplayAllowed && targets.samples() > 1 && target.width == targets.width() &&
+           target.height == targets.height() && scene.compare.mode == CompareView::Mode::Off &&
+           DisplayPass::isFastPath(scene.display);
+}
+
 void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay,
                                     bool allowDirect)
 {
     drawCalls = 0;
     hdrStale = false;
+    resolvePending = false;
     targets.ensure(target.width, target.height, scene.options.msaaSamples);
     GLuint framebuffer = 0;
     if (allowDirect && showDisplay && canDisplayDirectly(scene, target))
@@ -573,7 +588,8 @@ void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderT
         glDisable(GL_BLEND);
     }
     glDepthMask(GL_TRUE);
-    if (!direct)
+    const bool displayResolves = !direct && showDisplay && target.width > 0 && displayCanResolve(scene, target);
+    if (!direct && !displayResolves)
         targets.resolve();
     glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
@@ -594,14 +610,24 @@ void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderT
         // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch is the
         // display pass's to handle). A comparison (scene.compare) re-runs only the display pass per
         // pane on the same HDR texture; with it off, comparePanes() is the one whole-target pane.
-        display.drawPanes(targets.resolvedTexture(), target.framebuffer, target.width, target.height,
-                          comparePanes(scene));
+        display.drawPanes(displayResolves ? targets.multisampleTexture() : targets.resolvedTexture(),
+                          target.framebuffer, target.width, target.height, comparePanes(scene));
+        resolvePending = displayResolves;
     }
     directTonemapper.reset();
 }
 
 void SceneRenderer::Impl::ensureHdr()
 {
+    if (resolvePending) {
+        // A blit obeys the scissor test, which the caller may have left on.
+        const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+        glDisable(GL_SCISSOR_TEST);
+        targets.resolve();
+        if (scissor)
+            glEnable(GL_SCISSOR_TEST);
+        resolvePending = false;
+    }
     if (!hdrStale)
         return;
     // Leave the caller's framebuffer and viewport as they were: this runs inside an HDR read.
@@ -650,6 +676,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     m_stats.drawCalls = d.drawCalls;
     m_stats.culledDraws = d.culledDraws;
     m_stats.directDisplay = d.hdrStale;
+    m_stats.displayResolved = d.resolvePending;
     m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
     m_stats.shaderKey = d.lastKey;
 }

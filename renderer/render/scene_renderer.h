@@ -10,6 +10,9 @@
 // copied to the target: no HDR target is written and no full-screen pass runs (on llvmpipe a fifth
 // of the preview sphere's frame). The picture is the same to one 8-bit step, where the HDR path's
 // half-float rounding moves a value across a step. An HDR read afterwards renders the HDR frame then.
+// With MSAA the same display settings let the display pass read the multisampled target and average
+// its samples itself, instead of a resolve blit into a texture it reads again; the resolved HDR
+// texture is made by the first HDR read.
 //
 // Contract between the renderer and the editor: the editor only calls what is declared here.
 
@@ -45,6 +48,7 @@ struct FrameStats {
     int programsCompiledThisFrame = 0;
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
     bool directDisplay = false;    // the frame took the direct display path (see the file comment)
+    bool displayResolved = false;  // the display pass resolved the MSAA samples as it read them
 };
 
 class SceneRenderer {
@@ -77,8 +81,9 @@ public:
     // rows from the TOP; for EXR export and the tests. After a direct-display frame this renders
     // that frame's scene into the HDR target first (with the environment and model set now).
     std::vector<float> readHdrPixels(int* width, int* height) const;
-    // Whether frames may take the direct display path (default true). Off, every frame goes through
-    // the HDR target and the display pass: for the tests and the benchmark that compare the two.
+    // Whether frames may take the direct display path and the display pass may resolve MSAA itself
+    // (default true). Off, every frame is resolved into the HDR texture and shown from it by the
+    // display pass: for the tests and the benchmark that compare the two.
     void setDirectDisplay(bool allowed);
 
     const FrameStats& lastFrame() const { return m_stats; }

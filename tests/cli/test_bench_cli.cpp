@@ -87,8 +87,10 @@ private slots:
             checkStats(f["wallMs"], "frame wall");
             checkStats(f["gpuMs"], "frame gpu");
             QCOMPARE(f["wallMs"]["runs"].get<int>(), 2);
-            // The bench's target is RGBA8 and its scenes opaque: 1-sample frames skip the HDR target.
+            // The bench's target is RGBA8 and its scenes opaque: 1-sample frames skip the HDR target,
+            // 4-sample frames are resolved by the display pass.
             QCOMPARE(f["directDisplay"].get<bool>(), f["msaa"].get<int>() == 1);
+            QCOMPARE(f["displayResolved"].get<bool>(), f["msaa"].get<int>() == 4);
             if (f["scene"] == "grid_7x7") {
                 // The 3 x 3 spheres in view + skybox + the first light's gizmo, lit by the point-light
                 // loop; the other 40 spheres lie wholly outside the frustum and are not drawn.
@@ -114,15 +116,17 @@ private slots:
                      std::to_string(ratio).c_str());
         }
 
-        // Direct display against the two-pass path, frame for frame, for the sphere and the grid.
-        QCOMPARE(j["displayPaths"].size(), size_t(2));
+        // The display shortcuts against the resolved-HDR path, frame for frame, sphere and grid at 1 and 4
+        // samples: direct display at 1, the display pass resolving the samples at 4.
+        QCOMPARE(j["displayPaths"].size(), size_t(4));
         for (const auto& p : j["displayPaths"]) {
-            QVERIFY(p["direct"].get<bool>());
-            checkStats(p["twoPassWallMs"], "two-pass frame wall");
-            checkStats(p["directWallMs"], "direct frame wall");
-            const double ratio = p["directOverTwoPass"].get<double>();
-            QVERIFY2(ratio >= p["directWallMs"]["min"].get<double>() / p["twoPassWallMs"]["max"].get<double>() &&
-                         ratio <= p["directWallMs"]["max"].get<double>() / p["twoPassWallMs"]["min"].get<double>(),
+            QCOMPARE(p["shortcut"].get<std::string>(),
+                     std::string(p["msaa"].get<int>() == 1 ? "direct display" : "display pass resolves"));
+            checkStats(p["hdrPathWallMs"], "HDR path frame wall");
+            checkStats(p["shortcutWallMs"], "shortcut frame wall");
+            const double ratio = p["shortcutOverHdrPath"].get<double>();
+            QVERIFY2(ratio >= p["shortcutWallMs"]["min"].get<double>() / p["hdrPathWallMs"]["max"].get<double>() &&
+                         ratio <= p["shortcutWallMs"]["max"].get<double>() / p["hdrPathWallMs"]["min"].get<double>(),
                      std::to_string(ratio).c_str());
         }
 
