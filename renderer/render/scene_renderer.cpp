@@ -253,7 +253,12 @@ struct SceneRenderer::Impl {
     // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
     // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
     // when allowDirect and canDisplayDirectly.
-    void drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay, bool allowDirect);
+    // Returns which shortcut the frame took.
+    struct FramePath {
+        bool direct = false;          // direct display
+        bool displayResolved = false; // the display pass resolved the samples
+    };
+    FramePath drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay, bool allowDirect);
     // Renders the last direct frame's scene into the HDR target if it is not there.
     void ensureHdr();
 };
@@ -517,8 +522,8 @@ bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const
            DisplayPass::isFastPath(scene.display);
 }
 
-void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay,
-                                    bool allowDirect)
+SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target,
+                                                              bool showDisplay, bool allowDirect)
 {
     drawCalls = 0;
     hdrStale = false;
@@ -615,30 +620,32 @@ void SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderT
         resolvePending = displayResolves;
     }
     directTonemapper.reset();
+    return {direct, resolvePending};
 }
 
 void SceneRenderer::Impl::ensureHdr()
 {
-    if (resolvePending) {
-        // A blit obeys the scissor test, which the caller may have left on.
-        const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
-        glDisable(GL_SCISSOR_TEST);
-        targets.resolve();
-        if (scissor)
-            glEnable(GL_SCISSOR_TEST);
-        resolvePending = false;
-    }
-    if (!hdrStale)
+    if (!resolvePending && !hdrStale)
         return;
-    // Leave the caller's framebuffer and viewport as they were: this runs inside an HDR read.
+    // This runs inside an HDR read: leave the caller's framebuffers, viewport and scissor test as
+    // they were (a resolve blit obeys the scissor test, so it is off meanwhile).
     GLint boundDraw = 0, boundRead = 0, viewport[4] = {};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &boundDraw);
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &boundRead);
     glGetIntegerv(GL_VIEWPORT, viewport);
-    drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    if (resolvePending) {
+        targets.resolve();
+        resolvePending = false;
+    } else {
+        drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
+    }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(boundDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(boundRead));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (scissor)
+        glEnable(GL_SCISSOR_TEST);
 }
 
 void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& target)
@@ -648,7 +655,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     const int slot = int(d.frameIndex % kTimerQueries);
     glBeginQuery(GL_TIME_ELAPSED, d.timers[size_t(slot)].id());
 
-    d.drawFrame(scene, target, !d.hdrOnly, true);
+    const Impl::FramePath path = d.drawFrame(scene, target, !d.hdrOnly, true);
     if (!d.display.lastError().empty() && d.display.lastError() != d.lastDisplayError) {
         d.lastDisplayError = d.display.lastError();
         d.displayErrors.push_back("display: " + d.lastDisplayError);
@@ -675,8 +682,8 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     ++d.frameIndex;
     m_stats.drawCalls = d.drawCalls;
     m_stats.culledDraws = d.culledDraws;
-    m_stats.directDisplay = d.hdrStale;
-    m_stats.displayResolved = d.resolvePending;
+    m_stats.directDisplay = path.direct;
+    m_stats.displayResolved = path.displayResolved;
     m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
     m_stats.shaderKey = d.lastKey;
 }

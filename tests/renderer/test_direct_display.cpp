@@ -224,8 +224,11 @@ private slots:
         // and viewport, the frame's stats and the picture already shown stay as they were.
         glBindFramebuffer(GL_FRAMEBUFFER, other.fbo.id());
         glViewport(3, 4, 5, 6);
+        glEnable(GL_SCISSOR_TEST);
         int w = 0, h = 0;
         const std::vector<float> hdr = direct.readHdrPixels(&w, &h);
+        QVERIFY(glIsEnabled(GL_SCISSOR_TEST));
+        glDisable(GL_SCISSOR_TEST);
         GLint bound = 0, viewport[4] = {};
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
         glGetIntegerv(GL_VIEWPORT, viewport);
