@@ -40,6 +40,15 @@ void checkStats(const json& s, const char* what)
     QVERIFY2(s["min"].get<double>() >= 0.0, what);
 }
 
+// A paired section's ratio is the median of the pairs' ratios (num / den), so it lies between the
+// smallest and largest ratio the two sides' extremes allow.
+void checkPairedRatio(double ratio, const json& num, const json& den)
+{
+    QVERIFY2(ratio >= num["min"].get<double>() / den["max"].get<double>() &&
+                 ratio <= num["max"].get<double>() / den["min"].get<double>(),
+             std::to_string(ratio).c_str());
+}
+
 } // namespace
 
 class TestBenchCli : public QObject {
@@ -110,10 +119,7 @@ private slots:
         for (const auto& p : j["sphereVsGrid"]) {
             checkStats(p["sphereWallMs"], "paired sphere frame wall");
             checkStats(p["gridWallMs"], "paired grid frame wall");
-            const double ratio = p["gridOverSphere"].get<double>();
-            QVERIFY2(ratio >= p["gridWallMs"]["min"].get<double>() / p["sphereWallMs"]["max"].get<double>() &&
-                         ratio <= p["gridWallMs"]["max"].get<double>() / p["sphereWallMs"]["min"].get<double>(),
-                     std::to_string(ratio).c_str());
+            checkPairedRatio(p["gridOverSphere"].get<double>(), p["gridWallMs"], p["sphereWallMs"]);
         }
 
         // The display shortcuts against the resolved-HDR path, frame for frame, sphere and grid at 1 and 4
@@ -124,10 +130,7 @@ private slots:
                      std::string(p["msaa"].get<int>() == 1 ? "direct display" : "display pass resolves"));
             checkStats(p["hdrPathWallMs"], "HDR path frame wall");
             checkStats(p["shortcutWallMs"], "shortcut frame wall");
-            const double ratio = p["shortcutOverHdrPath"].get<double>();
-            QVERIFY2(ratio >= p["shortcutWallMs"]["min"].get<double>() / p["hdrPathWallMs"]["max"].get<double>() &&
-                         ratio <= p["shortcutWallMs"]["max"].get<double>() / p["hdrPathWallMs"]["min"].get<double>(),
-                     std::to_string(ratio).c_str());
+            checkPairedRatio(p["shortcutOverHdrPath"].get<double>(), p["shortcutWallMs"], p["hdrPathWallMs"]);
         }
 
         // The tutorial's frame of the grid, rebuilt and timed frame for frame against our grid.
@@ -137,11 +140,7 @@ private slots:
             checkStats(t["wallMs"], "tutorial frame wall");
             checkStats(t["grid7x7WallMs"], "paired grid frame wall");
             QCOMPARE(t["wallMs"]["runs"].get<int>(), 2);
-            // The median of two pair ratios lies between the two pairs' ratios.
-            const double ratio = t["grid7x7OverTutorial"].get<double>();
-            const double lo = t["grid7x7WallMs"]["min"].get<double>() / t["wallMs"]["max"].get<double>();
-            const double hi = t["grid7x7WallMs"]["max"].get<double>() / t["wallMs"]["min"].get<double>();
-            QVERIFY2(ratio >= lo && ratio <= hi, std::to_string(ratio).c_str());
+            checkPairedRatio(t["grid7x7OverTutorial"].get<double>(), t["grid7x7WallMs"], t["wallMs"]);
         }
 
         QCOMPARE(j["shaderCompile"]["permutations"].size(), size_t(4));

@@ -2,15 +2,11 @@
 // tonemapper + sRGB goes straight from the forward pass to the 8-bit target. These tests compare it
 // byte for byte with the same frame through the HDR target and the display pass, check that an HDR
 // read afterwards gets the HDR frame, and that every other case keeps the two-pass path.
-#include "geometry/primitives.h"
-#include "gltf/model_data.h"
 #include "render/scene_renderer.h"
 #include "support/test_support.h"
 #include "test_scene_support.h"
 
 #include <QTest>
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -93,26 +89,6 @@ QByteArray describe(const Comparison& c)
            QByteArray::number(c.distinctValues);
 }
 
-// A quad with a BLEND material in front of the camera.
-std::shared_ptr<ModelData> blendedQuad()
-{
-    auto m = std::make_shared<ModelData>();
-    ModelPrimitive p;
-    p.mesh = makeGroundPlane(1, 1.0f);
-    p.material = 0;
-    m->primitives.push_back(p);
-    ModelMaterial mat;
-    mat.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 0.5f);
-    mat.alphaMode = AlphaMode::Blend;
-    m->materials.push_back(mat);
-    ModelInstance inst;
-    inst.primitive = 0;
-    inst.world = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0));
-    m->instances.push_back(inst);
-    m->boundsMin = glm::vec3(-1.0f, -1.0f, 0.0f);
-    m->boundsMax = glm::vec3(1.0f, 1.0f, 0.0f);
-    return m;
-}
 } // namespace
 
 class DirectDisplayTest : public QObject {
@@ -292,7 +268,7 @@ private slots:
             QVERIFY2(!renderer.lastFrame().directDisplay, samples == 1 ? "larger buffer" : "multisampled buffer");
         }
         // A blended material composites in scene-linear light.
-        renderer.setModel(blendedQuad());
+        renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
         renderer.render(directScene(), target.target());
         QVERIFY(!renderer.lastFrame().directDisplay);
         renderer.setModel(nullptr);
@@ -310,7 +286,7 @@ private slots:
         SceneRenderer fused(shaders), blit(shaders);
         for (SceneRenderer* r : {&fused, &blit}) {
             r->setEnvironment(m_environment);
-            r->setModel(blendedQuad()); // blending is resolved like the rest
+            r->setModel(quadModel(AlphaMode::Blend, 0.5f, false)); // blending is resolved like the rest
         }
         blit.setDirectDisplay(false);
         SceneDescription scene = directScene();

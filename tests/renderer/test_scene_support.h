@@ -4,10 +4,13 @@
 // a constant white environment is the exact white furnace (every map holds radiance 1 everywhere),
 // a six-colour cube makes directions recognisable (which face a reflection or the sky shows).
 
+#include "geometry/primitives.h"
+#include "gltf/model_data.h"
 #include "ibl/environment_maps.h"
 #include "render/scene_renderer.h"
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cmath>
@@ -105,6 +108,32 @@ inline HdrFrame renderHdr(SceneRenderer& renderer, const SceneDescription& scene
     HdrFrame f;
     f.rgb = renderer.readHdrPixels(&f.width, &f.height);
     return f;
+}
+
+// A 2 x 2 quad facing +Z (or -Z when `facingAway`), emitting white, with one material.
+inline std::shared_ptr<ModelData> quadModel(AlphaMode mode, float alpha, bool doubleSided, bool facingAway = false)
+{
+    auto m = std::make_shared<ModelData>();
+    ModelPrimitive p;
+    p.mesh = makeGroundPlane(1, 1.0f);
+    p.material = 0;
+    m->primitives.push_back(p);
+    ModelMaterial mat;
+    mat.material.baseColor = glm::vec3(0.0f);
+    mat.material.emissiveColor = glm::vec3(1.0f);
+    mat.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, alpha);
+    mat.alphaMode = mode;
+    mat.alphaCutoff = 0.5f;
+    mat.doubleSided = doubleSided;
+    m->materials.push_back(mat);
+    ModelInstance inst;
+    inst.primitive = 0;
+    inst.world = glm::rotate(glm::mat4(1.0f), glm::radians(facingAway ? -90.0f : 90.0f), glm::vec3(1, 0, 0)) *
+                 glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+    m->instances.push_back(inst);
+    m->boundsMin = glm::vec3(-1.0f, -1.0f, 0.0f);
+    m->boundsMax = glm::vec3(1.0f, 1.0f, 0.0f);
+    return m;
 }
 
 // A scene that shows only what a test sets up: no light, sphere facing the camera head on.
