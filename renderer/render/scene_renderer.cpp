@@ -243,12 +243,14 @@ struct SceneRenderer::Impl {
     FrameUniforms frameUniforms(const SceneDescription& scene, int width, int height) const;
     void buildDrawList(const SceneDescription& scene, const glm::vec3& eye, const glm::mat4& viewProjection);
     void drawItems(const std::vector<DrawItem>& items);
+    // Whether the display of this frame would be the display pass's fast path on one whole pane of
+    // the frame's size (and the shortcuts are allowed): what both shortcuts below need.
+    bool displayIsOneFastPane(const SceneDescription& scene, const RenderTarget& target) const;
     // Whether this frame can go to `target` with the display folded into the forward pass (the
     // target's own colour buffer is checked by plainDisplayAttachment).
     bool canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const;
-    // Whether the display pass can resolve this multisampled frame as it reads it (one fast-path
-    // pane of the target's size; blending and every material are fine, the resolve is the same box
-    // filter either way).
+    // Whether the display pass can resolve this multisampled frame as it reads it (blending and
+    // every material are fine: the resolve is the same box filter either way).
     bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
     // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
     // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
@@ -503,23 +505,25 @@ void SceneRenderer::renderHdrOnly(const SceneDescription& scene, int width, int 
     m_impl->hdrOnly = m_impl->referenceIbl = false;
 }
 
+bool SceneRenderer::Impl::displayIsOneFastPane(const SceneDescription& scene, const RenderTarget& target) const
+{
+    return directDisplayAllowed && target.width == targets.width() && target.height == targets.height() &&
+           scene.compare.mode == CompareView::Mode::Off && DisplayPass::isFastPath(scene.display);
+}
+
 bool SceneRenderer::Impl::canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const
 {
-    // The display pass's fast path, folded into the forward pass, gives the same picture when the
-    // frame is one pane of it at the target's size in an 8-bit target: the HDR target only adds a
-    // half-float rounding (at most one 8-bit step, where a value sits on a rounding boundary).
-    // Blending composites in scene-linear light and MSAA resolves there, so both keep the HDR path.
-    if (!directDisplayAllowed || hdrOnly || referenceIbl || targets.samples() != 1 || modelHasBlending ||
-        target.width != targets.width() || target.height != targets.height())
-        return false;
-    return scene.compare.mode == CompareView::Mode::Off && DisplayPass::isFastPath(scene.display);
+    // The display pass's fast path, folded into the forward pass, gives the same picture in an 8-bit
+    // target: the HDR target only adds a half-float rounding (at most one 8-bit step, where a value
+    // sits on a rounding boundary). Blending composites in scene-linear light and MSAA resolves
+    // there, so both keep the HDR target.
+    return displayIsOneFastPane(scene, target) && !hdrOnly && !referenceIbl && targets.samples() == 1 &&
+           !modelHasBlending;
 }
 
 bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const
 {
-    return directDisplayAllowed && targets.samples() > 1 && target.width == targets.width() &&
-           target.height == targets.height() && scene.compare.mode == CompareView::Mode::Off &&
-           DisplayPass::isFastPath(scene.display);
+    return displayIsOneFastPane(scene, target) && targets.samples() > 1;
 }
 
 SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target,
