@@ -218,9 +218,8 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
         GLint format = 0;
         glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_SAMPLES, &resolveSamples);
         glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
-        const bool fastPanes = std::all_of(panes.begin(), panes.end(), [](const DisplayPane& p) {
-            return p.settings.encoding != DisplayEncoding::Ocio && isFastPath(p.settings);
-        });
+        const bool fastPanes = std::all_of(panes.begin(), panes.end(),
+                                           [](const DisplayPane& p) { return isFastPath(p.settings); });
         if (!sameSize || !fastPanes || format != GL_RGBA16F) {
             m_lastError = "display pass: a multisampled HDR texture is shown only as an RGBA16F image of the "
                           "target's size with the sRGB image view";
