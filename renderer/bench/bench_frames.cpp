@@ -169,7 +169,7 @@ nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const E
                                {"size", sizeName(w, h)},
                                {"msaa", msaa},
                                {"shortcut", s.directDisplay     ? "direct display"
-                                            : s.displayResolved ? "display pass resolves"
+                                            : s.displayResolved ? "resolve displays"
                                                                 : "none"},
                                {"hdrPathWallMs", toJson(t.firstMs)},
                                {"shortcutWallMs", toJson(t.secondMs)},

@@ -93,14 +93,10 @@ void DisplayPass::setOcioConfig(std::shared_ptr<const OcioConfig> config)
     m_ocio.clear();
 }
 
-GLuint DisplayPass::builtinProgram(Tonemapper t, bool fastPath, int resolveSamples)
+GLuint DisplayPass::builtinProgram(Tonemapper t, bool fastPath)
 {
     const GLuint general = m_shaders.program(displayStages(), {{tonemapperDefine(t), "1"}});
     const GLuint fast = m_shaders.program(displayStages(), {{tonemapperDefine(t), "1"}, {"DISPLAY_FAST_PATH", "1"}});
-    if (resolveSamples > 1)
-        return m_shaders.program(displayStages(), {{tonemapperDefine(t), "1"},
-                                                   {"DISPLAY_FAST_PATH", "1"},
-                                                   {"DISPLAY_RESOLVE_SAMPLES", std::to_string(resolveSamples)}});
     return fastPath ? fast : general;
 }
 
@@ -162,8 +158,7 @@ std::string DisplayPass::prepare(const DisplaySettings& settings)
     return m_lastError;
 }
 
-void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int targetHeight, bool sameSize,
-                          int resolveSamples)
+void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int targetHeight, bool sameSize)
 {
     DisplaySettings s = requested;
     GLuint program = 0;
@@ -177,7 +172,7 @@ void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int
         }
     }
     if (!program)
-        program = builtinProgram(s.tonemapper, sameSize && isFastPath(s), resolveSamples);
+        program = builtinProgram(s.tonemapper, sameSize && isFastPath(s));
 
     glProgramUniform2f(program, kTargetSize, float(targetWidth), float(targetHeight));
     glProgramUniform1f(program, kExposureScale, ocio ? 1.0f : tonemap::exposureScale(s.exposureEV));
@@ -208,24 +203,10 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
         m_lastError = "display pass: no HDR texture to draw (name " + std::to_string(hdrTexture) + ")";
         return;
     }
-    GLint textureWidth = 0, textureHeight = 0, textureTarget = 0;
+    GLint textureWidth = 0, textureHeight = 0;
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_WIDTH, &textureWidth);
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_HEIGHT, &textureHeight);
-    glGetTextureParameteriv(hdrTexture, GL_TEXTURE_TARGET, &textureTarget);
     const bool sameSize = textureWidth == targetWidth && textureHeight == targetHeight;
-    GLint resolveSamples = 0;
-    if (textureTarget == GL_TEXTURE_2D_MULTISAMPLE) {
-        GLint format = 0;
-        glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_SAMPLES, &resolveSamples);
-        glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
-        const bool fastPanes = std::all_of(panes.begin(), panes.end(),
-                                           [](const DisplayPane& p) { return isFastPath(p.settings); });
-        if (!sameSize || !fastPanes || format != GL_RGBA16F) {
-            m_lastError = "display pass: a multisampled HDR texture is shown only as an RGBA16F image of the "
-                          "target's size with the sRGB image view";
-            return;
-        }
-    }
 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
     glViewport(0, 0, targetWidth, targetHeight);
@@ -236,12 +217,8 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_SCISSOR_TEST);
     glBindVertexArray(m_emptyVao.id());
-    if (resolveSamples > 1) {
-        glBindImageTexture(0, hdrTexture, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
-    } else {
-        glBindTextureUnit(0, hdrTexture);
-        glBindSampler(0, sameSize ? m_nearest.id() : m_bilinear.id());
-    }
+    glBindTextureUnit(0, hdrTexture);
+    glBindSampler(0, sameSize ? m_nearest.id() : m_bilinear.id());
 
     for (const DisplayPane& pane : panes) {
         const int x0 = paneEdge(pane.x0, targetWidth), x1 = paneEdge(pane.x1, targetWidth);
@@ -249,10 +226,8 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
         if (x1 <= x0 || y1 <= y0)
             continue;
         glScissor(x0, y0, x1 - x0, y1 - y0);
-        drawOne(pane.settings, targetWidth, targetHeight, sameSize, resolveSamples);
+        drawOne(pane.settings, targetWidth, targetHeight, sameSize);
     }
-    if (resolveSamples > 1)
-        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
 
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);

@@ -48,9 +48,6 @@ public:
     // Draws hdrTexture (GL_TEXTURE_2D, RGBA16F/32F scene-linear, texel (0,0) = bottom-left as GL
     // renders) into the whole targetFramebuffer of size targetWidth x targetHeight with `settings`.
     // The texture is stretched over the target (nearest texel when the sizes match, bilinear if not).
-    // A GL_TEXTURE_2D_MULTISAMPLE RGBA16F texture of the target's size is resolved as it is read (the
-    // box average of its samples, what a resolve blit computes), for fast-path settings only (see
-    // isFastPath; anything else records an error and draws nothing).
     void draw(GLuint hdrTexture, GLuint targetFramebuffer, int targetWidth, int targetHeight,
               const DisplaySettings& settings);
     // Several panes from one HDR texture (see DisplayPane: each pane is a window onto the same image,
@@ -75,11 +72,9 @@ private:
     OcioEntry* ocioEntry(const DisplaySettings& settings);
     // fastPath: the DISPLAY_FAST_PATH program (see the file comment). Both programs of `t` are built
     // on the first call for either, so switching view or encoding later compiles nothing.
-    // resolveSamples > 1: the fast-path program that reads a multisampled texture's samples.
-    GLuint builtinProgram(Tonemapper t, bool fastPath = false, int resolveSamples = 0);
+    GLuint builtinProgram(Tonemapper t, bool fastPath = false);
     // Draws one full-viewport triangle (clipped by the caller's scissor); errors go to m_lastError.
-    void drawOne(const DisplaySettings& settings, int targetWidth, int targetHeight, bool sameSize,
-                 int resolveSamples);
+    void drawOne(const DisplaySettings& settings, int targetWidth, int targetHeight, bool sameSize);
 
     ShaderLibrary& m_shaders;
     // OCIO's generated GLSL is not a file in shaders/: a library of our own serves it under

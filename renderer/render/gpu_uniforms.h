@@ -40,6 +40,7 @@ struct FrameUniforms {
     glm::mat4 projection{1.0f};
     glm::mat4 viewProjection{1.0f};
     glm::mat4 skyViewProjection{1.0f};
+    glm::mat4 skyInverseViewProjection{1.0f};
     glm::mat4 environmentRotation{1.0f}; // about +Y only: shaders read its cos (m[0][0]) and sin (m[2][0])
     glm::vec4 cameraPosition{0.0f};
     glm::vec4 environment{0.0f}; // scale, max LOD, background LOD, background mode
@@ -73,7 +74,7 @@ struct MaterialUniforms {
         {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
 };
 
-static_assert(sizeof(FrameUniforms) == 5 * 64 + 6 * 16 + 7 * 16);
+static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 7 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
 static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16);
 

@@ -1,7 +1,8 @@
 #pragma once
 // The HDR targets of the forward pass: a multisampled RGBA16F colour texture + 32-bit float depth
 // pair that is drawn into, and a single-sample RGBA16F texture it is resolved into (what readHdrPixels
-// reads, and the display pass unless it resolves the samples itself). With 1 sample the pass draws straight into the resolve texture. A frame with
+// and the display pass read; SceneRenderer's own resolve composites the sky, resolve() below is the
+// plain blit). With 1 sample the pass draws straight into the resolve texture. A frame with
 // the display folded into its shaders (SceneRenderer's direct display, 1 sample only) draws into the
 // caller's own colour buffer instead, attached for that frame next to the 1-sample depth buffer.
 

@@ -122,6 +122,7 @@ struct SceneRenderer::Impl {
     GpuMesh skybox{makeSkyboxCube()};
     GpuMesh gizmo{makeUvSphere(1.0f, 16, 8)};
     gl::Texture blackCube = makeConstantCube(glm::vec4(0.0f));
+    gl::VertexArray emptyVao = gl::createVertexArray(); // the resolve's full-screen triangle has no vertex data
     // The parallax march samples the height map up to 2 x 128 times per pixel: trilinear only, as
     // anisotropic filtering there multiplies the cost (llvmpipe filters it in software) for no gain
     // in a depth value.
@@ -129,9 +130,10 @@ struct SceneRenderer::Impl {
     gl::Sampler skySampler = gl::createSampler();
     gl::Buffer frameUbo = gl::createBuffer();
     SlotBuffer objects, materials;
-    // Keys: ShaderKey bits (pbr) or background mode (sky), and outputVariant() above bit 32.
+    // Keys: ShaderKey bits (pbr) or background mode and resolve samples (sky), and outputVariant()
+    // above bit 32.
     std::unordered_map<std::uint64_t, GLuint> pbrPrograms;
-    std::unordered_map<std::uint64_t, GLuint> skyboxPrograms;
+    std::unordered_map<std::uint64_t, GLuint> backgroundPrograms;
     std::unordered_map<int, GLuint> gizmoPrograms;
     std::array<gl::Query, kTimerQueries> timers;
     std::array<bool, kTimerQueries> timerPending{};
@@ -159,9 +161,11 @@ struct SceneRenderer::Impl {
     // After a direct frame the HDR target does not hold it: the scene is kept so that an HDR read
     // (readHdrPixels, hdrTexture) can render it then.
     bool hdrStale = false;
-    SceneDescription directScene;
-    // The display pass read the multisampled target itself: the resolved HDR texture is made on
-    // the first HDR read instead.
+    // The frame whose HDR image is made on the first HDR read (direct display, or a resolve that
+    // wrote the displayed picture): its background is needed for that.
+    SceneDescription deferredScene;
+    // The resolve wrote the displayed picture from the multisampled target: the resolved HDR
+    // texture is made on the first HDR read instead.
     bool resolvePending = false;
 
     int outputVariant() const { return directTonemapper ? 1 + int(*directTonemapper) : 0; }
@@ -196,14 +200,16 @@ struct SceneRenderer::Impl {
         pbrPrograms.emplace(cacheKey, p);
         return p;
     }
-    // One program per background mode, all three built on first use so switching the mode in the
-    // editor compiles nothing.
-    GLuint skyboxProgram(bool useIbl, BackgroundMode mode)
+    // The programs that show the background: the skybox (resolveSamples 0) or the multisample
+    // resolve that composites it (scene/sky_resolve.frag.glsl). One per background mode, all three
+    // built on first use so switching the mode in the editor compiles nothing.
+    GLuint backgroundProgram(bool useIbl, BackgroundMode mode, int resolveSamples)
     {
         const auto key = [&](BackgroundMode m) {
-            return std::uint64_t(useIbl) * 4u + std::uint64_t(m) + (std::uint64_t(outputVariant()) << 32);
+            return std::uint64_t(useIbl) * 4u + std::uint64_t(m) + (std::uint64_t(resolveSamples) << 8) +
+                   (std::uint64_t(outputVariant()) << 32);
         };
-        if (auto it = skyboxPrograms.find(key(mode)); it != skyboxPrograms.end())
+        if (auto it = backgroundPrograms.find(key(mode)); it != backgroundPrograms.end())
             return it->second;
         for (const auto& [m, define] : {std::pair{BackgroundMode::Environment, "SKY_ENVIRONMENT"},
                                         std::pair{BackgroundMode::BlurredEnvironment, "SKY_BLURRED"},
@@ -211,12 +217,18 @@ struct SceneRenderer::Impl {
             ShaderDefines d{{define, "1"}};
             if (useIbl)
                 d.emplace("USE_IBL", "1");
+            if (resolveSamples > 0)
+                d.emplace("RESOLVE_SAMPLES", std::to_string(resolveSamples));
             addOutputDefines(d);
-            skyboxPrograms[key(m)] = shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+            backgroundPrograms[key(m)] =
+                resolveSamples > 0 ? shaders.program({{GL_VERTEX_SHADER, "display/fullscreen.vert.glsl"},
+                                                      {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
+                                                     d)
+                                   : shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
                                                       {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
                                                      d);
         }
-        return skyboxPrograms.at(key(mode));
+        return backgroundPrograms.at(key(mode));
     }
 
     GLuint gizmoProgram()
@@ -249,19 +261,27 @@ struct SceneRenderer::Impl {
     // Whether this frame can go to `target` with the display folded into the forward pass (the
     // target's own colour buffer is checked by plainDisplayAttachment).
     bool canDisplayDirectly(const SceneDescription& scene, const RenderTarget& target) const;
-    // Whether the display pass can resolve this multisampled frame as it reads it (blending and
-    // every material are fine: the resolve is the same box filter either way).
+    // Whether the sky is composited by the resolve instead of drawn into the samples (every
+    // multisampled frame but the reference mode's, whose alpha marks coverage).
+    bool skyInResolve() const { return targets.samples() > 1 && !referenceIbl; }
+    // Whether the resolve can write this multisampled frame's displayed picture itself (blending
+    // and every material are fine: the resolve is the same box filter either way).
     bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
+    // The multisample resolve with the sky composited behind the samples, into `framebuffer`: the
+    // resolve texture (scene-linear) or, while directTonemapper is set, the caller's target.
+    void resolveWithSky(GLuint framebuffer, const SceneDescription& scene);
+    // The frame's scene-linear image into the resolve texture (no-op with 1 sample).
+    void resolveHdr(const SceneDescription& scene);
     // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
     // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
     // when allowDirect and canDisplayDirectly.
     // Returns which shortcut the frame took.
     struct FramePath {
         bool direct = false;          // direct display
-        bool displayResolved = false; // the display pass resolved the samples
+        bool displayResolved = false; // the resolve wrote the displayed picture
     };
     FramePath drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay, bool allowDirect);
-    // Renders the last direct frame's scene into the HDR target if it is not there.
+    // Makes the last frame's HDR image if the frame did not (direct display, displayed resolve).
     void ensureHdr();
 };
 
@@ -272,6 +292,7 @@ FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, 
     f.projection = projectionMatrix(scene.camera, float(width) / float(std::max(height, 1)));
     f.viewProjection = f.projection * f.view;
     f.skyViewProjection = f.projection * glm::mat4(glm::mat3(f.view));
+    f.skyInverseViewProjection = glm::inverse(f.skyViewProjection);
     // The environment is rotated by +angle about +Y; a world direction is looked up rotated back.
     f.environmentRotation =
         glm::rotate(glm::mat4(1.0f), glm::radians(-scene.environment.rotationDegrees), glm::vec3(0, 1, 0));
@@ -523,7 +544,43 @@ bool SceneRenderer::Impl::canDisplayDirectly(const SceneDescription& scene, cons
 
 bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const
 {
-    return displayIsOneFastPane(scene, target) && targets.samples() > 1;
+    return displayIsOneFastPane(scene, target) && skyInResolve();
+}
+
+void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescription& scene)
+{
+    const int w = targets.width(), h = targets.height();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, w, h);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    // An HDR read may come after other renderers used the shared bindings.
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
+    bindEnvironment();
+    glBindSampler(kUnitEnvironment, skySampler.id());
+    glBindImageTexture(0, targets.multisampleTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    const GLuint program =
+        backgroundProgram(environment && environment->valid(), scene.environment.background, targets.samples());
+    glProgramUniform2f(program, 0, 1.0f / float(w), 1.0f / float(h));
+    glUseProgram(program);
+    glBindVertexArray(emptyVao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++drawCalls;
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindSampler(kUnitEnvironment, 0);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void SceneRenderer::Impl::resolveHdr(const SceneDescription& scene)
+{
+    if (skyInResolve())
+        resolveWithSky(targets.resolvedFramebuffer(), scene);
+    else
+        targets.resolve();
 }
 
 SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const RenderTarget& target,
@@ -553,7 +610,9 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     glDisable(GL_BLEND);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
-    const float clearColor[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    // With the sky composited by the resolve, alpha 0 marks samples no surface covers.
+    const bool skyResolves = skyInResolve();
+    const float clearColor[4] = {0.0f, 0.0f, 0.0f, skyResolves ? 0.0f : 1.0f};
     const float clearDepth = 1.0f;
     glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, clearColor);
     glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
@@ -578,17 +637,20 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     }
 
     // Sky at infinity: z = w gives depth 1, drawn where nothing else is (LEQUAL), no depth writes.
-    glDepthFunc(GL_LEQUAL);
+    // Multisampled frames composite it in the resolve instead.
     glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE);
-    glUseProgram(skyboxProgram(environment && environment->valid(), scene.environment.background));
-    // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD and
-    // two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels, same result).
-    glBindSampler(kUnitEnvironment, skySampler.id());
-    skybox.draw();
-    glBindSampler(kUnitEnvironment, 0);
-    ++drawCalls;
-    glDepthFunc(GL_LESS);
+    if (!skyResolves) {
+        glDepthFunc(GL_LEQUAL);
+        glDisable(GL_CULL_FACE);
+        glUseProgram(backgroundProgram(environment && environment->valid(), scene.environment.background, 0));
+        // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD
+        // and two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels).
+        glBindSampler(kUnitEnvironment, skySampler.id());
+        skybox.draw();
+        glBindSampler(kUnitEnvironment, 0);
+        ++drawCalls;
+        glDepthFunc(GL_LESS);
+    }
 
     if (!blended.empty()) {
         glEnable(GL_BLEND);
@@ -599,7 +661,7 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     glDepthMask(GL_TRUE);
     const bool displayResolves = !direct && showDisplay && target.width > 0 && displayCanResolve(scene, target);
     if (!direct && !displayResolves)
-        targets.resolve();
+        resolveHdr(scene);
     glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
@@ -614,14 +676,19 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
         // someone reads it.
         targets.detachDirect();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-        directScene = scene;
+        deferredScene = scene;
+    } else if (displayResolves) {
+        // The resolve ends with the display pass's fast path (sceneOutput()) into the caller's target.
+        directTonemapper = scene.display.tonemapper;
+        resolveWithSky(target.framebuffer, scene);
+        resolvePending = true;
+        deferredScene = scene;
     } else if (showDisplay && target.width > 0 && target.height > 0) {
         // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch is the
         // display pass's to handle). A comparison (scene.compare) re-runs only the display pass per
         // pane on the same HDR texture; with it off, comparePanes() is the one whole-target pane.
-        display.drawPanes(displayResolves ? targets.multisampleTexture() : targets.resolvedTexture(),
-                          target.framebuffer, target.width, target.height, comparePanes(scene));
-        resolvePending = displayResolves;
+        display.drawPanes(targets.resolvedTexture(), target.framebuffer, target.width, target.height,
+                          comparePanes(scene));
     }
     directTonemapper.reset();
     return {direct, resolvePending};
@@ -640,10 +707,10 @@ void SceneRenderer::Impl::ensureHdr()
     const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
     glDisable(GL_SCISSOR_TEST);
     if (resolvePending) {
-        targets.resolve();
+        resolveWithSky(targets.resolvedFramebuffer(), deferredScene);
         resolvePending = false;
     } else {
-        drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
+        drawFrame(deferredScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(boundDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(boundRead));

@@ -10,9 +10,13 @@
 // copied to the target: no HDR target is written and no full-screen pass runs (on llvmpipe a fifth
 // of the preview sphere's frame). The picture is the same to one 8-bit step, where the HDR path's
 // half-float rounding moves a value across a step. An HDR read afterwards renders the HDR frame then.
-// With MSAA the same display settings let the display pass read the multisampled target and average
-// its samples itself, instead of a resolve blit into a texture it reads again; the resolved HDR
-// texture is made by the first HDR read.
+//
+// Multisampled frames do not rasterise the sky into every sample: the forward pass clears to
+// transparent black, and the resolve (shaders/scene/sky_resolve.frag.glsl) averages the samples and
+// composites the sky behind their coverage, one lookup per pixel (the reference mode's frames keep
+// the skybox: their alpha marks coverage). With the direct display's settings that resolve writes
+// the displayed picture into the target itself; the resolved HDR texture is made by the first HDR
+// read.
 //
 // Contract between the renderer and the editor: the editor only calls what is declared here.
 
@@ -48,7 +52,7 @@ struct FrameStats {
     int programsCompiledThisFrame = 0;
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
     bool directDisplay = false;    // the frame took the direct display path (see the file comment)
-    bool displayResolved = false;  // the display pass resolved the MSAA samples as it read them
+    bool displayResolved = false;  // the MSAA resolve wrote the displayed picture (no display pass)
 };
 
 class SceneRenderer {
@@ -78,12 +82,14 @@ public:
     std::uint64_t resourceGeneration() const { return m_resourceGeneration; }
 
     // The last frame's scene-linear HDR image (after MSAA resolve, before exposure), RGB float,
-    // rows from the TOP; for EXR export and the tests. After a direct-display frame this renders
-    // that frame's scene into the HDR target first (with the environment and model set now).
+    // rows from the TOP; for EXR export and the tests. After a frame that went straight to its
+    // target (direct display, or a resolve that wrote the displayed picture) this makes the HDR
+    // image first: the scene rendered again, or the samples resolved, with the environment (and
+    // model) set now.
     std::vector<float> readHdrPixels(int* width, int* height) const;
-    // Whether frames may take the direct display path and the display pass may resolve MSAA itself
-    // (default true). Off, every frame is resolved into the HDR texture and shown from it by the
-    // display pass: for the tests and the benchmark that compare the two.
+    // Whether frames may take the direct display path and the MSAA resolve may write the displayed
+    // picture (default true). Off, every frame is resolved into the HDR texture and shown from it by
+    // the display pass: for the tests and the benchmark that compare the two.
     void setDirectDisplay(bool allowed);
 
     const FrameStats& lastFrame() const { return m_stats; }

@@ -5,6 +5,7 @@ layout(std140, binding = 0) uniform FrameUniforms {
     mat4 uProjection;
     mat4 uViewProjection;
     mat4 uSkyViewProjection; // projection * rotation part of view: the skybox stays at infinity
+    mat4 uSkyInverseViewProjection; // its inverse: NDC -> direction, for the multisample resolve's sky
     mat4 uEnvRotation;       // world direction -> environment lookup direction (inverse of the env rotation)
     vec4 uCameraPosition;    // xyz, world
     vec4 uEnvironment;       // x: 2^EV * intensity, y: prefilter max LOD (levels - 1), z: background LOD, w: background mode

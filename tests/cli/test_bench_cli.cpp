@@ -127,7 +127,7 @@ private slots:
         QCOMPARE(j["displayPaths"].size(), size_t(4));
         for (const auto& p : j["displayPaths"]) {
             QCOMPARE(p["shortcut"].get<std::string>(),
-                     std::string(p["msaa"].get<int>() == 1 ? "direct display" : "display pass resolves"));
+                     std::string(p["msaa"].get<int>() == 1 ? "direct display" : "resolve displays"));
             checkStats(p["hdrPathWallMs"], "HDR path frame wall");
             checkStats(p["shortcutWallMs"], "shortcut frame wall");
             checkPairedRatio(p["shortcutOverHdrPath"].get<double>(), p["shortcutWallMs"], p["hdrPathWallMs"]);

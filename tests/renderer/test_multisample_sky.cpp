@@ -1,0 +1,172 @@
+// Multisampled frames do not rasterise the sky into their samples: the resolve composites it behind
+// them (shaders/scene/sky_resolve.frag.glsl). 1-sample frames still draw the skybox, so the two
+// can be compared: the same sky in every background mode, and surfaces, opaque or blended,
+// composited over it as drawing the sky first would have.
+#include "render/scene_renderer.h"
+#include "support/test_support.h"
+#include "test_scene_support.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace lookbench;
+using namespace lookbench::test;
+
+namespace {
+constexpr int kWidth = 96, kHeight = 64;
+// Both frames store half floats (2^-11 relative rounding); the two sky directions of a pixel (the
+// skybox's interpolated one, the resolve's unprojected one) differ by float rounding, which moves a
+// bilinear lookup by far less than that. 2^-9 relative allows both roundings with room.
+constexpr float kRelativeTolerance = 1.0f / 512.0f;
+constexpr float kAbsoluteTolerance = 1e-5f;
+
+bool close(const glm::vec3& a, const glm::vec3& b)
+{
+    for (int c = 0; c < 3; ++c)
+        if (std::abs(a[c] - b[c]) > kRelativeTolerance * std::max(std::abs(a[c]), std::abs(b[c])) + kAbsoluteTolerance)
+            return false;
+    return true;
+}
+
+// A pixel next to a jump in `f` (a silhouette, a cube face's edge): there 4 samples per pixel see
+// more than the pixel centre does. Everywhere else all samples take the centre's value, since the
+// fragment shader runs once per pixel, so the two frames must agree to rounding. Smooth shading
+// changes by far less than 5 % from one pixel to the next.
+bool nearJump(const HdrFrame& f, int x, int y)
+{
+    const glm::vec3 c = f.at(x, y);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const glm::vec3 d = glm::abs(f.at(x + dx, y + dy) - c);
+            if (std::max({d.r, d.g, d.b}) > 0.05f * std::max({c.r, c.g, c.b}) + 1e-3f)
+                return true;
+        }
+    return false;
+}
+
+constexpr int kInteriorPixels = (kWidth - 2) * (kHeight - 2);
+
+struct FrameComparison {
+    int compared = 0;  // interior pixels away from jumps in the 1-sample frame
+    int differing = 0; // of those, pixels where the multisampled frame differs
+    QByteArray firstDifference;
+};
+
+FrameComparison compareAwayFromJumps(const HdrFrame& oneSample, const HdrFrame& multisampled)
+{
+    FrameComparison c;
+    for (int y = 1; y + 1 < oneSample.height; ++y)
+        for (int x = 1; x + 1 < oneSample.width; ++x) {
+            if (nearJump(oneSample, x, y))
+                continue;
+            ++c.compared;
+            const glm::vec3 a = oneSample.at(x, y), b = multisampled.at(x, y);
+            if (!close(a, b) && c.differing++ == 0)
+                c.firstDifference = "pixel (" + QByteArray::number(x) + ", " + QByteArray::number(y) + "): 1 sample (" +
+                                    QByteArray::number(a.r) + ", " + QByteArray::number(a.g) + ", " +
+                                    QByteArray::number(a.b) + "), 4 samples (" + QByteArray::number(b.r) + ", " +
+                                    QByteArray::number(b.g) + ", " + QByteArray::number(b.b) + ")";
+        }
+    return c;
+}
+
+// An oblique view of a rotated six-colour environment: three faces and their edges on screen.
+SceneDescription skyScene()
+{
+    SceneDescription s = bareScene();
+    s.objects.showSphere = false;
+    s.camera.yawDegrees = 35.0f;
+    s.camera.pitchDegrees = 25.0f;
+    s.environment.rotationDegrees = 20.0f;
+    s.environment.intensity = 2.0f;
+    return s;
+}
+
+HdrFrame renderWithSamples(SceneRenderer& renderer, SceneDescription scene, int samples)
+{
+    scene.options.msaaSamples = samples;
+    return renderHdr(renderer, scene, kWidth, kHeight);
+}
+} // namespace
+
+class MultisampleSkyTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<HeadlessContext> m_context;
+    std::shared_ptr<EnvironmentMaps> m_environment;
+
+    void verifySameAtOneAndFourSamples(SceneRenderer& renderer, const SceneDescription& scene, double minComparedFraction,
+                                       const QByteArray& what)
+    {
+        const HdrFrame one = renderWithSamples(renderer, scene, 1);
+        const HdrFrame four = renderWithSamples(renderer, scene, 4);
+        QVERIFY2(one.allFinite() && four.allFinite(), what);
+        const FrameComparison c = compareAwayFromJumps(one, four);
+        const QByteArray detail = what + ": " + QByteArray::number(c.compared) + " pixels compared, " +
+                                  QByteArray::number(c.differing) + " differ; " + c.firstDifference;
+        qInfo("%s", detail.constData());
+        QVERIFY2(c.compared >= minComparedFraction * kInteriorPixels, detail);
+        QCOMPARE(c.differing, 0);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        m_context = requireContext();
+        m_environment = makeFaceEnvironment(sixColours());
+    }
+
+    void theResolvedSkyIsTheSkyboxForEveryBackground()
+    {
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setEnvironment(m_environment);
+        for (BackgroundMode mode :
+             {BackgroundMode::Environment, BackgroundMode::BlurredEnvironment, BackgroundMode::SolidColor}) {
+            SceneDescription scene = skyScene();
+            scene.environment.background = mode;
+            scene.environment.backgroundColor = glm::vec3(0.2f, 0.4f, 0.8f);
+            // Face edges are not flat: most of the frame still is.
+            verifySameAtOneAndFourSamples(renderer, scene, 0.8, "background " + QByteArray::number(int(mode)));
+        }
+        // The sharp sky shows three distinct faces, so a wrong direction could not pass.
+        const HdrFrame four = renderWithSamples(renderer, skyScene(), 4);
+        std::vector<glm::vec3> colours;
+        for (int y = 0; y < kHeight; y += 4)
+            for (int x = 0; x < kWidth; x += 4)
+                if (std::none_of(colours.begin(), colours.end(), [&](const glm::vec3& c) { return close(c, four.at(x, y)); }))
+                    colours.push_back(four.at(x, y));
+        QVERIFY2(colours.size() >= 3, QByteArray::number(int(colours.size())));
+        // No environment: black, as the skybox shows.
+        renderer.setEnvironment(nullptr);
+        verifySameAtOneAndFourSamples(renderer, skyScene(), 0.99, "no environment");
+        QCOMPARE(renderWithSamples(renderer, skyScene(), 4).centre(), glm::vec3(0.0f));
+    }
+
+    void surfacesCompositeOverTheResolvedSky()
+    {
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setEnvironment(m_environment);
+        // Opaque: the preview sphere in front of the sky.
+        SceneDescription opaque = bareScene();
+        opaque.environment.intensity = 2.0f;
+        verifySameAtOneAndFourSamples(renderer, opaque, 0.6, "opaque sphere");
+        // Blended: a half-transparent emissive quad over the sky, which shows through it.
+        SceneDescription blended = opaque;
+        blended.objects.showSphere = false;
+        blended.objects.showModel = true;
+        renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
+        verifySameAtOneAndFourSamples(renderer, blended, 0.6, "blended quad");
+        SceneDescription skyOnly = blended;
+        skyOnly.objects.showModel = false;
+        const glm::vec3 quad = renderWithSamples(renderer, blended, 4).centre();
+        const glm::vec3 sky = renderWithSamples(renderer, skyOnly, 4).centre();
+        // The quad is on screen (the comparison above covered it, not just sky).
+        QVERIFY2(!close(quad, sky), QByteArray::number(quad.r) + " " + QByteArray::number(sky.r));
+    }
+};
+
+QTEST_GUILESS_MAIN(MultisampleSkyTest)
+#include "test_multisample_sky.moc"
