@@ -8,11 +8,19 @@ const int VIEW_IMAGE = 0;
 const int VIEW_FALSE_COLOUR = 1;
 const int VIEW_CLIPPING = 2;
 
-// IEC 61966-2-1 piecewise.
+// IEC 61966-2-1 piecewise. Above the linear toe the curve 1.055 x^(1/2.4) - 0.055 is a degree-6
+// polynomial in x^(1/4) (two square roots) instead of pow(): within 1.5e-6 of the exact curve on
+// [0.0031308, 1] (0.0004 of an 8-bit step, 0.1 of a 16-bit one), exactly 1 at 1, increasing
+// (tests/renderer/test_display_pass.cpp holds the GPU to it). pow() is log2 and exp2 polynomials
+// on a software GPU, three per pixel, 5 ms of a 1920x1080 frame on llvmpipe; this is 2 ms less.
+// renderer/math/tonemap.cpp, the CPU twin, evaluates the exact curve.
 vec3 encodeSrgb(vec3 linear)
 {
     vec3 x = clamp(linear, 0.0, 1.0);
-    return mix(1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, 12.92 * x, lessThanEqual(x, vec3(0.0031308)));
+    vec3 t = sqrt(sqrt(x));
+    vec3 curve = ((((((0.06601519421 * t - 0.3107600997) * t + 0.6464886108) * t - 0.8453249926) * t +
+                    1.363000234) * t + 0.1401712793) * t - 0.0595902262);
+    return mix(curve, 12.92 * x, lessThanEqual(x, vec3(0.0031308)));
 }
 
 vec3 encodeGamma(vec3 linear, float gamma)

@@ -119,6 +119,42 @@ private slots:
         QVERIFY2(c.maxError <= kGpuTolerance, qPrintable(describe(c, s)));
     }
 
+    // The GPU's sRGB curve is a polynomial in x^(1/4) (shaders/display/encoding.glsl), held here to
+    // the exact IEC 61966-2-1 curve evaluated in double precision: the fit is within 1.5e-6, float
+    // evaluation adds a few 1e-7, so 2.5e-6 (pow() was within 2e-7; a degree-5 fit, 7e-6, fails).
+    // The output must also never decrease as the input grows.
+    void srgbEncodingFollowsTheExactCurve()
+    {
+        constexpr int n = 4096;
+        constexpr double kTolerance = 2.5e-6;
+        const auto exact = [](double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055; };
+        std::vector<glm::vec4> ramp(n);
+        for (int i = 0; i < n; ++i) {
+            const float v = float(i) / float(n - 1);
+            // Uniform over [0, 1]; dense in the darks; straddling the linear toe's end.
+            ramp[size_t(i)] = glm::vec4(v, v * v * v, 0.0031308f * (0.5f + v), 1.0f);
+        }
+        const gl::Texture texture = test::uploadRgba32f(n, 1, ramp.data());
+        DisplaySettings s;
+        s.tonemapper = Tonemapper::Linear;
+        FloatTarget target(n, 1);
+        m_pass->draw(texture.id(), target.fbo.id(), n, 1, s);
+        const std::vector<glm::vec4> got = target.read();
+        double worst = 0.0;
+        bool increasing = true;
+        for (int i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(double(got[size_t(i)][c]) - exact(double(ramp[size_t(i)][c]))));
+                if (i > 0 && got[size_t(i)][c] < got[size_t(i) - 1][c])
+                    increasing = false;
+            }
+        qInfo("sRGB encoding: max error %.3g against the exact curve", worst);
+        QVERIFY2(worst <= kTolerance, qPrintable(QString::number(worst)));
+        QVERIFY(increasing);
+        QCOMPARE(got[size_t(n) - 1].r, 1.0f);
+        QCOMPARE(got[0].r, 0.0f);
+    }
+
     void gammaEncodingAndViews()
     {
         for (DisplayView view : {DisplayView::Image, DisplayView::FalseColour, DisplayView::Clipping}) {
