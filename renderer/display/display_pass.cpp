@@ -1,5 +1,6 @@
 #include "display/display_pass.h"
 
+#include "gl/full_screen_pass.h"
 #include "math/tonemap.h"
 
 #include <algorithm>
@@ -208,13 +209,7 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_HEIGHT, &textureHeight);
     const bool sameSize = textureWidth == targetWidth && textureHeight == targetHeight;
 
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
-    glViewport(0, 0, targetWidth, targetHeight);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glDepthMask(GL_FALSE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl::beginFullScreenPass(targetFramebuffer, targetWidth, targetHeight);
     glEnable(GL_SCISSOR_TEST);
     glBindVertexArray(m_emptyVao.id());
     glBindTextureUnit(0, hdrTexture);

@@ -1,6 +1,7 @@
 #include "render/reference_renderer.h"
 
 #include "display/display_pass.h"
+#include "gl/full_screen_pass.h"
 #include "ibl/environment_maps.h"
 #include "render/reference_environment_sampling.h"
 
@@ -237,11 +238,7 @@ void ReferenceRenderer::drawDifference(const RenderTarget& target)
 {
     const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "display/fullscreen.vert.glsl"},
                                               {GL_FRAGMENT_SHADER, "reference/difference.frag.glsl"}});
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
+    gl::beginFullScreenPass(target.framebuffer, target.width, target.height);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB); // the heat map's values are display code values already
     glUseProgram(program);
@@ -254,6 +251,7 @@ void ReferenceRenderer::drawDifference(const RenderTarget& target)
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glUseProgram(0);
+    glDepthMask(GL_TRUE);
 }
 
 std::vector<float> ReferenceRenderer::readReferencePixels(int* width, int* height) const

@@ -1,6 +1,7 @@
 #include "render/scene_renderer.h"
 
 #include "display/display_pass.h"
+#include "gl/full_screen_pass.h"
 #include "geometry/primitives.h"
 #include "ibl/brdf_lut.h"
 #include "math/tonemap.h"
@@ -550,13 +551,8 @@ bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const
 void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescription& scene)
 {
     const int w = targets.width(), h = targets.height();
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, w, h);
+    gl::beginFullScreenPass(framebuffer, w, h);
     glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     // An HDR read may come after other renderers used the shared bindings.
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
     bindEnvironment();
@@ -573,6 +569,7 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescript
     glBindSampler(kUnitEnvironment, 0);
     glBindVertexArray(0);
     glUseProgram(0);
+    glDepthMask(GL_TRUE);
 }
 
 void SceneRenderer::Impl::resolveHdr(const SceneDescription& scene)
