@@ -162,12 +162,11 @@ struct SceneRenderer::Impl {
     // After a direct frame the HDR target does not hold it: the scene is kept so that an HDR read
     // (readHdrPixels, hdrTexture) can render it then.
     bool hdrStale = false;
-    // The frame whose HDR image is made on the first HDR read (direct display, or a resolve that
-    // wrote the displayed picture): its background is needed for that.
-    SceneDescription deferredScene;
+    SceneDescription directScene;
     // The resolve wrote the displayed picture from the multisampled target: the resolved HDR
-    // texture is made on the first HDR read instead.
+    // texture is made on the first HDR read instead, with this frame's background.
     bool resolvePending = false;
+    BackgroundMode pendingBackground = BackgroundMode::Environment;
 
     int outputVariant() const { return directTonemapper ? 1 + int(*directTonemapper) : 0; }
     void addOutputDefines(ShaderDefines& d) const
@@ -270,9 +269,9 @@ struct SceneRenderer::Impl {
     bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
     // The multisample resolve with the sky composited behind the samples, into `framebuffer`: the
     // resolve texture (scene-linear) or, while directTonemapper is set, the caller's target.
-    void resolveWithSky(GLuint framebuffer, const SceneDescription& scene);
+    void resolveWithSky(GLuint framebuffer, BackgroundMode background);
     // The frame's scene-linear image into the resolve texture (no-op with 1 sample).
-    void resolveHdr(const SceneDescription& scene);
+    void resolveHdr(BackgroundMode background);
     // Everything of a frame but the timer query and the stats: forward pass, sky, then the display
     // pass into `target` (none when its size is 0 or showDisplay is false), or all of it at once
     // when allowDirect and canDisplayDirectly.
@@ -548,7 +547,7 @@ bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const
     return displayIsOneFastPane(scene, target) && skyInResolve();
 }
 
-void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescription& scene)
+void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, BackgroundMode background)
 {
     const int w = targets.width(), h = targets.height();
     gl::beginFullScreenPass(framebuffer, w, h);
@@ -559,7 +558,7 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescript
     glBindSampler(kUnitEnvironment, skySampler.id());
     glBindImageTexture(0, targets.multisampleTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     const GLuint program =
-        backgroundProgram(environment && environment->valid(), scene.environment.background, targets.samples());
+        backgroundProgram(environment && environment->valid(), background, targets.samples());
     glProgramUniform2f(program, 0, 1.0f / float(w), 1.0f / float(h));
     glUseProgram(program);
     glBindVertexArray(emptyVao.id());
@@ -572,10 +571,10 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, const SceneDescript
     glDepthMask(GL_TRUE);
 }
 
-void SceneRenderer::Impl::resolveHdr(const SceneDescription& scene)
+void SceneRenderer::Impl::resolveHdr(BackgroundMode background)
 {
     if (skyInResolve())
-        resolveWithSky(targets.resolvedFramebuffer(), scene);
+        resolveWithSky(targets.resolvedFramebuffer(), background);
     else
         targets.resolve();
 }
@@ -658,7 +657,7 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     glDepthMask(GL_TRUE);
     const bool displayResolves = !direct && showDisplay && target.width > 0 && displayCanResolve(scene, target);
     if (!direct && !displayResolves)
-        resolveHdr(scene);
+        resolveHdr(scene.environment.background);
     glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
@@ -673,13 +672,13 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
         // someone reads it.
         targets.detachDirect();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
-        deferredScene = scene;
+        directScene = scene;
     } else if (displayResolves) {
         // The resolve ends with the display pass's fast path (sceneOutput()) into the caller's target.
         directTonemapper = scene.display.tonemapper;
-        resolveWithSky(target.framebuffer, scene);
+        resolveWithSky(target.framebuffer, scene.environment.background);
         resolvePending = true;
-        deferredScene = scene;
+        pendingBackground = scene.environment.background;
     } else if (showDisplay && target.width > 0 && target.height > 0) {
         // Exposure, tonemapper and encoding into the caller's framebuffer (a size mismatch is the
         // display pass's to handle). A comparison (scene.compare) re-runs only the display pass per
@@ -704,10 +703,10 @@ void SceneRenderer::Impl::ensureHdr()
     const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
     glDisable(GL_SCISSOR_TEST);
     if (resolvePending) {
-        resolveWithSky(targets.resolvedFramebuffer(), deferredScene);
+        resolveWithSky(targets.resolvedFramebuffer(), pendingBackground);
         resolvePending = false;
     } else {
-        drawFrame(deferredScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
+        drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false, false);
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(boundDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(boundRead));
