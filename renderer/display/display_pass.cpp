@@ -204,7 +204,13 @@ void DisplayPass::drawPanes(GLuint hdrTexture, GLuint targetFramebuffer, int tar
         m_lastError = "display pass: no HDR texture to draw (name " + std::to_string(hdrTexture) + ")";
         return;
     }
-    GLint textureWidth = 0, textureHeight = 0;
+    GLint textureWidth = 0, textureHeight = 0, textureTarget = 0;
+    glGetTextureParameteriv(hdrTexture, GL_TEXTURE_TARGET, &textureTarget);
+    if (textureTarget != GL_TEXTURE_2D) {
+        m_lastError = "display pass: the HDR texture (name " + std::to_string(hdrTexture) +
+                      ") is not a 2D texture; a multisampled one must be resolved first";
+        return;
+    }
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_WIDTH, &textureWidth);
     glGetTextureLevelParameteriv(hdrTexture, 0, GL_TEXTURE_HEIGHT, &textureHeight);
     const bool sameSize = textureWidth == targetWidth && textureHeight == targetHeight;

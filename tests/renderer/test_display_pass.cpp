@@ -268,6 +268,12 @@ private slots:
         m_pass->draw(0, target.fbo.id(), 4, 4, DisplaySettings{});
         QVERIFY(m_pass->lastError().find("no HDR texture") != std::string::npos);
         QCOMPARE(target.read()[0], glm::vec4(0.25f)); // nothing drawn
+        // A multisampled texture is not read as if it were a 2D one.
+        gl::Texture multisampled = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        glTextureStorage2DMultisample(multisampled.id(), 4, GL_RGBA16F, 4, 4, GL_TRUE);
+        m_pass->draw(multisampled.id(), target.fbo.id(), 4, 4, DisplaySettings{});
+        QVERIFY(m_pass->lastError().find("not a 2D texture") != std::string::npos);
+        QCOMPARE(target.read()[0], glm::vec4(0.25f));
     }
 
     void stretchedToALargerTarget()
