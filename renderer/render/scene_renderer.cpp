@@ -221,7 +221,7 @@ struct SceneRenderer::Impl {
                 d.emplace("RESOLVE_SAMPLES", std::to_string(resolveSamples));
             addOutputDefines(d);
             backgroundPrograms[key(m)] =
-                resolveSamples > 0 ? shaders.program({{GL_VERTEX_SHADER, "display/fullscreen.vert.glsl"},
+                resolveSamples > 0 ? shaders.program({{GL_VERTEX_SHADER, "scene/sky_resolve.vert.glsl"},
                                                       {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
                                                      d)
                                    : shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
@@ -549,8 +549,7 @@ bool SceneRenderer::Impl::displayCanResolve(const SceneDescription& scene, const
 
 void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, BackgroundMode background)
 {
-    const int w = targets.width(), h = targets.height();
-    gl::beginFullScreenPass(framebuffer, w, h);
+    gl::beginFullScreenPass(framebuffer, targets.width(), targets.height());
     glDisable(GL_SCISSOR_TEST);
     // An HDR read may come after other renderers used the shared bindings.
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
@@ -559,7 +558,6 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, BackgroundMode back
     glBindImageTexture(0, targets.multisampleTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     const GLuint program =
         backgroundProgram(environment && environment->valid(), background, targets.samples());
-    glProgramUniform2f(program, 0, 1.0f / float(w), 1.0f / float(h));
     glUseProgram(program);
     glBindVertexArray(emptyVao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

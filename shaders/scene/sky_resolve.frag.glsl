@@ -18,7 +18,7 @@
 // Image loads: on llvmpipe the cheapest way to read the samples (a blit's resolve and texelFetch
 // from a sampler2DMS cost more).
 layout(binding = 0, rgba16f) uniform readonly image2DMS uSamples;
-layout(location = 0) uniform vec2 uInverseTargetSize;
+noperspective in vec3 vSkyDirection; // scene/sky_resolve.vert.glsl: the pixel centre's ray
 layout(location = 0) out vec4 outColor;
 
 void main()
@@ -26,10 +26,6 @@ void main()
     vec4 sum = vec4(0.0);
     for (int i = 0; i < RESOLVE_SAMPLES; ++i)
         sum += imageLoad(uSamples, ivec2(gl_FragCoord.xy), i);
-    // The pixel centre's ray: its point on the near plane in the sky's frame (rotation-only view,
-    // eye at the origin), w > 0. The skybox interpolates the same direction across its faces.
-    vec2 ndc = gl_FragCoord.xy * uInverseTargetSize * 2.0 - 1.0;
-    vec3 direction = (uSkyInverseViewProjection * vec4(ndc, -1.0, 1.0)).xyz;
     float skyWeight = max(float(RESOLVE_SAMPLES) - sum.a, 0.0);
-    outColor = sceneOutput((sum.rgb + skyWeight * skyRadiance(direction)) * (1.0 / float(RESOLVE_SAMPLES)));
+    outColor = sceneOutput((sum.rgb + skyWeight * skyRadiance(vSkyDirection)) * (1.0 / float(RESOLVE_SAMPLES)));
 }
