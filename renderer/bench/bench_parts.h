@@ -49,7 +49,7 @@ struct FrameTiming {
     int culledDraws = 0;
     std::string shaderKey;
     bool directDisplay = false;  // the frames took the direct display path (SceneRenderer)
-    bool displayResolved = false; // the display pass resolved their MSAA samples itself
+    bool displayResolved = false; // the MSAA resolve wrote their displayed picture (no display pass)
     bool finite = true;          // the last frame's HDR pixels are all finite
     float maxValue = 0.0f;       // brightest HDR channel value of the last frame
 };
@@ -73,7 +73,7 @@ PairedTiming timePairs(const std::function<void()>& first, const std::function<v
 nlohmann::json benchSphereVsGrid(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                                  const BenchSceneSetup& sphere, const BenchSceneSetup& grid,
                                  const std::vector<std::pair<int, int>>& sizes, int frames);
-// What the display shortcuts save (direct display at 1 sample, the display pass resolving MSAA at 4):
+// What the display shortcuts save (direct display at 1 sample, the resolve writing the picture at 4):
 // the sphere and the grid, each frame right after the same frame resolved into the HDR texture and
 // shown from it (the images agree to one 8-bit step: tests/renderer/test_direct_display.cpp).
 nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,

@@ -24,7 +24,7 @@ public:
     GLuint resolvedTexture() const { return m_resolveColor.id(); }
     // The multisampled colour (GL_TEXTURE_2D_MULTISAMPLE, RGBA16F); 0 with 1 sample.
     GLuint multisampleTexture() const { return m_msaaColor.id(); }
-    // The framebuffer of a direct-display frame: `colour` (see displayAttachment()) with the 1-sample
+    // The framebuffer of a direct-display frame: `colour` (see plainDisplayAttachment()) with the 1-sample
     // depth buffer, or 0 if GL does not accept the pair. Attached anew each frame, because a caller's
     // texture may be deleted and its name reused between frames; detachDirect() lets go of it.
     GLuint directFramebuffer(const struct DisplayAttachment& colour);

@@ -123,7 +123,7 @@ private slots:
         }
 
         // The display shortcuts against the resolved-HDR path, frame for frame, sphere and grid at 1 and 4
-        // samples: direct display at 1, the display pass resolving the samples at 4.
+        // samples: direct display at 1, the MSAA resolve writing the displayed picture at 4.
         QCOMPARE(j["displayPaths"].size(), size_t(4));
         for (const auto& p : j["displayPaths"]) {
             QCOMPARE(p["shortcut"].get<std::string>(),

@@ -280,40 +280,40 @@ private slots:
         QVERIFY(!renderer.lastFrame().directDisplay);
     }
 
-    void theDisplayPassResolvesMultisampledFramesItself()
+    void theResolveWritesMultisampledFramesDisplayed()
     {
         ShaderLibrary shaders;
-        SceneRenderer fused(shaders), blit(shaders);
-        for (SceneRenderer* r : {&fused, &blit}) {
+        SceneRenderer displayed(shaders), hdrPath(shaders);
+        for (SceneRenderer* r : {&displayed, &hdrPath}) {
             r->setEnvironment(m_environment);
             r->setModel(quadModel(AlphaMode::Blend, 0.5f, false)); // blending is resolved like the rest
         }
-        blit.setDirectDisplay(false);
+        hdrPath.setDirectDisplay(false);
         SceneDescription scene = directScene();
         scene.options.msaaSamples = 4;
         scene.objects.showModel = true;
         const Target a, b;
-        fused.render(scene, a.target());
-        blit.render(scene, b.target());
-        QVERIFY(fused.lastFrame().displayResolved);
-        QVERIFY(!fused.lastFrame().directDisplay);
-        QVERIFY(!blit.lastFrame().displayResolved);
-        // The same box filter; the blit's result is rounded to half floats before the display.
+        displayed.render(scene, a.target());
+        hdrPath.render(scene, b.target());
+        QVERIFY(displayed.lastFrame().displayResolved);
+        QVERIFY(!displayed.lastFrame().directDisplay);
+        QVERIFY(!hdrPath.lastFrame().displayResolved);
+        // The same resolve; the HDR path rounds its result to half floats before the display pass.
         const Comparison c = compareBytes(a.bytes(), b.bytes());
         QVERIFY2(c.maxDifference <= kMaxByteDifference && c.differingFraction <= kMaxDifferingFraction &&
                      c.distinctValues >= 16,
                  describe(c));
-        // The resolved HDR texture is made by the first HDR read: the blit's own floats.
+        // The resolved HDR texture is made by the first HDR read: the HDR path's own floats.
         glEnable(GL_SCISSOR_TEST);
-        glScissor(0, 0, 1, 1); // a resolve blit obeys the scissor; the read must not
-        const std::vector<float> hdr = fused.readHdrPixels(nullptr, nullptr);
+        glScissor(0, 0, 1, 1); // a resolve draw obeys the scissor; the read must not
+        const std::vector<float> hdr = displayed.readHdrPixels(nullptr, nullptr);
         QVERIFY(glIsEnabled(GL_SCISSOR_TEST));
         glDisable(GL_SCISSOR_TEST);
-        QVERIFY(hdr == blit.readHdrPixels(nullptr, nullptr));
+        QVERIFY(hdr == hdrPath.readHdrPixels(nullptr, nullptr));
         // A comparison needs the resolved texture, as before.
         scene.compare.mode = CompareView::Mode::Wipe;
-        fused.render(scene, a.target());
-        QVERIFY(!fused.lastFrame().displayResolved);
+        displayed.render(scene, a.target());
+        QVERIFY(!displayed.lastFrame().displayResolved);
     }
 
     void exposureIsAUniformAndTheTonemapperAPermutation()
