@@ -1,7 +1,8 @@
 // What a forward-pass fragment writes. Normally its scene-linear radiance, for the HDR target the
 // display pass reads. With DIRECT_DISPLAY the display pass's everyday program is folded in instead:
 // exposure, the tonemapper (one TONEMAP_* define) and the sRGB encoding, exactly as
-// display.frag.glsl's DISPLAY_FAST_PATH computes them, into an 8-bit target; no full-screen pass
+// display.frag.glsl's DISPLAY_FAST_PATH computes them: the 1-sample forward pass into an 8-bit
+// target, or the MSAA resolve (scene/sky_resolve.frag.glsl) into the caller's; no display pass
 // follows. SceneRenderer chooses it only where the two give the same picture (see its header).
 // Include it after every other file: includes are once per program, and the two below are inside
 // a block that is off in the HDR programs.
