@@ -51,6 +51,9 @@ struct FrameUniforms {
     glm::vec4 extraLightRadiance[3]{};
     glm::vec4 extraLightCount{0.0f};    // x: how many of the extra lights are enabled
     glm::vec4 display{1.0f, 1.0f, 0.0f, 0.0f}; // direct display only: exposure scale 2^EV, white point
+    // The skybox's radiance scales, x for the environment (environment.x) and y for the solid
+    // colour (1), both times display.x in a direct-display frame: the exposure folded in once.
+    glm::vec4 sky{1.0f, 1.0f, 0.0f, 0.0f};
 };
 
 struct ObjectUniforms {
@@ -74,7 +77,7 @@ struct MaterialUniforms {
         {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
 };
 
-static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 7 * 16);
+static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
 static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16);
 

@@ -12,10 +12,21 @@
 #include "display/encoding.glsl"
 #endif
 
+// `exposed` is radiance already times the display exposure where DIRECT_DISPLAY is on (the
+// skybox's scales carry it, uSky); without it the exposure is 1 and the value is written as it is.
+vec4 exposedSceneOutput(vec3 exposed)
+{
+#ifdef DIRECT_DISPLAY
+    return vec4(encodeSrgb(tonemap(guardInput(exposed), uDisplay.y)), 1.0);
+#else
+    return vec4(exposed, 1.0);
+#endif
+}
+
 vec4 sceneOutput(vec3 radiance)
 {
 #ifdef DIRECT_DISPLAY
-    return vec4(encodeSrgb(tonemap(guardInput(radiance * uDisplay.x), uDisplay.y)), 1.0);
+    return exposedSceneOutput(radiance * uDisplay.x);
 #else
     return vec4(radiance, 1.0);
 #endif

@@ -18,7 +18,7 @@
 // Image loads: on llvmpipe the cheapest way to read the samples (a blit's resolve and texelFetch
 // from a sampler2DMS cost more).
 layout(binding = 0, rgba16f) uniform readonly image2DMS uSamples;
-noperspective in vec3 vSkyDirection; // scene/sky_resolve.vert.glsl: the pixel centre's ray
+noperspective in vec3 vSkyDirection; // scene/sky_resolve.vert.glsl: the pixel centre's ray, environment frame
 layout(location = 0) out vec4 outColor;
 
 void main()
@@ -27,5 +27,5 @@ void main()
     for (int i = 0; i < RESOLVE_SAMPLES; ++i)
         sum += imageLoad(uSamples, ivec2(gl_FragCoord.xy), i);
     float skyWeight = max(float(RESOLVE_SAMPLES) - sum.a, 0.0);
-    outColor = sceneOutput((sum.rgb + skyWeight * skyRadiance(vSkyDirection)) * (1.0 / float(RESOLVE_SAMPLES)));
+    outColor = sceneOutput((sum.rgb + skyWeight * skyRadiance(vSkyDirection, uEnvironment.x, 1.0)) * (1.0 / float(RESOLVE_SAMPLES)));
 }

@@ -2,7 +2,8 @@
 // direction. The ray through NDC (x, y) has the direction (uSkyInverseViewProjection * (x, y, -1, 1)).xyz,
 // affine in x and y, so interpolating it linearly across the triangle gives every pixel centre's
 // direction exactly (to rounding) without a matrix product per pixel: on llvmpipe that product cost
-// the sphere's 1920x1080 4x frame 4 ms.
+// the sphere's 1920x1080 4x frame 4 ms. The corners are rotated into the environment's frame here
+// for the same reason (a rotation is linear too).
 #include "scene/frame_uniforms.glsl"
 
 noperspective out vec3 vSkyDirection;
@@ -12,5 +13,5 @@ void main()
     vec2 ndc = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
     gl_Position = vec4(ndc, 0.0, 1.0);
     // The point on the near plane in the sky's frame (rotation-only view, eye at the origin), w > 0.
-    vSkyDirection = (uSkyInverseViewProjection * vec4(ndc, -1.0, 1.0)).xyz;
+    vSkyDirection = environmentDirection((uSkyInverseViewProjection * vec4(ndc, -1.0, 1.0)).xyz);
 }

@@ -3,11 +3,11 @@
 #include "scene/frame_uniforms.glsl"
 
 layout(location = 0) in vec3 aPosition;
-out vec3 vDirection;
+out vec3 vDirection; // in the environment's frame (scene/sky_radiance.glsl)
 
 void main()
 {
-    vDirection = aPosition;
+    vDirection = environmentDirection(aPosition);
     vec4 clip = uSkyViewProjection * vec4(aPosition, 1.0);
     gl_Position = clip.xyww;
 }

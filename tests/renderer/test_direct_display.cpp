@@ -156,6 +156,43 @@ private slots:
         QVERIFY2(c.maxDifference <= kMaxByteDifference && c.distinctValues >= 8, describe(c));
     }
 
+    // The direct skybox takes the display exposure through its scales (uSky) rather than per pixel:
+    // a sky-only view, dim enough to stay below the tonemappers' shoulders, under a turned
+    // environment and a non-zero exposure, for every background. Applying the exposure twice or not
+    // at all moves every sky byte by many steps.
+    void skyTakesTheExposureOnceInEveryBackground()
+    {
+        for (BackgroundMode mode :
+             {BackgroundMode::Environment, BackgroundMode::BlurredEnvironment, BackgroundMode::SolidColor}) {
+            SceneDescription scene = bareScene();
+            scene.options.msaaSamples = 1;
+            scene.objects.showSphere = false;
+            scene.light.enabled = false;
+            scene.camera.yawDegrees = 35.0f;
+            scene.camera.pitchDegrees = 25.0f;
+            scene.environment.rotationDegrees = 30.0f;
+            scene.environment.intensity = 0.15f;
+            scene.environment.background = mode;
+            scene.environment.backgroundColor = glm::vec3(0.05f, 0.1f, 0.2f);
+            scene.display.exposureEV = 1.5f;
+            for (Tonemapper t : {Tonemapper::PbrNeutral, Tonemapper::Reinhard}) {
+                scene.display.tonemapper = t;
+                const Comparison c = directAgainstTwoPass(scene);
+                const QByteArray what = QByteArray::number(int(mode)) + " " + tonemapperName(t).data() + ": " + describe(c);
+                QVERIFY2(c.maxDifference <= kMaxByteDifference && c.differingFraction <= kMaxDifferingFraction, what);
+                QVERIFY2(c.distinctValues >= (mode == BackgroundMode::SolidColor ? 1 : 3), what);
+            }
+            // The HDR read of the same frame is scene-linear: the display exposure is not in it.
+            ShaderLibrary shaders;
+            SceneRenderer renderer(shaders);
+            renderer.setEnvironment(m_environment);
+            const HdrFrame exposed = renderHdr(renderer, scene, kWidth, kHeight);
+            scene.display.exposureEV = 0.0f;
+            const HdrFrame unexposed = renderHdr(renderer, scene, kWidth, kHeight);
+            QVERIFY2(exposed.rgb == unexposed.rgb, QByteArray::number(int(mode)));
+        }
+    }
+
     void aRenderbufferTargetIsDrawnDirectlyToo()
     {
         ShaderLibrary shaders;
