@@ -51,7 +51,8 @@ vec3 pbrNeutral(vec3 color)
     float newPeak = w * peak * reciprocal;
     float inverseQ = u / (desaturation * ((peak - 1.0) * u + d * d) + u);
     vec3 compressed = mix(color * (w * reciprocal), vec3(newPeak), 1.0 - inverseQ);
-    // Below the shoulder the colour passes unchanged (the compressed branch is unused there).
+    // Below the shoulder the colour passes unchanged. The compressed value is unused there and may
+    // be Inf or NaN (peak 0 for black); the selection drops it rather than mixing it in.
     return clamp(peak < startCompression ? color : compressed, 0.0, 1.0);
 }
 

@@ -16,7 +16,7 @@ layout(std140, binding = 0) uniform FrameUniforms {
     vec4 uExtraLightRadiance[3];
     vec4 uExtraLightCount;   // x: how many of the extra lights are in use
     vec4 uDisplay;           // direct display only: x exposure scale 2^EV, y white point
-    vec4 uSky;               // skybox radiance scales: x environment, y solid colour (times uDisplay.x in direct display)
+    vec4 uSky;               // skybox scales: x environment, y solid colour (times uDisplay.x in direct display)
 };
 
 // Per-draw data (UBO binding 1).

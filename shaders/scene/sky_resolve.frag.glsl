@@ -27,5 +27,6 @@ void main()
     for (int i = 0; i < RESOLVE_SAMPLES; ++i)
         sum += imageLoad(uSamples, ivec2(gl_FragCoord.xy), i);
     float skyWeight = max(float(RESOLVE_SAMPLES) - sum.a, 0.0);
-    outColor = sceneOutput((sum.rgb + skyWeight * skyRadiance(vSkyDirection, uEnvironment.x, 1.0)) * (1.0 / float(RESOLVE_SAMPLES)));
+    vec3 sky = skyRadiance(vSkyDirection, uEnvironment.x, 1.0);
+    outColor = sceneOutput((sum.rgb + skyWeight * sky) * (1.0 / float(RESOLVE_SAMPLES)));
 }

@@ -178,7 +178,8 @@ private slots:
             for (Tonemapper t : {Tonemapper::PbrNeutral, Tonemapper::Reinhard}) {
                 scene.display.tonemapper = t;
                 const Comparison c = directAgainstTwoPass(scene);
-                const QByteArray what = QByteArray::number(int(mode)) + " " + tonemapperName(t).data() + ": " + describe(c);
+                const QByteArray what =
+                    QByteArray::number(int(mode)) + " " + tonemapperName(t).data() + ": " + describe(c);
                 QVERIFY2(c.maxDifference <= kMaxByteDifference && c.differingFraction <= kMaxDifferingFraction, what);
                 QVERIFY2(c.distinctValues >= (mode == BackgroundMode::SolidColor ? 1 : 3), what);
             }
