@@ -26,8 +26,7 @@ vec4 exposedSceneOutput(vec3 exposed)
 vec4 sceneOutput(vec3 radiance)
 {
 #ifdef DIRECT_DISPLAY
-    return exposedSceneOutput(radiance * uDisplay.x);
-#else
-    return vec4(radiance, 1.0);
+    radiance *= uDisplay.x;
 #endif
+    return exposedSceneOutput(radiance);
 }
