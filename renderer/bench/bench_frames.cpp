@@ -55,6 +55,7 @@ FrameTiming timeFrames(SceneRenderer& renderer, const BenchSceneSetup& setup, in
     t.cpuMs = summarize(cpu);
     t.drawCalls = renderer.lastFrame().drawCalls;
     t.culledDraws = renderer.lastFrame().culledDraws;
+    t.coveredFraction = renderer.lastFrame().coveredFraction;
     t.directDisplay = renderer.lastFrame().directDisplay;
     t.displayResolved = renderer.lastFrame().displayResolved;
     t.shaderKey = renderer.lastFrame().shaderKey;
@@ -74,7 +75,7 @@ nlohmann::json toJson(const FrameTiming& t)
 {
     return {{"wallMs", toJson(t.wallMs)}, {"gpuMs", toJson(t.gpuMs)}, {"cpuMs", toJson(t.cpuMs)}, {"firstFrameMs", t.firstFrameMs},
             {"drawCalls", t.drawCalls}, {"culledDraws", t.culledDraws}, {"directDisplay", t.directDisplay},
-            {"displayResolved", t.displayResolved},
+            {"displayResolved", t.displayResolved}, {"coveredFraction", t.coveredFraction},
             {"shaderKey", t.shaderKey}};
 }
 

@@ -47,6 +47,7 @@ struct FrameTiming {
     double firstFrameMs = 0.0;  // includes shader compilation and llvmpipe's JIT of the draw state
     int drawCalls = 0;
     int culledDraws = 0;
+    double coveredFraction = 1.0; // of the frame, inside its coverage bounds (SceneRenderer)
     std::string shaderKey;
     bool directDisplay = false;  // the frames took the direct display path (SceneRenderer)
     bool displayResolved = false; // the MSAA resolve wrote their displayed picture (no display pass)

@@ -47,11 +47,12 @@ void RenderTargets::ensure(int width, int height, int samples)
     if (m_samples > 1) {
         m_msaaColor = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
         glTextureStorage2DMultisample(m_msaaColor.id(), m_samples, GL_RGBA16F, width, height, GL_TRUE);
-        m_msaaDepth = gl::createRenderbuffer();
-        glNamedRenderbufferStorageMultisample(m_msaaDepth.id(), m_samples, GL_DEPTH_COMPONENT32F, width, height);
+        // A texture rather than a renderbuffer so that clearSamples() can clear part of it.
+        m_msaaDepth = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        glTextureStorage2DMultisample(m_msaaDepth.id(), m_samples, GL_DEPTH_COMPONENT32F, width, height, GL_TRUE);
         m_msaaFbo = gl::createFramebuffer();
         glNamedFramebufferTexture(m_msaaFbo.id(), GL_COLOR_ATTACHMENT0, m_msaaColor.id(), 0);
-        glNamedFramebufferRenderbuffer(m_msaaFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_msaaDepth.id());
+        glNamedFramebufferTexture(m_msaaFbo.id(), GL_DEPTH_ATTACHMENT, m_msaaDepth.id(), 0);
         checkComplete(m_msaaFbo.id(), "MSAA");
     } else {
         m_resolveDepth = gl::createRenderbuffer();
@@ -92,6 +93,17 @@ void RenderTargets::resolve() const
         return;
     glBlitNamedFramebuffer(m_msaaFbo.id(), m_resolveFbo.id(), 0, 0, m_width, m_height, 0, 0, m_width, m_height,
                            GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void RenderTargets::clearSamples(const PixelRect& rect, const glm::vec4& colour, float depth) const
+{
+    if (m_samples <= 1)
+        throw std::logic_error("render targets: clearSamples() needs a multisampled target");
+    if (rect.empty())
+        return;
+    const GLsizei w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
+    glClearTexSubImage(m_msaaColor.id(), 0, rect.x0, rect.y0, 0, w, h, 1, GL_RGBA, GL_FLOAT, &colour.x);
+    glClearTexSubImage(m_msaaDepth.id(), 0, rect.x0, rect.y0, 0, w, h, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
 }
 
 std::optional<DisplayAttachment> plainDisplayAttachment(GLuint framebuffer, int width, int height)

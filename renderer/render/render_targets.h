@@ -7,6 +7,9 @@
 // caller's own colour buffer instead, attached for that frame next to the 1-sample depth buffer.
 
 #include "gl/gl_objects.h"
+#include "scene/screen_bounds.h"
+
+#include <glm/glm.hpp>
 
 #include <optional>
 
@@ -20,6 +23,10 @@ public:
     GLuint drawFramebuffer() const { return m_samples > 1 ? m_msaaFbo.id() : m_resolveFbo.id(); }
     // Resolves the MSAA colour into the resolve texture (no-op with 1 sample).
     void resolve() const;
+    // Clears the multisampled colour and depth inside `rect` only, every sample of each pixel
+    // (glClearTexSubImage: llvmpipe turns a scissored glClear into a drawn quad, which took 2.7x as
+    // long for half of a 1920x1080 4x target as clearing all of it). Needs more than 1 sample.
+    void clearSamples(const PixelRect& rect, const glm::vec4& colour, float depth) const;
 
     GLuint resolvedTexture() const { return m_resolveColor.id(); }
     // The multisampled colour (GL_TEXTURE_2D_MULTISAMPLE, RGBA16F); 0 with 1 sample.
@@ -37,8 +44,8 @@ public:
 private:
     int m_width = 0, m_height = 0, m_samples = 0, m_requestedSamples = -1;
     gl::Framebuffer m_msaaFbo, m_resolveFbo;
-    gl::Renderbuffer m_msaaDepth, m_resolveDepth;
-    gl::Texture m_msaaColor;
+    gl::Renderbuffer m_resolveDepth;
+    gl::Texture m_msaaColor, m_msaaDepth;
     gl::Texture m_resolveColor;
     gl::Framebuffer m_directFbo;
 };

@@ -13,6 +13,7 @@
 #include "scene/camera.h"
 #include "scene/frustum.h"
 #include "scene/gpu_mesh.h"
+#include "scene/screen_bounds.h"
 #include "scene/shader_key.h"
 #include "scene/transform.h"
 
@@ -200,14 +201,17 @@ struct SceneRenderer::Impl {
         pbrPrograms.emplace(cacheKey, p);
         return p;
     }
-    // The programs that show the background: the skybox (resolveSamples 0) or the multisample
-    // resolve that composites it (scene/sky_resolve.frag.glsl). One per background mode, all three
-    // built on first use so switching the mode in the editor compiles nothing.
-    GLuint backgroundProgram(bool useIbl, BackgroundMode mode, int resolveSamples)
+    // The programs that show the background: the skybox, the multisample resolve of this many
+    // samples that composites it (scene/sky_resolve.frag.glsl), or that resolve's sky alone for
+    // the pixels outside the frame's coverage rectangle. One per background mode, all three built
+    // on first use so switching the mode in the editor compiles nothing.
+    enum class SkyProgram { Skybox, Resolve, SkyOnly };
+    GLuint backgroundProgram(bool useIbl, BackgroundMode mode, SkyProgram kind, int samples = 0)
     {
+        const int resolveSamples = kind == SkyProgram::Resolve ? samples : 0;
         const auto key = [&](BackgroundMode m) {
-            return std::uint64_t(useIbl) * 4u + std::uint64_t(m) + (std::uint64_t(resolveSamples) << 8) +
-                   (std::uint64_t(outputVariant()) << 32);
+            return std::uint64_t(useIbl) * 4u + std::uint64_t(m) + (std::uint64_t(kind) << 4) +
+                   (std::uint64_t(resolveSamples) << 8) + (std::uint64_t(outputVariant()) << 32);
         };
         if (auto it = backgroundPrograms.find(key(mode)); it != backgroundPrograms.end())
             return it->second;
@@ -217,16 +221,16 @@ struct SceneRenderer::Impl {
             ShaderDefines d{{define, "1"}};
             if (useIbl)
                 d.emplace("USE_IBL", "1");
-            if (resolveSamples > 0)
+            if (kind != SkyProgram::Skybox)
                 d.emplace("RESOLVE_SAMPLES", std::to_string(resolveSamples));
             addOutputDefines(d);
             backgroundPrograms[key(m)] =
-                resolveSamples > 0 ? shaders.program({{GL_VERTEX_SHADER, "scene/sky_resolve.vert.glsl"},
-                                                      {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
-                                                     d)
-                                   : shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
-                                                      {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
-                                                     d);
+                kind != SkyProgram::Skybox ? shaders.program({{GL_VERTEX_SHADER, "scene/sky_resolve.vert.glsl"},
+                                                              {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
+                                                             d)
+                                           : shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+                                                              {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
+                                                             d);
         }
         return backgroundPrograms.at(key(mode));
     }
@@ -253,7 +257,8 @@ struct SceneRenderer::Impl {
     }
 
     FrameUniforms frameUniforms(const SceneDescription& scene, int width, int height) const;
-    void buildDrawList(const SceneDescription& scene, const glm::vec3& eye, const glm::mat4& viewProjection);
+    // The frame's draw lists, and its coverage rectangle.
+    void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame);
     void drawItems(const std::vector<DrawItem>& items);
     // Whether the display of this frame would be the display pass's fast path on one whole pane of
     // the frame's size (and the shortcuts are allowed): what both shortcuts below need.
@@ -264,6 +269,12 @@ struct SceneRenderer::Impl {
     // Whether the sky is composited by the resolve instead of drawn into the samples (every
     // multisampled frame but the reference mode's, whose alpha marks coverage).
     bool skyInResolve() const { return targets.samples() > 1 && !referenceIbl; }
+    // What the frame's draws can cover (buildDrawList): a multisampled frame with the sky in the
+    // resolve clears and resolves its samples only inside it.
+    PixelRect coverage;
+    bool coverageBounds = true; // setCoverageBounds()
+    PixelRect viewportRect() const { return {0, 0, targets.width(), targets.height()}; }
+    static void scissorTo(const PixelRect& r) { glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0); }
     // Whether the resolve can write this multisampled frame's displayed picture itself (blending
     // and every material are fine: the resolve is the same box filter either way).
     bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
@@ -318,9 +329,11 @@ FrameUniforms SceneRenderer::Impl::frameUniforms(const SceneDescription& scene, 
     return f;
 }
 
-void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm::vec3& eye,
-                                       const glm::mat4& viewProjection)
+void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const FrameUniforms& frame)
 {
+    const glm::vec3 eye(frame.cameraPosition);
+    const glm::mat4& viewProjection = frame.viewProjection;
+    ScreenCoverage cover(frame.view, frame.projection, targets.width(), targets.height());
     opaque.clear();
     blended.clear();
     culledDraws = 0;
@@ -362,6 +375,7 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
             ++culledDraws;
             return k;
         }
+        cover.add(world, mesh.boundsMin(), mesh.boundsMax(), mesh.boundingCentre(), mesh.boundingRadius());
         ObjectUniforms o;
         o.model = world;
         o.normalMatrix = glm::mat4(normalMatrix(world));
@@ -423,7 +437,9 @@ void SceneRenderer::Impl::buildDrawList(const SceneDescription& scene, const glm
         const float peak = std::max({scene.light.color.r, scene.light.color.g, scene.light.color.b, 1e-4f});
         o.color = glm::vec4(scene.light.color / peak * kGizmoBrightness, 1.0f);
         gizmoSlot = objects.add(&o);
+        cover.add(o.model, gizmo.boundsMin(), gizmo.boundsMax(), gizmo.boundingCentre(), gizmo.boundingRadius());
     }
+    coverage = coverageBounds ? cover.rect() : viewportRect();
     if (shownKey.bits() != lastKeyBits || lastKey.empty()) {
         lastKey = shownKey.toString();
         lastKeyBits = shownKey.bits();
@@ -501,6 +517,11 @@ void SceneRenderer::setDirectDisplay(bool allowed)
     m_impl->directDisplayAllowed = allowed;
 }
 
+void SceneRenderer::setCoverageBounds(bool allowed)
+{
+    m_impl->coverageBounds = allowed;
+}
+
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
 {
     m_impl->model = std::move(model);
@@ -556,12 +577,30 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, BackgroundMode back
     bindEnvironment();
     glBindSampler(kUnitEnvironment, skySampler.id());
     glBindImageTexture(0, targets.multisampleTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
-    const GLuint program =
-        backgroundProgram(environment && environment->valid(), background, targets.samples());
-    glUseProgram(program);
     glBindVertexArray(emptyVao.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++drawCalls;
+    const bool useIbl = environment && environment->valid();
+    const PixelRect all = viewportRect();
+    if (coverage == all) {
+        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::Resolve, targets.samples()));
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        ++drawCalls;
+    } else {
+        // The samples inside the coverage rectangle, the sky alone in the (up to four) bands around it.
+        glEnable(GL_SCISSOR_TEST);
+        const auto drawIn = [&](const PixelRect& r) {
+            if (r.empty())
+                return;
+            scissorTo(r);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            ++drawCalls;
+        };
+        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::Resolve, targets.samples()));
+        drawIn(coverage);
+        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::SkyOnly));
+        for (const PixelRect& band : bandsAround(all, coverage))
+            drawIn(band);
+        glDisable(GL_SCISSOR_TEST);
+    }
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     glBindSampler(kUnitEnvironment, 0);
     glBindVertexArray(0);
@@ -600,7 +639,7 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     frame.sky = glm::vec4(frame.environment.x * skyExposure, skyExposure, 0.0f, 0.0f);
     glNamedBufferSubData(frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
-    buildDrawList(scene, glm::vec3(frame.cameraPosition), frame.viewProjection);
+    buildDrawList(scene, frame);
 
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, targets.width(), targets.height());
@@ -612,8 +651,14 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     const bool skyResolves = skyInResolve();
     const float clearColor[4] = {0.0f, 0.0f, 0.0f, skyResolves ? 0.0f : 1.0f};
     const float clearDepth = 1.0f;
-    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, clearColor);
-    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+    if (skyResolves && coverage != viewportRect()) {
+        // The resolve shows the sky alone outside the coverage rectangle and never reads the
+        // samples there: only those inside need clearing.
+        targets.clearSamples(coverage, glm::vec4(0.0f), clearDepth);
+    } else {
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, clearColor);
+        glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+    }
     if (targets.samples() > 1)
         glEnable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
@@ -640,13 +685,33 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     if (!skyResolves) {
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_CULL_FACE);
-        glUseProgram(backgroundProgram(environment && environment->valid(), scene.environment.background, 0));
+        glUseProgram(backgroundProgram(environment && environment->valid(), scene.environment.background,
+                                       SkyProgram::Skybox));
         // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD
         // and two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels).
         glBindSampler(kUnitEnvironment, skySampler.id());
-        skybox.draw();
+        if (coverage == viewportRect()) {
+            skybox.draw();
+            ++drawCalls;
+        } else {
+            // Outside the coverage rectangle no surface drew: the sky needs no depth test there.
+            glEnable(GL_SCISSOR_TEST);
+            if (!coverage.empty()) {
+                scissorTo(coverage);
+                skybox.draw();
+                ++drawCalls;
+            }
+            glDisable(GL_DEPTH_TEST);
+            for (const PixelRect& band : bandsAround(viewportRect(), coverage))
+                if (!band.empty()) {
+                    scissorTo(band);
+                    skybox.draw();
+                    ++drawCalls;
+                }
+            glEnable(GL_DEPTH_TEST);
+            glDisable(GL_SCISSOR_TEST);
+        }
         glBindSampler(kUnitEnvironment, 0);
-        ++drawCalls;
         glDepthFunc(GL_LESS);
     }
 
@@ -753,6 +818,8 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     m_stats.culledDraws = d.culledDraws;
     m_stats.directDisplay = path.direct;
     m_stats.displayResolved = path.displayResolved;
+    const double framePixels = double(d.targets.width()) * double(d.targets.height());
+    m_stats.coveredFraction = framePixels > 0.0 ? double(d.coverage.area()) / framePixels : 1.0;
     m_stats.programsCompiledThisFrame = int(d.shaders.compiledProgramCount() - programsBefore);
     m_stats.shaderKey = d.lastKey;
 }

@@ -18,6 +18,12 @@
 // the displayed picture into the target itself; the resolved HDR texture is made by the first HDR
 // read.
 //
+// Coverage bounds: the frame's draws can only touch the union of their projected bounds
+// (scene/screen_bounds.h). A multisampled frame clears and resolves the samples inside that
+// rectangle only and writes the sky alone around it; a 1-sample frame draws the sky there without
+// the depth test. Same picture, bit for bit; around the preview sphere at 1920x1080 about half the
+// frame's samples are never touched.
+//
 // Contract between the renderer and the editor: the editor only calls what is declared here.
 
 #include "gl/shader_library.h"
@@ -53,6 +59,7 @@ struct FrameStats {
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
     bool directDisplay = false;    // the frame took the direct display path (see the file comment)
     bool displayResolved = false;  // the MSAA resolve wrote the displayed picture (no display pass)
+    double coveredFraction = 1.0;  // share of the frame's pixels inside its coverage rectangle
 };
 
 class SceneRenderer {
@@ -91,6 +98,9 @@ public:
     // picture (default true). Off, every frame is resolved into the HDR texture and shown from it by
     // the display pass: for the tests and the benchmark that compare the two.
     void setDirectDisplay(bool allowed);
+    // Whether frames use the coverage bounds (see the file comment; default true). Off, every sample
+    // is cleared and resolved: for the tests and benchmarks that compare the two.
+    void setCoverageBounds(bool allowed);
 
     const FrameStats& lastFrame() const { return m_stats; }
     // Texture load failures (naming the file), glTF parts that could not be represented, and display

@@ -105,12 +105,18 @@ private slots:
                 // loop; the other 40 spheres lie wholly outside the frustum and are not drawn.
                 QCOMPARE(f["drawCalls"].get<int>(), 11);
                 QCOMPARE(f["culledDraws"].get<int>(), 40);
+                QCOMPARE(f["coveredFraction"].get<double>(), 1.0); // spheres across the whole view
                 QVERIFY(f["shaderKey"].get<std::string>().find("USE_PUNCTUAL_LIGHT") != std::string::npos);
             }
             if (f["scene"] == "plane_parallax")
                 QVERIFY(f["shaderKey"].get<std::string>().find("HAS_HEIGHT_MAP") != std::string::npos);
-            if (f["scene"] == "sphere")
+            if (f["scene"] == "sphere") {
                 QVERIFY(f["shaderKey"].get<std::string>().find("HAS_HEIGHT_MAP") == std::string::npos);
+                // Sky around the preview sphere, whose samples are neither cleared nor resolved: 12 %
+                // of this square frame (54 % of a 1920x1080 one).
+                const double covered = f["coveredFraction"].get<double>();
+                QVERIFY2(covered > 0.5 && covered < 0.95, std::to_string(covered).c_str());
+            }
         }
         QCOMPARE(scenes, (std::set<std::string>{"sphere", "plane_parallax", "grid_7x7", "model_1m"}));
 

@@ -1,7 +1,8 @@
 // Multisampled frames do not rasterise the sky into their samples: the resolve composites it behind
 // them (shaders/scene/sky_resolve.frag.glsl). 1-sample frames still draw the skybox, so the two
 // can be compared: the same sky in every background mode, and surfaces, opaque or blended,
-// composited over it as drawing the sky first would have.
+// composited over it as drawing the sky first would have. Both kinds of frame touch only the
+// pixels their draws can cover (coverage bounds), which changes no pixel.
 #include "render/scene_renderer.h"
 #include "support/test_support.h"
 #include "test_scene_support.h"
@@ -89,6 +90,29 @@ HdrFrame renderWithSamples(SceneRenderer& renderer, SceneDescription scene, int 
     scene.options.msaaSamples = samples;
     return renderHdr(renderer, scene, kWidth, kHeight);
 }
+
+// The displayed bytes of a frame (the resolve or the direct display writes them), then its HDR image.
+struct Frame {
+    std::vector<unsigned char> bytes;
+    HdrFrame hdr;
+    double coveredFraction = 1.0;
+};
+
+Frame renderFrame(SceneRenderer& renderer, SceneDescription scene, int samples)
+{
+    scene.options.msaaSamples = samples;
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(colour.id(), 1, GL_RGBA8, kWidth, kHeight);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+    renderer.render(scene, RenderTarget{fbo.id(), kWidth, kHeight});
+    Frame f;
+    f.coveredFraction = renderer.lastFrame().coveredFraction;
+    f.bytes.resize(size_t(kWidth) * kHeight * 4);
+    glGetTextureImage(colour.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(f.bytes.size()), f.bytes.data());
+    f.hdr.rgb = renderer.readHdrPixels(&f.hdr.width, &f.hdr.height);
+    return f;
+}
 } // namespace
 
 class MultisampleSkyTest : public QObject {
@@ -165,6 +189,61 @@ private slots:
         const glm::vec3 sky = renderWithSamples(renderer, skyOnly, 4).centre();
         // The quad is on screen (the comparison above covered it, not just sky).
         QVERIFY2(!close(quad, sky), QByteArray::number(quad.r) + " " + QByteArray::number(sky.r));
+    }
+
+    void coverageBoundsChangeNoPixel()
+    {
+        // Clearing and resolving only inside the draws' projected bounds, with the sky alone around
+        // them (and a 1-sample sky without the depth test there), against every sample cleared and
+        // resolved: the same bytes on screen and the same HDR image, bit for bit. Scenes: the sphere
+        // off to a side and cut by the frame's edge, small in a corner, filling the view (bounds =
+        // viewport), behind a blended quad, beside the light's gizmo, and nothing drawn at all.
+        ShaderLibrary shaders;
+        SceneRenderer bounded(shaders), everything(shaders);
+        everything.setCoverageBounds(false);
+        for (SceneRenderer* r : {&bounded, &everything}) {
+            r->setEnvironment(m_environment);
+            r->setModel(quadModel(AlphaMode::Blend, 0.5f, false));
+        }
+        SceneDescription side = skyScene();
+        side.objects.showSphere = true;
+        side.objects.sphereTransform.position = glm::vec3(1.6f, 0.4f, 0.0f);
+        SceneDescription corner = side;
+        corner.objects.sphereTransform.position = glm::vec3(-1.2f, -0.9f, 1.0f);
+        corner.objects.sphereTransform.scale = glm::vec3(0.3f);
+        SceneDescription filling = side;
+        filling.objects.sphereTransform.position = glm::vec3(0.0f);
+        filling.camera.distance = 1.3f;
+        SceneDescription blended = corner;
+        blended.objects.showModel = true;
+        blended.objects.modelTransform.position = glm::vec3(0.8f, 0.2f, 0.5f);
+        blended.objects.modelTransform.scale = glm::vec3(0.4f);
+        SceneDescription gizmo = corner;
+        gizmo.light.enabled = true;
+        gizmo.light.position = glm::vec3(1.0f, 0.8f, 1.0f);
+        SceneDescription empty = skyScene();
+        const std::pair<const char*, const SceneDescription*> scenes[] = {
+            {"side", &side}, {"corner", &corner}, {"filling", &filling},
+            {"blended", &blended}, {"gizmo", &gizmo}, {"nothing drawn", &empty}};
+        for (int samples : {4, 1})
+            for (const auto& [name, scene] : scenes) {
+                const QByteArray what = QByteArray(name) + ", " + QByteArray::number(samples) + " sample(s)";
+                // Stale samples outside the bounds must never show: the bounded renderer drew the
+                // filling sphere into all of them just before.
+                renderFrame(bounded, filling, samples);
+                const Frame a = renderFrame(bounded, *scene, samples);
+                const Frame b = renderFrame(everything, *scene, samples);
+                QVERIFY2(a.bytes == b.bytes, what);
+                QVERIFY2(a.hdr.rgb == b.hdr.rgb, what);
+                QCOMPARE(b.coveredFraction, 1.0);
+                if (scene == &filling)
+                    QVERIFY2(a.coveredFraction == 1.0, what);
+                else if (scene == &empty)
+                    QVERIFY2(a.coveredFraction == 0.0, what);
+                else
+                    QVERIFY2(a.coveredFraction > 0.02 && a.coveredFraction < 0.75,
+                             what + ": covered " + QByteArray::number(a.coveredFraction));
+            }
     }
 };
 
