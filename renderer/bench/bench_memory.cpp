@@ -2,6 +2,7 @@
 #include "bench/bench_parts.h"
 
 #include "ibl/brdf_lut.h"
+#include "render/sky_faces.h"
 
 namespace lookbench::bench {
 
@@ -34,6 +35,8 @@ nlohmann::json gpuMemory(const EnvironmentMaps& env, const std::vector<std::pair
     const size_t environment = textureBytes(env.environment.id(), GL_TEXTURE_CUBE_MAP);
     const size_t prefiltered = textureBytes(env.prefiltered.id(), GL_TEXTURE_CUBE_MAP);
     const size_t irradiance = textureBytes(env.irradiance.id(), GL_TEXTURE_CUBE_MAP);
+    // Held by a renderer once it drew a 1-sample frame of the environment's sky.
+    const size_t skyFaces = render::SkyFaces::bytesFor(env.environmentSize);
     BrdfLut lut;
     const size_t lutBytes = textureBytes(lut.texture(), GL_TEXTURE_2D);
     nlohmann::json targets = nlohmann::json::object();
@@ -53,11 +56,12 @@ nlohmann::json gpuMemory(const EnvironmentMaps& env, const std::vector<std::pair
             models[s.model->path] = s.model->gpuBytesEstimate();
             largestModel = std::max(largestModel, s.model->gpuBytesEstimate());
         }
-    const size_t ibl = environment + prefiltered + irradiance + lutBytes;
+    const size_t ibl = environment + prefiltered + irradiance + lutBytes + skyFaces;
     return {{"environmentBytes", environment},
             {"prefilteredBytes", prefiltered},
             {"irradianceBytes", irradiance},
             {"brdfLutBytes", lutBytes},
+            {"skyFacesBytes", skyFaces},
             {"iblTotalBytes", ibl},
             {"renderTargetBytes", targets},
             {"renderTargetMsaa", msaa},

@@ -9,6 +9,7 @@
 #include "render/material_gpu.h"
 #include "render/model_gpu.h"
 #include "render/render_targets.h"
+#include "render/sky_faces.h"
 #include "render/texture_cache.h"
 #include "scene/camera.h"
 #include "scene/frustum.h"
@@ -122,6 +123,7 @@ struct SceneRenderer::Impl {
     GpuMesh sphere{makeUvSphere(1.0f, kSphereSegments, kSphereRings)};
     GpuMesh plane{makeGroundPlane(1, 1.0f)};
     GpuMesh skybox{makeSkyboxCube()};
+    SkyFaces skyFaces; // the environment's sky for the 1-sample skybox
     GpuMesh gizmo{makeUvSphere(1.0f, 16, 8)};
     gl::Texture blackCube = makeConstantCube(glm::vec4(0.0f));
     gl::VertexArray emptyVao = gl::createVertexArray(); // the resolve's full-screen triangle has no vertex data
@@ -201,11 +203,12 @@ struct SceneRenderer::Impl {
         pbrPrograms.emplace(cacheKey, p);
         return p;
     }
-    // The programs that show the background: the skybox, the multisample resolve of this many
-    // samples that composites it (scene/sky_resolve.frag.glsl), or that resolve's sky alone for
-    // the pixels outside the frame's coverage rectangle. One per background mode, all three built
-    // on first use so switching the mode in the editor compiles nothing.
-    enum class SkyProgram { Skybox, Resolve, SkyOnly };
+    // The programs that show the background: the skybox (SkyboxFaces: the environment mode's
+    // drawn from render/sky_faces.h), the multisample resolve of this many samples that composites it
+    // (scene/sky_resolve.frag.glsl), or that resolve's sky alone for the pixels outside the frame's
+    // coverage rectangle. One per background mode, all three built on first use so switching the
+    // mode in the editor compiles nothing.
+    enum class SkyProgram { Skybox, SkyboxFaces, Resolve, SkyOnly };
     GLuint backgroundProgram(bool useIbl, BackgroundMode mode, SkyProgram kind, int samples = 0)
     {
         const int resolveSamples = kind == SkyProgram::Resolve ? samples : 0;
@@ -221,16 +224,19 @@ struct SceneRenderer::Impl {
             ShaderDefines d{{define, "1"}};
             if (useIbl)
                 d.emplace("USE_IBL", "1");
-            if (kind != SkyProgram::Skybox)
+            const bool skybox = kind == SkyProgram::Skybox || kind == SkyProgram::SkyboxFaces;
+            if (useIbl && kind == SkyProgram::SkyboxFaces && m == BackgroundMode::Environment)
+                d.emplace("SKY_FACES", "1");
+            if (!skybox)
                 d.emplace("RESOLVE_SAMPLES", std::to_string(resolveSamples));
             addOutputDefines(d);
             backgroundPrograms[key(m)] =
-                kind != SkyProgram::Skybox ? shaders.program({{GL_VERTEX_SHADER, "scene/sky_resolve.vert.glsl"},
-                                                              {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
-                                                             d)
-                                           : shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
-                                                              {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
-                                                             d);
+                skybox ? shaders.program({{GL_VERTEX_SHADER, "scene/skybox.vert.glsl"},
+                                          {GL_FRAGMENT_SHADER, "scene/skybox.frag.glsl"}},
+                                         d)
+                       : shaders.program({{GL_VERTEX_SHADER, "scene/sky_resolve.vert.glsl"},
+                                          {GL_FRAGMENT_SHADER, "scene/sky_resolve.frag.glsl"}},
+                                         d);
         }
         return backgroundPrograms.at(key(mode));
     }
@@ -504,6 +510,7 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::setEnvironment(std::shared_ptr<const EnvironmentMaps> environment)
 {
     m_impl->environment = std::move(environment);
+    m_impl->skyFaces.invalidate();
     ++m_resourceGeneration;
 }
 
@@ -683,29 +690,43 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     // Multisampled frames composite it in the resolve instead.
     glDepthMask(GL_FALSE);
     if (!skyResolves) {
+        const bool useIbl = environment && environment->valid();
+        const GLuint faces = useIbl && scene.environment.background == BackgroundMode::Environment
+                                 ? skyFaces.ensure(environment.get(), shaders)
+                                 : 0;
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_CULL_FACE);
-        glUseProgram(backgroundProgram(environment && environment->valid(), scene.environment.background,
-                                       SkyProgram::Skybox));
+        glUseProgram(backgroundProgram(useIbl, scene.environment.background,
+                                       faces ? SkyProgram::SkyboxFaces : SkyProgram::Skybox));
+        if (faces) {
+            glBindTextureUnit(kUnitEnvironment, faces);
+            glBindVertexArray(emptyVao.id());
+        }
+        const auto drawSky = [&] {
+            if (faces)
+                glDrawArrays(GL_TRIANGLES, 0, 36);
+            else
+                skybox.draw();
+        };
         // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD
         // and two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels).
         glBindSampler(kUnitEnvironment, skySampler.id());
         if (coverage == viewportRect()) {
-            skybox.draw();
+            drawSky();
             ++drawCalls;
         } else {
             // Outside the coverage rectangle no surface drew: the sky needs no depth test there.
             glEnable(GL_SCISSOR_TEST);
             if (!coverage.empty()) {
                 scissorTo(coverage);
-                skybox.draw();
+                drawSky();
                 ++drawCalls;
             }
             glDisable(GL_DEPTH_TEST);
             for (const PixelRect& band : bandsAround(viewportRect(), coverage))
                 if (!band.empty()) {
                     scissorTo(band);
-                    skybox.draw();
+                    drawSky();
                     ++drawCalls;
                 }
             glEnable(GL_DEPTH_TEST);

@@ -3,6 +3,7 @@
 // can be compared: the same sky in every background mode, and surfaces, opaque or blended,
 // composited over it as drawing the sky first would have. Both kinds of frame touch only the
 // pixels their draws can cover (coverage bounds), which changes no pixel.
+#include "math/cube_map.h"
 #include "render/scene_renderer.h"
 #include "support/test_support.h"
 #include "test_scene_support.h"
@@ -89,6 +90,33 @@ HdrFrame renderWithSamples(SceneRenderer& renderer, SceneDescription scene, int 
 {
     scene.options.msaaSamples = samples;
     return renderHdr(renderer, scene, kWidth, kHeight);
+}
+
+// An environment that changes smoothly across every face edge and corner (each texel holds its
+// direction, mapped into [0, 1]), in big texels: a border texel taken from the wrong neighbour,
+// or a corner filtered differently, shows as a step the seamless cube lookup does not have.
+std::shared_ptr<EnvironmentMaps> makeSmoothEnvironment(int size)
+{
+    auto env = makeFaceEnvironment(sixColours());
+    env->environment = gl::createTexture(GL_TEXTURE_CUBE_MAP);
+    glTextureStorage2D(env->environment.id(), 1, GL_RGBA32F, size, size);
+    std::vector<float> texels(size_t(size) * size * 4);
+    for (int face = 0; face < 6; ++face) {
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const glm::vec3 d = glm::normalize(glm::vec3(cubeTexelDirection(face, x, y, size)));
+                const size_t i = (size_t(y) * size + x) * 4;
+                texels[i] = 0.5f + 0.5f * d.x;
+                texels[i + 1] = 0.5f + 0.5f * d.y;
+                texels[i + 2] = 0.5f + 0.5f * d.z;
+                texels[i + 3] = 1.0f;
+            }
+        glTextureSubImage3D(env->environment.id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT, texels.data());
+    }
+    glTextureParameteri(env->environment.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(env->environment.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    env->environmentSize = size;
+    return env;
 }
 
 // The displayed bytes of a frame (the resolve or the direct display writes them), then its HDR image.
@@ -189,6 +217,32 @@ private slots:
         const glm::vec3 sky = renderWithSamples(renderer, skyOnly, 4).centre();
         // The quad is on screen (the comparison above covered it, not just sky).
         QVERIFY2(!close(quad, sky), QByteArray::number(quad.r) + " " + QByteArray::number(sky.r));
+    }
+
+    void theSkyboxFacesAreTheSeamlessCube()
+    {
+        // 1-sample frames draw the environment's sky from its bordered 2D faces
+        // (scene/sky_faces.comp.glsl), the resolve still looks the cube up: across face edges and
+        // at a corner of a smooth, coarse (8 x 8 texel) environment the two agree everywhere.
+        ShaderLibrary shaders;
+        SceneRenderer renderer(shaders);
+        renderer.setEnvironment(makeSmoothEnvironment(8));
+        for (const auto& [yaw, pitch] : {std::pair{35.0f, 25.0f}, std::pair{45.0f, 35.26f}, std::pair{-100.0f, -50.0f}}) {
+            SceneDescription scene = skyScene();
+            scene.camera.yawDegrees = yaw;
+            scene.camera.pitchDegrees = pitch;
+            scene.camera.fovYDegrees = 90.0f; // three faces, their edges and the corner where they meet
+            const HdrFrame one = renderWithSamples(renderer, scene, 1);
+            const HdrFrame four = renderWithSamples(renderer, scene, 4);
+            int differing = 0;
+            QByteArray first;
+            for (int y = 0; y < kHeight; ++y)
+                for (int x = 0; x < kWidth; ++x)
+                    if (!close(one.at(x, y), four.at(x, y)) && differing++ == 0)
+                        first = QByteArray::number(x) + ", " + QByteArray::number(y) + ": " +
+                                QByteArray::number(one.at(x, y).r) + " / " + QByteArray::number(four.at(x, y).r);
+            QVERIFY2(differing == 0, QByteArray::number(differing) + " pixels differ, first " + first);
+        }
     }
 
     void coverageBoundsChangeNoPixel()
