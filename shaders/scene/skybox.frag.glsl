@@ -4,7 +4,9 @@
 #ifdef SKY_FACES
 // The same unit as the environment cube (sky_radiance.glsl), which this program does not declare.
 layout(binding = 8) uniform sampler2DArray uSkyFaces; // scene/sky_faces.comp.glsl
-in vec3 vFaceCoord;
+in vec2 vFaceCoord;
+flat in float vLayer;
+flat in float vScale;
 #else
 // Included here only: includes are once per program, and frame_uniforms.glsl came first above.
 #include "scene/sky_radiance.glsl"
@@ -17,7 +19,7 @@ void main()
 {
     // uSky carries the display exposure in a direct-display frame (and 1 otherwise).
 #ifdef SKY_FACES
-    outColor = exposedSceneOutput(textureLod(uSkyFaces, vFaceCoord, 0.0).rgb * uSky.x);
+    outColor = exposedSceneOutput(textureLod(uSkyFaces, vec3(vFaceCoord, vLayer), 0.0).rgb * vScale);
 #else
     outColor = exposedSceneOutput(skyRadiance(vDirection, uSky.x, uSky.y));
 #endif

@@ -10,7 +10,10 @@
 #ifdef SKY_FACES
 #include "common/cube_map.glsl"
 layout(binding = 8) uniform sampler2DArray uSkyFaces; // only its size is read here
-out vec3 vFaceCoord; // texture coordinate in the bordered layer, and the layer
+out vec2 vFaceCoord; // texture coordinate in the bordered layer
+// Per face, not per pixel: on llvmpipe a flat input costs a fragment a fifth of a uniform read.
+flat out float vLayer;
+flat out float vScale; // uSky.x
 
 // The inverse of environmentDirection(): the environment's frame back into the world's.
 vec3 worldDirection(vec3 e)
@@ -27,7 +30,9 @@ void main()
     int face = gl_VertexID / 6;
     vec2 st = corners[gl_VertexID % 6];
     float size = float(textureSize(uSkyFaces, 0).x - 2);
-    vFaceCoord = vec3((1.0 + st * size) / (size + 2.0), float(face));
+    vFaceCoord = (1.0 + st * size) / (size + 2.0);
+    vLayer = float(face);
+    vScale = uSky.x;
     vec4 clip = uSkyViewProjection * vec4(worldDirection(cubeFaceDirection(face, st)), 1.0);
     gl_Position = clip.xyww;
 }
