@@ -129,15 +129,11 @@ struct Frame {
 Frame renderFrame(SceneRenderer& renderer, SceneDescription scene, int samples)
 {
     scene.options.msaaSamples = samples;
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(colour.id(), 1, GL_RGBA8, kWidth, kHeight);
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-    renderer.render(scene, RenderTarget{fbo.id(), kWidth, kHeight});
+    const Rgba8Target target(kWidth, kHeight);
+    renderer.render(scene, target.target());
     Frame f;
     f.coveredFraction = renderer.lastFrame().coveredFraction;
-    f.bytes.resize(size_t(kWidth) * kHeight * 4);
-    glGetTextureImage(colour.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(f.bytes.size()), f.bytes.data());
+    f.bytes = target.bytes();
     f.hdr.rgb = renderer.readHdrPixels(&f.hdr.width, &f.hdr.height);
     return f;
 }

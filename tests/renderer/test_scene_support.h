@@ -97,14 +97,32 @@ struct HdrFrame {
     }
 };
 
+// An RGBA8 texture in a framebuffer object: the kind of target the editor and the bench draw into.
+struct Rgba8Target {
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
+    int width = 0, height = 0;
+
+    Rgba8Target(int w, int h) : width(w), height(h)
+    {
+        glTextureStorage2D(colour.id(), 1, GL_RGBA8, width, height);
+        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
+    }
+    RenderTarget target() const { return RenderTarget{fbo.id(), width, height}; }
+    // Rows from the bottom, as GL stores them.
+    std::vector<unsigned char> bytes() const
+    {
+        std::vector<unsigned char> out(size_t(width) * size_t(height) * 4);
+        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(out.size()), out.data());
+        return out;
+    }
+};
+
 // Renders into an offscreen target of its own (the HDR result is what the tests read).
 inline HdrFrame renderHdr(SceneRenderer& renderer, const SceneDescription& scene, int width, int height)
 {
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(colour.id(), 1, GL_RGBA8, width, height);
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-    renderer.render(scene, RenderTarget{fbo.id(), width, height});
+    const Rgba8Target target(width, height);
+    renderer.render(scene, target.target());
     HdrFrame f;
     f.rgb = renderer.readHdrPixels(&f.width, &f.height);
     return f;
