@@ -691,19 +691,20 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     glDepthMask(GL_FALSE);
     if (!skyResolves) {
         const bool useIbl = environment && environment->valid();
-        const GLuint faces = useIbl && scene.environment.background == BackgroundMode::Environment
-                                 ? skyFaces.ensure(environment.get(), shaders)
-                                 : 0;
+        // The program set follows whether the environment has faces, not the mode, so that switching
+        // the background mode still compiles nothing.
+        const GLuint faces = useIbl ? skyFaces.ensure(environment.get(), shaders) : 0;
+        const bool drawFaces = faces && scene.environment.background == BackgroundMode::Environment;
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_CULL_FACE);
         glUseProgram(backgroundProgram(useIbl, scene.environment.background,
                                        faces ? SkyProgram::SkyboxFaces : SkyProgram::Skybox));
-        if (faces) {
+        if (drawFaces) {
             glBindTextureUnit(kUnitEnvironment, faces);
             glBindVertexArray(emptyVao.id());
         }
         const auto drawSky = [&] {
-            if (faces)
+            if (drawFaces)
                 glDrawArrays(GL_TRIANGLES, 0, 36);
             else
                 skybox.draw();

@@ -241,6 +241,25 @@ private slots:
         }
     }
 
+    void switchingTheBackgroundCompilesNothing()
+    {
+        // The first frame builds every background mode's programs (the 1-sample skybox's from the
+        // environment's faces among them); switching the mode afterwards compiles nothing.
+        for (int samples : {1, 4}) {
+            ShaderLibrary shaders;
+            SceneRenderer renderer(shaders);
+            renderer.setEnvironment(m_environment);
+            SceneDescription scene = skyScene();
+            renderWithSamples(renderer, scene, samples);
+            for (BackgroundMode mode :
+                 {BackgroundMode::BlurredEnvironment, BackgroundMode::SolidColor, BackgroundMode::Environment}) {
+                scene.environment.background = mode;
+                renderWithSamples(renderer, scene, samples);
+                QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
+            }
+        }
+    }
+
     void coverageBoundsChangeNoPixel()
     {
         // Clearing and resolving only inside the draws' projected bounds, with the sky alone around
