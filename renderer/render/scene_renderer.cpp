@@ -280,7 +280,30 @@ struct SceneRenderer::Impl {
     PixelRect coverage;
     bool coverageBounds = true; // setCoverageBounds()
     PixelRect viewportRect() const { return {0, 0, targets.width(), targets.height()}; }
-    static void scissorTo(const PixelRect& r) { glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0); }
+    // One draw over the whole viewport when the coverage rectangle is all of it; otherwise `inside`
+    // scissored to the rectangle (unless it is empty) and `outside` to each band around it.
+    template <class Inside, class Outside>
+    void drawSplitByCoverage(const Inside& inside, const Outside& outside)
+    {
+        const PixelRect all = viewportRect();
+        if (coverage == all) {
+            inside();
+            ++drawCalls;
+            return;
+        }
+        const auto scissored = [&](const PixelRect& r, const auto& draw) {
+            if (r.empty())
+                return;
+            glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+            draw();
+            ++drawCalls;
+        };
+        glEnable(GL_SCISSOR_TEST);
+        scissored(coverage, inside);
+        for (const PixelRect& band : bandsAround(all, coverage))
+            scissored(band, outside);
+        glDisable(GL_SCISSOR_TEST);
+    }
     // Whether the resolve can write this multisampled frame's displayed picture itself (blending
     // and every material are fine: the resolve is the same box filter either way).
     bool displayCanResolve(const SceneDescription& scene, const RenderTarget& target) const;
@@ -586,28 +609,20 @@ void SceneRenderer::Impl::resolveWithSky(GLuint framebuffer, BackgroundMode back
     glBindImageTexture(0, targets.multisampleTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     glBindVertexArray(emptyVao.id());
     const bool useIbl = environment && environment->valid();
-    const PixelRect all = viewportRect();
-    if (coverage == all) {
-        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::Resolve, targets.samples()));
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        ++drawCalls;
-    } else {
-        // The samples inside the coverage rectangle, the sky alone in the (up to four) bands around it.
-        glEnable(GL_SCISSOR_TEST);
-        const auto drawIn = [&](const PixelRect& r) {
-            if (r.empty())
-                return;
-            scissorTo(r);
+    // Both programs now, even while the rectangle is the whole frame: a camera move that uncovers
+    // sky must not compile one mid-drag.
+    const GLuint resolve = backgroundProgram(useIbl, background, SkyProgram::Resolve, targets.samples());
+    const GLuint skyOnly = backgroundProgram(useIbl, background, SkyProgram::SkyOnly);
+    // The samples inside the coverage rectangle, the sky alone in the bands around it.
+    drawSplitByCoverage(
+        [&] {
+            glUseProgram(resolve);
             glDrawArrays(GL_TRIANGLES, 0, 3);
-            ++drawCalls;
-        };
-        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::Resolve, targets.samples()));
-        drawIn(coverage);
-        glUseProgram(backgroundProgram(useIbl, background, SkyProgram::SkyOnly));
-        for (const PixelRect& band : bandsAround(all, coverage))
-            drawIn(band);
-        glDisable(GL_SCISSOR_TEST);
-    }
+        },
+        [&] {
+            glUseProgram(skyOnly);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        });
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     glBindSampler(kUnitEnvironment, 0);
     glBindVertexArray(0);
@@ -712,27 +727,12 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
         // The sky reads mip 0 only: a sampler without mipmapping spares llvmpipe the per-pixel LOD
         // and two-level filter code of the cube's own LINEAR_MIPMAP_LINEAR state (same texels).
         glBindSampler(kUnitEnvironment, skySampler.id());
-        if (coverage == viewportRect()) {
-            drawSky();
-            ++drawCalls;
-        } else {
-            // Outside the coverage rectangle no surface drew: the sky needs no depth test there.
-            glEnable(GL_SCISSOR_TEST);
-            if (!coverage.empty()) {
-                scissorTo(coverage);
-                drawSky();
-                ++drawCalls;
-            }
+        // Outside the coverage rectangle no surface drew: the sky needs no depth test there.
+        drawSplitByCoverage(drawSky, [&] {
             glDisable(GL_DEPTH_TEST);
-            for (const PixelRect& band : bandsAround(viewportRect(), coverage))
-                if (!band.empty()) {
-                    scissorTo(band);
-                    drawSky();
-                    ++drawCalls;
-                }
-            glEnable(GL_DEPTH_TEST);
-            glDisable(GL_SCISSOR_TEST);
-        }
+            drawSky();
+        });
+        glEnable(GL_DEPTH_TEST);
         glBindSampler(kUnitEnvironment, 0);
         glDepthFunc(GL_LESS);
     }

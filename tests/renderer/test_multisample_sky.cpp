@@ -260,6 +260,26 @@ private slots:
         }
     }
 
+    void uncoveringTheSkyCompilesNothing()
+    {
+        // A first frame filled by the sphere (coverage = the whole frame) already builds the
+        // resolve's sky-only program, so pulling the camera back compiles nothing mid-drag.
+        for (int samples : {4, 1}) {
+            ShaderLibrary shaders;
+            SceneRenderer renderer(shaders);
+            renderer.setEnvironment(m_environment);
+            SceneDescription scene = skyScene();
+            scene.objects.showSphere = true;
+            scene.camera.distance = 1.3f;
+            renderWithSamples(renderer, scene, samples);
+            QCOMPARE(renderer.lastFrame().coveredFraction, 1.0);
+            scene.camera.distance = 8.0f;
+            renderWithSamples(renderer, scene, samples);
+            QVERIFY(renderer.lastFrame().coveredFraction < 0.5);
+            QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
+        }
+    }
+
     void coverageBoundsChangeNoPixel()
     {
         // Clearing and resolving only inside the draws' projected bounds, with the sky alone around
