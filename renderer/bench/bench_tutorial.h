@@ -10,7 +10,7 @@
 // (tutorial_background.frag.glsl), into an RGBA8 target, multisampled and resolved as a window's
 // back buffer is when msaa > 1. Its maps have the tutorial's sizes and formats: 512 environment
 // cube, 32^2 irradiance, 128^2 prefiltered with 5 levels, all RGB16F, and a 512^2 RG16F BRDF LUT. Only the frame is rebuilt:
-// the bake is ours (the tutorial's 3.7 s bake is quoted in the README, not re-measured).
+// the bake is ours (the tutorial's 3.7 s bake is quoted in docs/performance.md, not re-measured).
 
 #include "bench/bench_parts.h"
 

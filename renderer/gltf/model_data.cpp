@@ -14,7 +14,7 @@ size_t ModelData::gpuBytesEstimate() const
     for (const ModelPrimitive& p : primitives)
         bytes += p.mesh.vertices.size() * sizeof(Vertex) + p.mesh.indices.size() * sizeof(std::uint32_t);
     // The renderer uploads only textures a material slot samples, and an image shared by several
-    // textures once per image here (the estimate ignores per-sampler duplicates: README).
+    // textures once per image here (the estimate ignores per-sampler duplicates: docs/README.md).
     std::set<int> sampled;
     for (const ModelMaterial& m : materials)
         for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive})

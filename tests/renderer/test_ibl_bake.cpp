@@ -272,7 +272,7 @@ private slots:
         qInfo("%s: bake %.1f ms, finite; worst pass error vs reference %.2f%% (relative, floor 1e-3 of the mean)",
               QTest::currentDataTag(), totalMs(reports), 100 * worstRel);
         // Smooth sources (1x1, 2x1, 8192x4096) land within 2% of the reference on every pass; the
-        // single-texel sun is the point source 64 prefilter samples cannot resolve (see README).
+        // single-texel sun is the point source 64 prefilter samples cannot resolve (see docs/ibl.md).
         if (kind == 1)
             QVERIFY2(worstRel <= 0.02, qPrintable(QString::number(worstRel)));
         if (kind == 2)
