@@ -7,9 +7,13 @@
 
 #include <memory>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iterator>
+#include <string>
+#include <vector>
 
 namespace lookbench::cli {
 namespace {
@@ -32,6 +36,54 @@ const Command* find(const char* name)
     return nullptr;
 }
 
+// Levenshtein distance, for "did you mean".
+size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string commandNames()
+{
+    std::string names;
+    for (const auto& c : kCommands)
+        names += (names.empty() ? "" : ", ") + std::string(c.name);
+    return names;
+}
+
+// The editor opens at most one document; anything else that is not a command is a mistyped one.
+bool looksLikeDocument(const char* arg)
+{
+    std::error_code ec;
+    return std::strchr(arg, '/') || std::strchr(arg, '.') || std::filesystem::exists(arg, ec);
+}
+
+int unknownCommand(const char* word)
+{
+    const bool option = word[0] == '-';
+    std::string hint;
+    size_t best = 3;
+    for (const auto& c : kCommands)
+        if (const size_t d = editDistance(word, c.name); d < best) {
+            best = d;
+            hint = std::string(" (did you mean '") + c.name + "'?)";
+        }
+    std::fprintf(stderr, "lookbench: unknown %s '%s'%s\nCommands: %s. See 'lookbench --help'.\n",
+                 option ? "option" : "command", word, hint.c_str(), commandNames().c_str());
+    return 2;
+}
+
 void printHelp()
 {
     std::printf("Lookbench %s: material authoring and look development.\n\n"
@@ -50,9 +102,8 @@ bool isCliInvocation(int argc, char** argv)
 {
     if (argc < 2)
         return false;
-    const char* first = argv[1];
-    return find(first) || !std::strcmp(first, "--help") || !std::strcmp(first, "-h") ||
-           !std::strcmp(first, "--version") || !std::strcmp(first, "-v");
+    // `lookbench look.json` opens the editor; `lookbench rendr ...` or `lookbench --bogus` is an error.
+    return argc > 2 || argv[1][0] == '-' || !looksLikeDocument(argv[1]);
 }
 
 int run(int argc, char** argv)
@@ -67,6 +118,12 @@ int run(int argc, char** argv)
         return 0;
     }
     const Command* command = find(first);
+    if (!command && first[0] != '-' && looksLikeDocument(first)) {
+        std::fprintf(stderr, "lookbench: the editor opens one file; unexpected '%s' after '%s'\n", argv[2], first);
+        return 2;
+    }
+    if (!command)
+        return unknownCommand(first);
     // A core application only unless the command paints text: no display server is ever touched.
     std::unique_ptr<QCoreApplication> app;
     if (command->paintsText) {

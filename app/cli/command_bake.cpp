@@ -35,6 +35,8 @@ int runBake(const QStringList& args)
     parser.addOption({"prefilter-size", "Prefiltered cube face size at roughness 0 (default 128, at most the cube size).", "N"});
     parser.addOption({"samples", "GGX samples per prefilter texel (default 64).", "N"});
     parser.addOption({"irradiance", "Irradiance method: sh9 (default) or convolution.", "METHOD"});
+    parser.addOption({"force", "Write into a folder that holds other files too (they are kept; stale bake files "
+                               "go). Without it such a folder is refused."});
     if (auto exit = parseOrExit(parser, "bake", args,
                                 "Bake an HDRI's image-based lighting maps on the GPU and measure them against the "
                                 "CPU reference."))
@@ -67,6 +69,10 @@ int runBake(const QStringList& args)
     if (const std::string why = validateBakeSettings(settings); !why.empty())
         return fail("bake", QString::fromStdString(why));
 
+    const std::string out = parser.value("out").toStdString();
+    if (const std::string why = checkBakeFolder(out, parser.isSet("force")); !why.empty())
+        return fail("bake", QString::fromStdString(why));
+
     BakeOutputInfo info;
     info.hdriPath = parser.value("hdri").toStdString();
     info.settings = settings;
@@ -88,7 +94,7 @@ int runBake(const QStringList& args)
         const EnvironmentMaps maps = baker.bake(*image, settings, &reports);
         measureBakeErrors(*image, maps, settings, reports);
         reports.push_back(measureBrdfLutError());
-        if (const std::string e = writeBakeOutput(baker, maps, reports, info, parser.value("out").toStdString());
+        if (const std::string e = writeBakeOutput(baker, maps, reports, info, out, parser.isSet("force"));
             !e.empty())
             return fail("bake", QString::fromStdString(e));
         std::printf("Baked %s (%dx%d) on %s\n", info.hdriPath.c_str(), image->width, image->height,

@@ -4,6 +4,7 @@
 #include "cli/commands.h"
 
 #include "core/data_paths.h"
+#include "core/file_names.h"
 #include "display/display_image.h"
 #include "gltf/gltf_loader.h"
 #include "ibl/ibl_baker.h"
@@ -16,6 +17,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,7 +37,42 @@ QString tonemapperList()
 
 std::string lowerSuffix(const QString& path)
 {
-    return QFileInfo(path).suffix().toLower().toStdString();
+    const std::string ext = lowerExtension(path.toStdString());
+    return ext.empty() ? ext : ext.substr(1);
+}
+
+// The scene target holds half floats: values beyond the half range (and NaN) are set explicitly, and
+// counted, rather than left to the EXR writer. Returns how many channel values changed.
+long long clampToHalfRange(std::vector<float>& rgb)
+{
+    constexpr float kHalfMax = 65504.0f;
+    long long changed = 0;
+    for (float& v : rgb) {
+        const float kept = std::isnan(v) ? 0.0f : std::clamp(v, -kHalfMax, kHalfMax);
+        changed += kept != v || std::isnan(v);
+        v = kept;
+    }
+    return changed;
+}
+
+// Samples and size this GL can allocate for the frame, checked before anything is allocated.
+std::string checkFrameLimits(int width, int height, int samples)
+{
+    GLint maxSamples = 1, maxColourSamples = 1, maxDepthSamples = 1, maxWidth = 0, maxHeight = 0, maxTexture = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxColourSamples);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &maxDepthSamples);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &maxWidth);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &maxHeight);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    const int sampleLimit = std::min({maxSamples, maxColourSamples, maxDepthSamples});
+    if (samples > sampleLimit)
+        return "--samples " + std::to_string(samples) + ": this GL allows at most " + std::to_string(sampleLimit);
+    const int sideX = std::min(maxWidth, maxTexture), sideY = std::min(maxHeight, maxTexture);
+    if (width > sideX || height > sideY)
+        return "--size " + std::to_string(width) + "x" + std::to_string(height) + ": this GL's framebuffers reach " +
+               std::to_string(sideX) + "x" + std::to_string(sideY);
+    return {};
 }
 
 // Places the camera for the chosen geometry: the sphere fills most of the frame, the plane is seen
@@ -67,7 +104,9 @@ int runRender(const QStringList& args)
     parser.addOption({"samples", "MSAA samples (1, 2, 4, 8; default 4).", "N"});
     parser.addOption({"no-light", "Leave the point light off (image-based lighting only)."});
     parser.addOption({"out", "Output: .png (exposure, tonemapper, sRGB: what the viewport shows) or .exr "
-                             "(scene-linear RGB times 2^exposure, no tonemapper). Written atomically.",
+                             "(scene-linear RGB times 2^exposure, no tonemapper, as 16-bit half floats: the "
+                             "scene target's precision; values beyond 65504 are clamped and counted). Written "
+                             "atomically.",
                       "OUT"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Render the preview scene (sphere, plane or glTF model) headless to an image."))
@@ -90,9 +129,11 @@ int runRender(const QStringList& args)
             return fail(kCommand, "--size must be between 1x1 and 16384x16384");
     }
     const auto exposure = doubleOption(parser, "exposure", 0.0, -30.0, 30.0, kCommand);
-    const auto samples = intOption(parser, "samples", 4, 1, 16, kCommand);
+    const auto samples = intOption(parser, "samples", 4, 1, 8, kCommand);
     if (!exposure || !samples)
         return 1;
+    if (*samples != 1 && *samples != 2 && *samples != 4 && *samples != 8)
+        return fail(kCommand, "--samples must be 1, 2, 4 or 8, got '" + parser.value("samples") + "'");
 
     SceneDescription scene;
     scene.display.exposureEV = float(*exposure);
@@ -112,8 +153,8 @@ int runRender(const QStringList& args)
         if (!doc)
             return fail(kCommand, QString::fromStdString(error));
         if (!doc->missingTextures.empty())
-            return fail(kCommand, parser.value("material") + ": texture not found: " +
-                                      QString::fromStdString(doc->missingTextures.front().path));
+            return fail(kCommand, parser.value("material") + ": " +
+                                      QString::fromStdString(describeMissingTexture(doc->missingTextures.front())));
         scene.material = doc->material;
     }
 
@@ -151,10 +192,14 @@ int runRender(const QStringList& args)
     const auto hdri = loadHdri(hdriPath, &loadReport, &error);
     if (!hdri)
         return fail(kCommand, QString::fromStdString(error));
+    for (const auto& note : loadReport.notes)
+        std::fprintf(stderr, "lookbench render: %s: %s\n", hdriPath.c_str(), note.c_str());
 
     auto context = createContextOrReport(kCommand);
     if (!context)
         return 1;
+    if (const std::string why = checkFrameLimits(width, height, *samples); !why.empty())
+        return fail(kCommand, QString::fromStdString(why));
     try {
         ShaderLibrary shaders;
         IblBaker baker(shaders);
@@ -170,9 +215,11 @@ int runRender(const QStringList& args)
         gl::Framebuffer fbo = gl::createFramebuffer();
         glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
         renderer.render(scene, RenderTarget{fbo.id(), width, height});
+        for (const auto& note : renderer.takeTextureNotes())
+            std::fprintf(stderr, "lookbench render: %s\n", note.c_str());
         const auto problems = renderer.takeTextureErrors();
-        for (const auto& p : problems)
-            std::fprintf(stderr, "lookbench render: %s\n", p.c_str());
+        for (size_t i = 1; i < problems.size(); ++i)
+            std::fprintf(stderr, "lookbench render: %s\n", problems[i].c_str());
         if (!problems.empty())
             return fail(kCommand, QString::fromStdString(problems.front()));
 
@@ -183,7 +230,10 @@ int runRender(const QStringList& args)
             const float scale = std::exp2(scene.display.exposureEV);
             for (float& v : rgb)
                 v *= scale;
-            error = writeExr(out.toStdString(), w, h, rgb.data(), false,
+            if (const long long clamped = clampToHalfRange(rgb); clamped > 0)
+                std::fprintf(stderr, "lookbench render: %s: clamped %lld channel values beyond the half-float range "
+                                     "(65504) or NaN\n", out.toUtf8().constData(), clamped);
+            error = writeExr(out.toStdString(), w, h, rgb.data(), true,
                              {{"lookbench:hdri", hdriPath}, {"lookbench:exposureEV", std::to_string(*exposure)}});
         } else {
             std::vector<float> gl(size_t(width) * size_t(height) * 3);

@@ -59,9 +59,7 @@ int runThumbnails(const QStringList& args)
             return fail(kCommand, QString::fromStdString(error));
         if (!document->missingTextures.empty())
             return fail(kCommand, QString::fromStdString(entry.jsonPath.string() + ": " +
-                                                         textureSlotName(document->missingTextures.front().slot) +
-                                                         " texture not found: " +
-                                                         document->missingTextures.front().path));
+                                                         describeMissingTexture(document->missingTextures.front())));
         presets.push_back({entry, std::move(*document)});
     }
     if (!QDir().mkpath(outDir))

@@ -3,6 +3,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 
+#include "core/file_names.h"
 #include "display/display_image.h"
 #include "math/tonemap.h"
 
@@ -56,9 +57,9 @@ int runTonemap(const QStringList& args)
         return fail(kCommand, "expected IN and OUT (see 'lookbench tonemap --help')");
     const std::string inPath = positional[0].toStdString();
     const std::string outPath = positional[1].toStdString();
-    const std::string extension = std::filesystem::path(outPath).extension().string();
-    const bool writeExrOut = extension == ".exr" || extension == ".EXR";
-    if (!writeExrOut && extension != ".png" && extension != ".PNG")
+    const std::string extension = lowerExtension(outPath);
+    const bool writeExrOut = extension == ".exr";
+    if (!writeExrOut && extension != ".png")
         return fail(kCommand, QString::fromStdString(outPath) + ": the output must be .exr or .png");
 
     DisplaySettings settings;
@@ -96,7 +97,8 @@ int runTonemap(const QStringList& args)
 
     std::string error;
     HdrLoadReport report;
-    const auto image = loadHdri(inPath, &report, &error);
+    // Every pixel is kept (the display pass runs in tiles), and the image is no environment.
+    const auto image = loadHdri(inPath, &report, &error, HdrLoadOptions{0, false});
     if (!image)
         return fail(kCommand, QString::fromStdString(error));
     for (const auto& note : report.notes)

@@ -6,6 +6,8 @@
 #include <QMessageBox>
 #include <QSurfaceFormat>
 
+#include <cstdio>
+
 namespace lookbench::editor {
 
 void configureSurfaceFormat()
@@ -21,8 +23,22 @@ void configureSurfaceFormat()
     QApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
 }
 
+// Without a display server QApplication aborts; say so and point at the headless commands instead.
+bool haveDisplay()
+{
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (!platform.isEmpty() && !platform.startsWith("xcb") && !platform.startsWith("wayland"))
+        return true; // offscreen, minimal, eglfs...: the platform plugin needs no server
+    return !qgetenv("DISPLAY").isEmpty() || !qgetenv("WAYLAND_DISPLAY").isEmpty();
+}
+
 int run(int argc, char** argv)
 {
+    if (!haveDisplay()) {
+        std::fprintf(stderr, "lookbench: cannot open the editor: no display (DISPLAY and WAYLAND_DISPLAY are not "
+                             "set). The commands run headless; see 'lookbench --help'.\n");
+        return 1;
+    }
     configureSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setApplicationName("Lookbench");

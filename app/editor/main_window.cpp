@@ -58,6 +58,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     });
     connect(m_viewport, &ViewportWidget::textureErrors, this,
             [this](const QStringList& messages) { showMessage(messages.join("; "), true); });
+    connect(m_viewport, &ViewportWidget::textureNotes, this,
+            [this](const QStringList& messages) { showMessage(messages.join("; "), false); });
     connect(m_viewport, &ViewportWidget::renderError, this, [this](const QString& m) { showMessage(m, true); });
     connect(m_materialPanel, &MaterialPanel::message, this, [this](const QString& m) { showMessage(m, true); });
     connect(m_environmentLoader, &EnvironmentLoader::progress, m_environmentPanel, &EnvironmentPanel::showBakeProgress);

@@ -46,8 +46,8 @@ bool MainWindow::openMaterial(const QString& path, QString* error)
     if (!loaded->missingTextures.empty()) {
         QStringList missing;
         for (const MissingTexture& m : loaded->missingTextures)
-            missing << TextureSlotWidget::slotLabel(m.slot) + ": " + QString::fromStdString(m.path);
-        showMessage(tr("%1: missing textures (kept in the material): %2").arg(QFileInfo(path).fileName(), missing.join(", ")),
+            missing << TextureSlotWidget::slotLabel(m.slot) + ": " + QString::fromStdString(m.path + ": " + m.reason);
+        showMessage(tr("%1: unreadable textures (kept in the material): %2").arg(QFileInfo(path).fileName(), missing.join(", ")),
                     true);
     } else {
         showMessage(tr("Opened %1").arg(path), false);

@@ -1,5 +1,8 @@
 #include "core/atomic_file.h"
 
+#include "core/file_names.h"
+#include "core/interrupt_cleanup.h"
+
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -13,9 +16,23 @@ namespace fs = std::filesystem;
 fs::path temporaryPathFor(const fs::path& path)
 {
     static std::atomic<unsigned> counter{0};
-    const std::string name = "." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                             std::to_string(counter++) + path.extension().string();
-    return path.parent_path() / name;
+    const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    const std::string name = path.filename().string();
+    std::string stem = nameWithoutExtension(path);
+    std::string extension = name.substr(stem.size()); // as typed: writers pick the format by it
+    if (extension.size() > 16) {
+        stem = name;
+        extension.clear();
+    }
+    // Within NAME_MAX: the stem gives way, cut at a UTF-8 character boundary.
+    const size_t room = kMaxFileNameBytes - 1 - tag.size() - extension.size();
+    if (stem.size() > room) {
+        size_t cut = room;
+        while (cut > 0 && (static_cast<unsigned char>(stem[cut]) & 0xC0) == 0x80)
+            --cut;
+        stem.resize(cut);
+    }
+    return path.parent_path() / ("." + stem + tag + extension);
 }
 
 namespace {
@@ -33,6 +50,7 @@ std::string syncFile(const fs::path& path)
 std::string replaceFileAtomically(const fs::path& path, const std::function<std::string(const fs::path&)>& write)
 {
     const fs::path temp = temporaryPathFor(path);
+    const CleanupOnInterrupt cleanup(temp);
     std::string error = write(temp);
     if (error.empty())
         error = syncFile(temp);
@@ -41,6 +59,10 @@ std::string replaceFileAtomically(const fs::path& path, const std::function<std:
     if (!error.empty()) {
         std::error_code ec;
         fs::remove(temp, ec);
+        // Writers name the file they were given; the user asked for `path`, not its temporary twin.
+        for (const std::string& name : {temp.string(), temp.filename().string()})
+            for (size_t at = error.find(name); at != std::string::npos; at = error.find(name))
+                error.replace(at, name.size(), "the file");
         return path.string() + ": " + error;
     }
     return {};

@@ -17,8 +17,12 @@ std::string writeFileAtomically(const std::filesystem::path& path, std::string_v
 std::string replaceFileAtomically(const std::filesystem::path& path,
                                   const std::function<std::string(const std::filesystem::path& tempPath)>& write);
 
+// Longest file name the file systems we write to accept (NAME_MAX on Linux).
+constexpr size_t kMaxFileNameBytes = 255;
+
 // The temporary name used beside `path` (".<name>.tmp-<pid>-<n><ext>", keeping the extension so
-// format-sniffing writers still work). Exposed for the crash-simulation tests.
+// format-sniffing writers still work, the name shortened to stay within kMaxFileNameBytes). It is
+// removed if the process is interrupted (core/interrupt_cleanup.h). Exposed for the tests.
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 
 } // namespace lookbench

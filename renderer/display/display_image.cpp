@@ -10,8 +10,49 @@
 
 namespace lookbench {
 
+namespace {
+std::optional<DisplayImage> renderWhole(DisplayPass& pass, const HdrImage& image, const std::vector<DisplayPane>& panes,
+                                        std::string* error);
+
+bool coversWholeImage(const std::vector<DisplayPane>& panes)
+{
+    return panes.size() == 1 && panes[0].x0 <= 0.0f && panes[0].x1 >= 1.0f && panes[0].y0 <= 0.0f &&
+           panes[0].y1 >= 1.0f;
+}
+} // namespace
+
 std::optional<DisplayImage> renderDisplayImage(DisplayPass& pass, const HdrImage& image,
                                                const std::vector<DisplayPane>& panes, std::string* error)
+{
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    const int tile = std::min(int(maxSize), kMaxDisplayTile);
+    if ((image.width <= tile && image.height <= tile) || !coversWholeImage(panes))
+        return renderWhole(pass, image, panes, error);
+    // One pane over the whole image is a per-pixel operation: tiles give the same pixels.
+    DisplayImage out;
+    out.width = image.width;
+    out.height = image.height;
+    out.rgb.resize(size_t(image.width) * size_t(image.height) * 3);
+    for (int y0 = 0; y0 < image.height; y0 += tile)
+        for (int x0 = 0; x0 < image.width; x0 += tile) {
+            const int w = std::min(tile, image.width - x0), h = std::min(tile, image.height - y0);
+            const HdrImage part = makeHdrImage(w, h, [&](int x, int y) { return image.at(x0 + x, y0 + y); });
+            auto done = renderWhole(pass, part, panes, error);
+            if (!done)
+                return std::nullopt;
+            for (int y = 0; y < h; ++y)
+                std::copy_n(done->rgb.data() + size_t(y) * size_t(w) * 3, size_t(w) * 3,
+                            out.rgb.data() + ((size_t(y0 + y) * size_t(image.width)) + size_t(x0)) * 3);
+            out.wallMilliseconds += done->wallMilliseconds;
+            out.timerQueryMilliseconds += done->timerQueryMilliseconds;
+        }
+    return out;
+}
+
+namespace {
+std::optional<DisplayImage> renderWhole(DisplayPass& pass, const HdrImage& image, const std::vector<DisplayPane>& panes,
+                                        std::string* error)
 {
     auto fail = [&](const std::string& message) -> std::optional<DisplayImage> {
         if (error)
@@ -74,6 +115,7 @@ std::optional<DisplayImage> renderDisplayImage(DisplayPass& pass, const HdrImage
         return fail("GL error " + std::to_string(e) + " in the display pass");
     return out;
 }
+} // namespace
 
 std::string writePng8(const std::string& path, int width, int height, const float* rgb)
 {

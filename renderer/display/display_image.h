@@ -21,8 +21,12 @@ struct DisplayImage {
     double timerQueryMilliseconds = 0.0;
 };
 
+// Widest or tallest piece of an image the display pass draws at once: a larger image with one pane
+// over all of it goes through in tiles of this size (or the GL texture limit, if smaller).
+constexpr int kMaxDisplayTile = 8192;
+
 // Uploads `image` (RGBA32F, flipped to GL's bottom-left origin), runs pass.drawPanes() into an RGBA32F
-// target of the same size and reads it back. A current GL context is required. Returns nullopt and sets
+// target of the same size and reads it back, in tiles when it is larger than kMaxDisplayTile. A current GL context is required. Returns nullopt and sets
 // *error on a GL failure or an OCIO setting the pass cannot prepare.
 std::optional<DisplayImage> renderDisplayImage(DisplayPass& pass, const HdrImage& image,
                                                const std::vector<DisplayPane>& panes, std::string* error);

@@ -1,5 +1,7 @@
 #include "display/ocio_config.h"
 
+#include "core/input_file.h"
+
 #include "core/data_paths.h"
 
 #include <algorithm>
@@ -23,7 +25,7 @@ void setDouble(const Owner& owner, OCIO::DynamicPropertyType type, double value)
     try {
         OCIO::DynamicPropertyRcPtr property = owner->getDynamicProperty(type);
         OCIO::DynamicPropertyValue::AsDouble(property)->setValue(value);
-    } catch (const OCIO::Exception&) {
+    } catch (const std::exception&) {
     }
 }
 } // namespace
@@ -33,7 +35,7 @@ std::shared_ptr<const OcioConfig> OcioConfig::wrap(OCIO::ConstConfigRcPtr config
 {
     try {
         config->validate();
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) {
         if (error)
             *error = source + ": " + e.what();
         return nullptr;
@@ -46,9 +48,14 @@ std::shared_ptr<const OcioConfig> OcioConfig::wrap(OCIO::ConstConfigRcPtr config
 
 std::shared_ptr<const OcioConfig> OcioConfig::loadFile(const std::string& path, std::string* error)
 {
+    if (std::string why = checkInputFile(path, InputKind::OcioConfig); !why.empty()) {
+        if (error)
+            *error = path + ": " + why;
+        return nullptr;
+    }
     try {
         return wrap(OCIO::Config::CreateFromFile(path.c_str()), path, error);
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) { // OCIO::Exception, and whatever its YAML reader lets through
         if (error)
             *error = path + ": " + e.what();
         return nullptr;
@@ -151,7 +158,7 @@ std::string OcioConfig::convertToWorkingSpace(const std::string& colourSpace, fl
         auto cpu = m_config->getProcessor(cs->getName(), working.c_str())->getDefaultCPUProcessor();
         OCIO::PackedImageDesc image(rgb, long(pixelCount), 1, 3);
         cpu->apply(image);
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) {
         return m_source + ": converting '" + colourSpace + "' to '" + working + "': " + e.what();
     }
     return {};
@@ -216,7 +223,7 @@ OCIO::ConstProcessorRcPtr OcioConfig::displayProcessor(const std::string& displa
             pipeline->setLooksOverride(look.c_str());
         }
         return pipeline->getProcessor(m_config);
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) {
         return fail(display + " / " + view + ": " + e.what());
     }
 }
@@ -233,7 +240,7 @@ std::string OcioConfig::applyDisplayCpu(const std::string& display, const std::s
         setDynamicProperties(cpu, exposureEV, gamma);
         OCIO::PackedImageDesc image(rgb, long(pixelCount), 1, 3);
         cpu->apply(image);
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) {
         return m_source + ": " + display + " / " + view + ": " + e.what();
     }
     return {};

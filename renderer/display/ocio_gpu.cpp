@@ -31,7 +31,7 @@ std::unique_ptr<OcioGpuTransform> OcioGpuTransform::create(const OcioConfig& con
         t->m_desc->setFunctionName("OCIODisplay");
         t->m_desc->setResourcePrefix("ocio_");
         processor->getDefaultGPUProcessor()->extractGpuShaderInfo(t->m_desc);
-    } catch (const OCIO::Exception& e) {
+    } catch (const std::exception& e) {
         if (error)
             *error = config.source() + ": " + display + " / " + view + ": no GPU shader: " + e.what();
         return nullptr;

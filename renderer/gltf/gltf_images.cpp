@@ -1,5 +1,10 @@
 #include "gltf/gltf_images.h"
 
+#include "core/input_file.h"
+#include "image/rgba_reader.h"
+
+#include <filesystem>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -80,12 +85,37 @@ void expandToRgba(const T* src, int channels, size_t pixelCount, T one, T* dst)
 
 } // namespace
 
+namespace {
+// tinygltf's reads of external buffers and images go through the same gate as every user file, so a
+// URI naming a folder, a FIFO or /dev/zero is refused with its reason instead of blocking or
+// claiming "not enough memory".
+bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*)
+{
+    std::string bytes;
+    if (std::string why = readInputFile(path, InputKind::Model, bytes); !why.empty()) {
+        if (err)
+            *err += "'" + std::filesystem::path(path).filename().string() + "' " + why + "\n";
+        return false;
+    }
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+}
+
+} // namespace
+
+void installGuardedFileReads(tinygltf::TinyGLTF& loader)
+{
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readExternalFile,
+                           &tinygltf::WriteWholeFile, nullptr});
+}
+
 void installImageByteKeeper(tinygltf::TinyGLTF& loader, EncodedImages& images)
 {
     loader.SetImageLoader(&keepImageBytes, &images);
 }
 
-bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error)
+bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error,
+                 std::vector<std::string>* notes)
 {
     const char* ext = extensionFor(bytes);
     if (!ext) {
@@ -107,48 +137,18 @@ bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImag
         *error = "cannot decode the " + std::string(ext) + " data" + (why.empty() ? "" : ": " + why);
         return false;
     }
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1) {
-        *error = "it has no pixels (" + std::to_string(spec.width) + " x " + std::to_string(spec.height) + ")";
+    RgbaImage image;
+    if (std::string why = readRgba(*in, maxSize, false, image); !why.empty()) {
+        *error = "cannot decode the " + std::string(ext) + " data: " + why;
         return false;
     }
-    if (spec.width > maxSize || spec.height > maxSize) {
-        *error = "it is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                 ", larger than the limit of " + std::to_string(maxSize) + " per side";
-        return false;
-    }
-    OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
-    out->bytesPerChannel = 1;
-    if (spec.format.size() == 2 && spec.format.basetype != OIIO::TypeDesc::HALF) {
-        format = OIIO::TypeDesc::UINT16;
-        out->bytesPerChannel = 2;
-    } else if (spec.format.size() > 1) {
-        format = OIIO::TypeDesc::FLOAT;
-        out->bytesPerChannel = 4;
-    }
-    const int channels = spec.nchannels;
-    const size_t pixelCount = size_t(spec.width) * size_t(spec.height);
-    std::vector<std::uint8_t> raw(pixelCount * size_t(channels) * size_t(out->bytesPerChannel));
-    if (!in->read_image(0, 0, 0, channels, format, raw.data())) {
-        *error = "cannot decode the " + std::string(ext) + " data: " + in->geterror();
-        return false;
-    }
-    out->width = spec.width;
-    out->height = spec.height;
+    if (notes)
+        *notes = image.notes(maxSize);
+    out->width = image.width;
+    out->height = image.height;
     out->channels = 4;
-    out->pixels.resize(pixelCount * 4 * size_t(out->bytesPerChannel));
-    switch (out->bytesPerChannel) {
-    case 1:
-        expandToRgba(raw.data(), channels, pixelCount, std::uint8_t(255), out->pixels.data());
-        break;
-    case 2:
-        expandToRgba(reinterpret_cast<const std::uint16_t*>(raw.data()), channels, pixelCount,
-                     std::uint16_t(65535), reinterpret_cast<std::uint16_t*>(out->pixels.data()));
-        break;
-    default:
-        expandToRgba(reinterpret_cast<const float*>(raw.data()), channels, pixelCount, 1.0f,
-                     reinterpret_cast<float*>(out->pixels.data()));
-        break;
-    }
+    out->bytesPerChannel = image.bytesPerChannel;
+    out->pixels = std::move(image.texels);
     return true;
 }
 

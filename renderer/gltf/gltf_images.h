@@ -17,12 +17,18 @@ struct EncodedImages {
     std::vector<std::string> problems;          // by image index; why the bytes were not kept
 };
 
+// Makes tinygltf read external buffers and images through core/input_file.h: a URI naming a folder,
+// a FIFO or /dev/zero is refused with its reason instead of blocking or claiming "not enough memory".
+void installGuardedFileReads(tinygltf::TinyGLTF& loader);
+
 // Installs the byte-keeping callback on `loader`; `images` must outlive the parse.
 void installImageByteKeeper(tinygltf::TinyGLTF& loader, EncodedImages& images);
 
 // Decodes encoded image bytes (PNG, JPEG, and whatever else OpenImageIO reads from memory) to RGBA
-// at 8, 16 or 32-bit float per channel, as the file stores it. `maxSize` bounds width and height.
+// at 8, 16 or 32-bit float per channel, as the file stores it. An image wider or taller than
+// `maxSize` is box-reduced to fit, with a note in *notes; NaN and Inf in float data become 0, noted.
 // On failure returns false and sets *error to the reason (without the image's name).
-bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error);
+bool decodeImage(const std::vector<unsigned char>& bytes, int maxSize, ModelImage* out, std::string* error,
+                 std::vector<std::string>* notes = nullptr);
 
 } // namespace lookbench

@@ -34,31 +34,42 @@ std::string checkArrayOfObjects(const json& parent, const char* key, const std::
     return {};
 }
 
-} // namespace
-
-size_t jsonNestingDepth(const char* text, size_t size)
+// Every member named "...Texture" inside a material (core slots and extensions alike) must be a
+// textureInfo object whose index and texCoord are integers.
+void checkTextureReferences(const json& value, const std::string& material, const std::string& path,
+                            std::vector<std::string>& warnings)
 {
-    size_t depth = 0, deepest = 0;
-    bool inString = false;
-    for (size_t i = 0; i < size; ++i) {
-        const char c = text[i];
-        if (inString) {
-            if (c == '\\')
-                ++i; // skip the escaped character
-            else if (c == '"')
-                inString = false;
-        } else if (c == '"') {
-            inString = true;
-        } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
+    if (!value.is_object())
+        return;
+    for (const auto& [key, member] : value.items()) {
+        const std::string where = path.empty() ? key : path + "." + key;
+        const bool isTexture = key.size() > 7 && key.compare(key.size() - 7, 7, "Texture") == 0;
+        if (key == "extras")
+            continue; // the author's own data, not read
+        if (!isTexture) {
+            checkTextureReferences(member, material, where, warnings);
+            continue;
         }
+        if (!member.is_object()) {
+            warnings.push_back(material + ": " + where + " must be an object (it is " + article(member) +
+                               "); the texture is left out");
+            continue;
+        }
+        for (const char* field : {"index", "texCoord"}) {
+            const auto it = member.find(field);
+            if (it != member.end() && !it->is_number_integer())
+                warnings.push_back(material + ": " + where + "." + field + " must be an integer (it is " +
+                                   article(*it) + ")" +
+                                   (std::string(field) == "index" ? "; the texture is left out" : "; set 0 used"));
+        }
+        if (member.find("index") == member.end())
+            warnings.push_back(material + ": " + where + " has no index; the texture is left out");
     }
-    return deepest;
 }
 
-std::string checkGltfJsonShape(const char* text, size_t size)
+} // namespace
+
+std::string checkGltfJsonShape(const char* text, size_t size, std::vector<std::string>* warnings)
 {
     // tinygltf converts JSON values (extras, extensions) recursively: a file nested thousands of
     // levels deep would overflow the stack. Real files stay far below this.
@@ -109,6 +120,16 @@ std::string checkGltfJsonShape(const char* text, size_t size)
             const auto children = (*nodes)[n].find("children");
             if (children != (*nodes)[n].end() && !children->is_array())
                 return "nodes[" + std::to_string(n) + "].children must be an array (it is " + article(*children) + ")";
+        }
+    if (const auto materials = doc.find("materials"); warnings && materials != doc.end())
+        for (size_t m = 0; m < materials->size(); ++m) {
+            const json& material = (*materials)[m];
+            const auto name = material.find("name");
+            const std::string label = "material " + std::to_string(m) +
+                                      (name != material.end() && name->is_string() && !name->get<std::string>().empty()
+                                           ? " ('" + name->get<std::string>() + "')"
+                                           : "");
+            checkTextureReferences(material, label, "", *warnings);
         }
     return {};
 }

@@ -3,21 +3,24 @@
 // members of the wrong JSON type (a "meshes" object instead of an array loads as "no meshes"), which
 // would surface later as a confusing "mesh 0 does not exist"; this names the member instead.
 
+#include "core/json_text.h" // jsonNestingDepth
+
 #include <string>
+#include <vector>
 
 namespace lookbench {
 
 // Deepest nesting of arrays and objects accepted (see checkGltfJsonShape).
 constexpr size_t kMaxGltfJsonDepth = 128;
 
-// Deepest nesting of [ and { outside strings, by a linear scan (no parse, no recursion).
-size_t jsonNestingDepth(const char* text, size_t size);
-
 // `json` is the text of a .gltf, or the JSON chunk of a .glb. Returns "" when the document's
 // top-level members have the types glTF requires, else e.g. "'meshes' must be an array (it is an
 // object)" or "meshes[2].primitives must be an array (it is a string)", or the nesting depth when it
 // exceeds kMaxGltfJsonDepth. Syntax errors return "" (tinygltf reports those with line and column).
-std::string checkGltfJsonShape(const char* json, size_t size);
+// Texture references of the wrong JSON type, which tinygltf drops without a word, are added to
+// *warnings naming the material and the slot: "material 0 ('Red'): baseColorTexture.index must be
+// an integer (it is a string); the texture is left out".
+std::string checkGltfJsonShape(const char* json, size_t size, std::vector<std::string>* warnings = nullptr);
 
 // The JSON chunk of a binary glTF, or an empty view when the header is not readable (tinygltf then
 // reports why).

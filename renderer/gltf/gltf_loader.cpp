@@ -1,5 +1,7 @@
 #include "gltf/gltf_loader.h"
 
+#include "core/input_file.h"
+
 #include "gltf/gltf_accessors.h"
 #include "gltf/gltf_images.h"
 #include "gltf/gltf_json_check.h"
@@ -16,6 +18,8 @@
 #include <map>
 #include <new>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace lookbench {
 
@@ -63,9 +67,8 @@ std::string joinNames(const std::vector<std::string>& names)
 
 std::vector<unsigned char> readWholeFile(const std::string& path, size_t maxBytes)
 {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw LoadFailure{"it is a directory, not a glTF file"};
+    if (std::string why = checkInputFile(path, InputKind::Model); !why.empty())
+        throw LoadFailure{why};
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw LoadFailure{std::string("cannot open the file (") + std::strerror(errno) + ")"};
@@ -99,6 +102,64 @@ std::string cameraLine(const tinygltf::Camera& c, size_t index)
     return s.str();
 }
 
+// A warning's shape: numbers and quoted names replaced, so "accessor 12 of 'Leaf'" and "accessor 13
+// of 'Twig'" count as alike.
+std::string warningShape(const std::string& line)
+{
+    std::string shape;
+    bool inQuote = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (c == '\'') {
+            inQuote = !inQuote;
+            shape += "'*'";
+        } else if (inQuote) {
+            continue;
+        } else if (c >= '0' && c <= '9') {
+            if (shape.empty() || shape.back() != '#')
+                shape += '#';
+        } else {
+            shape += c;
+        }
+    }
+    return shape;
+}
+
+} // namespace
+
+void collapseRepeatedWarnings(std::vector<std::string>& warnings, size_t keepPerShape)
+{
+    std::unordered_map<std::string, size_t> seen;     // shape -> how many so far
+    std::unordered_map<std::string, size_t> lastKept; // shape -> index in `kept` of its last kept line
+    std::unordered_set<std::string> exact;
+    std::vector<std::string> kept;
+    for (std::string& line : warnings) {
+        if (!exact.insert(line).second) {
+            ++seen[warningShape(line)];
+            continue;
+        }
+        const std::string shape = warningShape(line);
+        if (++seen[shape] <= keepPerShape) {
+            lastKept[shape] = kept.size();
+            kept.push_back(std::move(line));
+        }
+    }
+    std::vector<std::string> out;
+    std::vector<std::string> summaryAfter(kept.size());
+    for (const auto& [shape, count] : seen)
+        if (count > keepPerShape)
+            summaryAfter[lastKept[shape]] =
+                "... and " + std::to_string(count - keepPerShape) + " more like it";
+    for (size_t i = 0; i < kept.size(); ++i) {
+        out.push_back(std::move(kept[i]));
+        if (!summaryAfter[i].empty())
+            out.push_back(std::move(summaryAfter[i]));
+    }
+    warnings = std::move(out);
+}
+
+namespace {
+
 class Loader {
 public:
     Loader(const std::string& path, const GltfLoadOptions& options) : m_path(path), m_options(options) {}
@@ -123,6 +184,7 @@ public:
         buildInstances(nodes);
         for (size_t i = 0; i < m_model.cameras.size(); ++i)
             m_out.cameras.push_back(cameraLine(m_model.cameras[i], i));
+        collapseRepeatedWarnings(m_out.warnings);
         step(1.0f);
         return std::move(m_out);
     }
@@ -139,6 +201,7 @@ private:
     void parse(const std::vector<unsigned char>& file)
     {
         tinygltf::TinyGLTF parser;
+        installGuardedFileReads(parser);
         m_images.model = &m_model;
         installImageByteKeeper(parser, m_images);
         std::string err, warn;
@@ -147,7 +210,7 @@ private:
         const JsonChunk chunk = binary ? glbJsonChunk(file.data(), file.size())
                                        : JsonChunk{reinterpret_cast<const char*>(file.data()), file.size()};
         if (chunk.data)
-            if (std::string shape = checkGltfJsonShape(chunk.data, chunk.size); !shape.empty())
+            if (std::string shape = checkGltfJsonShape(chunk.data, chunk.size, &m_out.warnings); !shape.empty())
                 throw LoadFailure{"not a valid glTF file: " + shape};
         const bool ok = binary ? parser.LoadBinaryFromMemory(&m_model, &err, &warn, file.data(),
                                                              static_cast<unsigned int>(file.size()), baseDir)

@@ -15,6 +15,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lookbench {
 
@@ -36,6 +37,10 @@ struct GltfLoadOptions {
     int maxNodeDepth = 256;
     int maxTextureSize = 16384;                      // per side
 };
+
+// Warnings alike but for numbers and quoted names beyond the first `keepPerShape` are dropped and
+// counted in one line after the last kept one: "... and 199997 more like it". Exact repeats go.
+void collapseRepeatedWarnings(std::vector<std::string>& warnings, size_t keepPerShape = 3);
 
 // On failure returns nullopt and sets *error to "<file>: <what is wrong>" (error may be null).
 std::optional<ModelData> loadGltf(const std::string& path, const GltfLoadOptions& options, std::string* error);

@@ -79,7 +79,7 @@ GltfMaterialMapper::GltfMaterialMapper(const tinygltf::Model& model, const Encod
 
 void GltfMaterialMapper::warn(const std::string& line)
 {
-    if (std::find(m_out->warnings.begin(), m_out->warnings.end(), line) == m_out->warnings.end())
+    if (m_warned.insert(line).second)
         m_out->warnings.push_back(line);
 }
 
@@ -116,7 +116,10 @@ std::shared_ptr<const ModelImage> GltfMaterialMapper::image(int gltfImage, const
             why = "it has no data";
     } else {
         auto img = std::make_shared<ModelImage>();
-        if (decodeImage(m_images.bytes[index], m_maxTextureSize, img.get(), &why)) {
+        std::vector<std::string> notes;
+        if (decodeImage(m_images.bytes[index], m_maxTextureSize, img.get(), &why, &notes)) {
+            for (const std::string& note : notes)
+                warn(label + ": " + note);
             img->name = !src.uri.empty() && src.uri.rfind("data:", 0) != 0 ? src.uri
                         : !src.name.empty()                                  ? src.name
                                                                              : "image " + std::to_string(gltfImage);

@@ -8,6 +8,7 @@
 #include "gltf/tinygltf_include.h"
 
 #include <map>
+#include <unordered_set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,7 @@ private:
     std::map<int, int> m_materials;                 // glTF material -> ours
     std::map<std::pair<int, bool>, int> m_textures; // (glTF texture, sRGB) -> ours
     std::map<int, std::shared_ptr<const ModelImage>> m_decoded; // glTF image -> pixels (null: failed)
+    std::unordered_set<std::string> m_warned;                    // each warning line once
 };
 
 } // namespace lookbench

@@ -1,9 +1,15 @@
 #include "ibl/bake_output.h"
 
 #include "core/atomic_file.h"
+#include "core/interrupt_cleanup.h"
 #include "ibl/brdf_lut.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <system_error>
 
@@ -66,15 +72,142 @@ nlohmann::json bakeReportJson(const std::vector<PassReport>& reports, const Bake
             {"passes", passes}};
 }
 
-std::string writeBakeOutput(IblBaker& baker, const EnvironmentMaps& maps, const std::vector<PassReport>& reports,
-                            const BakeOutputInfo& info, const std::string& folder)
+namespace {
+
+// A name a bake writes, or the temporary file of an interrupted one.
+bool isBakeFileName(const std::string& name)
+{
+    if (name == "irradiance.exr" || name == "brdf_lut.exr" || name == "report.json")
+        return true;
+    if (name.rfind("prefilter_", 0) == 0 && name.size() > 14 && name.compare(name.size() - 4, 4, ".exr") == 0)
+        return name.find_first_not_of("0123456789", 10) == name.size() - 4;
+    return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos;
+}
+
+// The entries of `folder` that a bake does not write.
+std::vector<std::string> foreignEntries(const fs::path& folder)
+{
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (!entry.is_regular_file(ec) || !isBakeFileName(name))
+            out.push_back(name);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string writeMaps(IblBaker& baker, const EnvironmentMaps& maps, const std::vector<PassReport>& reports,
+                      const BakeOutputInfo& info, const fs::path& dir);
+
+// `error` with the staging folder's path replaced by the target's, so messages name what the user asked for.
+std::string renamedError(std::string error, const fs::path& staging, const fs::path& target)
+{
+    const std::string from = staging.string(), to = target.string();
+    for (size_t at = error.find(from); at != std::string::npos; at = error.find(from, at + to.size()))
+        error.replace(at, from.size(), to);
+    return error;
+}
+
+// Moves the files of `staging` into the existing `target`, then removes bake files there that this
+// bake did not write (the --force case, where other files stay).
+std::string mergeInto(const fs::path& staging, const fs::path& target)
+{
+    std::vector<std::string> written;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(staging, ec))
+        written.push_back(entry.path().filename().string());
+    for (const std::string& name : written)
+        if (std::rename((staging / name).c_str(), (target / name).c_str()) != 0)
+            return (target / name).string() + ": cannot move into place: " + std::strerror(errno);
+    for (const auto& entry : fs::directory_iterator(target, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (isBakeFileName(name) && std::find(written.begin(), written.end(), name) == written.end())
+            fs::remove(entry.path(), ec);
+    }
+    return {};
+}
+
+} // namespace
+
+std::string checkBakeFolder(const std::string& folder, bool force)
 {
     std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec)
-        return folder + ": cannot create folder: " + ec.message();
-    const fs::path dir(folder);
+    const fs::file_status status = fs::status(folder, ec);
+    if (!fs::exists(status))
+        return {};
+    if (!fs::is_directory(status))
+        return folder + ": is a file, not a folder";
+    const std::vector<std::string> foreign = foreignEntries(folder);
+    if (foreign.empty() || force)
+        return {};
+    std::string names;
+    for (size_t i = 0; i < foreign.size() && i < 3; ++i)
+        names += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 3)
+        names += " and " + std::to_string(foreign.size() - 3) + " more";
+    return folder + ": holds files a bake does not write (" + names +
+           "); choose an empty folder, or pass --force to write the bake beside them";
+}
 
+std::string writeBakeOutput(IblBaker& baker, const EnvironmentMaps& maps, const std::vector<PassReport>& reports,
+                            const BakeOutputInfo& info, const std::string& folder, bool force)
+{
+    if (std::string why = checkBakeFolder(folder, force); !why.empty())
+        return why;
+    const fs::path target = fs::absolute(fs::path(folder)).lexically_normal();
+    const fs::path parent = target.has_filename() ? target.parent_path() : target.parent_path().parent_path();
+    const fs::path finalTarget = target.has_filename() ? target : target.parent_path();
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec)
+        return parent.string() + ": cannot create folder: " + ec.message();
+
+    // Beside the target, on the same file system, so moving it into place is a rename.
+    const fs::path staging = temporaryPathFor(finalTarget);
+    const CleanupOnInterrupt cleanup(staging);
+    fs::create_directory(staging, ec);
+    if (ec)
+        return parent.string() + ": cannot create a folder to bake into: " + ec.message();
+    const auto abandon = [&](const std::string& error) {
+        fs::remove_all(staging, ec);
+        return renamedError(error, staging, finalTarget);
+    };
+    if (std::string e = writeMaps(baker, maps, reports, info, staging); !e.empty())
+        return abandon(e);
+
+    if (!fs::exists(finalTarget, ec)) {
+        if (std::rename(staging.c_str(), finalTarget.c_str()) != 0)
+            return abandon(finalTarget.string() + ": cannot move the bake into place: " + std::strerror(errno));
+        return {};
+    }
+    if (!foreignEntries(finalTarget).empty()) // only with force
+        return abandon(mergeInto(staging, finalTarget));
+    // Swap the two folders in one step; the old set then goes with the staging folder.
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, finalTarget.c_str(), RENAME_EXCHANGE) != 0) {
+        // File systems without RENAME_EXCHANGE: the old set is set aside for the moment of the swap.
+        const fs::path old = temporaryPathFor(finalTarget);
+        const CleanupOnInterrupt cleanupOld(old);
+        if (std::rename(finalTarget.c_str(), old.c_str()) != 0)
+            return abandon(finalTarget.string() + ": cannot replace the earlier bake: " + std::strerror(errno));
+        if (std::rename(staging.c_str(), finalTarget.c_str()) != 0) {
+            const std::string why = std::strerror(errno);
+            std::rename(old.c_str(), finalTarget.c_str());
+            return abandon(finalTarget.string() + ": cannot move the bake into place: " + why);
+        }
+        fs::remove_all(old, ec);
+        return {};
+    }
+    fs::remove_all(staging, ec); // now the earlier bake
+    return {};
+}
+
+namespace {
+
+std::string writeMaps(IblBaker& baker, const EnvironmentMaps& maps, const std::vector<PassReport>& reports,
+                      const BakeOutputInfo& info, const fs::path& dir)
+{
     // Irradiance is smooth: 128 x 64 lat-long holds it exactly enough (bilinear from a 32^2 cube).
     HdrImage irradiance = baker.cubeToLatLong(maps.irradiance.id(), 0, 128, 64);
     if (auto e = writeExr((dir / "irradiance.exr").string(), irradiance.width, irradiance.height,
@@ -109,5 +242,7 @@ std::string writeBakeOutput(IblBaker& baker, const EnvironmentMaps& maps, const 
         return e;
     return writeFileAtomically(dir / "report.json", bakeReportJson(reports, info).dump(2) + "\n");
 }
+
+} // namespace
 
 } // namespace lookbench

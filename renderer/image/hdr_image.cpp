@@ -1,6 +1,7 @@
 #include "image/hdr_image.h"
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -36,7 +37,15 @@ void sanitiseValue(T& v, HdrLoadReport& report)
     } else if (v < 0) {
         ++report.negativeCount;
         v = 0;
+    } else if (v > T(kMaxHdriRadiance)) {
+        ++report.clampedCount;
+        v = T(kMaxHdriRadiance);
     }
+}
+
+long long zeroedCount(const HdrLoadReport& r)
+{
+    return r.nanCount + r.infCount + r.negativeCount;
 }
 
 std::string sanitiseNote(const HdrLoadReport& r)
@@ -44,24 +53,32 @@ std::string sanitiseNote(const HdrLoadReport& r)
     return "set " + std::to_string(r.nanCount) + " NaN, " + std::to_string(r.infCount) + " Inf and " +
            std::to_string(r.negativeCount) + " negative channel values to 0";
 }
+
+std::string clampNote(const HdrLoadReport& r)
+{
+    return "clamped " + std::to_string(r.clampedCount) + " channel values above 1e9 to 1e9 (the radiance limit)";
+}
 } // namespace
 
 void sanitiseImage(HdrImage& image, HdrLoadReport* reportOut)
 {
     HdrLoadReport local;
     HdrLoadReport& report = reportOut ? *reportOut : local;
-    const long long before = report.nanCount + report.infCount + report.negativeCount;
+    const long long zeroedBefore = zeroedCount(report), clampedBefore = report.clampedCount;
     report.maxValue = 0.0f;
     for (auto& p : image.pixels)
         for (int c = 0; c < 3; ++c) {
             sanitiseValue(p[c], report);
             report.maxValue = std::max(report.maxValue, p[c]);
         }
-    if (report.nanCount + report.infCount + report.negativeCount > before)
+    if (zeroedCount(report) > zeroedBefore)
         report.notes.push_back(sanitiseNote(report));
+    if (report.clampedCount > clampedBefore)
+        report.notes.push_back(clampNote(report));
 }
 
-std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportOut, std::string* error)
+std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportOut, std::string* error,
+                                 const HdrLoadOptions& options)
 {
     HdrLoadReport localReport;
     HdrLoadReport& report = reportOut ? *reportOut : localReport;
@@ -72,13 +89,13 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
             *error = path + ": " + reason;
         return std::nullopt;
     };
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        return failWith("file not found");
-    if (fs::is_directory(path, ec))
-        return failWith("is a folder, not an image");
+    if (std::string why = checkInputFile(path, options.latLong ? InputKind::Hdri : InputKind::Image); !why.empty())
+        return failWith(why);
 
-    auto input = OIIO::ImageInput::open(path);
+    // Colour as stored: OpenImageIO would otherwise premultiply a PNG's straight alpha into it.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input) {
         std::string why = OIIO::geterror();
         return failWith(why.empty() ? "not an image OpenImageIO can read" : why);
@@ -91,9 +108,9 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return failWith("image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
     // 32768 x 16384 is four times the largest HDRI in common use; beyond it the file is likely corrupt.
-    if (spec.width > 32768 || spec.height > 32768)
+    if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
         return failWith("image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                        " exceeds 32768 pixels per side");
+                        " exceeds " + std::to_string(kMaxImageSide) + " pixels per side");
 
     const bool integerFormat = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
                                spec.format.basetype == OIIO::TypeDesc::UINT16 ||
@@ -102,16 +119,22 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     report.decodedFromSrgb = integerFormat && colorSpace != "Linear" && colorSpace != "linear";
 
-    const int factor = std::max(1, (spec.width + kMaxHdriWidth - 1) / kMaxHdriWidth);
+    const int factor =
+        options.maxWidth > 0 ? std::max(1, (spec.width + options.maxWidth - 1) / options.maxWidth) : 1;
     report.downsampleFactor = factor;
     HdrImage image;
     image.width = std::max(1, spec.width / factor);
     image.height = std::max(1, spec.height / factor);
-    image.pixels.assign(size_t(image.width) * image.height, glm::vec3(0.0f));
     const int channels = std::min(spec.nchannels, 3);
-
-    // Read `factor` rows at a time and box-filter them, so a huge file never sits in memory whole.
-    std::vector<float> rows(size_t(spec.width) * spec.nchannels * factor);
+    std::vector<float> rows;
+    try {
+        image.pixels.assign(size_t(image.width) * image.height, glm::vec3(0.0f));
+        // Read `factor` rows at a time and box-filter them, so a huge file never sits in memory whole.
+        rows.resize(size_t(spec.width) * spec.nchannels * factor);
+    } catch (const std::bad_alloc&) {
+        return failWith("not enough memory for a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                        " image (" + formatBytes(std::uintmax_t(image.width) * image.height * 12) + ")");
+    }
     for (int y = 0; y < image.height; ++y) {
         const int y0 = spec.y + y * factor;
         if (!input->read_scanlines(0, 0, y0, y0 + factor, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, rows.data()))
@@ -137,16 +160,18 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
 
     for (const auto& p : image.pixels)
         report.maxValue = std::max({report.maxValue, p.r, p.g, p.b});
-    if (report.nanCount + report.infCount + report.negativeCount > 0)
+    if (zeroedCount(report) > 0)
         report.notes.push_back(sanitiseNote(report));
+    if (report.clampedCount > 0)
+        report.notes.push_back(clampNote(report));
     if (spec.nchannels < 3)
         report.notes.push_back(std::to_string(spec.nchannels) + "-channel image used as grey");
     if (report.decodedFromSrgb)
         report.notes.push_back("8/16-bit image decoded from sRGB to linear (an LDR image has no highlights above 1)");
     if (factor > 1)
         report.notes.push_back("downsampled " + std::to_string(factor) + "x from " + std::to_string(spec.width) + "x" +
-                               std::to_string(spec.height) + " (limit " + std::to_string(kMaxHdriWidth) + " wide)");
-    if (image.width != 2 * image.height)
+                               std::to_string(spec.height) + " (limit " + std::to_string(options.maxWidth) + " wide)");
+    if (options.latLong && image.width != 2 * image.height)
         report.notes.push_back("aspect is not 2:1; mapped as lat-long anyway");
     return image;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // A scene-linear float image (RGB, rows from the TOP as in the file) and HDRI loading through
-// OpenImageIO with sanitising: NaN, Inf and negative values become 0 and are counted; 1- and
-// 2-channel images become grey (the second channel of grey+alpha is dropped); LDR 8/16-bit files
-// (.png, .jpg) are decoded from sRGB to linear; images wider than kMaxHdriWidth are box-downsampled.
+// OpenImageIO with sanitising: NaN, Inf and negative values become 0 and values above
+// kMaxHdriRadiance are clamped, all counted; 1- and 2-channel images become grey (the second channel
+// of grey+alpha is dropped); colour is read unassociated (alpha never darkens it); LDR 8/16-bit
+// files (.png, .jpg) are decoded from sRGB to linear; images wider than kMaxHdriWidth are
+// box-downsampled unless the caller keeps them whole.
 
 #include <glm/glm.hpp>
 
@@ -39,6 +41,19 @@ HdrImage makeHdrImage(int width, int height, PixelFunction&& pixel)
 // this width (the environment cube is at most 1024 per face, which 4096 x 2048 already over-samples).
 constexpr int kMaxHdriWidth = 8192;
 
+// Largest radiance kept: values above it are clamped on load and counted. A sun seen directly in an
+// unclipped HDRI is about 1e5 to 1e7 times its sky; a billion keeps every sum and squared error of
+// the bake and the reports finite in 32-bit float (docs/hostile-inputs.md).
+constexpr float kMaxHdriRadiance = 1e9f;
+
+// Largest side of any image file read (beyond it a file is likely corrupt or hostile).
+constexpr int kMaxImageSide = 32768;
+
+struct HdrLoadOptions {
+    int maxWidth = kMaxHdriWidth; // wider images are box-downsampled; 0 keeps every pixel
+    bool latLong = true;          // an environment: a note says when the aspect is not 2:1
+};
+
 struct HdrLoadReport {
     std::string path;
     int fileWidth = 0, fileHeight = 0, fileChannels = 0;
@@ -46,14 +61,17 @@ struct HdrLoadReport {
     bool decodedFromSrgb = false;  // an 8/16-bit integer file was treated as sRGB-encoded
     int downsampleFactor = 1;      // 1: kept as is
     long long nanCount = 0, infCount = 0, negativeCount = 0; // texels (channel values) set to 0
+    long long clampedCount = 0;    // channel values above kMaxHdriRadiance, set to it
     float maxValue = 0.0f;         // largest channel value after sanitising
     std::vector<std::string> notes; // human-readable lines about what was changed
 };
 
 // Loads `path`. On failure returns nullopt and sets *error to "<path>: <reason>".
-std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* report, std::string* error);
+std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* report, std::string* error,
+                                 const HdrLoadOptions& options = {});
 
-// Replaces NaN, Inf and negative channel values by 0, counting them into *report.
+// Replaces NaN, Inf and negative channel values by 0 and clamps values above kMaxHdriRadiance,
+// counting them into *report.
 void sanitiseImage(HdrImage& image, HdrLoadReport* report);
 
 // sRGB transfer functions (IEC 61966-2-1).

@@ -1,5 +1,7 @@
 #include "material/material_archive.h"
 
+#include "core/input_file.h"
+
 #include "core/atomic_file.h"
 
 #include <zip.h>
@@ -66,7 +68,7 @@ std::optional<ArchivePlan> planArchive(const MaterialDocument& document, const f
     MaterialDocument copy = document;
     ArchivePlan plan;
     for (const auto& missing : findMissingTextures(document.material)) {
-        *error = target.string() + ": textures." + textureSlotName(missing.slot) + ": file not found: " + missing.path;
+        *error = target.string() + ": " + describeMissingTexture(missing);
         return std::nullopt;
     }
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
@@ -171,8 +173,8 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
         return std::nullopt;
     };
     std::error_code ec;
-    if (!fs::is_regular_file(zipPath, ec))
-        return fail("file not found");
+    if (std::string why = checkInputFile(zipPath, InputKind::Archive); !why.empty())
+        return fail(why);
     int code = 0;
     ZipHandle zip(zip_open(zipPath.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code));
     if (!zip)
@@ -198,6 +200,25 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
     }
     if (!hasMaterial)
         return fail(std::string("no ") + kArchiveMaterialFile + " at the top of the archive");
+
+    // The material is read and checked before anything is written, so a broken one extracts nothing.
+    {
+        const zip_int64_t index = zip_name_locate(zip.get(), kArchiveMaterialFile, 0);
+        zip_stat_t st;
+        std::unique_ptr<zip_file_t, ZipFileClose> file(index < 0 ? nullptr : zip_fopen_index(zip.get(), zip_uint64_t(index), 0));
+        if (!file || zip_stat_index(zip.get(), zip_uint64_t(index), 0, &st) != 0)
+            return fail(std::string(kArchiveMaterialFile) + ": " + zip_strerror(zip.get()));
+        if (st.size > maxInputBytes(InputKind::MaterialJson))
+            return fail(std::string(kArchiveMaterialFile) + ": is " + formatBytes(st.size) + ", more than the " +
+                        formatBytes(maxInputBytes(InputKind::MaterialJson)) + " limit for a material file");
+        std::string text(size_t(st.size), '\0');
+        if (zip_fread(file.get(), text.data(), st.size) != zip_int64_t(st.size))
+            return fail(std::string(kArchiveMaterialFile) + ": truncated or corrupt");
+        const fs::path inDestination = destination / kArchiveMaterialFile;
+        std::string why;
+        if (!parseMaterial(text, inDestination, &why))
+            return fail(std::string(kArchiveMaterialFile) + why.substr(inDestination.string().size()));
+    }
 
     for (const auto& [index, name] : entries) {
         const fs::path target = destination / name;

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "geometry/primitives.h"
+#include "image/rgba_reader.h"
 #include "material/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -42,7 +43,7 @@ std::string copyFile(const fs::path& from, const fs::path& to)
 // A DirectX-convention normal map becomes OpenGL convention: g' = 1 - g.
 std::string copyFlippingGreen(const fs::path& from, const fs::path& to)
 {
-    OIIO::ImageBuf in(from.string());
+    OIIO::ImageBuf in(from.string(), 0, 0, nullptr, &unassociatedAlphaConfig());
     if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT))
         return from.string() + ": cannot read the normal map: " + in.geterror();
     const int channels = in.nchannels();
@@ -148,7 +149,7 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
 {
     const Material& m = document.material;
     for (const auto& missing : findMissingTextures(m))
-        return gltfPath.string() + ": textures." + textureSlotName(missing.slot) + ": file not found: " + missing.path;
+        return gltfPath.string() + ": " + describeMissingTexture(missing);
     const fs::path folder = fs::absolute(gltfPath).parent_path();
     const std::string stem = gltfPath.stem().string();
     std::error_code ec;

@@ -2,6 +2,9 @@
 #include "material/material_gltf.h"
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
+#include "gltf/gltf_images.h"
+#include "image/rgba_reader.h"
 #include "material/material_archive.h"
 #include "material/gltf_value.h"
 
@@ -29,16 +32,16 @@ bool keepEncodedBytes(tinygltf::Image* image, const int, std::string*, std::stri
 
 bool loadModel(const fs::path& path, tinygltf::Model& model, std::string* error)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
+    if (std::string why = checkInputFile(path, InputKind::Model); !why.empty()) {
         if (error)
-            *error = path.string() + ": file not found";
+            *error = path.string() + ": " + why;
         return false;
     }
     char magic[4] = {};
     std::ifstream(path, std::ios::binary).read(magic, 4);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keepEncodedBytes, nullptr);
+    installGuardedFileReads(loader);
     std::string err, warn;
     const bool binary = std::string(magic, 4) == "glTF";
     const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
@@ -121,7 +124,7 @@ public:
     // factors alone decide.
     std::string mergeOrm(const std::string& occlusion, const std::string& metallicRoughness, std::string* error)
     {
-        OIIO::ImageBuf ao(occlusion);
+        OIIO::ImageBuf ao(occlusion, 0, 0, nullptr, &unassociatedAlphaConfig());
         if (!ao.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
             *error = "cannot read " + occlusion + ": " + ao.geterror();
             return {};
@@ -131,7 +134,7 @@ public:
             mr.reset(OIIO::ImageSpec(ao.spec().width, ao.spec().height, 3, OIIO::TypeDesc::FLOAT));
             OIIO::ImageBufAlgo::fill(mr, {1.0f, 1.0f, 1.0f});
         } else {
-            mr.reset(metallicRoughness);
+            mr.reset(metallicRoughness, 0, 0, nullptr, &unassociatedAlphaConfig());
             if (!mr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
                 *error = "cannot read " + metallicRoughness + ": " + mr.geterror();
                 return {};

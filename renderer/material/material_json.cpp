@@ -1,11 +1,13 @@
 #include "material/material_json.h"
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
+#include "core/json_text.h"
 
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace lookbench {
@@ -25,11 +27,21 @@ struct FieldError {
 
 std::string typeName(const json& value)
 {
-    if (value.is_number_integer())
-        return "an integer";
-    if (value.is_number())
-        return "a number";
-    return std::string("a ") + value.type_name();
+    return jsonTypeName(value);
+}
+
+// An integer as the file wrote it: 18446744073709551615 is not -1.
+std::string integerText(const json& value)
+{
+    return value.dump();
+}
+
+// An unsigned value above the signed range reads as LLONG_MAX, so range checks see it as huge.
+long long integerValue(const json& value)
+{
+    if (value.is_number_unsigned() && value.get<unsigned long long>() > (unsigned long long)LLONG_MAX)
+        return LLONG_MAX;
+    return value.get<long long>();
 }
 
 // Reads the known keys of one JSON object, erasing each from `rest` so that what is left over is
@@ -65,10 +77,10 @@ public:
             return;
         if (!v->is_number_integer())
             throw FieldError{field(key), "expected an integer, got " + typeName(*v)};
-        const auto value = v->get<long long>();
+        const long long value = integerValue(*v);
         if (value < min || value > max)
             throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-                                             "], got " + std::to_string(value)};
+                                             "], got " + integerText(*v)};
         out = int(value);
     }
 
@@ -155,13 +167,13 @@ void readSchemaVersion(const json& root, json& rest)
         throw FieldError{"schemaVersion", "missing (a Lookbench material file starts with \"schemaVersion\": 1)"};
     if (!it->is_number_integer())
         throw FieldError{"schemaVersion", "expected an integer, got " + typeName(*it)};
-    const auto version = it->get<long long>();
+    const long long version = integerValue(*it);
     if (version > kMaterialSchemaVersion)
-        throw FieldError{"schemaVersion", "version " + std::to_string(version) +
+        throw FieldError{"schemaVersion", "version " + integerText(*it) +
                                               " is newer than this Lookbench reads (up to " +
                                               std::to_string(kMaterialSchemaVersion) + "); update Lookbench"};
     if (version < 1)
-        throw FieldError{"schemaVersion", "must be at least 1, got " + std::to_string(version)};
+        throw FieldError{"schemaVersion", "must be at least 1, got " + integerText(*it)};
     rest.erase("schemaVersion");
 }
 
@@ -222,25 +234,6 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
             rest["textures"] = std::move(texturesRest);
     }
     doc.unknownFields = std::move(rest);
-}
-
-// nlohmann reports a byte offset; artists need a line and a column.
-std::string syntaxError(const std::string& text, const json::parse_error& e)
-{
-    const size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    size_t line = 1, lineStart = 0;
-    for (size_t i = 0; i < offset; ++i)
-        if (text[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
-    std::string reason = e.what();
-    // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
-    if (const size_t column = reason.find("column"); column != std::string::npos)
-        if (const size_t colon = reason.find(": ", column); colon != std::string::npos)
-            reason = reason.substr(colon + 2);
-    return "line " + std::to_string(line) + ", column " + std::to_string(offset - lineStart + 1) +
-           ": syntax error: " + reason;
 }
 
 // Relative to `folder`, unless the two only share the filesystem root: "../../../../usr/share/x.png"
@@ -306,14 +299,20 @@ std::string resolveTexturePath(const std::string& path, const fs::path& folder)
     return (p.is_absolute() ? p : fs::absolute(folder) / p).lexically_normal().string();
 }
 
+std::string describeMissingTexture(const MissingTexture& missing)
+{
+    return std::string("textures.") + textureSlotName(missing.slot) + ": " + missing.path + ": " + missing.reason;
+}
+
 std::vector<MissingTexture> findMissingTextures(const Material& material)
 {
     std::vector<MissingTexture> missing;
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
         const std::string& path = material.textures[i].path;
-        std::error_code ec;
-        if (!path.empty() && !fs::is_regular_file(path, ec))
-            missing.push_back({TextureSlot(i), path});
+        if (path.empty())
+            continue;
+        if (std::string why = checkInputFile(path, InputKind::Texture); !why.empty())
+            missing.push_back({TextureSlot(i), path, why});
     }
     return missing;
 }
@@ -322,16 +321,21 @@ std::optional<MaterialDocument> parseMaterial(const std::string& text, const fs:
 {
     const fs::path folder = fs::absolute(sourcePath).parent_path();
     MaterialDocument doc;
-    try {
-        const json root = json::parse(text);
-        readDocument(root, doc, folder);
-    } catch (const json::parse_error& e) {
+    json root;
+    if (std::string why = parseJsonDocument(text, kMaxDocumentJsonDepth, root); !why.empty()) {
         if (error)
-            *error = sourcePath.string() + ": " + syntaxError(text, e);
+            *error = sourcePath.string() + ": " + why;
         return std::nullopt;
+    }
+    try {
+        readDocument(root, doc, folder);
     } catch (const FieldError& e) {
         if (error)
             *error = sourcePath.string() + ": " + e.field + ": " + e.reason;
+        return std::nullopt;
+    } catch (const std::exception& e) { // json::exception from a value conversion, bad_alloc
+        if (error)
+            *error = sourcePath.string() + ": cannot read the material: " + e.what();
         return std::nullopt;
     }
     doc.sourcePath = sourcePath;
@@ -341,21 +345,13 @@ std::optional<MaterialDocument> parseMaterial(const std::string& text, const fs:
 
 std::optional<MaterialDocument> loadMaterial(const fs::path& path, std::string* error)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
+    std::string text;
+    if (std::string why = readInputFile(path, InputKind::MaterialJson, text); !why.empty()) {
         if (error)
-            *error = path.string() + ": " + (fs::exists(path, ec) ? "not a regular file" : "file not found");
+            *error = path.string() + ": " + why;
         return std::nullopt;
     }
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (!in) {
-        if (error)
-            *error = path.string() + ": cannot read the file";
-        return std::nullopt;
-    }
-    return parseMaterial(buffer.str(), path, error);
+    return parseMaterial(text, path, error);
 }
 
 std::string materialToJson(const MaterialDocument& document, const fs::path& folder)

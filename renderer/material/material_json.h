@@ -21,7 +21,8 @@ constexpr int kMaterialSchemaVersion = 1;
 
 struct MissingTexture {
     TextureSlot slot = TextureSlot::BaseColor;
-    std::string path; // absolute, as kept in the material
+    std::string path;   // absolute, as kept in the material
+    std::string reason; // "file not found", "is a folder, not a file", ...
 };
 
 struct MaterialDocument {
@@ -30,7 +31,8 @@ struct MaterialDocument {
     // from a newer tool or with user annotations survives a round trip through this one.
     nlohmann::json unknownFields = nlohmann::json::object();
     std::filesystem::path sourcePath; // the file it was loaded from; empty for a new document
-    // Filled by loadMaterial(): texture files that do not exist. Their paths stay in the material.
+    // Filled by loadMaterial(): texture files that cannot be read (missing, a folder, a device, too
+    // large), with the reason. Their paths stay in the material.
     std::vector<MissingTexture> missingTextures;
 
     // Equal content: material and unknown fields (not where it came from).
@@ -75,7 +77,11 @@ double shortestDouble(float value);
 // `path` made absolute against `folder` and lexically normalised; "" stays "".
 std::string resolveTexturePath(const std::string& path, const std::filesystem::path& folder);
 
-// The texture slots of `material` whose files do not exist (slots with an empty path are skipped).
+// "textures.normal: /path/n.png: is a folder, not a file": which slot, which file and why.
+std::string describeMissingTexture(const MissingTexture& missing);
+
+// The texture slots of `material` whose files cannot be read, with the reason (slots with an empty
+// path are skipped).
 std::vector<MissingTexture> findMissingTextures(const Material& material);
 
 } // namespace lookbench

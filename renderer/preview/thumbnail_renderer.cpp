@@ -49,8 +49,7 @@ std::optional<ThumbnailImage> renderThumbnail(SceneRenderer& renderer, const Mat
     }
     const std::vector<MissingTexture> missing = findMissingTextures(document.material);
     if (!missing.empty()) {
-        setError(error, label + ": " + textureSlotName(missing.front().slot) + " texture not found: " +
-                            missing.front().path);
+        setError(error, label + ": " + describeMissingTexture(missing.front()));
         return std::nullopt;
     }
 

@@ -1,18 +1,26 @@
 #include "render/render_targets.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace lookbench::render {
 namespace {
-void checkComplete(GLuint fbo, const char* what)
+// An incomplete target here means the GL could not allocate it: llvmpipe reports an 8192x8192
+// 4-sample frame as INCOMPLETE_ATTACHMENT. Say so in the user's terms.
+void checkComplete(GLuint fbo, const char* what, int width, int height, int samples)
 {
     const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error(std::string("render targets: ") + what + " framebuffer incomplete (status 0x" +
-                                 std::to_string(status) + ")");
+    if (status == GL_FRAMEBUFFER_COMPLETE)
+        return;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "cannot allocate the %s frame of %dx%d at %d sample%s (framebuffer status 0x%04X): not enough "
+                  "GPU memory for it; use fewer samples or a smaller size",
+                  what, width, height, samples, samples == 1 ? "" : "s", unsigned(status));
+    throw std::runtime_error(text);
 }
 } // namespace
 
@@ -25,7 +33,7 @@ void RenderTargets::ensure(int width, int height, int samples)
         return;
     GLint maxSamples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    m_requestedSamples = samples;
+    m_requestedSamples = -1; // set once every target is complete, so a failed size is tried again
     m_samples = std::min(samples, std::max(maxSamples, 1));
     m_width = width;
     m_height = height;
@@ -53,13 +61,14 @@ void RenderTargets::ensure(int width, int height, int samples)
         m_msaaFbo = gl::createFramebuffer();
         glNamedFramebufferTexture(m_msaaFbo.id(), GL_COLOR_ATTACHMENT0, m_msaaColor.id(), 0);
         glNamedFramebufferTexture(m_msaaFbo.id(), GL_DEPTH_ATTACHMENT, m_msaaDepth.id(), 0);
-        checkComplete(m_msaaFbo.id(), "MSAA");
+        checkComplete(m_msaaFbo.id(), "multisampled", width, height, m_samples);
     } else {
         m_resolveDepth = gl::createRenderbuffer();
         glNamedRenderbufferStorage(m_resolveDepth.id(), GL_DEPTH_COMPONENT32F, width, height);
         glNamedFramebufferRenderbuffer(m_resolveFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_resolveDepth.id());
     }
-    checkComplete(m_resolveFbo.id(), "resolve");
+    checkComplete(m_resolveFbo.id(), "resolved", width, height, 1);
+    m_requestedSamples = samples;
 }
 
 GLuint RenderTargets::directFramebuffer(const DisplayAttachment& colour)

@@ -887,6 +887,11 @@ GLuint SceneRenderer::hdrTexture() const
     return m_impl->targets.resolvedTexture();
 }
 
+std::vector<std::string> SceneRenderer::takeTextureNotes()
+{
+    return m_impl->textures.takeNotes();
+}
+
 std::vector<std::string> SceneRenderer::takeTextureErrors()
 {
     auto errors = m_impl->textures.takeErrors();

@@ -106,6 +106,9 @@ public:
     // Texture load failures (naming the file), glTF parts that could not be represented, and display
     // pass errors (e.g. a missing OCIO view), each reported once.
     std::vector<std::string> takeTextureErrors();
+    // What texture loading changed without refusing (reduced to the GPU's size limit, NaN or Inf set
+    // to 0), naming the file, each reported once.
+    std::vector<std::string> takeTextureNotes();
 
     // The OCIO config used by the display pass (display/view) and by textures in an OCIO colour
     // space. Changing it reloads those textures on next use.

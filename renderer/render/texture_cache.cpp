@@ -1,5 +1,8 @@
 #include "render/texture_cache.h"
 
+#include "core/input_file.h"
+#include "image/rgba_reader.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -29,81 +32,62 @@ int mipLevels(int w, int h)
     return levels;
 }
 
-// Loads `ref` into `out`; returns "" or the reason.
-std::string load(const TextureRef& ref, const OcioConfig* ocio, CachedTexture& out)
+// Loads `ref` into `out`; returns "" or the reason. Notes on what was changed go to *notes.
+std::string load(const TextureRef& ref, const OcioConfig* ocio, CachedTexture& out, std::vector<std::string>* notes)
 {
-    auto in = OIIO::ImageInput::open(ref.path);
-    if (!in) {
-        std::string why = OIIO::geterror();
-        return ref.path + ": cannot open texture" + (why.empty() ? "" : " (" + why + ")");
-    }
+    if (std::string why = checkInputFile(ref.path, InputKind::Texture); !why.empty())
+        return ref.path + ": " + why;
+    std::string why;
+    auto in = openImageUnassociated(ref.path, &why);
+    if (!in)
+        return ref.path + ": cannot open texture (" + why + ")";
     const OIIO::ImageSpec spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        return ref.path + ": texture has no pixels";
-    const int w = spec.width, h = spec.height, channels = std::min(spec.nchannels, 4);
     const bool ocioSpace = ref.colorSpace == TextureColorSpace::Ocio;
     if (ocioSpace && !ocio)
         return ref.path + ": no OCIO config to convert from '" + ref.ocioColorSpace + "'";
     // OCIO conversions run on float pixels, so those files take the float path whatever their depth.
     const bool eightBit = spec.format == OIIO::TypeDesc::UINT8 && !ocioSpace;
     const bool srgb = ref.colorSpace == TextureColorSpace::Srgb;
-
-    // Always expand to RGBA so one upload path serves grey, grey+alpha, RGB and RGBA files; grey
-    // replicates into RGB (a height or roughness map read from .r, a grey albedo from .rgb).
-    const auto expand = [&](auto* src, auto* dst, auto one) {
-        for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
-            const auto* p = src + i * size_t(channels);
-            auto* q = dst + i * 4;
-            if (channels >= 3) {
-                q[0] = p[0], q[1] = p[1], q[2] = p[2];
-                q[3] = channels == 4 ? p[3] : one;
-            } else {
-                q[0] = q[1] = q[2] = p[0];
-                q[3] = channels == 2 ? p[1] : one;
-            }
-        }
-    };
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    RgbaImage image;
+    if (std::string e = readRgba(*in, maxSize, !eightBit, image); !e.empty())
+        return ref.path + ": " + e;
+    for (const std::string& note : image.notes(maxSize))
+        notes->push_back(ref.path + ": " + note);
+    const int w = image.width, h = image.height;
 
     out.texture = gl::createTexture(GL_TEXTURE_2D);
     const GLuint tex = out.texture.id();
     const int levels = mipLevels(w, h);
     if (eightBit) {
-        std::vector<std::uint8_t> pixels(size_t(w) * size_t(h) * size_t(channels));
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data()))
-            return ref.path + ": cannot read texture (" + in->geterror() + ")";
-        std::vector<std::uint8_t> rgba(size_t(w) * size_t(h) * 4);
-        expand(pixels.data(), rgba.data(), std::uint8_t(255));
         glTextureStorage2D(tex, levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         // Row 0 of the file (its top) becomes t = 0: the glTF UV convention (origin top-left).
-        glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.texels.data());
     } else {
-        std::vector<float> pixels(size_t(w) * size_t(h) * size_t(channels));
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data()))
-            return ref.path + ": cannot read texture (" + in->geterror() + ")";
-        std::vector<float> rgba(size_t(w) * size_t(h) * 4);
-        expand(pixels.data(), rgba.data(), 1.0f);
+        float* rgba = reinterpret_cast<float*>(image.texels.data());
+        const size_t count = size_t(w) * size_t(h);
         if (ocioSpace) {
-            std::vector<float> rgb(size_t(w) * size_t(h) * 3);
-            for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+            std::vector<float> rgb(count * 3);
+            for (size_t i = 0; i < count; ++i)
                 for (size_t c = 0; c < 3; ++c)
                     rgb[i * 3 + c] = rgba[i * 4 + c];
-            if (std::string e = ocio->convertToWorkingSpace(ref.ocioColorSpace, rgb.data(), size_t(w) * size_t(h));
-                !e.empty())
+            if (std::string e = ocio->convertToWorkingSpace(ref.ocioColorSpace, rgb.data(), count); !e.empty())
                 return ref.path + ": " + e;
-            for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+            for (size_t i = 0; i < count; ++i)
                 for (size_t c = 0; c < 3; ++c)
                     rgba[i * 4 + c] = rgb[i * 3 + c];
         }
         // Float files hold linear values already; 16-bit integer files follow the slot's colour space.
         const bool isFloat = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF;
         if (srgb && !isFloat)
-            for (size_t i = 0; i < rgba.size(); ++i)
+            for (size_t i = 0; i < count * 4; ++i)
                 if (i % 4 != 3)
                     rgba[i] = decodeSrgb(rgba[i]);
         glTextureStorage2D(tex, levels, isFloat || srgb || ocioSpace ? GL_RGBA16F : GL_RGBA16, w, h);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+        glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glGenerateTextureMipmap(tex);
@@ -138,7 +122,7 @@ GLuint TextureCache::get(const TextureRef& ref)
                 m_errors.push_back("OCIO config: " + why);
         }
         CachedTexture t;
-        std::string error = load(ref, m_ocio.get(), t);
+        std::string error = load(ref, m_ocio.get(), t, &m_notes);
         if (!error.empty()) {
             t.texture.reset();
             m_errors.push_back(std::move(error));
@@ -151,6 +135,11 @@ GLuint TextureCache::get(const TextureRef& ref)
 std::vector<std::string> TextureCache::takeErrors()
 {
     return std::exchange(m_errors, {});
+}
+
+std::vector<std::string> TextureCache::takeNotes()
+{
+    return std::exchange(m_notes, {});
 }
 
 void TextureCache::setOcioConfig(std::shared_ptr<const OcioConfig> config)

@@ -29,6 +29,9 @@ public:
     // the file, is queued for takeErrors() once, and the failure is cached so it is not retried per frame).
     GLuint get(const TextureRef& ref);
     std::vector<std::string> takeErrors();
+    // What loading changed but did not refuse (a texture reduced to the GPU's size limit, NaN or Inf
+    // set to 0), naming the file; queued once per texture.
+    std::vector<std::string> takeNotes();
     // Forgets everything (e.g. after the files changed on disk).
     void clear();
     std::size_t size() const { return m_textures.size(); }
@@ -39,6 +42,7 @@ private:
     std::shared_ptr<const OcioConfig> m_ocio;
     std::map<std::string, CachedTexture> m_textures; // key: colour space + '|' + path
     std::vector<std::string> m_errors;
+    std::vector<std::string> m_notes;
 };
 
 } // namespace lookbench::render

@@ -348,8 +348,8 @@ private slots:
         const std::string empty = writeText(dir, "empty.gltf", "");
         QCOMPARE(loadError(empty), empty + ": the file is empty");
         const std::string missing = dir.file("missing.glb");
-        QCOMPARE(loadError(missing), missing + ": cannot open the file (No such file or directory)");
-        QCOMPARE(loadError(dir.path()), dir.path() + ": it is a directory, not a glTF file");
+        QCOMPARE(loadError(missing), missing + ": file not found");
+        QCOMPARE(loadError(dir.path()), dir.path() + ": is a folder, not a file");
         const std::string glb = writeText(dir, "bad.glb", std::string("glTF\x02\0\0\0\xff\xff\0\0garbage", 19));
         QCOMPARE(loadError(glb), glb + ": not a valid glTF file: Too short data size for glTF Binary.");
         const std::string array = writeText(dir, "array.gltf", "[1, 2, 3]");

@@ -114,9 +114,9 @@ private slots:
         const std::string before = readAll(dir.file("m.zip"));
         doc.material.texture(TextureSlot::Normal).path = dir.file("src/gone.png");
         const std::string error = exportMaterialArchive(doc, dir.file("m.zip"));
-        QCOMPARE(error, dir.file("m.zip") + ": textures.normal: file not found: " + dir.file("src/gone.png"));
+        QCOMPARE(error, dir.file("m.zip") + ": textures.normal: " + dir.file("src/gone.png") + ": file not found");
         QCOMPARE(readAll(dir.file("m.zip")), before);
-        QVERIFY(exportMaterialFolder(doc, dir.file("f")).find("textures.normal: file not found") != std::string::npos);
+        QVERIFY(exportMaterialFolder(doc, dir.file("f")).find("textures.normal: " + dir.file("src/gone.png") + ": file not found") != std::string::npos);
     }
 
     void importRefusesEntriesOutsideTheDestination()

@@ -252,7 +252,7 @@ private slots:
         MaterialDocument missing;
         missing.material.texture(TextureSlot::Height).path = dir.file("gone.png");
         QCOMPARE(exportMaterialGltf(missing, dir.file("x.gltf")),
-                 dir.file("x.gltf") + ": textures.height: file not found: " + dir.file("gone.png"));
+                 dir.file("x.gltf") + ": textures.height: " + dir.file("gone.png") + ": file not found");
         QVERIFY(!fs::exists(dir.file("x.gltf")));
     }
 };

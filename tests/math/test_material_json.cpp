@@ -242,7 +242,7 @@ private slots:
         QCOMPARE(error, std::string("/nonexistent/folder/m.json: file not found"));
         test::TempDir dir;
         QVERIFY(!loadMaterial(dir.path(), &error));
-        QCOMPARE(error, dir.path() + ": not a regular file");
+        QCOMPARE(error, dir.path() + ": is a folder, not a file");
     }
 
     void missingTexturesKeepTheirPaths()

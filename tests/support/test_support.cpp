@@ -100,6 +100,17 @@ ImageFile<T> readImageAs(const std::string& path, OIIO::TypeDesc type)
 } // namespace
 
 ImageFile<float> readImageFloat(const std::string& path) { return readImageAs<float>(path, OIIO::TypeDesc::FLOAT); }
+
+bool writeImageFile(const std::string& path, int width, int height, int channels, int storedType,
+                    const std::vector<float>& pixels)
+{
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc(OIIO::TypeDesc::BASETYPE(storedType)));
+    if (channels == 2 || channels == 4)
+        spec.alpha_channel = channels - 1;
+    spec.attribute("oiio:UnassociatedAlpha", 1); // write the values as given
+    return out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+}
 ImageFile<std::uint8_t> readImageBytes(const std::string& path)
 {
     return readImageAs<std::uint8_t>(path, OIIO::TypeDesc::UINT8);

@@ -52,6 +52,12 @@ struct ImageFile {
 ImageFile<float> readImageFloat(const std::string& path);        // 8/16-bit files as 0..1
 ImageFile<std::uint8_t> readImageBytes(const std::string& path); // 8-bit code values
 
+// Writes `pixels` (interleaved floats, rows from the top) as an image file stored as `storedType`
+// (an OpenImageIO TypeDesc::BASETYPE: UINT8, HALF, FLOAT...), the format chosen by the extension. A
+// fourth (or second) channel is straight alpha. Returns false when it cannot be written.
+bool writeImageFile(const std::string& path, int width, int height, int channels, int storedType,
+                    const std::vector<float>& pixels);
+
 // The source tree's resources/ and tests/data folders.
 std::string resourcePath(const std::string& relative);
 std::string testDataPath(const std::string& relative);

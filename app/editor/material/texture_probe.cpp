@@ -2,6 +2,9 @@
 
 #include "editor/widgets/color_button.h"
 
+#include "core/input_file.h"
+#include "image/rgba_reader.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -30,9 +33,9 @@ bool isFloatFormat(OIIO::TypeDesc t)
 
 TextureProbe probeTexture(const QString& path, int thumbnailSize)
 {
-    if (!QFileInfo::exists(path))
-        return refuse(path, QObject::tr("file not found"));
-    auto input = OIIO::ImageInput::open(path.toStdString());
+    if (const std::string why = checkInputFile(path.toStdString(), InputKind::Texture); !why.empty())
+        return refuse(path, QString::fromStdString(why));
+    auto input = OIIO::ImageInput::open(path.toStdString(), &unassociatedAlphaConfig());
     if (!input)
         return refuse(path, QObject::tr("not an image this build can read (%1)")
                                 .arg(QString::fromStdString(OIIO::geterror()).trimmed()));
@@ -44,7 +47,7 @@ TextureProbe probeTexture(const QString& path, int thumbnailSize)
         return refuse(path, QObject::tr("%1 x %2 is larger than %3 on a side")
                                 .arg(spec.width).arg(spec.height).arg(kMaxTextureEdge));
 
-    OIIO::ImageBuf source(path.toStdString());
+    OIIO::ImageBuf source(path.toStdString(), 0, 0, nullptr, &unassociatedAlphaConfig());
     if (!source.read(0, 0, true, OIIO::TypeDesc::FLOAT))
         return refuse(path, QObject::tr("cannot decode the pixels (%1)").arg(QString::fromStdString(source.geterror())));
 

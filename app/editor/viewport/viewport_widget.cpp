@@ -118,6 +118,12 @@ void ViewportWidget::paintGL()
         emit renderError(QString::fromUtf8(e.what()));
         return;
     }
+    if (const std::vector<std::string> notes = m_renderer->takeTextureNotes(); !notes.empty()) {
+        QStringList messages;
+        for (const auto& n : notes)
+            messages << QString::fromStdString(n);
+        emit textureNotes(messages);
+    }
     const std::vector<std::string> errors = m_renderer->takeTextureErrors();
     if (!errors.empty()) {
         QStringList messages;

@@ -86,6 +86,8 @@ public:
 
 signals:
     void textureErrors(const QStringList& messages);
+    // What loading a texture changed without refusing it (reduced to the GPU's limit, NaN set to 0).
+    void textureNotes(const QStringList& messages);
     void renderError(const QString& message);
     void environmentChanged();
     void rendererInitialized(); // the GL context exists: bakes and exports can run
