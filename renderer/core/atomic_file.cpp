@@ -49,6 +49,11 @@ std::string syncFile(const fs::path& path)
 
 std::string replaceFileAtomically(const fs::path& path, const std::function<std::string(const fs::path&)>& write)
 {
+    const fs::path folder = fs::absolute(path).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        return path.string() + ": " + (fs::exists(folder, ec) ? "its folder " + folder.string() + " is not a folder"
+                                                              : "the folder " + folder.string() + " does not exist");
     const fs::path temp = temporaryPathFor(path);
     const CleanupOnInterrupt cleanup(temp);
     std::string error = write(temp);
@@ -57,12 +62,12 @@ std::string replaceFileAtomically(const fs::path& path, const std::function<std:
     if (error.empty() && std::rename(temp.c_str(), path.c_str()) != 0)
         error = std::string("cannot rename temporary file: ") + std::strerror(errno);
     if (!error.empty()) {
-        std::error_code ec;
         fs::remove(temp, ec);
         // Writers name the file they were given; the user asked for `path`, not its temporary twin.
+        const std::string asked = path.filename().string();
         for (const std::string& name : {temp.string(), temp.filename().string()})
-            for (size_t at = error.find(name); at != std::string::npos; at = error.find(name))
-                error.replace(at, name.size(), "the file");
+            for (size_t at = error.find(name); at != std::string::npos; at = error.find(name, at + asked.size()))
+                error.replace(at, name.size(), asked);
         return path.string() + ": " + error;
     }
     return {};

@@ -127,10 +127,10 @@ std::string writePng8(const std::string& path, int width, int height, const floa
     return replaceFileAtomically(path, [&](const std::filesystem::path& temp) -> std::string {
         auto out = OIIO::ImageOutput::create(temp.string());
         if (!out)
-            return path + ": cannot write PNG: " + OIIO::geterror();
+            return "cannot write PNG: " + OIIO::geterror();
         const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
         if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) || !out->close())
-            return path + ": " + out->geterror();
+            return out->geterror();
         return {};
     });
 }

@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <QProcess>
+#include <nlohmann/json.hpp>
 #include <QTest>
 #include <QThread>
 
@@ -129,6 +130,51 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(lookbench::test::readImageBytes(longName).width, 8);
         QCOMPARE(namesIn(dir.path()), (std::vector<std::string>{".png", std::string(246, 'l') + ".png"}));
+    }
+    void anOutputInAMissingFolderNamesItOnce()
+    {
+        TempDir dir;
+        const std::string out = dir.file("no/such/x.png");
+        const auto r = runLookbench({"render", "--size", "8x8", "--samples", "1", "--out", q(out)});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.endsWith("lookbench render: " + q(out) + ": the folder " + q(dir.file("no/such")) +
+                                " does not exist\n"),
+                 qPrintable(r.err));
+        QCOMPARE(r.err.count(q(out)), 1);
+        QVERIFY(!r.err.contains(".tmp-"));
+    }
+    void radianceNearTheFloatMaximumBakesToFiniteMaps()
+    {
+        TempDir dir;
+        std::vector<float> sky(16 * 8 * 3, 1.0f);
+        for (int i = 0; i < 12; ++i)
+            sky[size_t(i)] = 3e38f; // four texels near the float maximum
+        writeExr(dir.file("max.exr"), 16, 8, sky);
+        const auto r = runLookbench({"bake", "--hdri", q(dir.file("max.exr")), "--out", q(dir.file("bake")),
+                                     "--cube-size", "16", "--prefilter-size", "8"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(": clamped 12 channel values above 1e9 to 1e9 (the radiance limit)\n"), qPrintable(r.err));
+        QVERIFY2(!r.out.contains("inf") && !r.out.contains("nan"), qPrintable(r.out));
+        for (const std::string name : {"irradiance.exr", "prefilter_0.exr", "prefilter_1.exr"}) {
+            const auto image = lookbench::test::readImageFloat(dir.file("bake/" + name));
+            QVERIFY(image.width > 0);
+            for (float v : image.px)
+                QVERIFY2(std::isfinite(v), name.c_str());
+        }
+        // nlohmann writes a non-finite number as null: every value of the report must be a finite one.
+        const auto report = nlohmann::json::parse(lookbench::test::readFileBytes(dir.file("bake/report.json")));
+        std::vector<const nlohmann::json*> open{&report};
+        while (!open.empty()) {
+            const nlohmann::json* v = open.back();
+            open.pop_back();
+            QVERIFY(!v->is_null());
+            if (v->is_number())
+                QVERIFY(std::isfinite(v->get<double>()));
+            for (const auto& child : *v)
+                if (v->is_structured())
+                    open.push_back(&child);
+        }
+        QCOMPARE(report["source"]["maxValue"].get<double>(), 1e9);
     }
     void unreadableTextureIsOneMessageWithItsReason()
     {
