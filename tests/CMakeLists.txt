@@ -2,6 +2,7 @@
 #   tests/math/test_*.cpp      pure C++ numerics, no GL
 #   tests/renderer/test_*.cpp  need a GL 4.5 context: they make a headless EGL one, no display server
 #   tests/app/test_*.cpp       Qt Widgets tests, run under Xvfb (xvfb-run -a, QT_QPA_PLATFORM=xcb)
+#   tests/bench/test_*.cpp     the bench library (lookbench_bench) in process, with a GL context
 #   tests/cli/test_*.cpp       run the built `lookbench` binary as a user would
 # Every test is a Qt Test executable; shared helpers live in tests/support/.
 set(CMAKE_AUTOMOC ON)
@@ -40,6 +41,11 @@ endfunction()
 
 lookbench_add_tests(math)
 lookbench_add_tests(renderer)
+lookbench_add_tests(bench lookbench_bench)
+# The renderer's folders include only folders before them in the layer order (renderer/CMakeLists.txt).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DRENDERER=${CMAKE_SOURCE_DIR}/renderer
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+set_tests_properties(layering PROPERTIES LABELS math)
 lookbench_add_tests(cli)
 lookbench_add_tests(app lookbench_editor)
 
@@ -50,5 +56,5 @@ file(GLOB LOOKBENCH_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ben
 foreach(src IN LISTS LOOKBENCH_BENCHMARKS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lookbench_test_support benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE lookbench_test_support lookbench_bench benchmark::benchmark)
 endforeach()

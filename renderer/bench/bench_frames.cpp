@@ -4,7 +4,7 @@
 
 #include "display/display_image.h"
 #include "scene/camera.h"
-#include "scene/shader_key.h"
+#include "render/shader_key.h"
 
 #include <algorithm>
 #include <cmath>

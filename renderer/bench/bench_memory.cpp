@@ -1,5 +1,6 @@
 // GPU memory of the bench's textures, from GL's own level sizes where the texture is ours to query.
 #include "bench/bench_parts.h"
+#include "bench/bench_shaders.h"
 
 #include "ibl/brdf_lut.h"
 #include "render/sky_faces.h"

@@ -1,5 +1,6 @@
 #include "bench/bench_runner.h"
 
+#include "bench/bench_shaders.h"
 #include "bench/bench_parts.h"
 #include "bench/bench_tutorial.h"
 
@@ -25,7 +26,7 @@ nlohmann::json runBench(const BenchOptions& o)
     if (const std::string e = writeBenchHeightMap(heightMap, 512); !e.empty())
         throw std::runtime_error(e);
 
-    ShaderLibrary shaders;
+    ShaderLibrary shaders(benchShaderLoader());
     IblBaker baker(shaders);
     nlohmann::json report;
     report["machine"] = {{"glRenderer", o.glRenderer},

@@ -4,7 +4,7 @@
 #include "ibl/brdf_lut.h"
 #include "render/gpu_uniforms.h"
 #include "scene/camera.h"
-#include "scene/gpu_mesh.h"
+#include "render/gpu_mesh.h"
 #include "scene/transform.h"
 
 #include <algorithm>

@@ -7,7 +7,7 @@
 // (image view, sRGB encoding, texture and target of one size): on llvmpipe it is ~2 ms of a 1280x720
 // frame cheaper, because a software GPU executes every side of a uniform branch.
 
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 #include "display/ocio_config.h"
 #include "display/ocio_gpu.h"
 #include "gl/gl_objects.h"

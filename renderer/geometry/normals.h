@@ -1,7 +1,7 @@
 #pragma once
 // Smooth vertex normals for meshes that come without them (glTF primitives with no NORMAL).
 
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 namespace lookbench {
 

@@ -1,10 +1,10 @@
 #pragma once
-// Built-in meshes in the shared vertex layout (scene/mesh_data.h). Texture rows are uploaded top row
+// Built-in meshes in the shared vertex layout (geometry/mesh_data.h). Texture rows are uploaded top row
 // first, so v = 0 is the top of an image; every tangent frame here has the bitangent
 // B = cross(N, T) * w pointing toward the image's top (decreasing v), the glTF / MikkTSpace frame an
 // OpenGL-convention normal map (+Y green up) expects.
 
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 namespace lookbench {
 

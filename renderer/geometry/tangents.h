@@ -2,7 +2,7 @@
 // Per-vertex tangent frames for normal mapping, equivalent to MikkTSpace (Mikkelsen 2008, the
 // reference glTF asks for when a file has a normal map but no TANGENT attribute).
 
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 #include <cstddef>
 

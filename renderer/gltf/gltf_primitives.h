@@ -4,7 +4,7 @@
 // positions checked for NaN/Inf, missing normals computed and (only when asked) tangents generated.
 
 #include "gltf/tinygltf_include.h"
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 #include <string>
 #include <vector>

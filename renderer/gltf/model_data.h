@@ -4,7 +4,7 @@
 // sampler state) and draws the instances.
 
 #include "material/material.h"
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 #include <glm/glm.hpp>
 

@@ -6,7 +6,7 @@
 // Tonemappers take linear Rec.709 in [0, kMaxTonemapInput] (see guardInput) and return linear Rec.709
 // in [0, 1].
 
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 
 #include <glm/glm.hpp>
 

@@ -6,7 +6,7 @@
 #include "material/material.h"
 #include "render/gpu_uniforms.h"
 #include "render/texture_cache.h"
-#include "scene/shader_key.h"
+#include "render/shader_key.h"
 
 #include <array>
 

@@ -8,7 +8,7 @@
 
 #include "gltf/model_data.h"
 #include "render/material_gpu.h"
-#include "scene/gpu_mesh.h"
+#include "render/gpu_mesh.h"
 
 #include <string>
 #include <vector>

@@ -3,7 +3,7 @@
 #include "display/display_pass.h"
 #include "gl/full_screen_pass.h"
 #include "ibl/environment_maps.h"
-#include "render/reference_environment_sampling.h"
+#include "math/reference_environment_sampling.h"
 
 #include <glm/glm.hpp>
 

@@ -80,7 +80,7 @@ private:
     void accumulateFrame(const SceneDescription& scene, int samples);
     void measureDifference();
     void drawDifference(const RenderTarget& target);
-    // The environment's importance-sampling distribution (render/reference_environment_sampling.h).
+    // The environment's importance-sampling distribution (math/reference_environment_sampling.h).
     void buildEnvironmentSampling();
 
     ShaderLibrary& m_shaders;

@@ -3,7 +3,7 @@
 // fills it from the command line. The renderer compares it with the previous frame's to decide what
 // must be redone (nothing re-bakes on a material edit; a new HDRI path re-bakes).
 
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 #include "material/material.h"
 
 #include <glm/glm.hpp>

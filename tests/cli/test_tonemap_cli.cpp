@@ -1,6 +1,6 @@
 // `lookbench tonemap` as a user runs it: EXR and PNG outputs against the CPU reference, OCIO views,
 // and clear errors for bad input.
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 #include "image/hdr_image.h"
 #include "math/tonemap.h"
 #include "support/test_support.h"

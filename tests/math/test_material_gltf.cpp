@@ -1,7 +1,7 @@
 // glTF export (a sphere carrying the material) and import of a glTF material: factors and texture
 // paths survive a round trip; DirectX normals are flipped for glTF; separate occlusion maps and
 // embedded images become files; bad files and indices are refused with the reason.
-#include "material/material_gltf.h"
+#include "gltf/material_gltf.h"
 #include "support/test_support.h"
 
 #include <OpenImageIO/imageio.h>

@@ -1,5 +1,5 @@
 // The CPU tonemap reference against published values and the properties every operator must have.
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 #include "math/tonemap.h"
 
 #include <QTest>

@@ -1,6 +1,6 @@
 #include "editor/panels/display_panel.h"
 
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 #include "display/ocio_config.h"
 #include "editor/document/scene_document.h"
 #include "editor/widgets/float_control.h"

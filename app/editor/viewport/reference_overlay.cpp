@@ -1,6 +1,6 @@
 #include "editor/viewport/reference_overlay.h"
 
-#include "render/reference_heatmap.h"
+#include "math/reference_heatmap.h"
 
 #include <QLabel>
 #include <QLinearGradient>

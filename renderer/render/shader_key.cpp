@@ -1,4 +1,4 @@
-#include "scene/shader_key.h"
+#include "render/shader_key.h"
 
 
 namespace lookbench {

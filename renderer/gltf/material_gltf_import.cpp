@@ -1,12 +1,12 @@
 // glTF material import (see material_gltf.h).
-#include "material/material_gltf.h"
+#include "gltf/material_gltf.h"
 
 #include "core/atomic_file.h"
 #include "core/input_file.h"
 #include "gltf/gltf_images.h"
 #include "image/rgba_reader.h"
 #include "material/material_archive.h"
-#include "material/gltf_value.h"
+#include "gltf/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

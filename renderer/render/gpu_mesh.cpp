@@ -1,4 +1,4 @@
-#include "scene/gpu_mesh.h"
+#include "render/gpu_mesh.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/reference_environment_sampling.h"
+#include "math/reference_environment_sampling.h"
 
 #include "math/constants.h"
 #include "math/cube_map.h"

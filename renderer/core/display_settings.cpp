@@ -1,4 +1,4 @@
-#include "display/display_settings.h"
+#include "core/display_settings.h"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
 // glTF export of a material on a UV sphere (see material_gltf.h).
-#include "material/material_gltf.h"
+#include "gltf/material_gltf.h"
 
 #include "core/atomic_file.h"
 #include "geometry/primitives.h"
 #include "image/rgba_reader.h"
-#include "material/gltf_value.h"
+#include "gltf/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,4 +1,4 @@
-#include "render/reference_sampling.h"
+#include "math/reference_sampling.h"
 
 #include "math/brdf.h"
 #include "math/constants.h"

@@ -3,7 +3,7 @@
 // locations are fixed for every program: 0 position, 1 normal, 2 tangent, 3 uv0, 4 uv1.
 
 #include "gl/gl_objects.h"
-#include "scene/mesh_data.h"
+#include "geometry/mesh_data.h"
 
 #include <glm/glm.hpp>
 
