@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/input_file.h"
 #include "core/json_text.h"
+#include "material/material_parameters.h"
 
 #include <charconv>
 #include <climits>
@@ -186,26 +187,18 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
     Material& m = doc.material;
     ObjectReader r(root, rest, "");
     r.string("name", m.name);
-    r.vector<3>("baseColor", m.baseColor, 0.0, 1.0);
-    r.number("metallic", m.metallic, 0.0, 1.0);
-    r.number("roughness", m.roughness, 0.0, 1.0);
-    r.number("aoStrength", m.aoStrength, 0.0, 1.0);
-    r.number("normalStrength", m.normalStrength, 0.0, 8.0);
-    r.number("parallaxScale", m.parallaxScale, 0.0, 0.25);
-    r.integer("parallaxMinSteps", m.parallaxMinSteps, 1, 256);
-    r.integer("parallaxMaxSteps", m.parallaxMaxSteps, 1, 256);
+    for (const MaterialParameter& p : materialParameters())
+        switch (p.kind) {
+        case ParameterKind::Number: r.number(p.key, m.*p.number, p.min, p.max); break;
+        case ParameterKind::Integer: r.integer(p.key, m.*p.integer, int(p.min), int(p.max)); break;
+        case ParameterKind::Boolean: r.boolean(p.key, m.*p.boolean); break;
+        case ParameterKind::Colour: r.vector<3>(p.key, m.*p.colour, p.min, p.max); break;
+        case ParameterKind::Vec2: r.vector<2>(p.key, m.*p.vec2, p.min, p.max); break;
+        }
     if (m.parallaxMaxSteps < m.parallaxMinSteps)
         throw FieldError{"parallaxMaxSteps", "must be at least parallaxMinSteps (" +
                                                  std::to_string(m.parallaxMinSteps) + "), got " +
                                                  std::to_string(m.parallaxMaxSteps)};
-    r.boolean("parallaxShadows", m.parallaxShadows);
-    r.vector<3>("emissiveColor", m.emissiveColor, 0.0, 1.0);
-    r.number("emissiveStrength", m.emissiveStrength, 0.0, 1000.0);
-    r.number("ior", m.ior, 1.0, 4.0);
-    r.number("transmission", m.transmission, 0.0, 1.0);
-    r.number("specularOcclusion", m.specularOcclusion, 0.0, 1.0);
-    r.vector<2>("uvTiling", m.uvTiling, 1e-3, 1000.0);
-    r.vector<2>("uvOffset", m.uvOffset, -1000.0, 1000.0);
     std::string convention;
     r.string("normalConvention", convention);
     if (convention == "directx")
@@ -360,22 +353,22 @@ std::string materialToJson(const MaterialDocument& document, const fs::path& fol
     json out = document.unknownFields.is_object() ? document.unknownFields : json::object();
     out["schemaVersion"] = kMaterialSchemaVersion;
     out["name"] = m.name;
-    out["baseColor"] = {shortestDouble(m.baseColor.r), shortestDouble(m.baseColor.g), shortestDouble(m.baseColor.b)};
-    out["metallic"] = shortestDouble(m.metallic);
-    out["roughness"] = shortestDouble(m.roughness);
-    out["aoStrength"] = shortestDouble(m.aoStrength);
-    out["normalStrength"] = shortestDouble(m.normalStrength);
-    out["parallaxScale"] = shortestDouble(m.parallaxScale);
-    out["parallaxMinSteps"] = m.parallaxMinSteps;
-    out["parallaxMaxSteps"] = m.parallaxMaxSteps;
-    out["parallaxShadows"] = m.parallaxShadows;
-    out["emissiveColor"] = {shortestDouble(m.emissiveColor.r), shortestDouble(m.emissiveColor.g), shortestDouble(m.emissiveColor.b)};
-    out["emissiveStrength"] = shortestDouble(m.emissiveStrength);
-    out["ior"] = shortestDouble(m.ior);
-    out["transmission"] = shortestDouble(m.transmission);
-    out["specularOcclusion"] = shortestDouble(m.specularOcclusion);
-    out["uvTiling"] = {shortestDouble(m.uvTiling.x), shortestDouble(m.uvTiling.y)};
-    out["uvOffset"] = {shortestDouble(m.uvOffset.x), shortestDouble(m.uvOffset.y)};
+    for (const MaterialParameter& p : materialParameters())
+        switch (p.kind) {
+        case ParameterKind::Number: out[p.key] = shortestDouble(m.*p.number); break;
+        case ParameterKind::Integer: out[p.key] = m.*p.integer; break;
+        case ParameterKind::Boolean: out[p.key] = m.*p.boolean; break;
+        case ParameterKind::Colour: {
+            const glm::vec3& c = m.*p.colour;
+            out[p.key] = {shortestDouble(c.r), shortestDouble(c.g), shortestDouble(c.b)};
+            break;
+        }
+        case ParameterKind::Vec2: {
+            const glm::vec2& v = m.*p.vec2;
+            out[p.key] = {shortestDouble(v.x), shortestDouble(v.y)};
+            break;
+        }
+        }
     out["normalConvention"] = m.normalConvention == NormalConvention::DirectX ? "directx" : "opengl";
 
     json textures = out.contains("textures") && out["textures"].is_object() ? out["textures"] : json::object();

@@ -13,9 +13,9 @@
 #include "render/texture_cache.h"
 #include "scene/camera.h"
 #include "scene/frustum.h"
-#include "scene/gpu_mesh.h"
+#include "render/gpu_mesh.h"
 #include "scene/screen_bounds.h"
-#include "scene/shader_key.h"
+#include "render/shader_key.h"
 #include "scene/transform.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -846,7 +846,7 @@ void SceneRenderer::render(const SceneDescription& scene, const RenderTarget& ta
     m_stats.shaderKey = d.lastKey;
 }
 
-std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height) const
+std::vector<float> SceneRenderer::readHdrPixels(int* width, int* height)
 {
     m_impl->ensureHdr();
     const int w = m_impl->targets.width(), h = m_impl->targets.height();
@@ -881,7 +881,7 @@ DisplayPass& SceneRenderer::displayPass()
     return m_impl->display;
 }
 
-GLuint SceneRenderer::hdrTexture() const
+GLuint SceneRenderer::hdrTexture()
 {
     m_impl->ensureHdr();
     return m_impl->targets.resolvedTexture();

@@ -93,7 +93,8 @@ public:
     // target (direct display, or a resolve that wrote the displayed picture) this makes the HDR
     // image first: the scene rendered again, or the samples resolved, with the environment (and
     // model) set now.
-    std::vector<float> readHdrPixels(int* width, int* height) const;
+    // Not const: it may draw.
+    std::vector<float> readHdrPixels(int* width, int* height);
     // Whether frames may take the direct display path and the MSAA resolve may write the displayed
     // picture (default true). Off, every frame is resolved into the HDR texture and shown from it by
     // the display pass: for the tests and the benchmark that compare the two.
@@ -117,7 +118,7 @@ public:
     DisplayPass& displayPass();
     // The resolved scene-linear HDR texture of the last frame (GL_TEXTURE_2D, RGBA16F, bottom-left
     // origin); rendered now after a direct-display frame, as readHdrPixels does.
-    GLuint hdrTexture() const;
+    GLuint hdrTexture();
 
 private:
     struct Impl;

@@ -1,6 +1,7 @@
 // The material JSON document: round trip, unknown fields, every malformed field refused with its name,
 // schema versions, atomic save under a simulated crash, missing textures keeping their paths.
 #include "material/material_json.h"
+#include "material/material_parameters.h"
 #include "support/test_support.h"
 
 #include <QTest>
@@ -336,6 +337,26 @@ private slots:
             QVERIFY2(schema["properties"].contains(key), key.c_str());
         for (size_t i = 0; i < kTextureSlotCount; ++i)
             QVERIFY(schema["properties"]["textures"]["properties"].contains(textureSlotName(TextureSlot(i))));
+    }
+
+    void schemaDescribesEveryParameterOfTheTable()
+    {
+        const json schema = json::parse(readAll(test::resourcePath("schema/material.schema.json")));
+        const json defaults = json::parse(materialToJson(MaterialDocument{}, "/x"));
+        for (const MaterialParameter& p : materialParameters()) {
+            QVERIFY2(schema["properties"].contains(p.key), p.key);
+            const json& property = schema["properties"][p.key];
+            const bool array = p.kind == ParameterKind::Colour || p.kind == ParameterKind::Vec2;
+            const json& range = array ? property["items"] : property;
+            QVERIFY2(range.contains("minimum") || p.kind == ParameterKind::Boolean, p.key);
+            if (p.kind != ParameterKind::Boolean) {
+                QCOMPARE(range["minimum"].get<double>(), p.min);
+                QCOMPARE(range["maximum"].get<double>(), p.max);
+            }
+            QVERIFY2(property["default"] == defaults[p.key], p.key); // the table's default is the struct's
+            QVERIFY(p.uiMin >= p.min && p.uiMax <= p.max && p.uiMin < p.uiMax);
+            QCOMPARE(findMaterialParameter(p.key), &p);
+        }
     }
 
     void slotNamesRoundTrip()

@@ -48,50 +48,22 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
         const std::string name = m_name->text().toStdString();
         m_document->edit(tr("Rename material"), [&](SceneDescription& d) { d.material.name = name; });
     });
-    m_baseColor = new ColorButton(factors);
-    form->addRow(tr("Base colour"), m_baseColor);
-    connect(m_baseColor, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
-        m_document->edit(tr("Base colour"), [&](SceneDescription& d) { d.material.baseColor = c; });
-    });
-    m_metallic = addFloat(form, tr("Metallic"), "metallic", 0, 1, 3, &Material::metallic);
-    m_roughness = addFloat(form, tr("Roughness"), "roughness", 0, 1, 3, &Material::roughness);
-    m_ao = addFloat(form, tr("AO strength"), "aoStrength", 0, 1, 3, &Material::aoStrength);
-    m_normalStrength = addFloat(form, tr("Normal strength"), "normalStrength", 0, 4, 3, &Material::normalStrength);
-    m_normalConvention = new QComboBox(factors);
-    m_normalConvention->addItem(tr("OpenGL (+Y up)"), int(NormalConvention::OpenGL));
-    m_normalConvention->addItem(tr("DirectX (flip green)"), int(NormalConvention::DirectX));
-    form->addRow(tr("Normal map"), m_normalConvention);
-    connect(m_normalConvention, &QComboBox::activated, this, [this](int index) {
-        const auto convention = NormalConvention(m_normalConvention->itemData(index).toInt());
-        m_document->edit(tr("Normal convention"), [&](SceneDescription& d) { d.material.normalConvention = convention; });
-    });
-    m_parallax = addFloat(form, tr("Parallax scale"), "parallaxScale", 0, 0.2, 4, &Material::parallaxScale);
-    m_parallaxShadows = new QCheckBox(tr("Self-shadowing"), factors);
-    form->addRow(QString(), m_parallaxShadows);
-    connect(m_parallaxShadows, &QCheckBox::toggled, this, [this](bool on) {
-        m_document->edit(tr("Parallax shadows"), [&](SceneDescription& d) { d.material.parallaxShadows = on; });
-    });
-    m_emissive = new ColorButton(factors);
-    form->addRow(tr("Emissive colour"), m_emissive);
-    connect(m_emissive, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
-        m_document->edit(tr("Emissive colour"), [&](SceneDescription& d) { d.material.emissiveColor = c; });
-    });
-    m_emissiveStrength = addFloat(form, tr("Emissive strength"), "emissiveStrength", 0, 100, 2, &Material::emissiveStrength);
-    m_ior = addFloat(form, tr("IOR"), "ior", 1, 3, 3, &Material::ior);
-
-    // Tiling has two components on one field: edited through lambdas rather than the float table.
-    auto addTiling = [&](const QString& label, const char* key, int component) {
-        auto* control = new FloatControl(0.01, 64, 2, factors);
-        form->addRow(label, control);
-        connect(control, &FloatControl::valueEdited, this, [this, key, component](double v) {
-            m_document->edit(tr("UV tiling"), [&](SceneDescription& d) { d.material.uvTiling[component] = float(v); },
-                             SceneDocument::mergeKeyFor(key));
-        });
-        connect(control, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
-        return control;
-    };
-    m_tilingU = addTiling(tr("Tiling U"), "tilingU", 0);
-    m_tilingV = addTiling(tr("Tiling V"), "tilingV", 1);
+    for (const MaterialParameter& p : materialParameters()) {
+        if (*p.label == '\0')
+            continue; // no row in the panel (yet)
+        addRow(form, p);
+        if (std::string_view(p.key) == "normalStrength") {
+            m_normalConvention = new QComboBox(factors);
+            m_normalConvention->addItem(tr("OpenGL (+Y up)"), int(NormalConvention::OpenGL));
+            m_normalConvention->addItem(tr("DirectX (flip green)"), int(NormalConvention::DirectX));
+            form->addRow(tr("Normal map"), m_normalConvention);
+            connect(m_normalConvention, &QComboBox::activated, this, [this](int index) {
+                const auto convention = NormalConvention(m_normalConvention->itemData(index).toInt());
+                m_document->edit(tr("Normal convention"),
+                                 [&](SceneDescription& d) { d.material.normalConvention = convention; });
+            });
+        }
+    }
     layout->addWidget(factors);
     layout->addStretch(1);
 
@@ -99,19 +71,76 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
     refresh(kAllSceneParts);
 }
 
-FloatControl* MaterialPanel::addFloat(QFormLayout* form, const QString& label, const char* key, double lo, double hi,
-                                      int decimals, float Material::*field)
+void MaterialPanel::addRow(QFormLayout* form, const MaterialParameter& p)
 {
-    auto* control = new FloatControl(lo, hi, decimals, form->parentWidget());
-    control->setObjectName(QString::fromLatin1(key));
+    QWidget* parent = form->parentWidget();
+    const QString label = tr(p.label);
+    Row row;
+    row.parameter = &p;
+    switch (p.kind) {
+    case ParameterKind::Colour:
+        row.colour = new ColorButton(parent);
+        row.colour->setObjectName(QString::fromLatin1(p.key));
+        form->addRow(label, row.colour);
+        connect(row.colour, &ColorButton::colorEdited, this, [this, label, field = p.colour](const glm::vec3& c) {
+            m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; });
+        });
+        break;
+    case ParameterKind::Boolean:
+        row.check = new QCheckBox(label, parent);
+        row.check->setObjectName(QString::fromLatin1(p.key));
+        form->addRow(QString(), row.check);
+        connect(row.check, &QCheckBox::toggled, this, [this, label, field = p.boolean](bool on) {
+            m_document->edit(label, [&](SceneDescription& d) { d.material.*field = on; });
+        });
+        break;
+    case ParameterKind::Number:
+        row.floats[0] = addFloat(form, label, label, QString::fromLatin1(p.key), p,
+                                 [field = p.number](Material& m, float v) { m.*field = v; });
+        break;
+    case ParameterKind::Vec2:
+        for (int c = 0; c < 2; ++c)
+            row.floats[size_t(c)] =
+                addFloat(form, label + (c == 0 ? tr(" U") : tr(" V")), label,
+                         QString::fromLatin1(p.key) + (c == 0 ? "U" : "V"), p,
+                         [field = p.vec2, c](Material& m, float v) { (m.*field)[c] = v; });
+        break;
+    case ParameterKind::Integer:
+        return; // no integer parameter has a row yet
+    }
+    m_rows.push_back(row);
+}
+
+FloatControl* MaterialPanel::addFloat(QFormLayout* form, const QString& label, const QString& undoText,
+                                      const QString& mergeKey, const MaterialParameter& p,
+                                      const std::function<void(Material&, float)>& set)
+{
+    auto* control = new FloatControl(p.uiMin, p.uiMax, p.decimals, form->parentWidget());
+    control->setObjectName(mergeKey);
     form->addRow(label, control);
-    connect(control, &FloatControl::valueEdited, this, [this, label, key, field](double v) {
-        m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v); },
-                         SceneDocument::mergeKeyFor(key));
+    const std::string key = mergeKey.toStdString();
+    connect(control, &FloatControl::valueEdited, this, [this, undoText, key, set](double v) {
+        m_document->edit(undoText, [&](SceneDescription& d) { set(d.material, float(v)); },
+                         SceneDocument::mergeKeyFor(key.c_str()));
     });
     connect(control, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
-    m_floats.emplace_back(control, field);
     return control;
+}
+
+FloatControl* MaterialPanel::floatControl(std::string_view key) const
+{
+    for (const Row& row : m_rows)
+        if (key == row.parameter->key)
+            return row.floats[0];
+    return nullptr;
+}
+
+ColorButton* MaterialPanel::baseColor() const
+{
+    for (const Row& row : m_rows)
+        if (std::string_view(row.parameter->key) == "baseColor")
+            return row.colour;
+    return nullptr;
 }
 
 void MaterialPanel::refresh(SceneParts parts)
@@ -123,18 +152,22 @@ void MaterialPanel::refresh(SceneParts parts)
         m_slots[i]->showTexture(m.textures[i]);
     if (!m_name->hasFocus())
         m_name->setText(QString::fromStdString(m.name));
-    m_baseColor->setLinearColor(m.baseColor);
-    m_emissive->setLinearColor(m.emissiveColor);
-    for (auto& [control, field] : m_floats)
-        control->setValue(double(m.*field));
-    m_tilingU->setValue(double(m.uvTiling.x));
-    m_tilingV->setValue(double(m.uvTiling.y));
-    {
-        const QSignalBlocker block(m_normalConvention);
-        m_normalConvention->setCurrentIndex(m_normalConvention->findData(int(m.normalConvention)));
+    for (const Row& row : m_rows) {
+        const MaterialParameter& p = *row.parameter;
+        if (row.colour)
+            row.colour->setLinearColor(m.*p.colour);
+        if (row.check) {
+            const QSignalBlocker block(row.check);
+            row.check->setChecked(m.*p.boolean);
+        }
+        if (p.kind == ParameterKind::Number)
+            row.floats[0]->setValue(double(m.*p.number));
+        if (p.kind == ParameterKind::Vec2)
+            for (int c = 0; c < 2; ++c)
+                row.floats[size_t(c)]->setValue(double((m.*p.vec2)[c]));
     }
-    const QSignalBlocker block(m_parallaxShadows);
-    m_parallaxShadows->setChecked(m.parallaxShadows);
+    const QSignalBlocker block(m_normalConvention);
+    m_normalConvention->setCurrentIndex(m_normalConvention->findData(int(m.normalConvention)));
 }
 
 } // namespace lookbench::editor

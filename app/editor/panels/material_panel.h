@@ -4,10 +4,14 @@
 
 #include "editor/document/scene_parts.h"
 #include "material/material.h"
+#include "material/material_parameters.h"
 
 #include <QWidget>
 
 #include <array>
+#include <functional>
+#include <string_view>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -26,37 +30,36 @@ class MaterialPanel : public QWidget {
 public:
     MaterialPanel(SceneDocument* document, QWidget* parent = nullptr);
     TextureSlotWidget* slotWidget(TextureSlot slot) const { return m_slots[size_t(slot)]; }
-    FloatControl* roughness() const { return m_roughness; }
-    FloatControl* metallic() const { return m_metallic; }
-    FloatControl* parallaxScale() const { return m_parallax; }
-    FloatControl* normalStrength() const { return m_normalStrength; }
-    ColorButton* baseColor() const { return m_baseColor; }
+    FloatControl* roughness() const { return floatControl("roughness"); }
+    FloatControl* metallic() const { return floatControl("metallic"); }
+    FloatControl* parallaxScale() const { return floatControl("parallaxScale"); }
+    FloatControl* normalStrength() const { return floatControl("normalStrength"); }
+    ColorButton* baseColor() const;
+    // The row of a number parameter (material/material_parameters.h), by JSON key; nullptr if none.
+    FloatControl* floatControl(std::string_view key) const;
 
 signals:
     void message(const QString& text); // refusals and notes, for the status bar
 
 private:
     void refresh(SceneParts parts);
-    FloatControl* addFloat(QFormLayout* form, const QString& label, const char* key, double lo, double hi,
-                           int decimals, float Material::*field);
+    void addRow(QFormLayout* form, const MaterialParameter& parameter);
+    FloatControl* addFloat(QFormLayout* form, const QString& label, const QString& undoText, const QString& mergeKey,
+                           const MaterialParameter& p, const std::function<void(Material&, float)>& set);
+
+    // One parameter's widgets: a colour button, a check box, or one float control per component.
+    struct Row {
+        const MaterialParameter* parameter = nullptr;
+        ColorButton* colour = nullptr;
+        QCheckBox* check = nullptr;
+        std::array<FloatControl*, 2> floats{};
+    };
 
     SceneDocument* m_document;
     std::array<TextureSlotWidget*, kTextureSlotCount> m_slots{};
     QLineEdit* m_name = nullptr;
-    ColorButton* m_baseColor = nullptr;
-    ColorButton* m_emissive = nullptr;
-    FloatControl* m_metallic = nullptr;
-    FloatControl* m_roughness = nullptr;
-    FloatControl* m_ao = nullptr;
-    FloatControl* m_normalStrength = nullptr;
-    FloatControl* m_parallax = nullptr;
-    FloatControl* m_emissiveStrength = nullptr;
-    FloatControl* m_ior = nullptr;
-    FloatControl* m_tilingU = nullptr;
-    FloatControl* m_tilingV = nullptr;
     QComboBox* m_normalConvention = nullptr;
-    QCheckBox* m_parallaxShadows = nullptr;
-    std::vector<std::pair<FloatControl*, float Material::*>> m_floats;
+    std::vector<Row> m_rows;
 };
 
 } // namespace lookbench::editor
