@@ -1,5 +1,7 @@
 #include "cli/cli_support.h"
 
+#include "core/atomic_file.h"
+
 #include <QCoreApplication>
 
 #include <cstdio>
@@ -13,7 +15,7 @@ int fail(const QString& command, const QString& message)
 }
 
 std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& command, const QStringList& args,
-                               const QString& description)
+                               const QString& description, bool takesPositional)
 {
     parser.setApplicationDescription(description);
     const QCommandLineOption help({"h", "help"}, "Show this help.");
@@ -24,6 +26,11 @@ std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& comman
         fail(command, parser.errorText() + " (see 'lookbench " + command + " --help')");
         return 1;
     }
+    if (!takesPositional && !parser.positionalArguments().isEmpty() && !parser.isSet(help)) {
+        fail(command, "unexpected argument '" + parser.positionalArguments().constFirst() + "' (see 'lookbench " +
+                          command + " --help')");
+        return 1;
+    }
     if (parser.isSet(help)) {
         // Qt names the binary's path in the usage line; users type "lookbench <command>".
         QString help = parser.helpText();
@@ -32,6 +39,14 @@ std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& comman
         return 0;
     }
     return std::nullopt;
+}
+
+bool checkOutputOrReport(const QString& command, const QString& path)
+{
+    const std::string why = checkOutputFile(path.toStdString());
+    if (!why.empty())
+        fail(command, (path.isEmpty() ? QString("the output") : path) + ": " + QString::fromStdString(why));
+    return why.empty();
 }
 
 std::unique_ptr<HeadlessContext> createContextOrReport(const QString& command)

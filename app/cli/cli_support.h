@@ -16,9 +16,14 @@ namespace lookbench::cli {
 int fail(const QString& command, const QString& message);
 
 // Parses `args` for `command`. Returns 0 to continue, or the exit status to return at once
-// (0 after --help, 1 after a usage error, which is printed).
+// (0 after --help, 1 after a usage error, which is printed). A command that declares no positional
+// arguments refuses any (a stray word is a mistake, not something to ignore).
 std::optional<int> parseOrExit(QCommandLineParser& parser, const QString& command, const QStringList& args,
-                               const QString& description);
+                               const QString& description, bool takesPositional = false);
+
+// An output file the command will write: fails (printing "<path>: <reason>") when it cannot be
+// written, before any work is done.
+bool checkOutputOrReport(const QString& command, const QString& path);
 
 // The headless GL 4.5 context, or nullptr after printing why none could be made.
 std::unique_ptr<HeadlessContext> createContextOrReport(const QString& command);

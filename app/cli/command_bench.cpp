@@ -89,6 +89,8 @@ int runBench(const QStringList& args)
                                 "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
                                 "cases on this machine."))
         return *exit;
+    if (parser.isSet("json") && !checkOutputOrReport(kCommand, parser.value("json")))
+        return 1;
 
     bench::BenchOptions options;
     if (parser.isSet("size")) {

@@ -117,6 +117,8 @@ int runRender(const QStringList& args)
     const std::string format = lowerSuffix(out);
     if (format != "png" && format != "exr")
         return fail(kCommand, out + ": the output must end in .png or .exr");
+    if (!checkOutputOrReport(kCommand, out))
+        return 1;
 
     int width = 800, height = 600;
     if (parser.isSet("size")) {

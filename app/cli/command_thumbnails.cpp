@@ -36,7 +36,7 @@ int runThumbnails(const QStringList& args)
                       "DIR"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Render preset thumbnails under the fixed reference rig (studio.exr, EV 0, PBR "
-                                "Neutral, sphere), one PNG per preset."))
+                                "Neutral, sphere), one PNG per preset.", true))
         return *exit;
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 1)

@@ -50,7 +50,7 @@ int runTonemap(const QStringList& args)
     parser.addOption({"look", "OCIO look applied in the view (default: the view's own).", "LOOK"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Tonemap an image with the GPU display pass: exposure, tonemapper, display encoding "
-                                "(or an OCIO display/view)."))
+                                "(or an OCIO display/view).", true))
         return *exit;
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 2)
@@ -61,6 +61,8 @@ int runTonemap(const QStringList& args)
     const bool writeExrOut = extension == ".exr";
     if (!writeExrOut && extension != ".png")
         return fail(kCommand, QString::fromStdString(outPath) + ": the output must be .exr or .png");
+    if (!checkOutputOrReport(kCommand, positional[1]))
+        return 1;
 
     DisplaySettings settings;
     if (parser.isSet("tonemapper")) {

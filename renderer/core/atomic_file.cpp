@@ -47,13 +47,31 @@ std::string syncFile(const fs::path& path)
 }
 } // namespace
 
+std::string checkOutputFile(const fs::path& path)
+{
+    if (path.empty() || !path.has_filename())
+        return "no file name given";
+    if (path.native().find('\0') != std::string::npos)
+        return "the file name contains a NUL character";
+    if (path.filename().native().size() > kMaxFileNameBytes)
+        return "the file name is longer than " + std::to_string(kMaxFileNameBytes) + " bytes";
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+        return "is a folder, not a file";
+    const fs::path folder = fs::absolute(path, ec).parent_path();
+    if (ec)
+        return "cannot resolve the path: " + ec.message();
+    if (!fs::is_directory(folder, ec))
+        return fs::exists(folder, ec) ? "its folder " + folder.string() + " is not a folder"
+                                      : "the folder " + folder.string() + " does not exist";
+    return {};
+}
+
 std::string replaceFileAtomically(const fs::path& path, const std::function<std::string(const fs::path&)>& write)
 {
-    const fs::path folder = fs::absolute(path).parent_path();
+    if (std::string why = checkOutputFile(path); !why.empty())
+        return path.string() + ": " + why;
     std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-        return path.string() + ": " + (fs::exists(folder, ec) ? "its folder " + folder.string() + " is not a folder"
-                                                              : "the folder " + folder.string() + " does not exist");
     const fs::path temp = temporaryPathFor(path);
     const CleanupOnInterrupt cleanup(temp);
     std::string error = write(temp);

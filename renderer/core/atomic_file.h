@@ -9,6 +9,11 @@
 
 namespace lookbench {
 
+// Whether `path` can be written as a file: "" or the reason, without the path: "no file name given",
+// "the file name is longer than 255 bytes", "is a folder, not a file", "the folder X does not exist".
+// Commands check their outputs with it before the work, and every atomic write does again.
+std::string checkOutputFile(const std::filesystem::path& path);
+
 // Writes `bytes` to `path` atomically. Returns "" or "<path>: <reason>".
 std::string writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 

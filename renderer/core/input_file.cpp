@@ -40,6 +40,7 @@ std::uintmax_t maxInputBytes(InputKind kind)
     case InputKind::Archive:
         return 4 * kGiB;
     case InputKind::Texture:
+    case InputKind::ColourLut:
         return 1 * kGiB;
     case InputKind::Model:
         return 2 * kGiB;
@@ -58,6 +59,7 @@ const char* inputNoun(InputKind kind)
     case InputKind::Model: return "a glTF model";
     case InputKind::OcioConfig: return "an OCIO config";
     case InputKind::Archive: return "a material archive";
+    case InputKind::ColourLut: return "a colour LUT";
     }
     return "a file";
 }
@@ -80,6 +82,8 @@ std::string checkInputFile(const fs::path& path, InputKind kind)
 {
     if (path.empty())
         return "no file name given";
+    if (path.native().find('\0') != std::string::npos)
+        return "the file name contains a NUL character";
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
         return errno == ENOENT || errno == ENOTDIR ? std::string("file not found")

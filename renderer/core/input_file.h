@@ -18,6 +18,7 @@ enum class InputKind {
     Model,        // a .gltf or .glb
     OcioConfig,   // an OpenColorIO .ocio config
     Archive,      // a material .zip
+    ColourLut,    // a LUT file an OCIO config reads
 };
 
 // Largest file accepted for each kind, in bytes.

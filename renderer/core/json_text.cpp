@@ -94,7 +94,11 @@ std::string parseJsonDocument(const std::string& text, size_t maxDepth, json& ou
         out = json::parse(text);
         return {};
     } catch (const json::parse_error& e) {
-        return location(text, e.byte == 0 ? 0 : e.byte - 1) + ": syntax error: " + reasonOf(e);
+        std::string reason = reasonOf(e); // nlohmann's own text often starts "syntax error while ..."
+        if (reason.rfind("syntax error ", 0) == 0)
+            reason = reason.substr(13);
+        return location(text, e.byte == 0 ? 0 : e.byte - 1) + ": syntax error " +
+               (reason.rfind("while", 0) == 0 ? reason : ": " + reason);
     } catch (const json::out_of_range& e) {
         // Thrown for a number beyond the double range; nlohmann gives no position, the token does.
         const std::string reason = reasonOf(e);

@@ -1,8 +1,7 @@
 #include "display/ocio_config.h"
 
-#include "core/input_file.h"
-
 #include "core/data_paths.h"
+#include "core/input_file.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -16,6 +15,50 @@ std::string join(const std::vector<std::string>& names)
     for (const auto& n : names)
         out += (out.empty() ? "" : ", ") + n;
     return out;
+}
+
+// The LUT files a transform reads (FileTransform sources, through groups), as the config resolves them.
+void collectFiles(const OCIO::ConstConfigRcPtr& config, const OCIO::ConstTransformRcPtr& transform,
+                  std::vector<std::pair<std::string, std::string>>& out)
+{
+    if (!transform)
+        return;
+    if (auto file = OCIO::DynamicPtrCast<const OCIO::FileTransform>(transform)) {
+        try {
+            out.emplace_back(file->getSrc(), config->getCurrentContext()->resolveFileLocation(file->getSrc()));
+        } catch (const std::exception&) {
+            // Not found: OCIO names it when the transform is used.
+        }
+    } else if (auto group = OCIO::DynamicPtrCast<const OCIO::GroupTransform>(transform)) {
+        for (int i = 0; i < group->getNumTransforms(); ++i)
+            collectFiles(config, group->getTransform(i), out);
+    }
+}
+
+// OCIO opens LUT files itself: a FIFO or /dev/zero named in a config would block or fill memory. Every
+// file the config's colour spaces, looks and view transforms read goes through the input-file gate.
+std::string checkLutFiles(const OCIO::ConstConfigRcPtr& config)
+{
+    std::vector<std::pair<std::string, std::string>> files;
+    for (int i = 0; i < config->getNumColorSpaces(); ++i)
+        if (auto cs = config->getColorSpace(config->getColorSpaceNameByIndex(i))) {
+            collectFiles(config, cs->getTransform(OCIO::COLORSPACE_DIR_TO_REFERENCE), files);
+            collectFiles(config, cs->getTransform(OCIO::COLORSPACE_DIR_FROM_REFERENCE), files);
+        }
+    for (int i = 0; i < config->getNumLooks(); ++i)
+        if (auto look = config->getLook(config->getLookNameByIndex(i))) {
+            collectFiles(config, look->getTransform(), files);
+            collectFiles(config, look->getInverseTransform(), files);
+        }
+    for (int i = 0; i < config->getNumViewTransforms(); ++i)
+        if (auto vt = config->getViewTransform(config->getViewTransformNameByIndex(i))) {
+            collectFiles(config, vt->getTransform(OCIO::VIEWTRANSFORM_DIR_TO_REFERENCE), files);
+            collectFiles(config, vt->getTransform(OCIO::VIEWTRANSFORM_DIR_FROM_REFERENCE), files);
+        }
+    for (const auto& [src, resolved] : files)
+        if (std::string why = checkInputFile(resolved, InputKind::ColourLut); !why.empty())
+            return "LUT '" + src + "' (" + resolved + "): " + why;
+    return {};
 }
 
 template <typename Owner>
@@ -35,6 +78,11 @@ std::shared_ptr<const OcioConfig> OcioConfig::wrap(OCIO::ConstConfigRcPtr config
 {
     try {
         config->validate();
+        if (std::string why = checkLutFiles(config); !why.empty()) {
+            if (error)
+                *error = source + ": " + why;
+            return nullptr;
+        }
     } catch (const std::exception& e) {
         if (error)
             *error = source + ": " + e.what();

@@ -89,24 +89,45 @@ namespace {
 // tinygltf's reads of external buffers and images go through the same gate as every user file, so a
 // URI naming a folder, a FIFO or /dev/zero is refused with its reason instead of blocking or
 // claiming "not enough memory".
-bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*)
+bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
 {
     std::string bytes;
     if (std::string why = readInputFile(path, InputKind::Model, bytes); !why.empty()) {
+        if (user)
+            (*static_cast<ExternalFileFailures*>(user))[path] = why;
         if (err)
-            *err += "'" + std::filesystem::path(path).filename().string() + "' " + why + "\n";
+            *err += why + "\n"; // tinygltf puts the path before it
         return false;
     }
     out->assign(bytes.begin(), bytes.end());
     return true;
 }
 
+// tinygltf's own check opens the file, which blocks on a FIFO: a stat never does.
+bool fileExists(const std::string& path, void* user)
+{
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(path, ec);
+    if (!exists && user)
+        (*static_cast<ExternalFileFailures*>(user))[path] = "file not found";
+    return exists;
+}
+
 } // namespace
 
-void installGuardedFileReads(tinygltf::TinyGLTF& loader)
+void installGuardedFileReads(tinygltf::TinyGLTF& loader, ExternalFileFailures* failures)
 {
-    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readExternalFile,
-                           &tinygltf::WriteWholeFile, nullptr});
+    loader.SetFsCallbacks({&fileExists, &tinygltf::ExpandFilePath, &readExternalFile, &tinygltf::WriteWholeFile,
+                           failures});
+}
+
+std::string externalFileFailure(const ExternalFileFailures& failures, const std::string& uri)
+{
+    for (const auto& [path, why] : failures)
+        if (path == uri || (path.size() > uri.size() && path.compare(path.size() - uri.size(), uri.size(), uri) == 0 &&
+                            path[path.size() - uri.size() - 1] == '/'))
+            return why;
+    return {};
 }
 
 void installImageByteKeeper(tinygltf::TinyGLTF& loader, EncodedImages& images)

@@ -129,7 +129,8 @@ std::string warningShape(const std::string& line)
 
 void collapseRepeatedWarnings(std::vector<std::string>& warnings, size_t keepPerShape)
 {
-    std::unordered_map<std::string, size_t> seen;     // shape -> how many so far
+    std::unordered_map<std::string, size_t> seen;     // shape -> how many lines so far, repeats included
+    std::unordered_map<std::string, size_t> keptOf;   // shape -> how many of them are kept
     std::unordered_map<std::string, size_t> lastKept; // shape -> index in `kept` of its last kept line
     std::unordered_set<std::string> exact;
     std::vector<std::string> kept;
@@ -139,7 +140,9 @@ void collapseRepeatedWarnings(std::vector<std::string>& warnings, size_t keepPer
             continue;
         }
         const std::string shape = warningShape(line);
-        if (++seen[shape] <= keepPerShape) {
+        ++seen[shape];
+        if (keptOf[shape] < keepPerShape) {
+            ++keptOf[shape];
             lastKept[shape] = kept.size();
             kept.push_back(std::move(line));
         }
@@ -147,9 +150,8 @@ void collapseRepeatedWarnings(std::vector<std::string>& warnings, size_t keepPer
     std::vector<std::string> out;
     std::vector<std::string> summaryAfter(kept.size());
     for (const auto& [shape, count] : seen)
-        if (count > keepPerShape)
-            summaryAfter[lastKept[shape]] =
-                "... and " + std::to_string(count - keepPerShape) + " more like it";
+        if (count > keptOf[shape])
+            summaryAfter[lastKept[shape]] = "... and " + std::to_string(count - keptOf[shape]) + " more like it";
     for (size_t i = 0; i < kept.size(); ++i) {
         out.push_back(std::move(kept[i]));
         if (!summaryAfter[i].empty())
@@ -201,7 +203,7 @@ private:
     void parse(const std::vector<unsigned char>& file)
     {
         tinygltf::TinyGLTF parser;
-        installGuardedFileReads(parser);
+        installGuardedFileReads(parser, &m_images.fileFailures);
         m_images.model = &m_model;
         installImageByteKeeper(parser, m_images);
         std::string err, warn;
@@ -221,8 +223,14 @@ private:
             const std::string why = oneLine(err.empty() ? warn : err);
             throw LoadFailure{"not a valid glTF file: " + (why.empty() ? std::string("the parser gave no reason") : why)};
         }
-        for (const std::string& line : lines(warn))
-            m_out.warnings.push_back("glTF parser: " + line);
+        for (const std::string& line : lines(warn)) {
+            // An image file that could not be read is reported once, per image, with its reason
+            // (GltfMaterialMapper); tinygltf's own lines about it would say it twice more.
+            const bool aboutImageFile = line.rfind("File not found", 0) == 0 || line.rfind("File read error", 0) == 0 ||
+                                        line.rfind("Failed to load external 'uri' for image", 0) == 0;
+            if (!aboutImageFile)
+                m_out.warnings.push_back("glTF parser: " + line);
+        }
     }
 
     void checkExtensions()

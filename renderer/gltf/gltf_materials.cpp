@@ -111,7 +111,9 @@ std::shared_ptr<const ModelImage> GltfMaterialMapper::image(int gltfImage, const
         if (index < m_images.problems.size() && !m_images.problems[index].empty())
             why = m_images.problems[index];
         else if (!src.uri.empty())
-            why = "the file is missing or cannot be read";
+            why = externalFileFailure(m_images.fileFailures, src.uri).empty()
+                      ? "the file is missing or cannot be read"
+                      : "'" + src.uri + "': " + externalFileFailure(m_images.fileFailures, src.uri);
         else
             why = "it has no data";
     } else {

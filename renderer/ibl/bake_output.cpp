@@ -133,6 +133,10 @@ std::string mergeInto(const fs::path& staging, const fs::path& target)
 
 std::string checkBakeFolder(const std::string& folder, bool force)
 {
+    if (folder.empty())
+        return "--out: no folder name given";
+    if (folder.find('\0') != std::string::npos)
+        return "--out: the folder name contains a NUL character";
     std::error_code ec;
     const fs::file_status status = fs::status(folder, ec);
     if (!fs::exists(status))
@@ -156,10 +160,14 @@ std::string writeBakeOutput(IblBaker& baker, const EnvironmentMaps& maps, const 
 {
     if (std::string why = checkBakeFolder(folder, force); !why.empty())
         return why;
-    const fs::path target = fs::absolute(fs::path(folder)).lexically_normal();
+    std::error_code ec;
+    const fs::path target = fs::absolute(fs::path(folder), ec).lexically_normal();
+    if (ec)
+        return folder + ": cannot resolve the path: " + ec.message();
     const fs::path parent = target.has_filename() ? target.parent_path() : target.parent_path().parent_path();
     const fs::path finalTarget = target.has_filename() ? target : target.parent_path();
-    std::error_code ec;
+    if (finalTarget.filename().native().size() > kMaxFileNameBytes)
+        return folder + ": the folder name is longer than " + std::to_string(kMaxFileNameBytes) + " bytes";
     fs::create_directories(parent, ec);
     if (ec)
         return parent.string() + ": cannot create folder: " + ec.message();

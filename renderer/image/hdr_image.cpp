@@ -77,6 +77,15 @@ void sanitiseImage(HdrImage& image, HdrLoadReport* reportOut)
         report.notes.push_back(clampNote(report));
 }
 
+std::string checkImagePixels(long long width, long long height, long long limit, const char* what)
+{
+    if (width * height <= limit)
+        return {};
+    return "the image is " + std::to_string(width) + "x" + std::to_string(height) + " (" +
+           std::to_string(width * height / 1000000) + " million pixels), more than the " +
+           std::to_string(limit / 1000000) + " million " + what;
+}
+
 std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportOut, std::string* error,
                                  const HdrLoadOptions& options)
 {
@@ -119,6 +128,11 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
     report.decodedFromSrgb = integerFormat && colorSpace != "Linear" && colorSpace != "linear";
 
+    if (std::string why = checkImagePixels(spec.width, spec.height,
+                                           options.maxWidth > 0 ? kMaxHdriPixels : kMaxWholeImagePixels,
+                                           options.maxWidth > 0 ? "an HDRI may have" : "an image read whole may have");
+        !why.empty())
+        return failWith(why);
     const int factor =
         options.maxWidth > 0 ? std::max(1, (spec.width + options.maxWidth - 1) / options.maxWidth) : 1;
     report.downsampleFactor = factor;
@@ -128,7 +142,9 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     const int channels = std::min(spec.nchannels, 3);
     std::vector<float> rows;
     try {
-        image.pixels.assign(size_t(image.width) * image.height, glm::vec3(0.0f));
+        // Reserved, filled row by row: a header that lies about its size fails at its first row
+        // without having touched memory for the whole image.
+        image.pixels.reserve(size_t(image.width) * image.height);
         // Read `factor` rows at a time and box-filter them, so a huge file never sits in memory whole.
         rows.resize(size_t(spec.width) * spec.nchannels * factor);
     } catch (const std::bad_alloc&) {
@@ -138,7 +154,10 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
     for (int y = 0; y < image.height; ++y) {
         const int y0 = spec.y + y * factor;
         if (!input->read_scanlines(0, 0, y0, y0 + factor, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, rows.data()))
-            return failWith("cannot read pixels: " + input->geterror());
+        {
+            const std::string why = input->geterror();
+            return failWith("cannot read pixels: " + (why.empty() ? "the file ends early or is corrupt" : why));
+        }
         for (int x = 0; x < image.width; ++x) {
             glm::dvec3 sum(0.0);
             for (int dy = 0; dy < factor; ++dy)
@@ -153,7 +172,7 @@ std::optional<HdrImage> loadHdri(const std::string& path, HdrLoadReport* reportO
                         sanitiseValue(v[c], report);
                     sum += v;
                 }
-            image.at(x, y) = glm::vec3(sum / double(factor * factor));
+            image.pixels.push_back(glm::vec3(sum / double(factor * factor)));
         }
     }
     input->close();

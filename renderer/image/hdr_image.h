@@ -48,6 +48,14 @@ constexpr float kMaxHdriRadiance = 1e9f;
 
 // Largest side of any image file read (beyond it a file is likely corrupt or hostile).
 constexpr int kMaxImageSide = 32768;
+// Most pixels an image file may claim: an HDRI (read a few rows at a time and reduced) up to
+// 32768 x 16384; an image kept whole (a texture, the input of `tonemap`) up to 16384 x 16384. A header
+// claiming more is refused before anything is allocated.
+constexpr long long kMaxHdriPixels = 1LL << 29;
+constexpr long long kMaxWholeImagePixels = 1LL << 28;
+
+// "the image is 30000x30000 (900 million pixels), more than the 268 million ..." or "".
+std::string checkImagePixels(long long width, long long height, long long limit, const char* what);
 
 struct HdrLoadOptions {
     int maxWidth = kMaxHdriWidth; // wider images are box-downsampled; 0 keeps every pixel

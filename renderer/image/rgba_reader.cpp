@@ -60,21 +60,23 @@ std::string readTyped(OIIO::ImageInput& input, const OIIO::ImageSpec& spec, OIIO
     const int factor = out.reduction, channels = spec.nchannels;
     std::vector<T> rows;
     try {
-        out.texels.assign(size_t(out.width) * size_t(out.height) * 4 * sizeof(T), 0);
+        // Reserved, grown row by row: a header that lies about its size fails at its first row.
+        out.texels.reserve(size_t(out.width) * size_t(out.height) * 4 * sizeof(T));
         rows.resize(size_t(spec.width) * size_t(channels) * size_t(factor));
     } catch (const std::bad_alloc&) {
         return "not enough memory for a " + std::to_string(out.width) + "x" + std::to_string(out.height) +
                " texture (" + formatBytes(std::uintmax_t(out.width) * std::uintmax_t(out.height) * 4 * sizeof(T)) + ")";
     }
-    T* dst = reinterpret_cast<T*>(out.texels.data());
+    const size_t rowBytes = size_t(out.width) * 4 * sizeof(T);
     for (int y = 0; y < out.height; ++y) {
         const int y0 = spec.y + y * factor;
         if (!input.read_scanlines(0, 0, y0, y0 + factor, 0, 0, channels, type, rows.data())) {
             const std::string why = input.geterror();
-            return "cannot read pixels" + (why.empty() ? std::string() : ": " + why);
+            return "cannot read pixels: " + (why.empty() ? std::string("the file ends early or is corrupt") : why);
         }
-        reduceRows(rows.data(), spec.width, channels, factor, out.width, one, dst + size_t(y) * size_t(out.width) * 4,
-                   out.nonFiniteCount);
+        out.texels.resize(out.texels.size() + rowBytes);
+        reduceRows(rows.data(), spec.width, channels, factor, out.width, one,
+                   reinterpret_cast<T*>(out.texels.data() + size_t(y) * rowBytes), out.nonFiniteCount);
     }
     return {};
 }
@@ -125,6 +127,9 @@ std::string readRgba(OIIO::ImageInput& input, int maxSide, bool forceFloat, Rgba
     if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
         return "the image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", more than " +
                std::to_string(kMaxImageSide) + " pixels per side";
+    if (std::string why = checkImagePixels(spec.width, spec.height, kMaxWholeImagePixels, "a texture may have");
+        !why.empty())
+        return why;
     maxSide = std::max(1, maxSide);
     out.reduction = std::max((spec.width + maxSide - 1) / maxSide, (spec.height + maxSide - 1) / maxSide);
     out.width = std::max(1, spec.width / out.reduction);

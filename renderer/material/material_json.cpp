@@ -37,6 +37,15 @@ std::string integerText(const json& value)
     return value.dump();
 }
 
+// Integers beyond 64 bits reach us as doubles (nlohmann cannot hold them): still integers to the user.
+bool isHugeInteger(const json& value)
+{
+    if (!value.is_number_float())
+        return false;
+    const double d = value.get<double>();
+    return std::isfinite(d) && d == std::floor(d) && std::fabs(d) >= 9.2e18;
+}
+
 // An unsigned value above the signed range reads as LLONG_MAX, so range checks see it as huge.
 long long integerValue(const json& value)
 {
@@ -76,6 +85,9 @@ public:
         const json* v = take(key);
         if (!v)
             return;
+        if (isHugeInteger(*v))
+            throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                                             "], got an integer beyond 64 bits"};
         if (!v->is_number_integer())
             throw FieldError{field(key), "expected an integer, got " + typeName(*v)};
         const long long value = integerValue(*v);
@@ -151,6 +163,8 @@ void readTexture(const json& value, json& rest, const std::string& prefix, Textu
     ObjectReader r(value, rest, prefix);
     std::string path;
     r.string("path", path);
+    if (path.find('\0') != std::string::npos)
+        throw FieldError{r.field("path"), "contains a NUL character"};
     out.path = resolveTexturePath(path, folder);
     std::string space;
     r.string("colorSpace", space);
@@ -166,6 +180,9 @@ void readSchemaVersion(const json& root, json& rest)
     const auto it = root.find("schemaVersion");
     if (it == root.end())
         throw FieldError{"schemaVersion", "missing (a Lookbench material file starts with \"schemaVersion\": 1)"};
+    if (isHugeInteger(*it))
+        throw FieldError{"schemaVersion", "an integer beyond 64 bits is newer than this Lookbench reads (up to " +
+                                              std::to_string(kMaterialSchemaVersion) + "); update Lookbench"};
     if (!it->is_number_integer())
         throw FieldError{"schemaVersion", "expected an integer, got " + typeName(*it)};
     const long long version = integerValue(*it);

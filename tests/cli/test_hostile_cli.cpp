@@ -68,6 +68,21 @@ private slots:
         QCOMPARE(r.err, QString("lookbench: cannot open the editor: no display (DISPLAY and WAYLAND_DISPLAY are not "
                                 "set). The commands run headless; see 'lookbench --help'.\n"));
     }
+    void badOutputsAndStrayArgumentsFailBeforeTheWork()
+    {
+        TempDir dir;
+        fs::create_directories(dir.file("isdir.png"));
+        auto r = runLookbench({"render", "--size", "8x8", "--out", q(dir.file("isdir.png"))});
+        QCOMPARE(r.exitCode, 1);
+        QCOMPARE(r.err, "lookbench render: " + q(dir.file("isdir.png")) + ": is a folder, not a file\n");
+        r = runLookbench({"render", "--size", "8x8", "--out", q(dir.file("x.png")), "extra"});
+        QCOMPARE(r.exitCode, 1);
+        QCOMPARE(r.err, QString("lookbench render: unexpected argument 'extra' (see 'lookbench render --help')\n"));
+        r = runLookbench({"bake", "--hdri", q(lookbench::test::resourcePath("hdri/studio.exr")), "--out", ""});
+        QCOMPARE(r.exitCode, 1);
+        QCOMPARE(r.err, QString("lookbench bake: --out: no folder name given\n"));
+        QCOMPARE(namesIn(dir.path()), std::vector<std::string>{"isdir.png"});
+    }
     void samplesAreWhatTheHelpSays()
     {
         TempDir dir;

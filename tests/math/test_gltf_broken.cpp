@@ -147,7 +147,7 @@ private slots:
         QCOMPARE(m->materials.size(), size_t(1));
         QCOMPARE(m->materials[0].baseColor.texture, -1);
         QVERIFY(std::find(m->warnings.begin(), m->warnings.end(),
-                          "image 0 ('nothere.png') was not loaded (the file is missing or cannot be read); the base "
+                          "image 0 ('nothere.png') was not loaded ('nothere.png': file not found); the base "
                           "colour texture of material 0 left out") != m->warnings.end());
     }
 

@@ -317,8 +317,99 @@ private slots:
         std::string all;
         for (const auto& w : model->warnings)
             all += w + "\n";
-        QVERIFY2(all.find("'tex.png' is a folder, not a file") != std::string::npos, all.c_str());
-        QVERIFY2(all.find("memory") == std::string::npos, all.c_str());
+        QCOMPARE(QString::fromStdString(all),
+                 QString("image 0 ('tex.png') was not loaded ('tex.png': is a folder, not a file); the base colour "
+                         "texture of material 0 left out\n")); // once, and nothing about memory
+
+    }
+
+    void gltfImageAndBufferUrisThatAreFifosNeverBlock()
+    {
+        test::TempDir dir;
+        const std::string fifo = makeFifo(dir, "afifo");
+        gltftest::Builder b = gltftest::quadModel();
+        b.add("images", {{"uri", "afifo"}});
+        b.add("textures", {{"source", 0}});
+        b.add("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}});
+        b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+        QElapsedTimer clock;
+        clock.start();
+        std::string error;
+        const auto model = loadGltf(b.write(dir.path(), "img"), {}, &error);
+        QVERIFY2(model, error.c_str());
+        QCOMPARE(model->warnings, std::vector<std::string>{"image 0 ('afifo') was not loaded ('afifo': is not a regular "
+                                                           "file (a FIFO, device or socket)); the base colour texture "
+                                                           "of material 0 left out"});
+        const std::string withBuffer = gltftest::quadModel().write(dir.path(), "buf", gltftest::Container::ExternalBin);
+        std::filesystem::remove(dir.file("buf.bin"));
+        makeFifo(dir, "buf.bin");
+        QVERIFY(!loadGltf(withBuffer, {}, &error));
+        QVERIFY2(error.find("is not a regular file (a FIFO, device or socket)") != std::string::npos, error.c_str());
+        QVERIFY(clock.elapsed() < 10000);
+    }
+    void ocioLutsThatAreFifosOrDevicesAreRefused()
+    {
+        test::TempDir dir;
+        makeFifo(dir, "lut.spi1d");
+        const std::string config = "ocio_profile_version: 2\nsearch_path: \".\"\nroles:\n  default: lin\n"
+                                   "  scene_linear: lin\n  data: raw\ndisplays:\n  sRGB:\n"
+                                   "    - !<View> {name: Standard, colorspace: disp}\ncolorspaces:\n"
+                                   "  - !<ColorSpace>\n    name: lin\n  - !<ColorSpace>\n    name: raw\n"
+                                   "    isdata: true\n  - !<ColorSpace>\n    name: disp\n"
+                                   "    from_scene_reference: !<GroupTransform> {children: [!<FileTransform> {src: LUT}]}\n";
+        auto with = [&](const std::string& lut) {
+            std::string text = config;
+            text.replace(text.find("LUT"), 3, lut);
+            test::writeTextFile(dir.file("c.ocio"), text);
+            std::string error;
+            return OcioConfig::loadFile(dir.file("c.ocio"), &error) ? std::string("(loaded)") : error;
+        };
+        QCOMPARE(QString::fromStdString(with("lut.spi1d")),
+                 QString::fromStdString(dir.file("c.ocio") + ": LUT 'lut.spi1d' (" + dir.file("lut.spi1d") +
+                                        "): is not a regular file (a FIFO, device or socket)"));
+        QCOMPARE(QString::fromStdString(with("/dev/zero")),
+                 QString::fromStdString(dir.file("c.ocio") +
+                                        ": LUT '/dev/zero' (/dev/zero): is not a regular file (a FIFO, device or socket)"));
+    }
+    void headersClaimingMorePixelsThanAllowedAreRefusedAtOnce()
+    {
+        test::TempDir dir;
+        test::writeTextFile(dir.file("lie.png"), pngHeaderClaiming(30000, 30000));
+        QElapsedTimer clock;
+        clock.start();
+        std::string error;
+        QVERIFY(!loadHdri(dir.file("lie.png"), nullptr, &error, HdrLoadOptions{0, false})); // as `tonemap` reads
+        QCOMPARE(QString::fromStdString(error),
+                 QString::fromStdString(dir.file("lie.png") + ": the image is 30000x30000 (900 million pixels), more "
+                                                              "than the 268 million an image read whole may have"));
+        auto in = openImageUnassociated(dir.file("lie.png"), &error);
+        QVERIFY2(in, error.c_str());
+        RgbaImage image;
+        QCOMPARE(readRgba(*in, 16384, false, image),
+                 std::string("the image is 30000x30000 (900 million pixels), more than the 268 million a texture may have"));
+        QVERIFY(clock.elapsed() < 5000);
+    }
+    void integersBeyond64BitsAndNulInPathsAreNamed()
+    {
+        test::TempDir dir;
+        const std::string m = dir.file("m.json");
+        QCOMPARE(materialError(m, "{\"schemaVersion\": 1, \"parallaxMinSteps\": 18446744073709551616}"),
+                 m + ": parallaxMinSteps: must be in [1, 256], got an integer beyond 64 bits");
+        QCOMPARE(materialError(m, "{\"schemaVersion\": 1, \"parallaxMinSteps\": -9223372036854775809}"),
+                 m + ": parallaxMinSteps: must be in [1, 256], got an integer beyond 64 bits");
+        QCOMPARE(materialError(m, "{\"schemaVersion\": 1, \"textures\": {\"normal\": {\"path\": \"a\\u0000b.png\"}}}"),
+                 m + ": textures.normal.path: contains a NUL character");
+        QCOMPARE(checkInputFile(std::string("a\0b", 3), InputKind::Texture), std::string("the file name contains a NUL character"));
+    }
+    void outputsAreCheckedBeforeTheWork()
+    {
+        test::TempDir dir;
+        QCOMPARE(checkOutputFile(dir.path()), std::string("is a folder, not a file"));
+        QCOMPARE(checkOutputFile(dir.file(std::string(256, 'x'))), std::string("the file name is longer than 255 bytes"));
+        QCOMPARE(checkOutputFile(dir.file("no/x.png")), "the folder " + dir.file("no") + " does not exist");
+        QCOMPARE(checkOutputFile(""), std::string("no file name given"));
+        QCOMPARE(checkOutputFile(dir.file("ok.png")), std::string());
+        QCOMPARE(writeFileAtomically(dir.path(), "x"), dir.path() + ": is a folder, not a file");
     }
 
     // --- Messages: repeats collapsed ---
@@ -333,6 +424,9 @@ private slots:
         clock.start();
         collapseRepeatedWarnings(warnings);
         QVERIFY(clock.elapsed() < 5000);
+        std::vector<std::string> same(5, "image 0 ('adir') was not loaded");
+        collapseRepeatedWarnings(same);
+        QCOMPARE(same, (std::vector<std::string>{"image 0 ('adir') was not loaded", "... and 4 more like it"}));
         QCOMPARE(warnings, (std::vector<std::string>{"accessor 0 of 'Leaf0' is out of range",
                                                      "accessor 1 of 'Leaf1' is out of range",
                                                      "accessor 2 of 'Leaf2' is out of range",
