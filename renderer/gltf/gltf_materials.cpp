@@ -1,5 +1,7 @@
 #include "gltf/gltf_materials.h"
 
+#include "gltf/gltf_material_factors.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,9 +44,9 @@ bool vec2Of(const tinygltf::Value& v, glm::vec2* out)
 
 bool isSupportedGltfExtension(const std::string& name)
 {
-    static const char* supported[] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
-                                      "KHR_materials_ior", "KHR_mesh_quantization"};
-    return std::any_of(std::begin(supported), std::end(supported), [&](const char* s) { return name == s; });
+    static const char* supported[] = {"KHR_texture_transform", "KHR_mesh_quantization"};
+    return isGltfFactorExtension(name) ||
+           std::any_of(std::begin(supported), std::end(supported), [&](const char* s) { return name == s; });
 }
 
 glm::mat3 textureTransform(const tinygltf::ExtensionMap& extensions, int* texCoord)
@@ -237,32 +239,20 @@ int GltfMaterialMapper::material(int gltfIndex)
     ModelMaterial out;
     out.material.name = m.name.empty() ? "material " + std::to_string(gltfIndex) : m.name;
     const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    std::vector<std::string> notes;
+    mapGltfFactors(m, what, out.material, &notes);
+    for (const std::string& note : notes)
+        warn(note);
+    out.baseColorFactor = glm::vec4(out.material.baseColor, 1.0f);
     if (pbr.baseColorFactor.size() == 4)
-        for (int c = 0; c < 4; ++c)
-            out.baseColorFactor[c] = clampedFactor(pbr.baseColorFactor[size_t(c)], 0.0, 1.0, 1.0);
-    out.material.baseColor = glm::vec3(out.baseColorFactor);
-    out.material.metallic = clampedFactor(pbr.metallicFactor, 0.0, 1.0, 1.0);
-    out.material.roughness = clampedFactor(pbr.roughnessFactor, 0.0, 1.0, 1.0);
+        out.baseColorFactor.a = clampedFactor(pbr.baseColorFactor[3], 0.0, 1.0, 1.0);
     out.baseColor = binding(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,
                             true, "the base colour texture of " + what);
     mapOrm(m, what, &out);
-    out.material.aoStrength = clampedFactor(m.occlusionTexture.strength, 0.0, 1.0, 1.0);
     out.normal = binding(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, false,
                          "the normal texture of " + what);
-    out.material.normalStrength = clampedFactor(m.normalTexture.scale, -1e6, 1e6, 1.0);
     out.emissive = binding(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, true,
                            "the emissive texture of " + what);
-    if (m.emissiveFactor.size() == 3)
-        for (int c = 0; c < 3; ++c)
-            out.material.emissiveColor[c] = clampedFactor(m.emissiveFactor[size_t(c)], 0.0, 1.0, 0.0);
-    out.material.emissiveStrength = 1.0f;
-    if (const auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
-        out.material.emissiveStrength =
-            clampedFactor(number(member(it->second, "emissiveStrength"), 1.0), 0.0, 1e9, 1.0);
-    if (const auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end()) {
-        const float ior = float(number(member(it->second, "ior"), 1.5));
-        out.material.ior = ior == 0.0f || ior >= 1.0f ? ior : 1.5f; // 0 is the spec's "infinite" ior
-    }
     for (const auto& [name, value] : m.extensions)
         if (!isSupportedGltfExtension(name))
             warn(what + " uses the unsupported extension " + name + "; ignored");

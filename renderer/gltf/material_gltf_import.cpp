@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 #include "core/input_file.h"
 #include "gltf/gltf_images.h"
+#include "gltf/gltf_material_factors.h"
 #include "image/rgba_reader.h"
 #include "material/material_archive.h"
 #include "gltf/gltf_value.h"
@@ -217,21 +218,11 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     Material& m = doc.material;
     m.name = g.name.empty() ? path.stem().string() + " " + std::to_string(materialIndex) : g.name;
     const auto& pbr = g.pbrMetallicRoughness;
-    if (pbr.baseColorFactor.size() >= 3)
-        m.baseColor = glm::clamp(glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]),
-                                 0.0f, 1.0f);
-    m.metallic = glm::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
-    m.roughness = glm::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
-    if (g.emissiveFactor.size() >= 3)
-        m.emissiveColor = glm::clamp(glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]), 0.0f, 1.0f);
-    m.emissiveStrength = number(extension(g.extensions, "KHR_materials_emissive_strength"), "emissiveStrength", 1.0f);
-    m.ior = glm::clamp(number(extension(g.extensions, "KHR_materials_ior"), "ior", 1.5f), 1.0f, 4.0f);
-    m.transmission = number(extension(g.extensions, "KHR_materials_transmission"), "transmissionFactor", 0.0f);
+    mapGltfFactors(g, "materials[" + std::to_string(materialIndex) + "]", m, nullptr); // the model loader's mapping
 
     m.texture(TextureSlot::BaseColor).path = importer.textureFile(pbr.baseColorTexture.index, "baseColor", &failure);
     m.texture(TextureSlot::Emissive).path = importer.textureFile(g.emissiveTexture.index, "emissive", &failure);
     m.texture(TextureSlot::Normal).path = importer.textureFile(g.normalTexture.index, "normal", &failure);
-    m.normalStrength = glm::clamp(float(g.normalTexture.scale), 0.0f, 8.0f);
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
@@ -241,9 +232,7 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         m.texture(TextureSlot::Orm).path = importer.mergeOrm(ao, mr, &failure);
     else if (!mr.empty())
         m.texture(TextureSlot::Orm).path = mr;
-    if (!ao.empty())
-        m.aoStrength = glm::clamp(float(g.occlusionTexture.strength), 0.0f, 1.0f);
-    else if (!mr.empty())
+    if (ao.empty() && !mr.empty())
         m.aoStrength = 0.0f; // without an occlusion map glTF's R channel is arbitrary: AO off
 
     if (const auto it = extension(pbr.baseColorTexture.extensions, "KHR_texture_transform"); it.contains("scale")) {
