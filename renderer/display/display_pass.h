@@ -4,8 +4,8 @@
 // One program per tonemapper (#define TONEMAP_<NAME>) and one per OCIO processor, built on first use
 // and cached; exposure, white point, gamma, encoding and view are uniforms, so a slider move compiles
 // nothing. Each tonemapper also gets, built with it, a branch-free program for the default case
-// (image view, sRGB encoding, texture and target of one size): on llvmpipe it is ~2 ms of a 1280x720
-// frame cheaper, because a software GPU executes every side of a uniform branch.
+// (image view, sRGB encoding, texture and target of one size), because a software GPU executes
+// every side of a uniform branch (measured: docs/performance.md).
 
 #include "core/display_settings.h"
 #include "display/ocio_config.h"

@@ -64,8 +64,8 @@ public:
     EnvironmentMaps bake(const HdrImage& image, const BakeSettings& settings, std::vector<PassReport>* reports = nullptr);
 
     // Hands back maps that nothing draws with any more (e.g. the environment a new bake replaced):
-    // the next bakes of the same sizes write into their textures instead of allocating. On llvmpipe
-    // a fresh 8 MiB cube costs 50-100 ms of first-touch page faults, a reused one nothing. Keeps at
+    // the next bakes of the same sizes write into their textures instead of allocating, which spares
+    // llvmpipe a fresh cube's first-touch page faults (measured: docs/performance.md). Keeps at
     // most two bakes' worth of textures.
     void recycle(EnvironmentMaps&& maps);
 

@@ -2,7 +2,7 @@
 // Integer box reduction of a lat-long image on the CPU, for the bake: a cube face of N texels reads
 // the HDRI at a mip level chosen by footprint, and for a wide HDRI (8192 into a 256 cube: level 3)
 // averaging on the CPU before the upload is far cheaper than uploading every pixel and having the
-// driver build the levels (llvmpipe: 7 s for an 8192 x 4096 RGB32F mip chain, against ~0.2 s here).
+// driver build the levels, which llvmpipe does on one core (measured: docs/performance.md).
 
 #include "image/hdr_image.h"
 

@@ -24,8 +24,8 @@ public:
     // Resolves the MSAA colour into the resolve texture (no-op with 1 sample).
     void resolve() const;
     // Clears the multisampled colour and depth inside `rect` only, every sample of each pixel
-    // (glClearTexSubImage: llvmpipe turns a scissored glClear into a drawn quad, which took 2.7x as
-    // long for half of a 1920x1080 4x target as clearing all of it). Needs more than 1 sample.
+    // (glClearTexSubImage: llvmpipe turns a scissored glClear into a drawn quad, slower than a full
+    // clear; measured: docs/performance.md). Needs more than 1 sample.
     void clearSamples(const PixelRect& rect, const glm::vec4& colour, float depth) const;
 
     GLuint resolvedTexture() const { return m_resolveColor.id(); }

@@ -656,7 +656,7 @@ SceneRenderer::Impl::FramePath SceneRenderer::Impl::drawFrame(const SceneDescrip
     FrameUniforms frame = frameUniforms(scene, targets.width(), targets.height());
     frame.display = glm::vec4(tonemap::exposureScale(scene.display.exposureEV), scene.display.whitePoint, 0.0f, 0.0f);
     // A direct frame's skybox gets the exposure in its scales (exposedSceneOutput()): per sky pixel,
-    // on llvmpipe, every uniform read and product costs (~0.25 ms per float read over 1920x1080).
+    // on llvmpipe, every uniform read and product costs (measured: docs/performance.md).
     const float skyExposure = direct ? frame.display.x : 1.0f;
     frame.sky = glm::vec4(frame.environment.x * skyExposure, skyExposure, 0.0f, 0.0f);
     glNamedBufferSubData(frameUbo.id(), 0, sizeof(FrameUniforms), &frame);

@@ -7,8 +7,8 @@
 // Direct display: where the display pass would only apply exposure, a built-in tonemapper and sRGB
 // (one pane, image view) to a 1-sample frame without blending, going to an 8-bit framebuffer object
 // of the frame's size, the forward pass does that itself (DIRECT_DISPLAY programs) and the frame is
-// copied to the target: no HDR target is written and no full-screen pass runs (on llvmpipe a fifth
-// of the preview sphere's frame). The picture is the same to one 8-bit step, where the HDR path's
+// copied to the target: no HDR target is written and no full-screen pass runs (measured:
+// docs/performance.md). The picture is the same to one 8-bit step, where the HDR path's
 // half-float rounding moves a value across a step. An HDR read afterwards renders the HDR frame then.
 //
 // Multisampled frames do not rasterise the sky into every sample: the forward pass clears to

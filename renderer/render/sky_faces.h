@@ -1,7 +1,7 @@
 #pragma once
 // The environment cube's mip 0 as six bordered 2D layers (shaders/scene/sky_faces.comp.glsl), from
-// which the skybox of 1-sample frames draws the environment's sky: on llvmpipe a 2D array fetch
-// costs 40 % less than the seamless cube lookup (2.0 ms over a 1920x1080 frame), for the same
+// which the skybox of 1-sample frames draws the environment's sky: on llvmpipe a 2D array fetch is
+// cheaper than the seamless cube lookup (measured: docs/performance.md), for the same
 // filtered values. A copy as large as the cube's mip 0, made on first use after the environment
 // changed; environments above kMaxSkyFaceSize keep the cube lookup rather than hold it.
 

@@ -12,10 +12,10 @@ const int VIEW_CLIPPING = 2;
 // polynomial in x^(1/4) (two square roots) instead of pow(): within 1.5e-6 of the exact curve on
 // [0.0031308, 1] (0.0004 of an 8-bit step, 0.1 of a 16-bit one), exactly 1 at 1, increasing
 // (tests/renderer/test_display_pass.cpp holds the GPU to it). pow() is log2 and exp2 polynomials
-// on a software GPU, three per pixel, 5 ms of a 1920x1080 frame on llvmpipe; this is 2 ms less.
+// on a software GPU, three per pixel (measured: docs/performance.md).
 // renderer/math/tonemap.cpp, the CPU twin, evaluates the exact curve. The polynomial is summed in
 // Estrin's scheme (pairs of terms, then t^2 and t^4) rather than Horner's: three multiply-adds deep
-// instead of six, a shorter chain after the two square roots (0.2 ms less over 1920x1080 on llvmpipe).
+// instead of six, a shorter chain after the two square roots (measured: docs/performance.md).
 vec3 encodeSrgb(vec3 linear)
 {
     vec3 x = clamp(linear, 0.0, 1.0);

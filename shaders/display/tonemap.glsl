@@ -33,9 +33,9 @@ vec3 acesHill(vec3 x)
 // (u = peak + d - startCompression), then divides by peak and by q = 1 + desaturation (peak - newPeak):
 // three divisions, each waiting for the one before. With w = u - d^2, exactly,
 //     newPeak = w / u,  newPeak / peak = w / (peak u),  1 / q = u / (desaturation ((peak - 1) u + d^2) + u),
-// two divisions that depend on peak alone: a shorter chain of dependent operations per pixel. On
-// llvmpipe, a full-screen 1920x1080 pass of this tonemapper and the sRGB curve went from 4.9 to
-// 4.1 ms. renderer/math/tonemap.cpp keeps the reference form; the two agree to a few float ulp.
+// two divisions that depend on peak alone: a shorter chain of dependent operations per pixel
+// (measured: docs/performance.md). renderer/math/tonemap.cpp keeps the reference form; the two
+// agree to a few float ulp.
 vec3 pbrNeutral(vec3 color)
 {
     const float startCompression = 0.8 - 0.04;

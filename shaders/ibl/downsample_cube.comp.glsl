@@ -1,6 +1,7 @@
 // One cube mip from the one above: each texel is the solid-angle-weighted mean of its 2x2 parents,
 // so the integral over the sphere is kept (GL's box mipmaps weight corner texels too much).
-// A compute pass because llvmpipe's glGenerateMipmap for float cubes runs on the CPU, ~50x slower.
+// A compute pass because llvmpipe's glGenerateMipmap for float cubes runs on the CPU (measured:
+// docs/performance.md).
 #include "../common/cube_map.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;

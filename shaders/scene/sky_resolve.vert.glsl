@@ -1,8 +1,8 @@
 // The multisample resolve's full-screen triangle (as display/fullscreen.vert.glsl) carrying the sky
 // direction. The ray through NDC (x, y) has the direction (uSkyInverseViewProjection * (x, y, -1, 1)).xyz,
 // affine in x and y, so interpolating it linearly across the triangle gives every pixel centre's
-// direction exactly (to rounding) without a matrix product per pixel: on llvmpipe that product cost
-// the sphere's 1920x1080 4x frame 4 ms. The corners are rotated into the environment's frame here
+// direction exactly (to rounding) without a per-pixel matrix product and its uniform reads
+// (measured: docs/performance.md). The corners are rotated into the environment's frame here
 // for the same reason (a rotation is linear too).
 #include "scene/frame_uniforms.glsl"
 

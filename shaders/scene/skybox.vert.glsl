@@ -11,7 +11,8 @@
 #include "common/cube_map.glsl"
 layout(binding = 8) uniform sampler2DArray uSkyFaces; // only its size is read here
 out vec2 vFaceCoord; // texture coordinate in the bordered layer
-// Per face, not per pixel: on llvmpipe a flat input costs a fragment a fifth of a uniform read.
+// Per face, not per pixel: on llvmpipe a flat input costs a fragment less than a uniform read
+// (measured: docs/performance.md).
 flat out float vLayer;
 flat out float vScale; // uSky.x
 

@@ -13,9 +13,9 @@
 namespace lookbench::editor {
 
 namespace {
-// Wider HDRIs get a coarse preview bake first. Below this the full bake (llvmpipe: ~20-50 ms for a
-// 1024-wide HDRI) is over before a preview would be on screen; above it the CPU reduction and the
-// upload of the source make the full bake take hundreds of ms on a CPU-only machine.
+// Wider HDRIs get a coarse preview bake first. Below this the full bake is over before a preview
+// would be on screen; above it the CPU reduction and the upload of the source make the full bake
+// slow on a CPU-only machine (measured: docs/performance.md).
 constexpr int kPreviewAboveWidth = 2048;
 constexpr int kPreviewWidth = 512;
 } // namespace

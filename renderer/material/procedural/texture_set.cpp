@@ -43,8 +43,8 @@ std::string writePng(const fs::path& path, int size, int channels, const std::ve
             return "no PNG writer: " + OIIO::geterror();
         OIIO::ImageSpec spec(size, size, channels, sizeof(T) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
         spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "Linear");
-        // zlib level 3, not the default 6: generating the whole preset library at 512 took 2.9 s of CPU
-        // instead of 4.0 s, for 12% larger files (9.8 -> 11 MB).
+        // zlib level 3, not the default 6: the preset library generates with much less CPU time for
+        // slightly larger files (measured: docs/performance.md).
         spec.attribute("png:compressionLevel", 3);
         if (!out->open(temp.string(), spec))
             return out->geterror();
