@@ -5,11 +5,14 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "support/test_support.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace lookbench;
+using lookbench::test::near;
 
 namespace {
 
@@ -27,10 +30,6 @@ MeshData mesh(const std::vector<glm::vec3>& positions, const std::vector<glm::ve
     return m;
 }
 
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-6f)
-{
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
-}
 
 bool finite(const glm::vec4& v)
 {

@@ -11,6 +11,7 @@
 #include <thread>
 
 using namespace lookbench;
+using lookbench::test::near;
 using namespace gltftest;
 
 namespace {
@@ -24,10 +25,6 @@ ModelData loadOk(const std::string& path, const GltfLoadOptions& options = {})
     return std::move(*model);
 }
 
-bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-6f)
-{
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
-}
 
 std::string joined(const std::vector<std::string>& lines)
 {

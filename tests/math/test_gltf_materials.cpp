@@ -9,6 +9,7 @@
 #include <QTest>
 
 using namespace lookbench;
+using lookbench::test::near;
 using namespace gltftest;
 
 namespace {
@@ -31,10 +32,6 @@ Builder withMaterial(json material)
     return b;
 }
 
-bool near(float a, float b, float eps = 1e-6f)
-{
-    return std::abs(a - b) <= eps;
-}
 
 } // namespace
 

@@ -2,22 +2,21 @@
 #include "core/display_settings.h"
 #include "math/tonemap.h"
 
+#include "support/test_support.h"
+
 #include <QTest>
 
 #include <cmath>
 #include <limits>
 
 using namespace lookbench;
+using lookbench::test::near;
 namespace tmo = lookbench::tonemap;
 
 namespace {
 // Published reference values are given to 6 decimals.
 constexpr float kPublishedTolerance = 1e-6f;
 
-bool near(glm::vec3 a, glm::vec3 b, float tolerance)
-{
-    return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
-}
 QByteArray show(glm::vec3 v) { return QByteArray::number(v.r, 'g', 9) + " " + QByteArray::number(v.g, 'g', 9) + " " + QByteArray::number(v.b, 'g', 9); }
 } // namespace
 

@@ -231,12 +231,6 @@ struct Frame {
     glm::vec3 at(const Probe& p) const { return hdr.at(p.x, p.y); }
 };
 
-inline QByteArray str(const glm::vec3& v)
-{
-    return QByteArray::number(v.r, 'g', 6) + ", " + QByteArray::number(v.g, 'g', 6) + ", " +
-           QByteArray::number(v.b, 'g', 6);
-}
-
 inline float maxAbs(const glm::vec3& a, const glm::vec3& b)
 {
     const glm::vec3 d = glm::abs(a - b);

@@ -3,22 +3,15 @@
 #include "scene/camera.h"
 #include "scene/transform.h"
 
+#include "support/test_support.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace lookbench;
-
-namespace {
-bool near(const glm::vec3& a, const glm::vec3& b, float tol = 1e-5f)
-{
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tol)));
-}
-QByteArray str(const glm::vec3& v)
-{
-    return QByteArray::number(v.x) + ", " + QByteArray::number(v.y) + ", " + QByteArray::number(v.z);
-}
-} // namespace
+using lookbench::test::near;
+using lookbench::test::str;
 
 class SceneCameraTest : public QObject {
     Q_OBJECT
@@ -28,9 +21,9 @@ private slots:
         Camera c;
         c.pitchDegrees = 0.0f;
         c.distance = 5.0f;
-        QVERIFY2(near(cameraPosition(c), glm::vec3(0, 0, 5)), str(cameraPosition(c)));
+        QVERIFY2(near(cameraPosition(c), glm::vec3(0, 0, 5), 1e-5f), str(cameraPosition(c)));
         c.yawDegrees = 90.0f;
-        QVERIFY2(near(cameraPosition(c), glm::vec3(5, 0, 0)), str(cameraPosition(c)));
+        QVERIFY2(near(cameraPosition(c), glm::vec3(5, 0, 0), 1e-5f), str(cameraPosition(c)));
         c.yawDegrees = 0.0f;
         c.pitchDegrees = 30.0f; // positive pitch: above, looking down
         QVERIFY(cameraPosition(c).y > 0.0f);
@@ -83,16 +76,16 @@ private slots:
     {
         Transform t;
         t.rotationDegrees = glm::vec3(0.0f, 90.0f, 0.0f);
-        QVERIFY(near(glm::vec3(toMatrix(t) * glm::vec4(1, 0, 0, 0)), glm::vec3(0, 0, -1)));
+        QVERIFY(near(glm::vec3(toMatrix(t) * glm::vec4(1, 0, 0, 0)), glm::vec3(0, 0, -1), 1e-5f));
         // Z first: +X -> +Y (Z 90), then X 90 takes +Y to +Z.
         t.rotationDegrees = glm::vec3(90.0f, 0.0f, 90.0f);
-        QVERIFY2(near(glm::vec3(toMatrix(t) * glm::vec4(1, 0, 0, 0)), glm::vec3(0, 0, 1)),
+        QVERIFY2(near(glm::vec3(toMatrix(t) * glm::vec4(1, 0, 0, 0)), glm::vec3(0, 0, 1), 1e-5f),
                  str(glm::vec3(toMatrix(t) * glm::vec4(1, 0, 0, 0))));
         t = Transform{glm::vec3(1, 2, 3), glm::vec3(0.0f), glm::vec3(2.0f, 1.0f, 1.0f)};
-        QVERIFY(near(glm::vec3(toMatrix(t) * glm::vec4(1, 1, 1, 1)), glm::vec3(3, 3, 4)));
+        QVERIFY(near(glm::vec3(toMatrix(t) * glm::vec4(1, 1, 1, 1)), glm::vec3(3, 3, 4), 1e-5f));
         // Normals under non-uniform scale stay perpendicular to the surface.
         const glm::mat3 n = normalMatrix(toMatrix(t));
-        QVERIFY(near(glm::normalize(n * glm::vec3(1, 1, 0)), glm::normalize(glm::vec3(0.5f, 1.0f, 0.0f))));
+        QVERIFY(near(glm::normalize(n * glm::vec3(1, 1, 0)), glm::normalize(glm::vec3(0.5f, 1.0f, 0.0f)), 1e-5f));
     }
 
     void sphereFramesAreOrthonormalAndRightHanded()
@@ -133,8 +126,8 @@ private slots:
             QVERIFY(glm::cross(p1 - p0, p2 - p0).y > 0.0f);
         }
         const Vertex& v = p.vertices[0];
-        QVERIFY(near(glm::cross(v.normal, glm::vec3(v.tangent)) * v.tangent.w, glm::vec3(0, 0, -1)));
-        QVERIFY(near(glm::vec3(p.vertices.back().uv0, 0.0f), glm::vec3(3.0f, 3.0f, 0.0f)));
+        QVERIFY(near(glm::cross(v.normal, glm::vec3(v.tangent)) * v.tangent.w, glm::vec3(0, 0, -1), 1e-5f));
+        QVERIFY(near(glm::vec3(p.vertices.back().uv0, 0.0f), glm::vec3(3.0f, 3.0f, 0.0f), 1e-5f));
     }
 };
 

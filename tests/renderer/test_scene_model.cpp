@@ -40,14 +40,6 @@ glm::vec3 centreWith(std::shared_ptr<ModelData> model, const SceneDescription& s
     return c;
 }
 
-bool near(const glm::vec3& a, const glm::vec3& b)
-{
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(kTol)));
-}
-QByteArray str(const glm::vec3& v)
-{
-    return QByteArray::number(v.r) + ", " + QByteArray::number(v.g) + ", " + QByteArray::number(v.b);
-}
 } // namespace
 
 class SceneModelTest : public QObject {
@@ -60,30 +52,30 @@ private slots:
     void opaqueModelShowsItsOwnMaterial()
     {
         const glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false), modelScene());
-        QVERIFY2(near(c, glm::vec3(1.0f)), str(c)); // emissive 1, nothing else lights it
+        QVERIFY2(near(c, glm::vec3(1.0f), kTol), str(c)); // emissive 1, nothing else lights it
     }
 
     void maskDiscardsBelowTheCutoff()
     {
         glm::vec3 c = centreWith(quadModel(AlphaMode::Mask, 0.3f, false), modelScene());
-        QVERIFY2(near(c, kBackground), str(c));
+        QVERIFY2(near(c, kBackground, kTol), str(c));
         c = centreWith(quadModel(AlphaMode::Mask, 0.7f, false), modelScene());
-        QVERIFY2(near(c, glm::vec3(1.0f)), str(c));
+        QVERIFY2(near(c, glm::vec3(1.0f), kTol), str(c));
     }
 
     void blendIsPremultipliedOver()
     {
         // out = alpha * emissive + (1 - alpha) * background.
         const glm::vec3 c = centreWith(quadModel(AlphaMode::Blend, 0.25f, false), modelScene());
-        QVERIFY2(near(c, 0.25f * glm::vec3(1.0f) + 0.75f * kBackground), str(c));
+        QVERIFY2(near(c, 0.25f * glm::vec3(1.0f) + 0.75f * kBackground, kTol), str(c));
     }
 
     void backFacesNeedDoubleSided()
     {
         glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false, true), modelScene());
-        QVERIFY2(near(c, kBackground), str(c));
+        QVERIFY2(near(c, kBackground, kTol), str(c));
         c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, true, true), modelScene());
-        QVERIFY2(near(c, glm::vec3(1.0f)), str(c));
+        QVERIFY2(near(c, glm::vec3(1.0f), kTol), str(c));
     }
 
     void editedMaterialCanReplaceTheModels()
@@ -93,7 +85,7 @@ private slots:
         scene.material.baseColor = glm::vec3(0.0f);
         scene.material.emissiveColor = glm::vec3(0.0f, 0.5f, 0.0f);
         const glm::vec3 c = centreWith(quadModel(AlphaMode::Blend, 0.25f, false), scene);
-        QVERIFY2(near(c, glm::vec3(0.0f, 0.5f, 0.0f)), str(c)); // opaque: the edited material has no alpha
+        QVERIFY2(near(c, glm::vec3(0.0f, 0.5f, 0.0f), kTol), str(c)); // opaque: the edited material has no alpha
     }
 
     void derivativeTangentFrameMatchesVertexTangents()
@@ -138,7 +130,7 @@ private slots:
         QVERIFY(shaders.anyProgramDefines("HAS_NORMAL_MAP") && shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
         const glm::vec3 a = vertex.centre(), b = derived.centre(), c = otherSide.centre();
         // Derivatives of a flat quad are exact up to fp32 rounding: 1e-3 relative is generous.
-        QVERIFY2(near(a, b) || glm::length(a - b) < 1e-3f * glm::length(a), str(a) + " vs " + str(b));
+        QVERIFY2(near(a, b, kTol) || glm::length(a - b) < 1e-3f * glm::length(a), str(a) + " vs " + str(b));
         QVERIFY2(luminance(b) > 1.5f * luminance(c), str(b) + " vs " + str(c)); // tilt is toward +X
     }
 
@@ -176,10 +168,10 @@ private slots:
         QVERIFY(all.rgb == visibleOnly.rgb);
         // The copy across the edge was drawn: the right-most column is lit, and the gap between the
         // two quads (x from 1 to halfWidth - 0.5) shows the background.
-        QVERIFY2(near(all.at(kSize - 1, kSize / 2), glm::vec3(1.0f)), str(all.at(kSize - 1, kSize / 2)));
+        QVERIFY2(near(all.at(kSize - 1, kSize / 2), glm::vec3(1.0f), kTol), str(all.at(kSize - 1, kSize / 2)));
         const float gapX = 0.5f * (1.0f + halfWidth - 0.5f);
         const int gapColumn = int(std::lround((0.5f + 0.5f * gapX / halfWidth) * kSize));
-        QVERIFY2(near(all.at(gapColumn, kSize / 2), kBackground), str(all.at(gapColumn, kSize / 2)));
+        QVERIFY2(near(all.at(gapColumn, kSize / 2), kBackground, kTol), str(all.at(gapColumn, kSize / 2)));
     }
 
     void hidingTheModelShowsTheBackground()
@@ -187,7 +179,7 @@ private slots:
         SceneDescription scene = modelScene();
         scene.objects.showModel = false;
         const glm::vec3 c = centreWith(quadModel(AlphaMode::Opaque, 1.0f, false), scene);
-        QVERIFY2(near(c, kBackground), str(c));
+        QVERIFY2(near(c, kBackground, kTol), str(c));
     }
 };
 

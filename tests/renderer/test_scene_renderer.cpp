@@ -18,14 +18,6 @@ constexpr int kSize = 96;
 // (A + B = 0.99x at NdotV = 1) and linear filtering inside one face: 3 % of the face colour.
 constexpr float kMirrorTolerance = 0.03f;
 
-bool near(const glm::vec3& a, const glm::vec3& b, float tol)
-{
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tol) * glm::max(glm::vec3(1.0f), glm::abs(b))));
-}
-QByteArray str(const glm::vec3& v)
-{
-    return QByteArray::number(v.r) + ", " + QByteArray::number(v.g) + ", " + QByteArray::number(v.b);
-}
 } // namespace
 
 class SceneRendererTest : public QObject {
@@ -50,7 +42,7 @@ private slots:
         QVERIFY2(luminance(c) > 0.05f, str(c));
         // The sphere is not the sky: the sky straight ahead is the -Z face (yellow), the sphere's
         // grey dielectric is lit mostly by the +Z face and the light.
-        QVERIFY2(!near(c, sixColours()[5], 0.05f), str(c));
+        QVERIFY2(!nearScaled(c, sixColours()[5], 0.05f), str(c));
         QVERIFY(renderer.lastFrame().shaderKey.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
         QVERIFY(renderer.lastFrame().shaderKey.find("USE_IBL") != std::string::npos);
         QVERIFY(renderer.lastFrame().drawCalls >= 3); // sphere, gizmo, sky
@@ -99,18 +91,18 @@ private slots:
         scene.material.roughness = 0.0f;
         // Head on, the mirror's centre reflects +Z.
         HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY2(near(f.centre(), faces[4], kMirrorTolerance), str(f.centre()));
+        QVERIFY2(nearScaled(f.centre(), faces[4], kMirrorTolerance), str(f.centre()));
         // The environment turned +90 degrees about +Y brings its -X face to +Z.
         scene.environment.rotationDegrees = 90.0f;
         f = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY2(near(f.centre(), faces[1], kMirrorTolerance), str(f.centre()));
+        QVERIFY2(nearScaled(f.centre(), faces[1], kMirrorTolerance), str(f.centre()));
         // The sky turns with it: straight ahead (-Z) now shows the environment's +X face.
         scene.objects.showSphere = false;
         f = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY2(near(f.centre(), faces[0], 2e-3f), str(f.centre()));
+        QVERIFY2(nearScaled(f.centre(), faces[0], 2e-3f), str(f.centre()));
         scene.environment.rotationDegrees = 0.0f;
         f = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY2(near(f.centre(), faces[5], 2e-3f), str(f.centre()));
+        QVERIFY2(nearScaled(f.centre(), faces[5], 2e-3f), str(f.centre()));
     }
 
     void backgroundModesDiffer()
@@ -130,10 +122,10 @@ private slots:
         scene.environment.backgroundColor = glm::vec3(0.25f, 0.5f, 0.75f);
         const HdrFrame solid = renderHdr(renderer, scene, kSize, kSize);
         // 2e-3: half-float storage of values below 1 (2^-11 relative) with room for one rounding.
-        QVERIFY2(near(sharp, faces[5], 2e-3f), str(sharp));
-        QVERIFY2(near(blurred, glm::mix(faces[5], averageColour(faces), 0.5f), 2e-3f), str(blurred));
-        QVERIFY2(near(solid.centre(), scene.environment.backgroundColor, 2e-3f), str(solid.centre()));
-        QVERIFY2(near(solid.at(0, 0), scene.environment.backgroundColor, 2e-3f), str(solid.at(0, 0)));
+        QVERIFY2(nearScaled(sharp, faces[5], 2e-3f), str(sharp));
+        QVERIFY2(nearScaled(blurred, glm::mix(faces[5], averageColour(faces), 0.5f), 2e-3f), str(blurred));
+        QVERIFY2(nearScaled(solid.centre(), scene.environment.backgroundColor, 2e-3f), str(solid.centre()));
+        QVERIFY2(nearScaled(solid.at(0, 0), scene.environment.backgroundColor, 2e-3f), str(solid.at(0, 0)));
         QVERIFY(glm::length(sharp - blurred) > 0.1f);
     }
 
@@ -151,7 +143,7 @@ private slots:
         // The sphere (diffuse + specular) and the sky (corner) scale by the same factor.
         for (const auto& [x, y] : {std::pair{kSize / 2, kSize / 2}, std::pair{2, 2}, std::pair{kSize / 2, kSize / 3}}) {
             const glm::vec3 a = base.at(x, y) * 3.0f, b = brighter.at(x, y);
-            QVERIFY2(near(b, a, 3e-3f), str(a) + " vs " + str(b));
+            QVERIFY2(nearScaled(b, a, 3e-3f), str(a) + " vs " + str(b));
         }
     }
 

@@ -4,6 +4,7 @@
 
 #include <QProcess>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -98,6 +99,26 @@ ImageFile<T> readImageAs(const std::string& path, OIIO::TypeDesc type)
     return img;
 }
 } // namespace
+
+bool near(float a, float b, float tolerance)
+{
+    return std::abs(a - b) <= tolerance;
+}
+
+bool near(const glm::vec3& a, const glm::vec3& b, float tolerance)
+{
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance)));
+}
+
+bool nearScaled(const glm::vec3& a, const glm::vec3& b, float tolerance)
+{
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance) * glm::max(glm::vec3(1.0f), glm::abs(b))));
+}
+
+QByteArray str(const glm::vec3& v)
+{
+    return QByteArray::number(v.x) + ", " + QByteArray::number(v.y) + ", " + QByteArray::number(v.z);
+}
 
 ImageFile<float> readImageFloat(const std::string& path) { return readImageAs<float>(path, OIIO::TypeDesc::FLOAT); }
 

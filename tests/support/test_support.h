@@ -3,6 +3,8 @@
 
 #include "gl/headless_context.h"
 
+#include <glm/glm.hpp>
+
 #include <QString>
 #include <QStringList>
 
@@ -57,6 +59,14 @@ ImageFile<std::uint8_t> readImageBytes(const std::string& path); // 8-bit code v
 // fourth (or second) channel is straight alpha. Returns false when it cannot be written.
 bool writeImageFile(const std::string& path, int width, int height, int channels, int storedType,
                     const std::vector<float>& pixels);
+
+// Whether every component of `a` is within `tolerance` of `b`.
+bool near(float a, float b, float tolerance = 1e-6f);
+bool near(const glm::vec3& a, const glm::vec3& b, float tolerance = 1e-6f);
+// Within tolerance * max(1, |b|) per component: absolute below 1, relative above (HDR values).
+bool nearScaled(const glm::vec3& a, const glm::vec3& b, float tolerance);
+// "0.5, 0.25, 1": a vector in a failure message.
+QByteArray str(const glm::vec3& v);
 
 // The source tree's resources/ and tests/data folders.
 std::string resourcePath(const std::string& relative);
