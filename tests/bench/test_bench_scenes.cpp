@@ -48,7 +48,7 @@ double sum(const std::vector<float>& v)
 
 } // namespace
 
-class TestBenchScenes : public QObject {
+class BenchScenesTest : public QObject {
     Q_OBJECT
     std::unique_ptr<HeadlessContext> m_context;
 private slots:
@@ -132,5 +132,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestBenchScenes)
+QTEST_GUILESS_MAIN(BenchScenesTest)
 #include "test_bench_scenes.moc"

@@ -35,7 +35,7 @@ Exr readExr(const std::string& path)
 }
 } // namespace
 
-class BakeCli : public QObject {
+class BakeCliTest : public QObject {
     Q_OBJECT
 private slots:
     void bakeWritesConventionFiles()
@@ -134,5 +134,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(BakeCli)
+QTEST_GUILESS_MAIN(BakeCliTest)
 #include "test_bake_cli.moc"

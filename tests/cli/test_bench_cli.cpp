@@ -51,7 +51,7 @@ void checkPairedRatio(double ratio, const json& num, const json& den)
 
 } // namespace
 
-class TestBenchCli : public QObject {
+class BenchCliTest : public QObject {
     Q_OBJECT
 private slots:
     void smallRunHasEverySectionWithFiniteNumbers()
@@ -218,5 +218,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestBenchCli)
+QTEST_GUILESS_MAIN(BenchCliTest)
 #include "test_bench_cli.moc"

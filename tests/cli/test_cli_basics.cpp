@@ -5,7 +5,7 @@
 
 using lookbench::test::runLookbench;
 
-class CliBasics : public QObject {
+class CliBasicsTest : public QObject {
     Q_OBJECT
 private slots:
     void versionMatchesProject()
@@ -37,5 +37,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(CliBasics)
+QTEST_GUILESS_MAIN(CliBasicsTest)
 #include "test_cli_basics.moc"

@@ -41,7 +41,7 @@ const QString kCommandList = "Commands: bake, report, gl-info, render, tonemap, 
 
 } // namespace
 
-class HostileCli : public QObject {
+class HostileCliTest : public QObject {
     Q_OBJECT
 private slots:
     void unknownCommandsAndOptionsListTheCommands()
@@ -289,5 +289,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(HostileCli)
+QTEST_GUILESS_MAIN(HostileCliTest)
 #include "test_hostile_cli.moc"

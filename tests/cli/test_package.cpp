@@ -64,7 +64,7 @@ QString roff(QString text)
 
 } // namespace
 
-class Package : public QObject {
+class PackageTest : public QObject {
     Q_OBJECT
 
     lookbench::test::TempDir m_temp;
@@ -315,5 +315,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(Package)
+QTEST_GUILESS_MAIN(PackageTest)
 #include "test_package.moc"

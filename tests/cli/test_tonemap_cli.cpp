@@ -71,7 +71,7 @@ float maxError(const std::vector<float>& got, const std::function<glm::vec3(int,
 }
 } // namespace
 
-class TonemapCli : public QObject {
+class TonemapCliTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { qunsetenv("OCIO"); }
@@ -194,5 +194,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TonemapCli)
+QTEST_GUILESS_MAIN(TonemapCliTest)
 #include "test_tonemap_cli.moc"

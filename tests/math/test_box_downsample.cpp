@@ -39,7 +39,7 @@ glm::dvec3 sum(const HdrImage& image)
 
 } // namespace
 
-class BoxDownsample : public QObject {
+class BoxDownsampleTest : public QObject {
     Q_OBJECT
 private slots:
     void powerOfTwoEqualsTheMipChain()
@@ -100,5 +100,5 @@ private slots:
     }
 };
 
-QTEST_APPLESS_MAIN(BoxDownsample)
+QTEST_APPLESS_MAIN(BoxDownsampleTest)
 #include "test_box_downsample.moc"

@@ -51,7 +51,7 @@ MeshData quad()
 
 } // namespace
 
-class GeometryFrames : public QObject {
+class GeometryFramesTest : public QObject {
     Q_OBJECT
 private slots:
     void normalsWeightByAreaAndAngle()
@@ -216,5 +216,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GeometryFrames)
+QTEST_GUILESS_MAIN(GeometryFramesTest)
 #include "test_geometry_frames.moc"

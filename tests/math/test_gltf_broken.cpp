@@ -42,7 +42,7 @@ std::string writeText(const test::TempDir& dir, const std::string& name, const s
 
 } // namespace
 
-class GltfBroken : public QObject {
+class GltfBrokenTest : public QObject {
     Q_OBJECT
 private slots:
     void indexOutOfRange()
@@ -392,5 +392,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GltfBroken)
+QTEST_GUILESS_MAIN(GltfBrokenTest)
 #include "test_gltf_broken.moc"

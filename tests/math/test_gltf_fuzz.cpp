@@ -86,7 +86,7 @@ void loadAndCheck(const std::string& path, Outcome* outcome)
 
 } // namespace
 
-class GltfFuzz : public QObject {
+class GltfFuzzTest : public QObject {
     Q_OBJECT
 private slots:
     void byteMutationsOfGlb()
@@ -180,5 +180,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GltfFuzz)
+QTEST_GUILESS_MAIN(GltfFuzzTest)
 #include "test_gltf_fuzz.moc"

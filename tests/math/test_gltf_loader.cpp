@@ -36,7 +36,7 @@ std::string joined(const std::vector<std::string>& lines)
 
 } // namespace
 
-class GltfLoader : public QObject {
+class GltfLoaderTest : public QObject {
     Q_OBJECT
 private slots:
     void loadsQuadFromEveryContainer()
@@ -269,5 +269,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GltfLoader)
+QTEST_GUILESS_MAIN(GltfLoaderTest)
 #include "test_gltf_loader.moc"

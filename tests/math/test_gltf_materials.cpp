@@ -35,7 +35,7 @@ Builder withMaterial(json material)
 
 } // namespace
 
-class GltfMaterials : public QObject {
+class GltfMaterialsTest : public QObject {
     Q_OBJECT
 private slots:
     void factorsAndFlags()
@@ -233,5 +233,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GltfMaterials)
+QTEST_GUILESS_MAIN(GltfMaterialsTest)
 #include "test_gltf_materials.moc"

@@ -10,7 +10,7 @@
 
 using namespace lookbench;
 
-class GltfOneMapping : public QObject {
+class GltfOneMappingTest : public QObject {
     Q_OBJECT
 private slots:
     void bothReadersGiveTheSameFactors_data()
@@ -86,5 +86,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(GltfOneMapping)
+QTEST_GUILESS_MAIN(GltfOneMappingTest)
 #include "test_gltf_one_mapping.moc"

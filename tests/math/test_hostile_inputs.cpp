@@ -77,7 +77,7 @@ std::string makeFifo(const test::TempDir& dir, const std::string& name)
 
 } // namespace
 
-class HostileInputs : public QObject {
+class HostileInputsTest : public QObject {
     Q_OBJECT
 private slots:
     // --- Crashes: every exception the JSON parser throws, and nesting without end ---
@@ -485,5 +485,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(HostileInputs)
+QTEST_GUILESS_MAIN(HostileInputsTest)
 #include "test_hostile_inputs.moc"

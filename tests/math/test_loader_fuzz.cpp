@@ -93,7 +93,7 @@ std::string imageFile(const std::string& path, int w, int h, int channels, OIIO:
 
 } // namespace
 
-class LoaderFuzz : public QObject {
+class LoaderFuzzTest : public QObject {
     Q_OBJECT
 private slots:
     void materialJson()
@@ -232,5 +232,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(LoaderFuzz)
+QTEST_GUILESS_MAIN(LoaderFuzzTest)
 #include "test_loader_fuzz.moc"

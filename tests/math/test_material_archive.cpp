@@ -71,7 +71,7 @@ std::string makeZip(const fs::path& path, const std::vector<std::pair<std::strin
 
 } // namespace
 
-class MaterialArchive : public QObject {
+class MaterialArchiveTest : public QObject {
     Q_OBJECT
 private slots:
     void folderRoundTrip()
@@ -155,5 +155,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(MaterialArchive)
+QTEST_GUILESS_MAIN(MaterialArchiveTest)
 #include "test_material_archive.moc"

@@ -61,7 +61,7 @@ constexpr float kFloatTolerance = 1e-6f; // factors go through a double in the g
 
 } // namespace
 
-class MaterialGltf : public QObject {
+class MaterialGltfTest : public QObject {
     Q_OBJECT
 private slots:
     void exportImportRoundTrip()
@@ -257,5 +257,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(MaterialGltf)
+QTEST_GUILESS_MAIN(MaterialGltfTest)
 #include "test_material_gltf.moc"

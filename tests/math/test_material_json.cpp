@@ -53,7 +53,7 @@ json fullDocument()
 
 } // namespace
 
-class MaterialJson : public QObject {
+class MaterialJsonTest : public QObject {
     Q_OBJECT
 private slots:
     void loadsEveryField()
@@ -367,5 +367,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(MaterialJson)
+QTEST_GUILESS_MAIN(MaterialJsonTest)
 #include "test_material_json.moc"

@@ -36,7 +36,7 @@ std::vector<float> readPixels(const std::string& path, OIIO::ImageSpec* spec)
 }
 } // namespace
 
-class MaterialProcedural : public QObject {
+class MaterialProceduralTest : public QObject {
     Q_OBJECT
 private slots:
     void noiseTilesWithItsPeriod()
@@ -220,5 +220,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(MaterialProcedural)
+QTEST_GUILESS_MAIN(MaterialProceduralTest)
 #include "test_material_procedural.moc"

@@ -20,7 +20,7 @@ constexpr float kPublishedTolerance = 1e-6f;
 QByteArray show(glm::vec3 v) { return QByteArray::number(v.r, 'g', 9) + " " + QByteArray::number(v.g, 'g', 9) + " " + QByteArray::number(v.b, 'g', 9); }
 } // namespace
 
-class TonemapReference : public QObject {
+class TonemapReferenceTest : public QObject {
     Q_OBJECT
 private slots:
     void pbrNeutralMatchesKhronosPoints()
@@ -153,5 +153,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TonemapReference)
+QTEST_GUILESS_MAIN(TonemapReferenceTest)
 #include "test_tonemap.moc"

@@ -39,7 +39,7 @@ std::vector<float> readBack(IblBaker& baker, const EnvironmentMaps& maps)
 
 } // namespace
 
-class TestBenchBakeReuse : public QObject {
+class BenchBakeReuseTest : public QObject {
     Q_OBJECT
     std::unique_ptr<HeadlessContext> m_context;
 private slots:
@@ -79,5 +79,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestBenchBakeReuse)
+QTEST_GUILESS_MAIN(BenchBakeReuseTest)
 #include "test_bench_bake_reuse.moc"

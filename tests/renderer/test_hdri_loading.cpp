@@ -26,7 +26,7 @@ void writeImage(const std::string& path, int w, int h, int channels, const std::
 }
 } // namespace
 
-class HdriLoading : public QObject {
+class HdriLoadingTest : public QObject {
     Q_OBJECT
 private slots:
     void floatFormatsKeepValues_data()
@@ -175,5 +175,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(HdriLoading)
+QTEST_GUILESS_MAIN(HdriLoadingTest)
 #include "test_hdri_loading.moc"

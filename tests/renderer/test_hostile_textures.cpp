@@ -32,7 +32,7 @@ glm::vec3 centreWith(SceneRenderer& renderer, const std::string& texture, Textur
 }
 } // namespace
 
-class HostileTextures : public QObject {
+class HostileTexturesTest : public QObject {
     Q_OBJECT
     std::unique_ptr<HeadlessContext> m_context;
 
@@ -97,5 +97,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(HostileTextures)
+QTEST_GUILESS_MAIN(HostileTexturesTest)
 #include "test_hostile_textures.moc"

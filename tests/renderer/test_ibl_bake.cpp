@@ -65,7 +65,7 @@ double totalMs(const std::vector<PassReport>& reports)
 
 } // namespace
 
-class IblBake : public QObject {
+class IblBakeTest : public QObject {
     Q_OBJECT
     std::unique_ptr<HeadlessContext> m_context;
     std::unique_ptr<ShaderLibrary> m_shaders;
@@ -327,5 +327,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(IblBake)
+QTEST_GUILESS_MAIN(IblBakeTest)
 #include "test_ibl_bake.moc"
