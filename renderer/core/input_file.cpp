@@ -91,7 +91,9 @@ std::string checkInputFile(const fs::path& path, InputKind kind)
     return checkStat(st, kind);
 }
 
-std::string readInputFile(const fs::path& path, InputKind kind, std::string& bytes)
+namespace {
+template <typename Bytes>
+std::string readInto(const fs::path& path, InputKind kind, Bytes& bytes)
 {
     bytes.clear();
     if (std::string why = checkInputFile(path, kind); !why.empty())
@@ -120,13 +122,24 @@ std::string readInputFile(const fs::path& path, InputKind kind, std::string& byt
                 why = "grew past the " + formatBytes(limit) + " limit for " + inputNoun(kind) + " while being read";
                 break;
             }
-            bytes.append(chunk, size_t(n));
+            bytes.insert(bytes.end(), chunk, chunk + n);
         }
     }
     ::close(fd);
     if (!why.empty())
         bytes.clear();
     return why;
+}
+} // namespace
+
+std::string readInputFile(const fs::path& path, InputKind kind, std::string& bytes)
+{
+    return readInto(path, kind, bytes);
+}
+
+std::string readInputFile(const fs::path& path, InputKind kind, std::vector<unsigned char>& bytes)
+{
+    return readInto(path, kind, bytes);
 }
 
 } // namespace lookbench

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace lookbench {
 
@@ -36,6 +37,7 @@ std::string checkInputFile(const std::filesystem::path& path, InputKind kind);
 // in its place after the check cannot block, and at most the kind's limit is read. Returns "" or the
 // reason, without the path.
 std::string readInputFile(const std::filesystem::path& path, InputKind kind, std::string& bytes);
+std::string readInputFile(const std::filesystem::path& path, InputKind kind, std::vector<unsigned char>& bytes);
 
 // A byte count as people read it: "512 bytes", "64 MiB", "5.2 GiB".
 std::string formatBytes(std::uintmax_t bytes);

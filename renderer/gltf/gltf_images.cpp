@@ -91,15 +91,13 @@ namespace {
 // claiming "not enough memory".
 bool readExternalFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
 {
-    std::string bytes;
-    if (std::string why = readInputFile(path, InputKind::Model, bytes); !why.empty()) {
+    if (std::string why = readInputFile(path, InputKind::Model, *out); !why.empty()) {
         if (user)
             (*static_cast<ExternalFileFailures*>(user))[path] = why;
         if (err)
             *err += why + "\n"; // tinygltf puts the path before it
         return false;
     }
-    out->assign(bytes.begin(), bytes.end());
     return true;
 }
 

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <new>
@@ -69,22 +68,18 @@ std::vector<unsigned char> readWholeFile(const std::string& path, size_t maxByte
 {
     if (std::string why = checkInputFile(path, InputKind::Model); !why.empty())
         throw LoadFailure{why};
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw LoadFailure{std::string("cannot open the file (") + std::strerror(errno) + ")"};
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0)
-        throw LoadFailure{"cannot read the file"};
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw LoadFailure{"cannot read the file (" + ec.message() + ")"};
     if (size == 0)
         throw LoadFailure{"the file is empty"};
-    if (size_t(size) > maxBytes)
+    if (size > maxBytes)
         throw LoadFailure{"the file is " + std::to_string(size) + " bytes, more than the limit of " +
                           std::to_string(maxBytes)};
-    std::vector<unsigned char> bytes(static_cast<size_t>(size));
-    in.seekg(0);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), size))
-        throw LoadFailure{"cannot read the file"};
+    std::vector<unsigned char> bytes;
+    if (std::string why = readInputFile(path, InputKind::Model, bytes); !why.empty())
+        throw LoadFailure{why};
     return bytes;
 }
 

@@ -26,11 +26,6 @@ struct FieldError {
     std::string reason;
 };
 
-std::string typeName(const json& value)
-{
-    return jsonTypeName(value);
-}
-
 // An integer as the file wrote it: 18446744073709551615 is not -1.
 std::string integerText(const json& value)
 {
@@ -89,7 +84,7 @@ public:
             throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
                                              "], got an integer beyond 64 bits"};
         if (!v->is_number_integer())
-            throw FieldError{field(key), "expected an integer, got " + typeName(*v)};
+            throw FieldError{field(key), "expected an integer, got " + jsonTypeName(*v)};
         const long long value = integerValue(*v);
         if (value < min || value > max)
             throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
@@ -101,7 +96,7 @@ public:
     {
         if (const json* v = take(key)) {
             if (!v->is_boolean())
-                throw FieldError{field(key), "expected a boolean, got " + typeName(*v)};
+                throw FieldError{field(key), "expected a boolean, got " + jsonTypeName(*v)};
             out = v->get<bool>();
         }
     }
@@ -110,7 +105,7 @@ public:
     {
         if (const json* v = take(key)) {
             if (!v->is_string())
-                throw FieldError{field(key), "expected a string, got " + typeName(*v)};
+                throw FieldError{field(key), "expected a string, got " + jsonTypeName(*v)};
             out = v->get<std::string>();
         }
     }
@@ -124,7 +119,7 @@ public:
         if (!v->is_array() || v->size() != size_t(N))
             throw FieldError{field(key), "expected an array of " + std::to_string(N) + " numbers, got " +
                                              (v->is_array() ? "an array of " + std::to_string(v->size())
-                                                            : typeName(*v))};
+                                                            : jsonTypeName(*v))};
         for (int i = 0; i < N; ++i)
             out[i] = checkedNumber((*v)[size_t(i)], field(key) + "[" + std::to_string(i) + "]", min, max);
     }
@@ -133,7 +128,7 @@ private:
     static float checkedNumber(const json& v, const std::string& name, double min, double max)
     {
         if (!v.is_number())
-            throw FieldError{name, "expected a number, got " + typeName(v)};
+            throw FieldError{name, "expected a number, got " + jsonTypeName(v)};
         const double value = v.get<double>();
         if (!std::isfinite(value) || value < min || value > max) {
             std::ostringstream s;
@@ -159,7 +154,7 @@ TextureColorSpace colorSpaceFromName(const std::string& name, const std::string&
 void readTexture(const json& value, json& rest, const std::string& prefix, TextureRef& out, const fs::path& folder)
 {
     if (!value.is_object())
-        throw FieldError{prefix.substr(0, prefix.size() - 1), "expected an object, got " + typeName(value)};
+        throw FieldError{prefix.substr(0, prefix.size() - 1), "expected an object, got " + jsonTypeName(value)};
     ObjectReader r(value, rest, prefix);
     std::string path;
     r.string("path", path);
@@ -184,7 +179,7 @@ void readSchemaVersion(const json& root, json& rest)
         throw FieldError{"schemaVersion", "an integer beyond 64 bits is newer than this Lookbench reads (up to " +
                                               std::to_string(kMaterialSchemaVersion) + "); update Lookbench"};
     if (!it->is_number_integer())
-        throw FieldError{"schemaVersion", "expected an integer, got " + typeName(*it)};
+        throw FieldError{"schemaVersion", "expected an integer, got " + jsonTypeName(*it)};
     const long long version = integerValue(*it);
     if (version > kMaterialSchemaVersion)
         throw FieldError{"schemaVersion", "version " + integerText(*it) +
@@ -198,7 +193,7 @@ void readSchemaVersion(const json& root, json& rest)
 void readDocument(const json& root, MaterialDocument& doc, const fs::path& folder)
 {
     if (!root.is_object())
-        throw FieldError{"(document)", "expected a JSON object, got " + typeName(root)};
+        throw FieldError{"(document)", "expected a JSON object, got " + jsonTypeName(root)};
     json rest = root;
     readSchemaVersion(root, rest);
     Material& m = doc.material;
@@ -227,7 +222,7 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
 
     if (const json* textures = r.take("textures")) {
         if (!textures->is_object())
-            throw FieldError{"textures", "expected an object, got " + typeName(*textures)};
+            throw FieldError{"textures", "expected an object, got " + jsonTypeName(*textures)};
         json texturesRest = *textures;
         for (size_t i = 0; i < kTextureSlotCount; ++i) {
             const auto it = textures->find(kSlotNames[i]);
