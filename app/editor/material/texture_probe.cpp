@@ -3,6 +3,7 @@
 #include "editor/widgets/color_button.h"
 
 #include "core/input_file.h"
+#include "image/hdr_image.h" // kMaxImageSide, checkImagePixels
 #include "image/rgba_reader.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -15,7 +16,6 @@
 
 namespace lookbench::editor {
 namespace {
-constexpr int kMaxTextureEdge = 16384; // GL_MAX_TEXTURE_SIZE of llvmpipe and most desktop GPUs
 
 TextureProbe refuse(const QString& path, const QString& reason)
 {
@@ -43,9 +43,13 @@ TextureProbe probeTexture(const QString& path, int thumbnailSize)
     input->close();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return refuse(path, QObject::tr("the image is empty"));
-    if (spec.width > kMaxTextureEdge || spec.height > kMaxTextureEdge)
+    // The renderer's own limits: a texture beyond the GPU's size is reduced on load, not refused.
+    if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
         return refuse(path, QObject::tr("%1 x %2 is larger than %3 on a side")
-                                .arg(spec.width).arg(spec.height).arg(kMaxTextureEdge));
+                                .arg(spec.width).arg(spec.height).arg(kMaxImageSide));
+    if (const std::string why = checkImagePixels(spec.width, spec.height, kMaxWholeImagePixels, "a texture may have");
+        !why.empty())
+        return refuse(path, QString::fromStdString(why));
 
     OIIO::ImageBuf source(path.toStdString(), 0, 0, nullptr, &unassociatedAlphaConfig());
     if (!source.read(0, 0, true, OIIO::TypeDesc::FLOAT))
