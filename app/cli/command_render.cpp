@@ -10,6 +10,7 @@
 #include "ibl/ibl_baker.h"
 #include "image/hdr_image.h"
 #include "material/material_json.h"
+#include "render/offscreen_frame.h"
 #include "render/scene_renderer.h"
 #include "scene/camera.h"
 #include "scene/transform.h"
@@ -20,7 +21,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 namespace lookbench::cli {
 namespace {
@@ -58,17 +58,11 @@ long long clampToHalfRange(std::vector<float>& rgb)
 // Samples and size this GL can allocate for the frame, checked before anything is allocated.
 std::string checkFrameLimits(int width, int height, int samples)
 {
-    GLint maxSamples = 1, maxColourSamples = 1, maxDepthSamples = 1, maxWidth = 0, maxHeight = 0, maxTexture = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxColourSamples);
-    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &maxDepthSamples);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &maxWidth);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &maxHeight);
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-    const int sampleLimit = std::min({maxSamples, maxColourSamples, maxDepthSamples});
+    const render::FrameLimits limits = render::currentFrameLimits();
+    const int sampleLimit = limits.maxSamples;
     if (samples > sampleLimit)
         return "--samples " + std::to_string(samples) + ": this GL allows at most " + std::to_string(sampleLimit);
-    const int sideX = std::min(maxWidth, maxTexture), sideY = std::min(maxHeight, maxTexture);
+    const int sideX = limits.maxWidth, sideY = limits.maxHeight;
     if (width > sideX || height > sideY)
         return "--size " + std::to_string(width) + "x" + std::to_string(height) + ": this GL's framebuffers reach " +
                std::to_string(sideX) + "x" + std::to_string(sideY);
@@ -212,11 +206,8 @@ int runRender(const QStringList& args)
         if (model)
             renderer.setModel(std::make_shared<const ModelData>(std::move(*model)));
 
-        gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(colour.id(), 1, GL_RGBA32F, width, height);
-        gl::Framebuffer fbo = gl::createFramebuffer();
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-        renderer.render(scene, RenderTarget{fbo.id(), width, height});
+        render::OffscreenFrame frame(width, height);
+        renderer.render(scene, frame.target());
         for (const auto& note : renderer.takeTextureNotes())
             std::fprintf(stderr, "lookbench render: %s\n", note.c_str());
         const auto problems = renderer.takeTextureErrors();
@@ -238,13 +229,7 @@ int runRender(const QStringList& args)
             error = writeExr(out.toStdString(), w, h, rgb.data(), true,
                              {{"lookbench:hdri", hdriPath}, {"lookbench:exposureEV", std::to_string(*exposure)}});
         } else {
-            std::vector<float> gl(size_t(width) * size_t(height) * 3);
-            glPixelStorei(GL_PACK_ALIGNMENT, 4);
-            glGetTextureImage(colour.id(), 0, GL_RGB, GL_FLOAT, GLsizei(gl.size() * sizeof(float)), gl.data());
-            rgb.resize(gl.size());
-            const size_t row = size_t(width) * 3;
-            for (int y = 0; y < height; ++y) // GL rows start at the bottom, files at the top
-                std::memcpy(rgb.data() + size_t(y) * row, gl.data() + size_t(height - 1 - y) * row, row * sizeof(float));
+            rgb = frame.readRgb();
             error = writePng8(out.toStdString(), width, height, rgb.data());
         }
         if (!error.empty())

@@ -2,11 +2,11 @@
 
 #include "core/data_paths.h"
 #include "gl/gl_objects.h"
+#include "render/offscreen_frame.h"
 #include "image/hdr_image.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <exception>
 
 namespace lookbench {
@@ -53,33 +53,22 @@ std::optional<ThumbnailImage> renderThumbnail(SceneRenderer& renderer, const Mat
         return std::nullopt;
     }
 
-    // RGBA32F target: the display pass's output is read back unquantised, and rounded once to 8 bits
-    // by rgb8() / writePng8() exactly as `lookbench render` does.
-    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(colour.id(), 1, GL_RGBA32F, size, size);
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-    renderer.render(thumbnailScene(rig, document.material), RenderTarget{fbo.id(), size, size});
+    render::OffscreenFrame frame(size, size);
+    renderer.render(thumbnailScene(rig, document.material), frame.target());
     const std::vector<std::string> problems = renderer.takeTextureErrors();
     if (!problems.empty()) {
         setError(error, label + ": " + problems.front());
         return std::nullopt;
     }
 
-    std::vector<float> bottomUp(size_t(size) * size_t(size) * 3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(colour.id(), 0, GL_RGB, GL_FLOAT, GLsizei(bottomUp.size() * sizeof(float)), bottomUp.data());
+    std::vector<float> rgb = frame.readRgb();
     if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {
         setError(error, label + ": GL error " + std::to_string(glError) + " while rendering the thumbnail");
         return std::nullopt;
     }
     ThumbnailImage image;
     image.size = size;
-    image.rgb.resize(bottomUp.size());
-    const size_t row = size_t(size) * 3;
-    for (int y = 0; y < size; ++y) // GL rows start at the bottom, files at the top
-        std::memcpy(image.rgb.data() + size_t(y) * row, bottomUp.data() + size_t(size - 1 - y) * row,
-                    row * sizeof(float));
+    image.rgb = std::move(rgb);
     return image;
 }
 

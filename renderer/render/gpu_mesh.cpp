@@ -19,26 +19,10 @@ GLenum glMode(PrimitiveMode mode)
 
 GpuMesh::GpuMesh(const MeshData& mesh)
     : m_vao(gl::createVertexArray()), m_vertices(gl::createBuffer()), m_indices(gl::createBuffer()),
-      m_indexCount(GLsizei(mesh.indices.size())), m_mode(glMode(mesh.mode)), m_hasTangents(mesh.hasTangents),
+      m_indexCount(GLsizei(mesh.indices.size())), m_mode(glMode(mesh.mode)),
       m_vertexBytes(mesh.vertices.size() * sizeof(Vertex)),
-      m_indexBytes(mesh.indices.size() * sizeof(std::uint32_t))
+      m_indexBytes(mesh.indices.size() * sizeof(std::uint32_t)), m_bounds(meshBounds(mesh))
 {
-    // From the vertices themselves, not MeshData's bounds (which a hand-built mesh may leave at 0):
-    // frustum culling trusts these, and a wrong box would make a visible draw vanish.
-    if (!mesh.vertices.empty()) {
-        m_boundsMin = m_boundsMax = mesh.vertices.front().position;
-        for (const Vertex& v : mesh.vertices) {
-            m_boundsMin = glm::min(m_boundsMin, v.position);
-            m_boundsMax = glm::max(m_boundsMax, v.position);
-        }
-        m_boundingCentre = 0.5f * (m_boundsMin + m_boundsMax);
-        float radiusSquared = 0.0f;
-        for (const Vertex& v : mesh.vertices) {
-            const glm::vec3 d = v.position - m_boundingCentre;
-            radiusSquared = std::max(radiusSquared, glm::dot(d, d));
-        }
-        m_boundingRadius = std::sqrt(radiusSquared);
-    }
     // Immutable storage: meshes never change after upload, a new mesh is a new GpuMesh.
     glNamedBufferStorage(m_vertices.id(), GLsizeiptr(std::max<std::size_t>(m_vertexBytes, 1)),
                          mesh.vertices.empty() ? nullptr : mesh.vertices.data(), 0);

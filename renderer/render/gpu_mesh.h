@@ -3,6 +3,7 @@
 // locations are fixed for every program: 0 position, 1 normal, 2 tangent, 3 uv0, 4 uv1.
 
 #include "gl/gl_objects.h"
+#include "geometry/mesh_bounds.h"
 #include "geometry/mesh_data.h"
 
 #include <glm/glm.hpp>
@@ -21,15 +22,10 @@ public:
 
     bool empty() const { return m_indexCount == 0; }
     GLsizei indexCount() const { return m_indexCount; }
-    bool hasTangents() const { return m_hasTangents; }
+    bool hasTangents() const { return m_bounds.hasTangents; }
     std::size_t vertexBytes() const { return m_vertexBytes; }
     std::size_t indexBytes() const { return m_indexBytes; }
-    const glm::vec3& boundsMin() const { return m_boundsMin; }
-    const glm::vec3& boundsMax() const { return m_boundsMax; }
-    // The smallest sphere about the box centre that holds every vertex (radius 1 for a unit UV sphere,
-    // where the box's half diagonal is 1.73): the tighter of the two bounds for round meshes.
-    const glm::vec3& boundingCentre() const { return m_boundingCentre; }
-    float boundingRadius() const { return m_boundingRadius; }
+    const MeshBounds& bounds() const { return m_bounds; }
 
 private:
     gl::VertexArray m_vao;
@@ -37,13 +33,9 @@ private:
     gl::Buffer m_indices;
     GLsizei m_indexCount = 0;
     GLenum m_mode = GL_TRIANGLES;
-    bool m_hasTangents = false;
     std::size_t m_vertexBytes = 0;
     std::size_t m_indexBytes = 0;
-    glm::vec3 m_boundsMin{0.0f};
-    glm::vec3 m_boundsMax{0.0f};
-    glm::vec3 m_boundingCentre{0.0f};
-    float m_boundingRadius = 0.0f;
+    MeshBounds m_bounds;
 };
 
 } // namespace lookbench

@@ -30,10 +30,18 @@ enum class ShaderFeature : std::uint32_t {
     HasTextureTransforms = 1u << 15, // per-slot UV matrix and UV set (glTF KHR_texture_transform, texCoord)
     HasUv1 = 1u << 16,             // some slot reads TEXCOORD_1 (needs HasTextureTransforms)
 };
+// Bits the features occupy (render/program_variant.h gives them the low 24 bits of a program's key).
+constexpr int kShaderFeatureBits = 17;
 
 class ShaderKey {
 public:
     ShaderKey() = default;
+    static ShaderKey fromBits(std::uint32_t bits)
+    {
+        ShaderKey k;
+        k.m_bits = bits;
+        return k;
+    }
     void set(ShaderFeature f, bool on = true)
     {
         if (on)

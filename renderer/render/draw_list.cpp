@@ -1,0 +1,133 @@
+#include "render/draw_list.h"
+
+#include "scene/frustum.h"
+#include "scene/transform.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+
+namespace lookbench::render {
+namespace {
+constexpr float kGizmoRadius = 0.06f;
+// HDR value of the gizmo's brightest channel: visible against a bright sky after tonemapping.
+constexpr float kGizmoBrightness = 4.0f;
+
+bool lightOn(const PointLight& l)
+{
+    return l.enabled;
+}
+} // namespace
+
+const DrawMaterial& DrawSources::material(int index) const
+{
+    return index >= 0 && size_t(index) < modelMaterials.size() ? modelMaterials[size_t(index)] : defaultMaterial;
+}
+
+ShaderKey sceneFeatures(const SceneDescription& scene, bool environmentValid)
+{
+    ShaderKey k;
+    k.set(ShaderFeature::UseIbl, environmentValid);
+    k.set(ShaderFeature::UsePunctualLight,
+          scene.light.enabled || std::any_of(scene.extraLights.begin(), scene.extraLights.end(), lightOn));
+    k.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
+    return k;
+}
+
+int enabledExtraLights(const SceneDescription& scene)
+{
+    return std::min(int(std::count_if(scene.extraLights.begin(), scene.extraLights.end(), lightOn)),
+                    kMaxExtraPointLights);
+}
+
+DrawList buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, int width, int height,
+                       ShaderKey sceneKey, ShaderKey editedFeatures, const DrawSources& sources, bool coverageBounds)
+{
+    DrawList list;
+    ScreenCoverage cover(frame.view, frame.projection, width, height);
+    const ShaderKey editedKey = ShaderKey::fromBits(sceneKey.bits() | editedFeatures.bits());
+
+    // Returns the draw's key, also for a draw that culling dropped.
+    const auto add = [&](DrawItem item, const MeshBounds& mesh, const glm::mat4& world, bool blend) {
+        item.key.set(ShaderFeature::HasVertexTangents, mesh.hasTangents);
+        const glm::mat4 clipFromLocal = frame.viewProjection * world;
+        if (boxOutsideFrustum(clipFromLocal, mesh.boxMin, mesh.boxMax) ||
+            sphereOutsideFrustum(clipFromLocal, mesh.sphereCentre, mesh.sphereRadius)) {
+            list.culled.push_back(item.key);
+            return item.key;
+        }
+        cover.add(world, mesh.boxMin, mesh.boxMax, mesh.sphereCentre, mesh.sphereRadius);
+        item.object.model = world;
+        item.object.normalMatrix = glm::mat4(normalMatrix(world));
+        item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
+        (blend ? list.blended : list.opaque).push_back(item);
+        return item.key;
+    };
+    const auto edited = [&](DrawMesh mesh, int primitive) {
+        DrawItem item;
+        item.mesh = mesh;
+        item.primitive = primitive;
+        item.key = editedKey;
+        return item;
+    };
+
+    list.shownKey = editedKey;
+    if (scene.objects.showSphere)
+        list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, toMatrix(scene.objects.sphereTransform), false);
+    if (scene.objects.showPlane) {
+        const ShaderKey k = add(edited(DrawMesh::Plane, -1), sources.plane, toMatrix(scene.objects.planeTransform), false);
+        if (!scene.objects.showSphere)
+            list.shownKey = k;
+    }
+    if (scene.objects.showModel && sources.model) {
+        const ModelData& model = *sources.model;
+        const glm::mat4 modelMatrix = toMatrix(scene.objects.modelTransform);
+        const bool own = !scene.objects.applyMaterialToModel;
+        const glm::vec3 eye(frame.cameraPosition);
+        const std::vector<int> blendOrder =
+            own ? sortBlendInstances(model, glm::vec3(glm::inverse(modelMatrix) * glm::vec4(eye, 1.0f)))
+                : std::vector<int>{};
+        const auto addInstance = [&](int i, bool blendPass) {
+            const ModelInstance& inst = model.instances[size_t(i)];
+            const MeshBounds& mesh = sources.primitives[size_t(inst.primitive)];
+            const glm::mat4 world = modelMatrix * inst.world;
+            if (!own) {
+                add(edited(DrawMesh::ModelPrimitive, inst.primitive), mesh, world, false);
+                return;
+            }
+            const int materialIndex = model.primitives[size_t(inst.primitive)].material;
+            const DrawMaterial& mat = sources.material(materialIndex);
+            const bool isBlend = mat.alphaMode == AlphaMode::Blend;
+            if (isBlend != blendPass)
+                return;
+            DrawItem item;
+            item.mesh = DrawMesh::ModelPrimitive;
+            item.primitive = inst.primitive;
+            item.modelMaterial = materialIndex;
+            item.editedMaterial = false;
+            item.key = ShaderKey::fromBits(sceneKey.bits() | mat.features.bits());
+            item.key.set(ShaderFeature::AlphaMask, mat.alphaMode == AlphaMode::Mask);
+            item.key.set(ShaderFeature::AlphaBlend, isBlend);
+            item.key.set(ShaderFeature::DoubleSided, mat.doubleSided);
+            item.cullBackFaces = !mat.doubleSided;
+            add(item, mesh, world, isBlend);
+        };
+        for (int i = 0; i < int(model.instances.size()); ++i)
+            addInstance(i, false);
+        for (int i : blendOrder)
+            addInstance(i, true);
+    }
+    if (scene.light.enabled) {
+        ObjectUniforms o;
+        o.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.light.position), glm::vec3(kGizmoRadius));
+        const float peak = std::max({scene.light.color.r, scene.light.color.g, scene.light.color.b, 1e-4f});
+        o.color = glm::vec4(scene.light.color / peak * kGizmoBrightness, 1.0f);
+        list.gizmo = o;
+        const MeshBounds& g = sources.gizmo;
+        cover.add(o.model, g.boxMin, g.boxMax, g.sphereCentre, g.sphereRadius);
+    }
+    list.coverage = coverageBounds ? cover.rect() : PixelRect{0, 0, width, height};
+    return list;
+}
+
+} // namespace lookbench::render

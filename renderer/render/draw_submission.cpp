@@ -1,0 +1,99 @@
+#include "render/draw_submission.h"
+
+#include <algorithm>
+
+namespace lookbench::render {
+
+void DrawSubmission::setModelMaterialCount(std::size_t modelMaterials)
+{
+    m_modelMaterialSlots.assign(modelMaterials + 1, -1);
+}
+
+void DrawSubmission::build(const DrawList& list, const Meshes& meshes, const EditedMaterial& edited,
+                           const ProgramFor& programFor)
+{
+    m_objects.begin();
+    m_materials.begin();
+    const int editedSlot = m_materials.add(&edited.uniforms);
+    // Programs are made even for culled draws, so turning the camera never compiles mid-drag.
+    for (const ShaderKey& k : list.culled)
+        programFor(k);
+    std::fill(m_modelMaterialSlots.begin(), m_modelMaterialSlots.end(), -1);
+    const auto toGpu = [&](const DrawItem& item) {
+        GpuDraw d;
+        d.program = programFor(item.key);
+        d.mesh = item.mesh == DrawMesh::Sphere  ? meshes.sphere
+                 : item.mesh == DrawMesh::Plane ? meshes.plane
+                                                : &meshes.model->mesh(item.primitive);
+        d.objectSlot = m_objects.add(&item.object);
+        if (item.editedMaterial) {
+            d.materialSlot = editedSlot;
+            d.textures = edited.textures;
+        } else {
+            const ModelGpu::Material& mat = meshes.model->material(item.modelMaterial);
+            // Index -1 and out-of-range indices are glTF's default material, the last slot.
+            const bool inRange = item.modelMaterial >= 0 && std::size_t(item.modelMaterial) + 1 < m_modelMaterialSlots.size();
+            int& slot = m_modelMaterialSlots[inRange ? std::size_t(item.modelMaterial) : m_modelMaterialSlots.size() - 1];
+            if (slot < 0)
+                slot = m_materials.add(&mat.uniforms);
+            d.materialSlot = slot;
+            d.textures = &mat.textures;
+        }
+        d.cullBackFaces = item.cullBackFaces;
+        d.frontFaceClockwise = item.frontFaceClockwise;
+        return d;
+    };
+    m_opaque.clear();
+    m_blended.clear();
+    for (const DrawItem& item : list.opaque)
+        m_opaque.push_back(toGpu(item));
+    for (const DrawItem& item : list.blended)
+        m_blended.push_back(toGpu(item));
+    m_gizmoMesh = meshes.gizmo;
+    m_gizmoSlot = list.gizmo ? m_objects.add(&*list.gizmo) : -1;
+    m_objects.upload();
+    m_materials.upload();
+}
+
+int DrawSubmission::drawGizmo(GLuint program) const
+{
+    if (m_gizmoSlot < 0 || !m_gizmoMesh)
+        return 0;
+    glUseProgram(program);
+    m_objects.bind(kObjectUniformBinding, m_gizmoSlot);
+    glEnable(GL_CULL_FACE);
+    m_gizmoMesh->draw();
+    return 1;
+}
+
+int DrawSubmission::drawAll(const std::vector<GpuDraw>& draws) const
+{
+    GLuint boundProgram = 0;
+    const MaterialTextures* boundTextures = nullptr;
+    int boundMaterial = -1;
+    for (const GpuDraw& d : draws) {
+        if (d.program != boundProgram) {
+            glUseProgram(d.program);
+            boundProgram = d.program;
+        }
+        if (d.textures != boundTextures) {
+            bindMaterialTextures(*d.textures);
+            boundTextures = d.textures;
+        }
+        if (d.materialSlot != boundMaterial) {
+            m_materials.bind(kMaterialUniformBinding, d.materialSlot);
+            boundMaterial = d.materialSlot;
+        }
+        m_objects.bind(kObjectUniformBinding, d.objectSlot);
+        if (d.cullBackFaces)
+            glEnable(GL_CULL_FACE);
+        else
+            glDisable(GL_CULL_FACE);
+        glFrontFace(d.frontFaceClockwise ? GL_CW : GL_CCW);
+        d.mesh->draw();
+    }
+    glFrontFace(GL_CCW);
+    return int(draws.size());
+}
+
+} // namespace lookbench::render
