@@ -24,6 +24,8 @@ constexpr Command kCommands[] = {
     {"gl-info", "print the headless OpenGL context Lookbench gets on this machine", runGlInfo},
     {"render", "render the preview scene (sphere, plane or glTF) headless to a PNG or EXR", runRender},
     {"tonemap", "run the display pass (exposure, tonemapper, sRGB/gamma/OCIO) on an image", runTonemap},
+    {"export", "export a material as glTF 2.0 (.gltf), an archive (.zip) or a folder", runExport},
+    {"import", "import a material from a .gltf, .glb or archive (.zip) as material JSON with its textures", runImport},
     {"thumbnails", "render the preset library's thumbnails under the fixed reference rig to PNGs", runThumbnails},
     {"bench", "measure bake, HDRI switch, frame times, shader compiles, GPU memory and stiff cases", runBench},
 };

@@ -49,10 +49,10 @@ bool readFile(const fs::path& path, std::string& out)
     return bool(in) || in.eof();
 }
 
-// Where a slot's texture goes inside the archive: textures/<slot><ext of the source>.
-std::string archiveTextureName(TextureSlot slot, const std::string& source)
+// Where a slot's texture goes inside the archive: <textures folder>/<slot><ext of the source>.
+std::string archiveTextureName(TextureSlot slot, const std::string& source, const std::string& texturesFolder)
 {
-    return std::string("textures/") + textureSlotName(slot) + fs::path(source).extension().string();
+    return texturesFolder + "/" + textureSlotName(slot) + fs::path(source).extension().string();
 }
 
 // The document as it will read inside the archive rooted at `root`, plus (archive name, source file)
@@ -63,7 +63,7 @@ struct ArchivePlan {
 };
 
 std::optional<ArchivePlan> planArchive(const MaterialDocument& document, const fs::path& root, const fs::path& target,
-                                       std::string* error)
+                                       std::string* error, const std::string& texturesFolder = "textures")
 {
     MaterialDocument copy = document;
     ArchivePlan plan;
@@ -75,7 +75,7 @@ std::optional<ArchivePlan> planArchive(const MaterialDocument& document, const f
         TextureRef& t = copy.material.textures[i];
         if (t.empty())
             continue;
-        const std::string name = archiveTextureName(TextureSlot(i), t.path);
+        const std::string name = archiveTextureName(TextureSlot(i), t.path, texturesFolder);
         plan.files.emplace_back(name, t.path);
         t.path = (root / name).string();
     }
@@ -96,17 +96,19 @@ bool safeEntryName(const std::string& name)
 
 } // namespace
 
-std::string exportMaterialFolder(const MaterialDocument& document, const fs::path& folder)
+namespace {
+// The document as <root>/<jsonName> with its textures in <root>/<texturesFolder>/; messages name `target`.
+std::string writeMaterialWithTextures(const MaterialDocument& document, const fs::path& root, const std::string& jsonName,
+                                      const std::string& texturesFolder, const fs::path& target)
 {
-    const fs::path root = fs::absolute(folder).lexically_normal();
     std::string error;
-    const auto plan = planArchive(document, root, folder, &error);
+    const auto plan = planArchive(document, root, target, &error, texturesFolder);
     if (!plan)
         return error;
     std::error_code ec;
-    fs::create_directories(root / "textures", ec);
+    fs::create_directories(root / texturesFolder, ec);
     if (ec)
-        return folder.string() + ": cannot create folder: " + ec.message();
+        return target.string() + ": cannot create folder: " + ec.message();
     for (const auto& [name, source] : plan->files) {
         std::string bytes;
         if (!readFile(source, bytes))
@@ -114,7 +116,21 @@ std::string exportMaterialFolder(const MaterialDocument& document, const fs::pat
         if (std::string e = writeFileAtomically(root / name, bytes); !e.empty())
             return e;
     }
-    return writeFileAtomically(root / kArchiveMaterialFile, plan->json);
+    return writeFileAtomically(root / jsonName, plan->json);
+}
+} // namespace
+
+std::string exportMaterialFolder(const MaterialDocument& document, const fs::path& folder)
+{
+    return writeMaterialWithTextures(document, fs::absolute(folder).lexically_normal(), kArchiveMaterialFile,
+                                     "textures", folder);
+}
+
+std::string exportMaterialWithTextures(const MaterialDocument& document, const fs::path& jsonPath,
+                                       const std::string& texturesFolder)
+{
+    return writeMaterialWithTextures(document, fs::absolute(jsonPath).lexically_normal().parent_path(),
+                                     jsonPath.filename().string(), texturesFolder, jsonPath);
 }
 
 std::string exportMaterialArchive(const MaterialDocument& document, const fs::path& zipPath)

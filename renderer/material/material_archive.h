@@ -20,6 +20,10 @@ inline constexpr const char* kArchiveMaterialFile = "material.json";
 // Refuses a document whose textures are missing, naming the slot. Returns "" or "<path>: <reason>".
 std::string exportMaterialFolder(const MaterialDocument& document, const std::filesystem::path& folder);
 
+// The same with the document as `jsonPath` and its textures in <its folder>/<texturesFolder>/, e.g.
+// gold.json + gold_textures/baseColor.png, so several materials can share one folder.
+std::string exportMaterialWithTextures(const MaterialDocument& document, const std::filesystem::path& jsonPath,
+                                       const std::string& texturesFolder);
 // Writes the .zip atomically (textures stored uncompressed: PNG/EXR are compressed already).
 std::string exportMaterialArchive(const MaterialDocument& document, const std::filesystem::path& zipPath);
 
