@@ -21,14 +21,14 @@ const std::vector<ShaderStage>& ocioStages()
     return stages;
 }
 
-// Uniform locations, fixed in display.frag.glsl.
+// Uniform locations, fixed by layout(location = N) in shaders/display/display_io.glsl.
 enum : GLint {
     kTargetSize = 0,
     kExposureScale = 1,
     kWhitePoint = 2,
     kEncoding = 3,
     kGamma = 4,
-    kView = 5,
+    kDisplayView = 5,
     kEncode = 6,
 };
 
@@ -180,7 +180,7 @@ void DisplayPass::drawOne(const DisplaySettings& requested, int targetWidth, int
     glProgramUniform1f(program, kWhitePoint, s.whitePoint);
     glProgramUniform1i(program, kEncoding, s.encoding == DisplayEncoding::Gamma ? 2 : 1);
     glProgramUniform1f(program, kGamma, s.gamma);
-    glProgramUniform1i(program, kView, int(s.view));
+    glProgramUniform1i(program, kDisplayView, int(s.view));
     glProgramUniform1i(program, kEncode, s.encode ? 1 : 0);
     if (ocio)
         ocio->bind(s.exposureEV, s.ocioGamma, kFirstOcioUnit);

@@ -92,6 +92,7 @@ std::unique_ptr<OcioGpuTransform> OcioGpuTransform::create(const OcioConfig& con
 
 void OcioGpuTransform::attachProgram(GLuint program)
 {
+    // The uniform convention's one exception: OCIO names its own uniforms, looked up once per program here.
     m_program = program;
     for (auto& lut : m_textures)
         lut.location = glGetUniformLocation(program, lut.samplerName.c_str());

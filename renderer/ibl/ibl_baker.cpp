@@ -20,6 +20,17 @@ int log2Int(int v)
 int groupsFor(int size) { return (size + 7) / 8; }
 std::string cubeResolution(int size) { return std::to_string(size) + "x" + std::to_string(size) + "x6"; }
 
+// Uniform locations, fixed by layout(location = N) in shaders/ibl/<pass>.comp.glsl: no name look-ups.
+namespace equirect_to_cube { constexpr GLint kSize = 0, kSourceLod = 1; }
+namespace downsample_cube { constexpr GLint kTargetSize = 0; }
+namespace irradiance_convolve { constexpr GLint kSize = 0, kSourceSize = 1; }
+namespace sh_project { constexpr GLint kSize = 0; }
+namespace sh_reduce { constexpr GLint kGroups = 0; }
+namespace irradiance_from_sh { constexpr GLint kSize = 0; }
+namespace prefilter { constexpr GLint kSize = 0, kSampleCount = 1; }
+namespace cube_to_lat_long { constexpr GLint kTargetSize = 0, kLod = 1; }
+namespace brdf_lut { constexpr GLint kSize = 0, kSampleCount = 1; }
+
 gl::Texture createCube(int size, int levels)
 {
     gl::Texture cube = gl::createTexture(GL_TEXTURE_CUBE_MAP);
@@ -104,8 +115,8 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
     maps.environmentSize = s.cubeSize;
     const GLuint program = m_shaders.compute("ibl/equirect_to_cube.comp.glsl");
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_size"), s.cubeSize);
-    glUniform1f(glGetUniformLocation(program, "u_sourceLod"), sourceLod);
+    glProgramUniform1i(program, equirect_to_cube::kSize, s.cubeSize);
+    glProgramUniform1f(program, equirect_to_cube::kSourceLod, sourceLod);
     glBindTextureUnit(0, source);
     glBindImageTexture(0, maps.environment.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(s.cubeSize), groupsFor(s.cubeSize), 6);
@@ -114,7 +125,7 @@ void IblBaker::environmentPass(const HdrImage& image, const BakeSettings& s, Env
     glUseProgram(downsample);
     for (int level = 1; level < cubeLevels; ++level) {
         const int size = std::max(1, s.cubeSize >> level);
-        glUniform1i(glGetUniformLocation(downsample, "u_targetSize"), size);
+        glProgramUniform1i(downsample, downsample_cube::kTargetSize, size);
         glBindImageTexture(0, maps.environment.id(), level - 1, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
         glBindImageTexture(1, maps.environment.id(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glDispatchCompute(groupsFor(size), groupsFor(size), 6);
@@ -132,8 +143,8 @@ void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
     if (s.irradianceMethod == IrradianceMethod::CosineConvolution) {
         const GLuint program = m_shaders.compute("ibl/irradiance_convolve.comp.glsl");
         glUseProgram(program);
-        glUniform1i(glGetUniformLocation(program, "u_size"), s.irradianceSize);
-        glUniform1i(glGetUniformLocation(program, "u_sourceSize"), sourceSize);
+        glProgramUniform1i(program, irradiance_convolve::kSize, s.irradianceSize);
+        glProgramUniform1i(program, irradiance_convolve::kSourceSize, sourceSize);
         glBindImageTexture(0, maps.irradiance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glBindImageTexture(1, maps.environment.id(), sourceLevel, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
         glDispatchCompute(groupsFor(s.irradianceSize), groupsFor(s.irradianceSize), 6);
@@ -148,7 +159,7 @@ void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
 
     GLuint program = m_shaders.compute("ibl/sh_project.comp.glsl");
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_size"), sourceSize);
+    glProgramUniform1i(program, sh_project::kSize, sourceSize);
     glBindImageTexture(0, maps.environment.id(), sourceLevel, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, partials.id());
     glDispatchCompute(groupsFor(sourceSize), groupsFor(sourceSize), 6);
@@ -156,14 +167,14 @@ void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
 
     program = m_shaders.compute("ibl/sh_reduce.comp.glsl");
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_groups"), groups);
+    glProgramUniform1i(program, sh_reduce::kGroups, groups);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, coefficients.id());
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 
     program = m_shaders.compute("ibl/irradiance_from_sh.comp.glsl");
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_size"), s.irradianceSize);
+    glProgramUniform1i(program, irradiance_from_sh::kSize, s.irradianceSize);
     glBindImageTexture(0, maps.irradiance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(s.irradianceSize), groupsFor(s.irradianceSize), 6);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -208,8 +219,8 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
                 packed.insert(packed.end(), {p.direction.x, p.direction.y, p.direction.z, p.lod});
             glNamedBufferSubData(samples.id(), 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
             glUseProgram(program);
-            glUniform1i(glGetUniformLocation(program, "u_size"), size);
-            glUniform1i(glGetUniformLocation(program, "u_sampleCount"), int(set.size()));
+            glProgramUniform1i(program, prefilter::kSize, size);
+            glProgramUniform1i(program, prefilter::kSampleCount, int(set.size()));
             glBindTextureUnit(0, maps.environment.id());
             glBindImageTexture(0, maps.prefiltered.id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
@@ -301,8 +312,8 @@ HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
     glTextureStorage2D(target.id(), 1, GL_RGBA32F, width, height);
     const GLuint program = m_shaders.compute("ibl/cube_to_lat_long.comp.glsl");
     glUseProgram(program);
-    glUniform2i(glGetUniformLocation(program, "u_targetSize"), width, height);
-    glUniform1f(glGetUniformLocation(program, "u_lod"), float(lod));
+    glProgramUniform2i(program, cube_to_lat_long::kTargetSize, width, height);
+    glProgramUniform1f(program, cube_to_lat_long::kLod, float(lod));
     glBindTextureUnit(0, cube);
     glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(width), groupsFor(height), 1);
@@ -324,8 +335,8 @@ std::vector<float> IblBaker::computeBrdfLutOnGpu(int size, unsigned samples, dou
     gl::FencedPassTimer timer;
     timer.begin();
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_size"), size);
-    glUniform1ui(glGetUniformLocation(program, "u_sampleCount"), samples);
+    glProgramUniform1i(program, brdf_lut::kSize, size);
+    glProgramUniform1ui(program, brdf_lut::kSampleCount, samples);
     glBindImageTexture(0, lut.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
     glDispatchCompute(groupsFor(size), groupsFor(size), 1);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);

@@ -20,6 +20,8 @@ constexpr int kAccumulateGroup = 8;            // accumulate.comp.glsl local siz
 constexpr int kRmsGroup = 16;                  // difference_rms.comp.glsl local size
 constexpr GLuint kEnvironmentCdfBinding = 1;   // environment_estimator.glsl
 constexpr GLuint kUnitEnvironmentDensity = 9;
+constexpr GLint kAccumulateWeight = 0;         // uWeight's layout(location) in accumulate.comp.glsl
+constexpr GLint kDifferenceView = 0;           // uView's layout(location) in difference.frag.glsl
 
 // std140 mirror of ReferenceUniforms.
 struct ReferenceUniforms {
@@ -169,7 +171,7 @@ void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int sampl
     const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
     glUseProgram(program);
     const float weight = float(samples) / float(m_stats.samplesPerPixel + samples);
-    glProgramUniform1f(program, 0, weight);
+    glProgramUniform1f(program, kAccumulateWeight, weight);
     glBindTextureUnit(0, m_renderer.hdrTexture());
     glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
     glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(m_height, kAccumulateGroup)), 1);
@@ -242,7 +244,8 @@ void ReferenceRenderer::drawDifference(const RenderTarget& target)
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB); // the heat map's values are display code values already
     glUseProgram(program);
-    glProgramUniform4f(program, 0, m_settings.differenceRange, float(target.width), float(target.height), 0.0f);
+    glProgramUniform4f(program, kDifferenceView, m_settings.differenceRange, float(target.width), float(target.height),
+                       0.0f);
     glBindTextureUnit(0, m_realtime.id());
     glBindTextureUnit(1, m_mean.id());
     glBindSampler(0, 0);

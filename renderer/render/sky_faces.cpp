@@ -1,6 +1,10 @@
 #include "render/sky_faces.h"
 
 namespace lookbench::render {
+namespace {
+// uSize's location, fixed by layout(location = 0) in shaders/scene/sky_faces.comp.glsl.
+constexpr GLint kSizeLocation = 0;
+} // namespace
 
 std::size_t SkyFaces::bytesFor(int environmentSize)
 {
@@ -29,7 +33,7 @@ GLuint SkyFaces::ensure(const EnvironmentMaps* environment, ShaderLibrary& shade
     const GLuint program =
         shaders.compute("scene/sky_faces.comp.glsl", {{"CUBE_FORMAT", format == GL_RGBA32F ? "rgba32f" : "rgba16f"}});
     glUseProgram(program);
-    glUniform1i(glGetUniformLocation(program, "u_size"), n);
+    glProgramUniform1i(program, kSizeLocation, n);
     glBindImageTexture(0, environment->environment.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GLenum(format));
     glBindImageTexture(1, m_faces.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     const GLuint groups = GLuint(n + 2 + 7) / 8;

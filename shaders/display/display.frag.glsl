@@ -8,15 +8,15 @@ void main()
     // The everyday case (image view, sRGB encoding, target the texture's size) with no run-time
     // choices: llvmpipe runs both sides of every branch, so the general path below pays for the
     // false-colour, clipping and gamma code on every pixel even when no pixel takes it.
-    vec3 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0).rgb * u_exposureScale;
-    o_colour = vec4(encodeSrgb(tonemap(guardInput(hdr), u_whitePoint)), 1.0);
+    vec3 hdr = texelFetch(uHdr, ivec2(gl_FragCoord.xy), 0).rgb * uExposureScale;
+    o_colour = vec4(encodeSrgb(tonemap(guardInput(hdr), uWhitePoint)), 1.0);
     return;
 #endif
     vec3 exposed = exposedTexel();
-    if (u_view == VIEW_FALSE_COLOUR) {
+    if (uDisplayView == VIEW_FALSE_COLOUR) {
         o_colour = vec4(falseColour(guardInput(exposed)), 1.0);
         return;
     }
-    vec3 mapped = tonemap(guardInput(exposed), u_whitePoint);
-    writeResult(mapped, encodeDisplay(mapped, u_encoding, u_gamma));
+    vec3 mapped = tonemap(guardInput(exposed), uWhitePoint);
+    writeResult(mapped, encodeDisplay(mapped, uEncoding, uGamma));
 }

@@ -1,5 +1,5 @@
 // The display pass with an OpenColorIO display/view in place of tonemapper and encoding. OCIO applies
-// the exposure itself (a dynamic property), so u_exposureScale is 1 here.
+// the exposure itself (a dynamic property), so uExposureScale is 1 here.
 #include "display/display_io.glsl"
 // Generated per OCIO processor (served by DisplayPass): its uniforms, LUT samplers and
 // vec4 OCIODisplay(vec4).
@@ -8,7 +8,7 @@
 void main()
 {
     vec3 exposed = exposedTexel();
-    if (u_view == VIEW_FALSE_COLOUR) {
+    if (uDisplayView == VIEW_FALSE_COLOUR) {
         o_colour = vec4(falseColour(guardInput(exposed)), 1.0);
         return;
     }

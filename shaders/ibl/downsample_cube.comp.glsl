@@ -5,24 +5,24 @@
 #include "../common/cube_map.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(rgba32f, binding = 0) uniform readonly imageCube u_source;
-layout(rgba32f, binding = 1) uniform writeonly imageCube u_target;
-uniform int u_targetSize;
+layout(rgba32f, binding = 0) uniform readonly imageCube uSource;
+layout(rgba32f, binding = 1) uniform writeonly imageCube uTarget;
+layout(location = 0) uniform int uTargetSize;
 
 void main()
 {
     ivec3 id = ivec3(gl_GlobalInvocationID);
-    if (id.x >= u_targetSize || id.y >= u_targetSize)
+    if (id.x >= uTargetSize || id.y >= uTargetSize)
         return;
-    int sourceSize = 2 * u_targetSize;
+    int sourceSize = 2 * uTargetSize;
     vec3 sum = vec3(0.0);
     float weight = 0.0;
     for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
             ivec2 p = 2 * id.xy + ivec2(dx, dy);
             float w = cubeTexelSolidAngle(p, sourceSize);
-            sum += imageLoad(u_source, ivec3(p, id.z)).rgb * w;
+            sum += imageLoad(uSource, ivec3(p, id.z)).rgb * w;
             weight += w;
         }
-    imageStore(u_target, id, vec4(sum / weight, 1.0));
+    imageStore(uTarget, id, vec4(sum / weight, 1.0));
 }

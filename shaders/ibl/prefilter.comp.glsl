@@ -7,27 +7,27 @@
 #include "../common/sampling.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(binding = 0) uniform samplerCube u_environment;
-layout(rgba32f, binding = 0) uniform writeonly imageCube u_target;
+layout(binding = 0) uniform samplerCube uEnvironmentMap;
+layout(rgba32f, binding = 0) uniform writeonly imageCube uTarget;
 layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };
-uniform int u_size;
-uniform int u_sampleCount;
+layout(location = 0) uniform int uSize;
+layout(location = 1) uniform int uSampleCount;
 
 void main()
 {
     ivec3 id = ivec3(gl_GlobalInvocationID);
-    if (id.x >= u_size || id.y >= u_size)
+    if (id.x >= uSize || id.y >= uSize)
         return;
-    vec3 N = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(u_size)));
+    vec3 N = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(uSize)));
     vec3 T, B;
     orthonormalBasis(N, T, B);
     vec3 sum = vec3(0.0);
     float weight = 0.0;
-    for (int i = 0; i < u_sampleCount; ++i) {
+    for (int i = 0; i < uSampleCount; ++i) {
         vec4 s = samples[i];
         vec3 L = T * s.x + B * s.y + N * s.z;
-        sum += textureLod(u_environment, L, s.w).rgb * s.z;
+        sum += textureLod(uEnvironmentMap, L, s.w).rgb * s.z;
         weight += s.z;
     }
-    imageStore(u_target, id, vec4(sum / max(weight, 1e-20), 1.0));
+    imageStore(uTarget, id, vec4(sum / max(weight, 1e-20), 1.0));
 }

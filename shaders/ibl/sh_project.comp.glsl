@@ -4,9 +4,9 @@
 #include "sh9.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(rgba32f, binding = 0) uniform readonly imageCube u_cube;
+layout(rgba32f, binding = 0) uniform readonly imageCube uCube;
 layout(std430, binding = 0) writeonly buffer Partials { vec4 partials[]; }; // 9 per work group
-uniform int u_size;
+layout(location = 0) uniform int uSize;
 
 shared vec3 s_sum[64][9];
 
@@ -18,10 +18,10 @@ void main()
     vec3 radiance = vec3(0.0);
     float weight = 0.0;
     vec3 dir = vec3(0.0, 0.0, 1.0);
-    if (id.x < u_size && id.y < u_size) {
-        dir = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(u_size)));
-        radiance = imageLoad(u_cube, id).rgb;
-        weight = cubeTexelSolidAngle(id.xy, u_size);
+    if (id.x < uSize && id.y < uSize) {
+        dir = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(uSize)));
+        radiance = imageLoad(uCube, id).rgb;
+        weight = cubeTexelSolidAngle(id.xy, uSize);
     }
     sh9Basis(dir, y);
     for (int i = 0; i < 9; ++i)

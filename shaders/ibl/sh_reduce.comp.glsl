@@ -3,7 +3,7 @@
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Partials { vec4 partials[]; };
 layout(std430, binding = 1) writeonly buffer Coefficients { vec4 coefficients[9]; };
-uniform int u_groups;
+layout(location = 0) uniform int uGroups;
 
 shared vec3 s_sum[64][9];
 
@@ -13,7 +13,7 @@ void main()
     vec3 sum[9];
     for (int i = 0; i < 9; ++i)
         sum[i] = vec3(0.0);
-    for (int g = int(local); g < u_groups; g += 64)
+    for (int g = int(local); g < uGroups; g += 64)
         for (int i = 0; i < 9; ++i)
             sum[i] += partials[g * 9 + i].rgb;
     for (int i = 0; i < 9; ++i)

@@ -9,9 +9,9 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #ifndef CUBE_FORMAT
 #error "scene/sky_faces.comp.glsl: define CUBE_FORMAT, the environment cube's image format"
 #endif
-layout(CUBE_FORMAT, binding = 0) uniform readonly imageCube u_cube;
-layout(rgba32f, binding = 1) uniform writeonly image2DArray u_faces;
-uniform int u_size; // the cube's face edge; the layers are u_size + 2 wide
+layout(CUBE_FORMAT, binding = 0) uniform readonly imageCube uCube;
+layout(rgba32f, binding = 1) uniform writeonly image2DArray uFaces;
+layout(location = 0) uniform int uSize; // the cube's face edge; the layers are uSize + 2 wide
 
 // The cube face holding direction `d` (GL's table 8.19) and d's two face coordinates, not divided
 // by the major axis: for a direction just beyond a face's edge they are the neighbour's edge
@@ -35,26 +35,26 @@ int faceOf(vec3 d, out vec2 raw)
 // Texel `t` of face `face`, where t may be one step beyond one edge.
 vec4 texelAcrossEdges(int face, ivec2 t)
 {
-    if (all(greaterThanEqual(t, ivec2(0))) && all(lessThan(t, ivec2(u_size))))
-        return imageLoad(u_cube, ivec3(t, face));
+    if (all(greaterThanEqual(t, ivec2(0))) && all(lessThan(t, ivec2(uSize))))
+        return imageLoad(uCube, ivec3(t, face));
     vec2 raw;
-    int neighbour = faceOf(cubeFaceDirection(face, (vec2(t) + 0.5) / float(u_size)), raw);
-    ivec2 n = clamp(ivec2(floor((raw + 1.0) * 0.5 * float(u_size))), ivec2(0), ivec2(u_size - 1));
-    return imageLoad(u_cube, ivec3(n, neighbour));
+    int neighbour = faceOf(cubeFaceDirection(face, (vec2(t) + 0.5) / float(uSize)), raw);
+    ivec2 n = clamp(ivec2(floor((raw + 1.0) * 0.5 * float(uSize))), ivec2(0), ivec2(uSize - 1));
+    return imageLoad(uCube, ivec3(n, neighbour));
 }
 
 void main()
 {
     ivec3 id = ivec3(gl_GlobalInvocationID);
-    if (id.x >= u_size + 2 || id.y >= u_size + 2)
+    if (id.x >= uSize + 2 || id.y >= uSize + 2)
         return;
     ivec2 t = id.xy - 1;
-    ivec2 inside = clamp(t, ivec2(0), ivec2(u_size - 1));
+    ivec2 inside = clamp(t, ivec2(0), ivec2(uSize - 1));
     vec4 v;
     if (t.x != inside.x && t.y != inside.y) // a corner: three faces meet there
-        v = (imageLoad(u_cube, ivec3(inside, id.z)) + texelAcrossEdges(id.z, ivec2(t.x, inside.y)) +
+        v = (imageLoad(uCube, ivec3(inside, id.z)) + texelAcrossEdges(id.z, ivec2(t.x, inside.y)) +
              texelAcrossEdges(id.z, ivec2(inside.x, t.y))) / 3.0;
     else
         v = texelAcrossEdges(id.z, t);
-    imageStore(u_faces, id, v);
+    imageStore(uFaces, id, v);
 }
