@@ -46,6 +46,10 @@ lookbench_add_tests(bench lookbench_bench)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DRENDERER=${CMAKE_SOURCE_DIR}/renderer
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 set_tests_properties(layering PROPERTIES LABELS math)
+# One uniform convention: explicit layouts, u + CamelCase names, no look-ups by name (except OCIO's).
+add_test(NAME shader_conventions COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_shader_conventions.cmake)
+set_tests_properties(shader_conventions PROPERTIES LABELS math)
 lookbench_add_tests(cli)
 lookbench_add_tests(app lookbench_editor)
 
