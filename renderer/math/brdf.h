@@ -1,6 +1,6 @@
 #pragma once
-// Microfacet BRDF pieces, in double precision for the references. shaders/common/brdf.glsl is the
-// GLSL twin; keep the two in step.
+// Microfacet BRDF pieces, in double precision for the references. GLSL twin: shaders/common/brdf.glsl,
+// same function names; keep the two in step.
 
 #include "math/constants.h"
 

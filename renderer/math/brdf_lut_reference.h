@@ -24,8 +24,10 @@ glm::dvec2 integrateBrdfLut(double NdotV, double roughness, unsigned samples,
                             BrdfLutSampling sampling = BrdfLutSampling::VisibleNormals);
 
 // GGX visible normal for view V (tangent space, +Z up) from uniform xi (Heitz 2018, JCGT 7(4)).
+// GLSL twin: sampleGgxVisibleNormal() in shaders/common/sampling.glsl.
 glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& V, double alpha, const glm::dvec2& xi);
 // Exact Smith G1 of GGX, the normalisation of the visible-normal distribution.
+// GLSL twin: smithG1Ggx() in shaders/reference/environment_estimator.glsl.
 double smithG1Ggx(double NdotV, double alpha);
 
 // Texel centre coordinates of a size x size LUT in GPU layout (s = NdotV, t = roughness).

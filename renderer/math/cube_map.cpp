@@ -25,6 +25,7 @@ glm::dvec3 cubeTexelDirection(int face, int x, int y, int size)
 
 namespace {
 // Integral of the solid angle over the face rectangle [0, x] x [0, y] (in [-1, 1] face units).
+// GLSL twin: areaElement() in shaders/common/cube_map.glsl.
 double areaElement(double x, double y)
 {
     return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));

@@ -1,7 +1,7 @@
 #pragma once
 // GL cube map face orientation (OpenGL 4.5 spec, table 8.19), for the CPU references.
 // Face order +X, -X, +Y, -Y, +Z, -Z; (s, t) in [0, 1] with t = 0 at the face's first uploaded row.
-// shaders/common/cube_map.glsl is the GLSL twin.
+// GLSL twin: shaders/common/cube_map.glsl (cubeFaceDirection, cubeTexelSolidAngle, same names).
 
 #include <glm/glm.hpp>
 

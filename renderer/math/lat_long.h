@@ -1,5 +1,6 @@
 #pragma once
-// The lat-long mapping of CONVENTIONS.md; shaders/common/lat_long.glsl is its GLSL twin.
+// The lat-long mapping of CONVENTIONS.md. GLSL twin: shaders/common/lat_long.glsl (directionFromLatLong and
+// latLongFromDirection, same names; u, v as one vec2 there).
 
 #include <glm/glm.hpp>
 

@@ -1,8 +1,8 @@
 #pragma once
 // C++ twin of the reference mode's estimator pieces (shaders/reference/environment_estimator.glsl and
-// random.glsl), in double precision for the tests: the reference BRDF, the visible-normal and cosine
-// samplers and the per-pixel rotation. Plain math, no GL. (The shader adds a third technique,
-// environment importance sampling, under MIS; math/reference_environment_sampling.h.)
+// random.glsl, same function names), in double precision for the tests: the reference BRDF, the
+// visible-normal and cosine samplers and the per-pixel rotation. Plain math, no GL. (The shader adds a
+// third technique, environment importance sampling, under MIS; math/reference_environment_sampling.h.)
 //
 // The reference BRDF (the punctual path's Cook-Torrance with the image-based G remapping):
 //   f(v, l) = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,

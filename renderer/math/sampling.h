@@ -1,5 +1,5 @@
 #pragma once
-// Low-discrepancy sequences and GGX importance sampling; shaders/common/sampling.glsl is the GLSL twin.
+// Low-discrepancy sequences and GGX importance sampling. GLSL twin: shaders/common/sampling.glsl, same names.
 
 #include "math/constants.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Order-2 real spherical harmonics (9 coefficients) for diffuse irradiance (Ramamoorthi & Hanrahan
-// 2001). shaders/ibl/sh9.glsl is the GLSL twin. Coefficient order: (l, m) = (0,0), (1,-1), (1,0),
+// 2001). shaders/ibl/sh9.glsl is the GLSL twin of sh9Basis. Coefficient order: (l, m) = (0,0), (1,-1), (1,0),
 // (1,1), (2,-2), (2,-1), (2,0), (2,1), (2,2), with x, y, z the direction's world components.
 
 #include <glm/glm.hpp>

@@ -2,6 +2,7 @@
 // CPU reference of the display pass (CONVENTIONS.md, "Display"): scene-linear -> exposure (2^EV) ->
 // input guard -> tonemapper -> display encoding. shaders/display/*.glsl compute the same in the same
 // order, so tests compare the GPU against these functions texel by texel. All in float, as the GPU does.
+// The GLSL twins (display/tonemap.glsl, display/encoding.glsl) have the same names; apply() is tonemap().
 //
 // Tonemappers take linear Rec.709 in [0, kMaxTonemapInput] (see guardInput) and return linear Rec.709
 // in [0, 1].

@@ -19,6 +19,8 @@ in vec2 vUv;
 
 layout(location = 0) out vec4 outColor;
 
+// The tutorial's own forms (vectors and roughness in, k inside), not the renderer/math/brdf.h twins
+// of common/brdf.glsl that share the names: this program does not include that file.
 float distributionGgx(vec3 N, vec3 H, float roughness)
 {
     float a = roughness * roughness;

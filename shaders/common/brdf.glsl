@@ -1,8 +1,8 @@
-// Microfacet BRDF pieces; renderer/math/brdf.h is the C++ twin (the tests' reference).
+// Microfacet BRDF pieces. C++ twin: renderer/math/brdf.h (the tests' reference), same function names.
 #include "constants.glsl"
 
 // GGX / Trowbridge-Reitz NDF, alpha = roughness^2 (Walter et al. 2007). (a2 - 1) as (a - 1)(a + 1).
-float D_GGX(float NdotH, float alpha)
+float distributionGgx(float NdotH, float alpha)
 {
     float a2 = alpha * alpha;
     float d = NdotH * NdotH * (alpha - 1.0) * (alpha + 1.0) + 1.0;
@@ -10,21 +10,21 @@ float D_GGX(float NdotH, float alpha)
 }
 
 // Schlick-GGX for one direction with remapping k (Karis 2013).
-float G_SchlickGGX(float NdotX, float k)
+float geometrySchlickGgx(float NdotX, float k)
 {
     return NdotX / (NdotX * (1.0 - k) + k);
 }
 
-float G_Smith(float NdotV, float NdotL, float k)
+float geometrySmith(float NdotV, float NdotL, float k)
 {
-    return G_SchlickGGX(NdotV, k) * G_SchlickGGX(NdotL, k);
+    return geometrySchlickGgx(NdotV, k) * geometrySchlickGgx(NdotL, k);
 }
 
 float smithKIbl(float roughness) { return roughness * roughness * 0.5; }
 float smithKDirect(float roughness) { return (roughness + 1.0) * (roughness + 1.0) / 8.0; }
 
 // Fresnel-Schlick (Schlick 1994).
-vec3 F_Schlick(float cosTheta, vec3 F0)
+vec3 fresnelSchlick(float cosTheta, vec3 F0)
 {
     float f = pow(clamp(1.0 - cosTheta, 0.0, 1.0), 5.0);
     return F0 + (vec3(1.0) - F0) * f;

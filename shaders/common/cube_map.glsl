@@ -1,4 +1,4 @@
-// GL cube face orientation (GL 4.5 spec table 8.19); renderer/math/cube_map.h is the C++ twin.
+// GL cube face orientation (GL 4.5 spec table 8.19). C++ twin: renderer/math/cube_map.{h,cpp}, same names.
 // Used by compute passes that write cube faces as image layers.
 vec3 cubeFaceDirection(int face, vec2 st)
 {
@@ -11,7 +11,7 @@ vec3 cubeFaceDirection(int face, vec2 st)
     return vec3(-c.x, -c.y, -1.0);
 }
 
-float cubeAreaElement(float x, float y)
+float areaElement(float x, float y)
 {
     return atan(x * y, sqrt(x * x + y * y + 1.0));
 }
@@ -22,6 +22,6 @@ float cubeTexelSolidAngle(ivec2 texel, int size)
     float inv = 1.0 / float(size);
     vec2 p0 = 2.0 * vec2(texel) * inv - 1.0;
     vec2 p1 = 2.0 * vec2(texel + 1) * inv - 1.0;
-    return cubeAreaElement(p0.x, p0.y) - cubeAreaElement(p0.x, p1.y) - cubeAreaElement(p1.x, p0.y)
-         + cubeAreaElement(p1.x, p1.y);
+    return areaElement(p0.x, p0.y) - areaElement(p0.x, p1.y) - areaElement(p1.x, p0.y)
+         + areaElement(p1.x, p1.y);
 }

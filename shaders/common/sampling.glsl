@@ -1,4 +1,4 @@
-// Hammersley points and GGX importance sampling; renderer/math/sampling.h is the C++ twin.
+// Hammersley points and GGX importance sampling. C++ twin: renderer/math/sampling.h, same function names.
 #include "constants.glsl"
 
 float radicalInverse(uint bits)
@@ -17,7 +17,7 @@ vec2 hammersley(uint i, uint n)
 }
 
 // GGX half vector around +Z; pdf over half vectors = D(h) cos(theta_h).
-vec3 importanceSampleGGX(vec2 xi, float alpha)
+vec3 importanceSampleGgx(vec2 xi, float alpha)
 {
     float phi = TWO_PI * xi.y;
     float cos2 = (1.0 - xi.x) / (1.0 + (alpha - 1.0) * (alpha + 1.0) * xi.x);

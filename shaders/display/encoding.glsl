@@ -1,4 +1,5 @@
-// Display encodings and the diagnostic views. Twin of renderer/math/tonemap.cpp.
+// Display encodings and the diagnostic views. Twin of renderer/math/tonemap.cpp, same function names;
+// encodeDisplay() and clippingIndicator() are steps of tonemap::displayPixel() there.
 
 const int ENCODING_NONE = 0;
 const int ENCODING_SRGB = 1;
@@ -41,7 +42,8 @@ vec3 encodeDisplay(vec3 linear, int encoding, float gamma)
     return linear;
 }
 
-// One band per stop of Rec.709 luminance around middle grey 0.18, -5 .. +5 (falseColourPalette()).
+// One band per stop of Rec.709 luminance around middle grey 0.18, -5 .. +5.
+// C++ twin: tonemap::falseColourPalette(tonemap::falseColourStop(exposed)).
 vec3 falseColour(vec3 exposed)
 {
     const vec3 palette[11] = vec3[11](vec3(0.30, 0.00, 0.50), vec3(0.00, 0.00, 1.00), vec3(0.00, 0.45, 1.00),

@@ -1,5 +1,6 @@
 // Tonemappers: linear Rec.709 in [0, MAX_TONEMAP_INPUT] -> linear Rec.709 in [0, 1].
-// GLSL twin of renderer/math/tonemap.cpp (the CPU reference the tests compare against); keep in step.
+// GLSL twin of renderer/math/tonemap.cpp (the CPU reference the tests compare against), same function
+// names; keep in step.
 // Exactly one TONEMAP_* is defined per program; tonemap() dispatches at compile time.
 
 // Half-float maximum: see kMaxTonemapInput.
@@ -91,6 +92,7 @@ vec3 hable(vec3 x)
     return clamp(hableCurve(x) / hableCurve(vec3(11.2)).r, 0.0, 1.0);
 }
 
+// C++ twin: tonemap::apply() (GLSL has no namespace; the tonemapper is a TONEMAP_* define here).
 vec3 tonemap(vec3 x, float whitePoint)
 {
 #if defined(TONEMAP_LINEAR)

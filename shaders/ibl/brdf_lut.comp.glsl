@@ -28,7 +28,7 @@ void main()
         vec3 L = 2.0 * VdotH * H - V;
         if (L.z <= 0.0 || VdotH <= 0.0 || H.z <= 0.0)
             continue;
-        float weight = G_Smith(NdotV, L.z, k) / g1v;
+        float weight = geometrySmith(NdotV, L.z, k) / g1v;
         float Fc = pow(1.0 - VdotH, 5.0);
         A += (1.0 - Fc) * weight;
         B += Fc * weight;

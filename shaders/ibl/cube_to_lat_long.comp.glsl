@@ -12,6 +12,6 @@ void main()
     ivec2 id = ivec2(gl_GlobalInvocationID.xy);
     if (id.x >= uTargetSize.x || id.y >= uTargetSize.y)
         return;
-    vec3 dir = directionFromLatLongUv((vec2(id) + 0.5) / vec2(uTargetSize));
+    vec3 dir = directionFromLatLong((vec2(id) + 0.5) / vec2(uTargetSize));
     imageStore(uTarget, id, vec4(textureLod(uCube, dir, uLod).rgb, 1.0));
 }

@@ -15,6 +15,6 @@ void main()
     if (id.x >= uSize || id.y >= uSize)
         return;
     vec3 dir = normalize(cubeFaceDirection(id.z, (vec2(id.xy) + 0.5) / float(uSize)));
-    vec3 radiance = textureLod(uLatLong, latLongUvFromDirection(dir), uSourceLod).rgb;
+    vec3 radiance = textureLod(uLatLong, latLongFromDirection(dir), uSourceLod).rgb;
     imageStore(uCube, id, vec4(radiance, 1.0));
 }

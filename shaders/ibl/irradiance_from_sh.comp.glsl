@@ -1,5 +1,6 @@
-// Evaluates SH9 irradiance (already E / pi) into the irradiance cube. Negative lobes of the order-2
-// approximation (opposite a strong sun) are clamped to 0: irradiance cannot be negative.
+// Evaluates SH9 irradiance (already E / pi) into the irradiance cube, as sh9Evaluate() in
+// renderer/math/sh9.h. Negative lobes of the order-2 approximation (opposite a strong sun) are
+// clamped to 0: irradiance cannot be negative.
 #include "../common/cube_map.glsl"
 #include "sh9.glsl"
 

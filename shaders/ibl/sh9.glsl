@@ -1,4 +1,4 @@
-// Order-2 real SH basis; renderer/math/sh9.h is the C++ twin (same coefficient order).
+// Order-2 real SH basis. C++ twin: sh9Basis() in renderer/math/sh9.h (same coefficient order).
 void sh9Basis(vec3 d, out float y[9])
 {
     y[0] = 0.282094791773878;

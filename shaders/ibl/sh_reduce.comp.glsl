@@ -1,5 +1,6 @@
 // Adds the SH9 partial sums and applies the cosine-lobe factors A_l / pi (1, 2/3, 1/4), so the result
-// evaluates to E(n) / pi directly. One work group of 64 invocations.
+// evaluates to E(n) / pi directly (the factors of sh9RadianceToIrradianceOverPi() in renderer/math/sh9.h).
+// One work group of 64 invocations.
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Partials { vec4 partials[]; };
 layout(std430, binding = 1) writeonly buffer Coefficients { vec4 coefficients[9]; };

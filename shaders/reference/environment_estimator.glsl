@@ -10,8 +10,8 @@
 // heuristic with beta = 2, one sample each: a direction drawn by technique i contributes
 // f L p_i / (p_ggx^2 + p_cos^2 + p_env^2)): GGX visible normals (Heitz 2018), cosine, and the
 // environment's luminance
-// (render/reference_environment_sampling.h), so small bright lights converge as fast as broad sky.
-// renderer/render/reference_sampling.h is the C++ twin of the BRDF and the BRDF samplers.
+// (renderer/math/reference_environment_sampling.h), so small bright lights converge as fast as broad sky.
+// renderer/math/reference_sampling.h is the C++ twin of the BRDF and the BRDF samplers.
 #include "common/brdf.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
@@ -34,12 +34,14 @@ vec3 referenceEnvironmentRadiance(vec3 worldDirection)
 }
 
 // Exact Smith G1 of GGX: the masking the visible-normal pdf carries (not the Schlick fit).
+// C++ twin: smithG1Ggx() in renderer/math/brdf_lut_reference.h.
 float smithG1Ggx(float NdotV, float alpha)
 {
     float a2 = alpha * alpha;
     return 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
 }
 
+// C++ twin: reference::cosineSampleHemisphere() in renderer/math/reference_sampling.h.
 vec3 cosineSampleHemisphere(vec2 xi)
 {
     float r = sqrt(xi.x);
@@ -92,14 +94,14 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 N, vec3
     vec3 H = normalize(L + V);
     float NdotH = clamp(dot(N, H), 0.0, 1.0);
     float VdotH = clamp(dot(V, H), 0.0, 1.0);
-    float D = D_GGX(NdotH, m.alphaRoughness);
-    vec3 F = F_Schlick(VdotH, m.f0);
+    float D = distributionGgx(NdotH, m.alphaRoughness);
+    vec3 F = fresnelSchlick(VdotH, m.f0);
     // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
     // the reflection Jacobian 1 / (4 VdotH)).
     vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));
     float own = technique == 0 ? pdfs.x : (technique == 1 ? pdfs.y : pdfs.z);
     vec3 radiance = referenceEnvironmentRadiance(L) * (own / dot(pdfs, pdfs));
-    specularSum += D * G_Smith(NdotV, NdotL, k) * F / (4.0 * NdotV) * radiance; // f_s NdotL = D G F / (4 NdotV)
+    specularSum += D * geometrySmith(NdotV, NdotL, k) * F / (4.0 * NdotV) * radiance; // f_s NdotL = D G F / (4 NdotV)
     diffuseSum += (vec3(1.0) - F) * (INV_PI * NdotL) * radiance;
 }
 
@@ -145,7 +147,7 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
         // weighted); estimated here from the base level with the same GGX lobe (a ratio estimate:
         // consistent, its bias falls with the samples).
         if (refracts) {
-            vec3 hT = importanceSampleGGX(xi, alpha);
+            vec3 hT = importanceSampleGgx(xi, alpha);
             vec3 Lt = reflect(-T, hT.x * tt + hT.y * tb + hT.z * T);
             float w = dot(T, Lt);
             if (w > 0.0) {
@@ -159,7 +161,7 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
     diffuse *= m.diffuseColor / float(count);
 #ifdef MATERIAL_TRANSMISSION
     if (refracts && transmittedWeight > 0.0) {
-        vec3 throughput = vec3(1.0) - F_Schlick(NdotV, m.f0);
+        vec3 throughput = vec3(1.0) - fresnelSchlick(NdotV, m.f0);
         diffuse = mix(diffuse, transmitted / transmittedWeight * m.baseColor * throughput, m.transmission);
     }
 #endif

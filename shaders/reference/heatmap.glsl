@@ -1,4 +1,4 @@
-// Signed heat map of the difference view; renderer/render/reference_heatmap.h is the C++ twin (the
+// Signed heat map of the difference view; renderer/math/reference_heatmap.h is the C++ twin (the
 // editor's scale bar is drawn with it). s in [-1, 1]: 0 is black, positive (real-time brighter than
 // the reference) runs red -> yellow -> white, negative (real-time darker) blue -> cyan -> white.
 // Returns display code values (drawn as they are, no tonemapping).

@@ -1,7 +1,7 @@
 // Per-pixel, per-frame randomisation of a fixed low-discrepancy set (Cranley-Patterson rotation):
 // every frame shifts the same Hammersley points by an independent uniform offset per pixel, so each
 // frame is an unbiased estimate on its own and frames average like independent estimates.
-// renderer/render/reference_sampling.h is the C++ twin.
+// renderer/math/reference_sampling.h is the C++ twin, same function names.
 
 // PCG hash (Jarzynski & Olano 2020, "Hash Functions for GPU Rendering").
 uint pcgHash(uint v)

@@ -101,7 +101,7 @@ private slots:
     void embeddedShadersAreFound()
     {
         QVERIFY(embeddedShader("ibl/prefilter.comp.glsl").has_value());
-        QVERIFY(embeddedShader("common/brdf.glsl")->find("D_GGX") != std::string::npos);
+        QVERIFY(embeddedShader("common/brdf.glsl")->find("distributionGgx") != std::string::npos);
         QVERIFY(!embeddedShader("ibl/none.glsl").has_value());
     }
 };
