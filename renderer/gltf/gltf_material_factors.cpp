@@ -1,6 +1,6 @@
 #include "gltf/gltf_material_factors.h"
 
-#include "material/material_parameters.h"
+#include "material/material_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,32 @@
 
 namespace lookbench {
 namespace {
+
+// glTF 2.0's core material numbers a parameter may live in, by the table's path; const or not, as
+// the reader or the writer needs. Extensions need no such list: they are tinygltf::Value maps.
+template <typename GltfMaterial>
+auto coreNumber(GltfMaterial& g, std::string_view path) -> decltype(&g.alphaCutoff)
+{
+    if (path == "pbrMetallicRoughness.metallicFactor")
+        return &g.pbrMetallicRoughness.metallicFactor;
+    if (path == "pbrMetallicRoughness.roughnessFactor")
+        return &g.pbrMetallicRoughness.roughnessFactor;
+    if (path == "occlusionTexture.strength")
+        return &g.occlusionTexture.strength;
+    if (path == "normalTexture.scale")
+        return &g.normalTexture.scale;
+    return nullptr;
+}
+
+template <typename GltfMaterial>
+auto coreArray(GltfMaterial& g, std::string_view path) -> decltype(&g.emissiveFactor)
+{
+    if (path == "pbrMetallicRoughness.baseColorFactor")
+        return &g.pbrMetallicRoughness.baseColorFactor;
+    if (path == "emissiveFactor")
+        return &g.emissiveFactor;
+    return nullptr;
+}
 
 const tinygltf::Value* extensionMember(const tinygltf::ExtensionMap& extensions, const char* extension,
                                        const char* key)
@@ -18,74 +44,168 @@ const tinygltf::Value* extensionMember(const tinygltf::ExtensionMap& extensions,
     return &it->second.Get(key);
 }
 
-class FactorMapper {
-public:
-    FactorMapper(const std::string& what, std::vector<std::string>* notes) : m_what(what), m_notes(notes) {}
+// How a note names the value: as glTF's JSON does, less the pbrMetallicRoughness object
+// ("metallicFactor", "normalTexture.scale", "ior").
+std::string_view noteName(const GltfMapping& gltf)
+{
+    if (gltf.place == GltfPlace::Extension)
+        return gltf.key;
+    constexpr std::string_view pbr = "pbrMetallicRoughness.";
+    std::string_view path = gltf.where;
+    if (path.starts_with(pbr))
+        path.remove_prefix(pbr.size());
+    return path;
+}
 
-    // `value` for parameter `key`, clamped to its valid range; a non-finite value keeps `fallback`.
-    float scalar(const char* key, const char* gltfName, double value, float fallback)
+class FactorReader {
+public:
+    FactorReader(const tinygltf::Material& g, const std::string& what, std::vector<std::string>* notes)
+        : m_g(g), m_what(what), m_notes(notes)
     {
-        const MaterialParameter* p = findMaterialParameter(key);
-        if (!std::isfinite(value)) {
-            note(gltfName, value, p, fallback);
-            return fallback;
-        }
-        const double kept = std::clamp(value, p->min, p->max);
-        if (kept != value)
-            note(gltfName, value, p, float(kept));
-        return float(kept);
+    }
+
+    void read(const MaterialParameter& p, Material& out)
+    {
+        if (p.gltf.place == GltfPlace::Core)
+            readCore(p, out);
+        else if (p.gltf.place == GltfPlace::Extension)
+            readExtension(p, out);
     }
 
 private:
-    void note(const char* gltfName, double value, const MaterialParameter* p, float used)
+    // tinygltf fills an absent core factor with glTF's default; one of the wrong length is left alone.
+    void readCore(const MaterialParameter& p, Material& out)
+    {
+        if (p.kind == ParameterKind::Number) {
+            if (const double* v = coreNumber(m_g, p.gltf.where))
+                out.*p.number = scalar(p, *v);
+        } else if (p.kind == ParameterKind::Colour) {
+            const std::vector<double>* v = coreArray(m_g, p.gltf.where);
+            const size_t length = p.gltf.conversion == GltfConversion::RgbOfRgba ? 4 : 3;
+            if (v && v->size() == length)
+                for (int c = 0; c < 3; ++c)
+                    (out.*p.colour)[c] = scalar(p, (*v)[size_t(c)]);
+        }
+    }
+
+    // An absent extension, member or one of the wrong type means glTF's default.
+    void readExtension(const MaterialParameter& p, Material& out)
+    {
+        const tinygltf::Value* v = extensionMember(m_g.extensions, p.gltf.where, p.gltf.key);
+        if (p.kind == ParameterKind::Number) {
+            const double value = v && v->IsNumber() ? v->GetNumberAsDouble() : p.gltf.absent;
+            const bool infinite = value == 0.0 && p.gltf.conversion == GltfConversion::ZeroIsMax;
+            out.*p.number = infinite ? float(p.max) : scalar(p, value);
+        } else if (p.kind == ParameterKind::Colour) {
+            glm::vec3 colour(float(p.gltf.absent));
+            if (v && v->IsArray() && v->ArrayLen() == 3 && v->Get(0).IsNumber() && v->Get(1).IsNumber() &&
+                v->Get(2).IsNumber())
+                for (int c = 0; c < 3; ++c)
+                    colour[c] = scalar(p, v->Get(c).GetNumberAsDouble());
+            out.*p.colour = colour;
+        }
+    }
+
+    // `value` clamped to the parameter's valid range; a non-finite value means glTF's default.
+    float scalar(const MaterialParameter& p, double value)
+    {
+        if (!std::isfinite(value)) {
+            note(p, value, float(p.gltf.absent));
+            return float(p.gltf.absent);
+        }
+        const double kept = std::clamp(value, p.min, p.max);
+        if (kept != value)
+            note(p, value, float(kept));
+        return float(kept);
+    }
+
+    void note(const MaterialParameter& p, double value, float used)
     {
         if (!m_notes)
             return;
         std::ostringstream s;
-        s << m_what << ": " << gltfName << " " << value << " is outside [" << p->min << ", " << p->max << "]; "
-          << used << " used";
+        s << m_what << ": " << noteName(p.gltf) << " " << value << " is outside [" << p.min << ", " << p.max
+          << "]; " << used << " used";
         m_notes->push_back(s.str());
     }
 
+    const tinygltf::Material& m_g;
     const std::string& m_what;
     std::vector<std::string>* m_notes;
 };
+
+// A parameter's value as glTF numbers: one, or a colour's three (four with alpha 1 for RgbOfRgba).
+std::vector<double> gltfNumbers(const Material& m, const MaterialParameter& p)
+{
+    if (p.kind == ParameterKind::Number)
+        return {shortestDouble(m.*p.number)};
+    const glm::vec3& c = m.*p.colour;
+    std::vector<double> numbers = {shortestDouble(c.r), shortestDouble(c.g), shortestDouble(c.b)};
+    if (p.gltf.conversion == GltfConversion::RgbOfRgba)
+        numbers.push_back(1.0);
+    return numbers;
+}
+
+bool isGltfDefault(const Material& m, const MaterialParameter& p)
+{
+    const float absent = float(p.gltf.absent);
+    if (p.kind == ParameterKind::Number)
+        return m.*p.number == absent;
+    return m.*p.colour == glm::vec3(absent);
+}
 
 } // namespace
 
 bool isGltfFactorExtension(const std::string& name)
 {
-    return name == "KHR_materials_emissive_strength" || name == "KHR_materials_ior" ||
-           name == "KHR_materials_transmission";
+    return std::any_of(materialParameters().begin(), materialParameters().end(), [&](const MaterialParameter& p) {
+        return p.gltf.place == GltfPlace::Extension && name == p.gltf.where;
+    });
 }
 
-void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Material& out, std::vector<std::string>* notes)
+bool isGltfCoreProperty(std::string_view path, ParameterKind kind)
 {
-    FactorMapper f(what, notes);
-    const auto& pbr = g.pbrMetallicRoughness;
-    if (pbr.baseColorFactor.size() == 4)
-        for (int c = 0; c < 3; ++c)
-            out.baseColor[c] = f.scalar("baseColor", "baseColorFactor", pbr.baseColorFactor[size_t(c)], 1.0f);
-    out.metallic = f.scalar("metallic", "metallicFactor", pbr.metallicFactor, 1.0f);
-    out.roughness = f.scalar("roughness", "roughnessFactor", pbr.roughnessFactor, 1.0f);
-    out.aoStrength = f.scalar("aoStrength", "occlusionTexture.strength", g.occlusionTexture.strength, 1.0f);
-    out.normalStrength = f.scalar("normalStrength", "normalTexture.scale", g.normalTexture.scale, 1.0f);
-    if (g.emissiveFactor.size() == 3)
-        for (int c = 0; c < 3; ++c)
-            out.emissiveColor[c] = f.scalar("emissiveColor", "emissiveFactor", g.emissiveFactor[size_t(c)], 0.0f);
-    out.emissiveStrength = 1.0f;
-    if (const auto* v = extensionMember(g.extensions, "KHR_materials_emissive_strength", "emissiveStrength"))
-        if (v->IsNumber())
-            out.emissiveStrength = f.scalar("emissiveStrength", "emissiveStrength", v->GetNumberAsDouble(), 1.0f);
-    if (const auto* v = extensionMember(g.extensions, "KHR_materials_ior", "ior"); v && v->IsNumber()) {
-        // 0 is the extension's "infinite" IOR (F0 = 1): the highest our material holds stands for it.
-        const double ior = v->GetNumberAsDouble();
-        out.ior = ior == 0.0 ? float(findMaterialParameter("ior")->max) : f.scalar("ior", "ior", ior, 1.5f);
+    const tinygltf::Material probe;
+    if (kind == ParameterKind::Number)
+        return coreNumber(probe, path) != nullptr;
+    return kind == ParameterKind::Colour && coreArray(probe, path) != nullptr;
+}
+
+void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Material& out,
+                    std::vector<std::string>* notes)
+{
+    FactorReader reader(g, what, notes);
+    for (const MaterialParameter& p : materialParameters())
+        reader.read(p, out);
+}
+
+void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<std::string>* extensionsUsed)
+{
+    std::vector<std::pair<std::string, tinygltf::Value::Object>> extensions; // in table order
+    for (const MaterialParameter& p : materialParameters()) {
+        if (p.kind != ParameterKind::Number && p.kind != ParameterKind::Colour)
+            continue; // glTF factors are numbers and colours (the table's test holds every row to that)
+        const std::vector<double> numbers = gltfNumbers(m, p);
+        if (p.gltf.place == GltfPlace::Core) {
+            if (double* v = coreNumber(out, p.gltf.where); v && numbers.size() == 1)
+                *v = numbers[0];
+            else if (std::vector<double>* a = coreArray(out, p.gltf.where); a && numbers.size() > 1)
+                *a = numbers;
+        } else if (p.gltf.place == GltfPlace::Extension && !isGltfDefault(m, p)) {
+            auto it = std::find_if(extensions.begin(), extensions.end(),
+                                   [&](const auto& e) { return e.first == p.gltf.where; });
+            if (it == extensions.end())
+                it = extensions.insert(extensions.end(), {p.gltf.where, {}});
+            tinygltf::Value::Array array;
+            for (double n : numbers)
+                array.emplace_back(n);
+            it->second[p.gltf.key] = numbers.size() == 1 ? tinygltf::Value(numbers[0]) : tinygltf::Value(array);
+        }
     }
-    out.transmission = 0.0f;
-    if (const auto* v = extensionMember(g.extensions, "KHR_materials_transmission", "transmissionFactor"))
-        if (v->IsNumber())
-            out.transmission = f.scalar("transmission", "transmissionFactor", v->GetNumberAsDouble(), 0.0f);
+    for (auto& [name, members] : extensions) {
+        out.extensions[name] = tinygltf::Value(std::move(members));
+        extensionsUsed->push_back(name);
+    }
 }
 
 } // namespace lookbench

@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 #include "geometry/primitives.h"
 #include "image/rgba_reader.h"
+#include "gltf/gltf_material_factors.h"
 #include "gltf/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -203,10 +204,8 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
 
     tinygltf::Material mat;
     mat.name = m.name;
-    mat.pbrMetallicRoughness.baseColorFactor = {shortestDouble(m.baseColor.r), shortestDouble(m.baseColor.g),
-                                                shortestDouble(m.baseColor.b), 1.0};
-    mat.pbrMetallicRoughness.metallicFactor = shortestDouble(m.metallic);
-    mat.pbrMetallicRoughness.roughnessFactor = shortestDouble(m.roughness);
+    std::vector<std::string> used;
+    writeGltfFactors(m, mat, &used);
     if (int t = slotTexture(TextureSlot::BaseColor); t >= 0) {
         mat.pbrMetallicRoughness.baseColorTexture.index = t;
         mat.pbrMetallicRoughness.baseColorTexture.extensions = uvTransform;
@@ -215,31 +214,16 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
         mat.pbrMetallicRoughness.metallicRoughnessTexture.index = t;
         mat.pbrMetallicRoughness.metallicRoughnessTexture.extensions = uvTransform;
         mat.occlusionTexture.index = t;
-        mat.occlusionTexture.strength = shortestDouble(m.aoStrength);
         mat.occlusionTexture.extensions = uvTransform;
     }
     if (int t = slotTexture(TextureSlot::Normal); t >= 0) {
         mat.normalTexture.index = t;
-        mat.normalTexture.scale = shortestDouble(m.normalStrength);
         mat.normalTexture.extensions = uvTransform;
     }
     if (int t = slotTexture(TextureSlot::Emissive); t >= 0) {
         mat.emissiveTexture.index = t;
         mat.emissiveTexture.extensions = uvTransform;
     }
-    mat.emissiveFactor = {shortestDouble(m.emissiveColor.r), shortestDouble(m.emissiveColor.g),
-                          shortestDouble(m.emissiveColor.b)};
-    std::vector<std::string> used;
-    auto useExtension = [&](const std::string& name, const json& value) {
-        mat.extensions[name] = toValue(value);
-        used.push_back(name);
-    };
-    if (m.emissiveStrength != 1.0f)
-        useExtension("KHR_materials_emissive_strength", {{"emissiveStrength", shortestDouble(m.emissiveStrength)}});
-    if (m.ior != 1.5f)
-        useExtension("KHR_materials_ior", {{"ior", shortestDouble(m.ior)}});
-    if (m.transmission > 0.0f)
-        useExtension("KHR_materials_transmission", {{"transmissionFactor", shortestDouble(m.transmission)}});
     if (transformed)
         used.push_back("KHR_texture_transform");
     model.extensionsUsed = used;

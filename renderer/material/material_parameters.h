@@ -1,9 +1,10 @@
 #pragma once
 // The material's parameters, each declared once: JSON key, kind, valid range, the editor's range and
-// precision, label, and the Material field it lives in (whose initialiser is its default). The JSON
-// reader and writer, the Material panel's rows and the schema test are driven by this table, so a
-// new scalar or colour parameter is one line here plus its shading. Name, normal convention and the
-// texture slots have shapes of their own and are handled beside it.
+// precision, label, the Material field it lives in (whose initialiser is its default) and where glTF
+// keeps it. The JSON reader and writer, the Material panel's rows, the schema test and the glTF
+// import and export are driven by this table, so a new scalar or colour parameter is one line here
+// plus its shading. Name, normal convention and the texture slots have shapes of their own and are
+// handled beside it.
 
 #include "material/material.h"
 
@@ -13,6 +14,30 @@
 namespace lookbench {
 
 enum class ParameterKind { Number, Integer, Boolean, Colour, Vec2 };
+
+// Where glTF keeps a parameter, as plain data: this library knows nothing of tinygltf, gltf/ reads it.
+enum class GltfPlace {
+    None,      // glTF has no word for it on the material, and the export leaves it out
+    Core,      // a core material property: `where` is its path, "pbrMetallicRoughness.metallicFactor"
+    Extension, // member `key` of the material extension named `where`: KHR_materials_ior / ior
+    Extras,    // extras.lookbench.<JSON key>: our own export's, read back by our import alone
+};
+
+enum class GltfConversion {
+    None,
+    RgbOfRgba, // a colour kept as the RGB of an RGBA factor: export writes alpha 1, alpha is not read into it
+    ZeroIsMax, // 0 means infinite (KHR_materials_ior): import takes the parameter's max, without a note
+};
+
+struct GltfMapping {
+    GltfPlace place = GltfPlace::None;
+    const char* where = ""; // Core: the property's path in the material object; Extension: its name
+    const char* key = "";   // Extension: the member holding the value
+    // Core and Extension: what an absent value means (for each component of a colour). Import falls
+    // back to it; export leaves it out, and an extension holding nothing else is not written.
+    double absent = 0.0;
+    GltfConversion conversion = GltfConversion::None;
+};
 
 struct MaterialParameter {
     const char* key;   // JSON key
@@ -27,6 +52,7 @@ struct MaterialParameter {
     bool Material::*boolean = nullptr;
     glm::vec3 Material::*colour = nullptr;
     glm::vec2 Material::*vec2 = nullptr;
+    GltfMapping gltf{}; // where glTF keeps it
 };
 
 // Every parameter, in the order the Material panel shows them.
