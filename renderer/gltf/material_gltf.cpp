@@ -6,6 +6,7 @@
 #include "image/rgba_reader.h"
 #include "gltf/gltf_material_factors.h"
 #include "gltf/gltf_value.h"
+#include "material/material_parameters.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -144,6 +145,24 @@ void addSphereMesh(tinygltf::Model& model)
     model.defaultScene = 0;
 }
 
+// The parameters glTF has no word for, as the table's extras rows name them: our import reads them back.
+json lookbenchExtras(const Material& m)
+{
+    json extras = json::object();
+    for (const MaterialParameter& p : materialParameters()) {
+        if (p.gltf.place != GltfPlace::Extras)
+            continue;
+        switch (p.kind) {
+        case ParameterKind::Number: extras[p.key] = shortestDouble(m.*p.number); break;
+        case ParameterKind::Integer: extras[p.key] = m.*p.integer; break;
+        case ParameterKind::Boolean: extras[p.key] = m.*p.boolean; break;
+        case ParameterKind::Colour:
+        case ParameterKind::Vec2: break; // none in the extras (the table's test holds the rows to that)
+        }
+    }
+    return extras;
+}
+
 } // namespace
 
 std::string exportMaterialGltf(const MaterialDocument& document, const fs::path& gltfPath)
@@ -228,11 +247,7 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
         used.push_back("KHR_texture_transform");
     model.extensionsUsed = used;
 
-    json lookbench = {{"parallaxScale", shortestDouble(m.parallaxScale)},
-                      {"parallaxMinSteps", m.parallaxMinSteps},
-                      {"parallaxMaxSteps", m.parallaxMaxSteps},
-                      {"parallaxShadows", m.parallaxShadows},
-                      {"specularOcclusion", shortestDouble(m.specularOcclusion)}};
+    json lookbench = lookbenchExtras(m);
     if (!uriOf[size_t(TextureSlot::Height)].empty())
         lookbench["heightTexture"] = uriOf[size_t(TextureSlot::Height)];
     mat.extras = toValue(json{{"lookbench", lookbench}});

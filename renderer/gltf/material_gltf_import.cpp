@@ -7,6 +7,7 @@
 #include "gltf/gltf_material_factors.h"
 #include "image/rgba_reader.h"
 #include "material/material_archive.h"
+#include "material/material_parameters.h"
 #include "gltf/gltf_value.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -179,6 +180,29 @@ float number(const json& o, const char* key, float fallback)
     return o.is_object() && o.contains(key) && o[key].is_number() ? o[key].get<float>() : fallback;
 }
 
+// The table's extras rows from our own export's extras.lookbench. Numbers are clamped to their range,
+// integers taken as written (as before); the step counts keep max >= min, as a material must.
+void readLookbenchExtras(const json& lb, Material& m)
+{
+    for (const MaterialParameter& p : materialParameters()) {
+        if (p.gltf.place != GltfPlace::Extras)
+            continue;
+        switch (p.kind) {
+        case ParameterKind::Number:
+            m.*p.number = glm::clamp(number(lb, p.key, m.*p.number), float(p.min), float(p.max));
+            break;
+        case ParameterKind::Integer: m.*p.integer = int(number(lb, p.key, float(m.*p.integer))); break;
+        case ParameterKind::Boolean:
+            if (lb.contains(p.key) && lb[p.key].is_boolean())
+                m.*p.boolean = lb[p.key].get<bool>();
+            break;
+        case ParameterKind::Colour:
+        case ParameterKind::Vec2: break; // none in the extras (the table's test holds the rows to that)
+        }
+    }
+    m.parallaxMaxSteps = std::max(m.parallaxMinSteps, m.parallaxMaxSteps);
+}
+
 json extension(const tinygltf::ExtensionMap& map, const char* name)
 {
     const auto it = map.find(name);
@@ -244,12 +268,7 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     const json extras = fromValue(g.extras);
     if (extras.is_object() && extras.contains("lookbench") && extras["lookbench"].is_object()) {
         const json& lb = extras["lookbench"];
-        m.parallaxScale = glm::clamp(number(lb, "parallaxScale", m.parallaxScale), 0.0f, 0.25f);
-        m.parallaxMinSteps = int(number(lb, "parallaxMinSteps", float(m.parallaxMinSteps)));
-        m.parallaxMaxSteps = std::max(m.parallaxMinSteps, int(number(lb, "parallaxMaxSteps", float(m.parallaxMaxSteps))));
-        m.specularOcclusion = glm::clamp(number(lb, "specularOcclusion", m.specularOcclusion), 0.0f, 1.0f);
-        if (lb.contains("parallaxShadows") && lb["parallaxShadows"].is_boolean())
-            m.parallaxShadows = lb["parallaxShadows"].get<bool>();
+        readLookbenchExtras(lb, m);
         if (lb.contains("heightTexture") && lb["heightTexture"].is_string())
             m.texture(TextureSlot::Height).path = importer.folderFile(lb["heightTexture"].get<std::string>());
     }

@@ -17,7 +17,7 @@ enum class ParameterKind { Number, Integer, Boolean, Colour, Vec2 };
 
 // Where glTF keeps a parameter, as plain data: this library knows nothing of tinygltf, gltf/ reads it.
 enum class GltfPlace {
-    None,      // glTF has no word for it on the material, and the export leaves it out
+    None,      // no word on the glTF material: left out, or carried elsewhere (UV tiling: the textures)
     Core,      // a core material property: `where` is its path, "pbrMetallicRoughness.metallicFactor"
     Extension, // member `key` of the material extension named `where`: KHR_materials_ior / ior
     Extras,    // extras.lookbench.<JSON key>: our own export's, read back by our import alone
