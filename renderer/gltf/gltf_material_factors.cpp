@@ -183,6 +183,8 @@ void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<st
 {
     std::vector<std::pair<std::string, tinygltf::Value::Object>> extensions; // in table order
     for (const MaterialParameter& p : materialParameters()) {
+        if (p.gltf.place != GltfPlace::Core && p.gltf.place != GltfPlace::Extension)
+            continue; // no glTF word, or our extras (the export writes those)
         if (p.kind != ParameterKind::Number && p.kind != ParameterKind::Colour)
             continue; // glTF factors are numbers and colours (the table's test holds every row to that)
         const std::vector<double> numbers = gltfNumbers(m, p);
