@@ -11,6 +11,7 @@
 
 #include <filesystem>
 
+using lookbench::test::readFileBytes;
 using lookbench::test::runLookbench;
 using lookbench::test::TempDir;
 
@@ -67,9 +68,9 @@ private slots:
         QVERIFY(std::abs(lut.rgb[bottomRight] - 1.0f) < 0.01f && lut.rgb[bottomRight + 1] < 0.01f);
         QCOMPARE(lut.rgb[bottomRight + 2], 0.0f);
 
-        QFile file(QString::fromStdString(out.file("report.json")));
-        QVERIFY(file.open(QIODevice::ReadOnly));
-        const QJsonObject report = QJsonDocument::fromJson(file.readAll()).object();
+        const std::string reportJson = readFileBytes(out.file("report.json"));
+        QVERIFY(!reportJson.empty());
+        const QJsonObject report = QJsonDocument::fromJson(QByteArray::fromStdString(reportJson)).object();
         const QJsonArray passes = report["passes"].toArray();
         QStringList names;
         for (const auto& p : passes) {
@@ -118,9 +119,9 @@ private slots:
                                      QString::fromStdString(lookbench::test::resourcePath("hdri/studio.exr")), "--out",
                                      QString::fromStdString(out.path())});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        QFile csv(QString::fromStdString(out.file("accuracy.csv")));
-        QVERIFY(csv.open(QIODevice::ReadOnly));
-        const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
+        const std::string csv = readFileBytes(out.file("accuracy.csv"));
+        QVERIFY(!csv.empty());
+        const QStringList lines = QString::fromStdString(csv).split('\n', Qt::SkipEmptyParts);
         QCOMPARE(lines.first(), QString("pass,method,samples,ms,max_abs_error,rms_error,max_rel_error,default"));
         int defaults = 0;
         for (const QString& line : lines.mid(1)) {

@@ -8,9 +8,9 @@
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 
+using lookbench::test::readFileBytes;
 using lookbench::test::runLookbench;
 using nlohmann::json;
 
@@ -61,9 +61,9 @@ private slots:
         const auto r = runLookbench({"bench", "--frames", "2", "--size", "64x64", "--json", QString::fromStdString(out)},
                                     900000);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        std::ifstream in(out);
-        QVERIFY(in.good());
-        const json j = json::parse(in);
+        const std::string text = readFileBytes(out);
+        QVERIFY(!text.empty());
+        const json j = json::parse(text);
         for (const char* section : {"machine", "settings", "bake", "brdfLut", "hdriSwitch", "frames", "shaderCompile",
                                     "gpuMemory", "features", "invalidation", "stiff", "sphereVsGrid", "tutorialFrames",
                                     "displayPaths"})

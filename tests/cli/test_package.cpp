@@ -11,7 +11,6 @@
 #include "image/hdr_image.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -233,9 +232,9 @@ private slots:
         const Run r = runInstalled({"bake", "--hdri", hdri, "--out", out, "--cube-size", "32", "--samples", "16"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.describe()));
 
-        QFile reportFile(out + "/report.json");
-        QVERIFY2(reportFile.open(QIODevice::ReadOnly), qPrintable(reportFile.fileName()));
-        const QJsonObject report = QJsonDocument::fromJson(reportFile.readAll()).object();
+        const std::string reportJson = lookbench::test::readFileBytes((out + "/report.json").toStdString());
+        QVERIFY2(!reportJson.empty(), qPrintable(out + "/report.json"));
+        const QJsonObject report = QJsonDocument::fromJson(QByteArray::fromStdString(reportJson)).object();
         QCOMPARE(report.value("hdri").toString(), hdri);
         QStringList passes;
         for (const QJsonValue& pass : report.value("passes").toArray()) {

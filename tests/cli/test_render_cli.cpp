@@ -2,7 +2,6 @@
 // a message naming the file, and a failed run leaves an existing output untouched.
 #include "support/test_support.h"
 
-#include <QFile>
 #include <QTest>
 
 #include <filesystem>
@@ -12,7 +11,6 @@ using namespace lookbench::test;
 
 namespace {
 using Image = ImageFile<float>;
-Image readImage(const std::string& path) { return readImageFloat(path); }
 
 int filesIn(const std::string& dir)
 {
@@ -37,7 +35,7 @@ private slots:
         TempDir dir;
         const auto r = runLookbench({"render", "--size", "64x48", "--no-light", "--out", QString::fromStdString(dir.file("s.exr"))});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        const Image img = readImage(dir.file("s.exr"));
+        const Image img = readImageFloat(dir.file("s.exr"));
         QCOMPARE(img.width, 64);
         QCOMPARE(img.height, 48);
         QVERIFY(img.channels >= 3);
@@ -55,7 +53,7 @@ private slots:
         const QString a = QString::fromStdString(dir.file("a.exr")), b = QString::fromStdString(dir.file("b.exr"));
         QCOMPARE(runLookbench({"render", "--size", "32x24", "--out", a}).exitCode, 0);
         QCOMPARE(runLookbench({"render", "--size", "32x24", "--exposure", "1", "--out", b}).exitCode, 0);
-        const Image ia = readImage(a.toStdString()), ib = readImage(b.toStdString());
+        const Image ia = readImageFloat(a.toStdString()), ib = readImageFloat(b.toStdString());
         QCOMPARE(ia.px.size(), ib.px.size());
         // 2^1 exactly in float, then stored as float EXR: equal to rounding.
         for (size_t i = 0; i < ia.px.size(); ++i)
@@ -69,7 +67,7 @@ private slots:
         const auto r = runLookbench({"render", "--geometry", QString::fromStdString(testDataPath("scene_red_quad.gltf")),
                                      "--size", "80x60", "--tonemapper", "linear", "--out", out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        const Image img = readImage(out.toStdString());
+        const Image img = readImageFloat(out.toStdString());
         QCOMPARE(img.width, 80);
         QCOMPARE(img.height, 60);
         // The model's own material (red dielectric) fills the framed centre.
@@ -81,29 +79,20 @@ private slots:
     {
         TempDir dir;
         const QString out = QString::fromStdString(dir.file("keep.png"));
-        QFile f(out);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("previous");
-        f.close();
+        QVERIFY(writeTextFile(out.toStdString(), "previous"));
         const QString missing = QString::fromStdString(dir.file("no-such.exr"));
         auto r = runLookbench({"render", "--hdri", missing, "--out", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(missing), qPrintable(r.err));
 
         const QString badMaterial = QString::fromStdString(dir.file("bad.json"));
-        QFile m(badMaterial);
-        QVERIFY(m.open(QIODevice::WriteOnly));
-        m.write("{ not json");
-        m.close();
+        QVERIFY(writeTextFile(badMaterial.toStdString(), "{ not json"));
         r = runLookbench({"render", "--material", badMaterial, "--out", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("bad.json"), qPrintable(r.err));
 
         const QString badModel = QString::fromStdString(dir.file("broken.gltf"));
-        QFile g(badModel);
-        QVERIFY(g.open(QIODevice::WriteOnly));
-        g.write("{\"asset\": 12}");
-        g.close();
+        QVERIFY(writeTextFile(badModel.toStdString(), "{\"asset\": 12}"));
         r = runLookbench({"render", "--geometry", badModel, "--out", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("broken.gltf"), qPrintable(r.err));
@@ -119,8 +108,7 @@ private slots:
         QVERIFY(r.err.contains("x.bmp"));
 
         // None of the failures touched the existing output.
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        QCOMPARE(f.readAll(), QByteArray("previous"));
+        QCOMPARE(readFileBytes(out.toStdString()), std::string("previous"));
     }
 };
 

@@ -4,7 +4,6 @@
 #include "material/preset_library.h"
 #include "support/test_support.h"
 
-#include <QFile>
 #include <QTest>
 
 #include <cmath>
@@ -17,13 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 using Png = ImageFile<std::uint8_t>;
-Png readPng(const std::string& path) { return readImageBytes(path); }
-
-QByteArray fileBytes(const std::string& path)
-{
-    QFile f(QString::fromStdString(path));
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
 
 int filesIn(const std::string& dir)
 {
@@ -60,14 +52,14 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(filesIn(out), int(presets.size()));
         for (const PresetEntry& preset : presets) {
-            const Png png = readPng(out + "/" + preset.id + ".png");
+            const Png png = readImageBytes(out + "/" + preset.id + ".png");
             QCOMPARE(png.width, 64);
             QCOMPARE(png.height, 64);
             QCOMPARE(png.channels, 3);
             // Same rig, same renderer, same driver as the golden test: bit-identical on one machine
             // (the goldens may come from another driver, hence tests/renderer/test_thumbnails.cpp's
             // tolerance: mean <= 1 code, max <= 64).
-            const Png golden = readPng(testDataPath("thumbnails/" + preset.id + ".png"));
+            const Png golden = readImageBytes(testDataPath("thumbnails/" + preset.id + ".png"));
             QCOMPARE(golden.px.size(), png.px.size());
             double mean = 0.0;
             int maxAbs = 0;
@@ -92,8 +84,8 @@ private slots:
         const auto r = runLookbench({"thumbnails", q(out), "--size", "40", "--presets", q(dir.file("in"))});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(filesIn(out), 2);
-        const Png red = readPng(out + "/red.png");
-        const Png blue = readPng(out + "/blue.png");
+        const Png red = readImageBytes(out + "/red.png");
+        const Png blue = readImageBytes(out + "/blue.png");
         QCOMPARE(red.width, 40);
         QCOMPARE(blue.height, 40);
         // The sphere's centre shows the base colour lit by the studio HDRI; the corner is the rig's grey.
@@ -127,7 +119,7 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("zz_bad.json"), qPrintable(r.err));
         QVERIFY2(r.err.contains(expected), qPrintable(r.err));
-        QCOMPARE(fileBytes(out + "/good.png"), QByteArray("old thumbnail"));
+        QCOMPARE(readFileBytes(out + "/good.png"), std::string("old thumbnail"));
         QCOMPARE(filesIn(out), 1);
     }
 

@@ -10,7 +10,6 @@
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 
 using namespace lookbench;
 using lookbench::test::runLookbench;
@@ -172,10 +171,7 @@ private slots:
         r = runLookbench({"tonemap", "--display", "sRGB", "--view", "Filmic", inArg, out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("Filmic") && r.err.contains("Standard"), qPrintable(r.err));
-        {
-            std::ofstream broken(dir.file("broken.ocio"));
-            broken << "ocio_profile_version: 2\ncolorspaces: [oops\n";
-        }
+        test::writeTextFile(dir.file("broken.ocio"), "ocio_profile_version: 2\ncolorspaces: [oops\n");
         r = runLookbench({"tonemap", "--ocio", QString::fromStdString(dir.file("broken.ocio")), inArg, out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("broken.ocio"), qPrintable(r.err));

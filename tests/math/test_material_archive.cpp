@@ -7,17 +7,12 @@
 #include <zip.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace lookbench;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
-void writeText(const fs::path& p, const std::string& text) { test::writeTextFile(p.string(), text); }
 
 // A document whose four texture files exist (contents are distinct bytes: archives copy, never decode).
 MaterialDocument sampleDocument(const test::TempDir& dir)
@@ -34,7 +29,7 @@ MaterialDocument sampleDocument(const test::TempDir& dir)
                                                          {TextureSlot::Normal, "src/normal.png"},
                                                          {TextureSlot::Height, "src/deep/height.png"}};
     for (const auto& [slot, name] : files) {
-        writeText(dir.file(name), std::string("bytes of ") + name + std::string(300, char(int(slot) + 1)));
+        test::writeTextFile(dir.file(name), std::string("bytes of ") + name + std::string(300, char(int(slot) + 1)));
         m.texture(slot).path = dir.file(name);
     }
     doc.unknownFields = json{{"author", "tester"}, {"textures", {{"baseColor", {{"note", "kept"}}}}}};
@@ -50,7 +45,7 @@ void verifyImported(const MaterialDocument& original, const MaterialDocument& im
         if (t.empty())
             continue;
         const std::string inArchive = (root / "textures" / (std::string(textureSlotName(TextureSlot(i))) + ".png")).string();
-        QCOMPARE(readAll(inArchive), readAll(t.path));
+        QCOMPARE(test::readFileBytes(inArchive), test::readFileBytes(t.path));
         t.path = inArchive;
     }
     QVERIFY(imported.material == expected);
@@ -79,7 +74,7 @@ private slots:
         test::TempDir dir;
         const MaterialDocument doc = sampleDocument(dir);
         QCOMPARE(exportMaterialFolder(doc, dir.file("out")), std::string());
-        const json written = json::parse(readAll(dir.file("out/material.json")));
+        const json written = json::parse(test::readFileBytes(dir.file("out/material.json")));
         QVERIFY2(written["textures"]["height"]["path"] == "textures/height.png", written.dump().c_str());
         std::string error;
         const auto imported = importMaterialFolder(dir.file("out"), &error);
@@ -111,11 +106,11 @@ private slots:
         test::TempDir dir;
         MaterialDocument doc = sampleDocument(dir);
         QCOMPARE(exportMaterialArchive(doc, dir.file("m.zip")), std::string());
-        const std::string before = readAll(dir.file("m.zip"));
+        const std::string before = test::readFileBytes(dir.file("m.zip"));
         doc.material.texture(TextureSlot::Normal).path = dir.file("src/gone.png");
         const std::string error = exportMaterialArchive(doc, dir.file("m.zip"));
         QCOMPARE(error, dir.file("m.zip") + ": textures.normal: " + dir.file("src/gone.png") + ": file not found");
-        QCOMPARE(readAll(dir.file("m.zip")), before);
+        QCOMPARE(test::readFileBytes(dir.file("m.zip")), before);
         QVERIFY(exportMaterialFolder(doc, dir.file("f")).find("textures.normal: " + dir.file("src/gone.png") + ": file not found") != std::string::npos);
     }
 
@@ -138,7 +133,7 @@ private slots:
     void importRefusesBrokenArchives()
     {
         test::TempDir dir;
-        writeText(dir.file("junk.zip"), "this is not a zip file at all");
+        test::writeTextFile(dir.file("junk.zip"), "this is not a zip file at all");
         std::string error;
         QVERIFY(!importMaterialArchive(dir.file("junk.zip"), dir.file("d"), &error));
         QVERIFY2(error.find(dir.file("junk.zip") + ": not a readable .zip archive") == 0, error.c_str());

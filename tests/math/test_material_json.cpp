@@ -7,8 +7,6 @@
 #include <QTest>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,9 +15,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
-void writeText(const fs::path& p, const std::string& text) { test::writeTextFile(p.string(), text); }
 
 std::vector<std::string> folderEntries(const fs::path& folder)
 {
@@ -59,7 +54,7 @@ private slots:
     void loadsEveryField()
     {
         test::TempDir dir;
-        writeText(dir.file("m.json"), fullDocument().dump());
+        test::writeTextFile(dir.file("m.json"), fullDocument().dump());
         std::string error;
         const auto doc = loadMaterial(dir.file("m.json"), &error);
         QVERIFY2(doc, error.c_str());
@@ -101,7 +96,7 @@ private slots:
     void roundTripKeepsEverything()
     {
         test::TempDir dir;
-        writeText(dir.file("a.json"), fullDocument().dump());
+        test::writeTextFile(dir.file("a.json"), fullDocument().dump());
         std::string error;
         const auto first = loadMaterial(dir.file("a.json"), &error);
         QVERIFY2(first, error.c_str());
@@ -111,15 +106,15 @@ private slots:
         QVERIFY(first->sameContent(*second));
         // Saving the reloaded document again is byte-identical: the output is a fixed point.
         QCOMPARE(saveMaterial(*second, dir.file("c.json")), std::string());
-        QCOMPARE(readAll(dir.file("c.json")), readAll(dir.file("b.json")));
+        QCOMPARE(test::readFileBytes(dir.file("c.json")), test::readFileBytes(dir.file("b.json")));
         // Unknown fields are in the file itself, not only in memory.
-        const json saved = json::parse(readAll(dir.file("b.json")));
+        const json saved = json::parse(test::readFileBytes(dir.file("b.json")));
         QVERIFY2(saved["author"]["tags"][1] == json("b"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["baseColor"]["note"] == json("from the scan"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["clearcoat"]["path"] == json("tex/cc.png"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["height"]["path"] == json("../shared/height.png"), saved.dump().c_str());
         // Floats are written in their shortest form, not as the nearest double's digits.
-        const std::string text = readAll(dir.file("b.json"));
+        const std::string text = test::readFileBytes(dir.file("b.json"));
         QVERIFY2(text.find("\"parallaxScale\": 0.04,") != std::string::npos, text.c_str());
         QVERIFY2(text.find("\"ior\": 1.33,") != std::string::npos, text.c_str());
     }
@@ -130,7 +125,7 @@ private slots:
         MaterialDocument doc;
         doc.material.texture(TextureSlot::Height).path = "/usr/share/lookbench-test/height.png";
         QCOMPARE(saveMaterial(doc, dir.file("m.json")), std::string());
-        const json saved = json::parse(readAll(dir.file("m.json")));
+        const json saved = json::parse(test::readFileBytes(dir.file("m.json")));
         QVERIFY2(saved["textures"]["height"]["path"] == json("/usr/share/lookbench-test/height.png"), saved.dump().c_str());
     }
 
@@ -138,12 +133,12 @@ private slots:
     {
         test::TempDir dir;
         fs::create_directories(dir.file("deep/er"));
-        writeText(dir.file("a.json"), fullDocument().dump());
+        test::writeTextFile(dir.file("a.json"), fullDocument().dump());
         std::string error;
         const auto doc = loadMaterial(dir.file("a.json"), &error);
         QVERIFY2(doc, error.c_str());
         QCOMPARE(saveMaterial(*doc, dir.file("deep/er/moved.json")), std::string());
-        const json saved = json::parse(readAll(dir.file("deep/er/moved.json")));
+        const json saved = json::parse(test::readFileBytes(dir.file("deep/er/moved.json")));
         QVERIFY2(saved["textures"]["baseColor"]["path"] == json("../../tex/albedo.png"), saved.dump().c_str());
         const auto moved = loadMaterial(dir.file("deep/er/moved.json"), &error);
         QVERIFY2(moved, error.c_str());
@@ -250,8 +245,8 @@ private slots:
     {
         test::TempDir dir;
         fs::create_directories(dir.file("tex"));
-        writeText(dir.file("tex/albedo.png"), "not checked here");
-        writeText(dir.file("m.json"), R"({"schemaVersion": 1, "textures": {
+        test::writeTextFile(dir.file("tex/albedo.png"), "not checked here");
+        test::writeTextFile(dir.file("m.json"), R"({"schemaVersion": 1, "textures": {
             "baseColor": {"path": "tex/albedo.png"}, "normal": {"path": "tex/gone.png"}}})");
         std::string error;
         const auto doc = loadMaterial(dir.file("m.json"), &error);
@@ -261,7 +256,7 @@ private slots:
         QCOMPARE(doc->missingTextures[0].path, dir.file("tex/gone.png"));
         QCOMPARE(doc->material.texture(TextureSlot::Normal).path, dir.file("tex/gone.png"));
         QCOMPARE(saveMaterial(*doc, dir.file("again.json")), std::string());
-        const json saved = json::parse(readAll(dir.file("again.json")));
+        const json saved = json::parse(test::readFileBytes(dir.file("again.json")));
         QVERIFY2(saved["textures"]["normal"]["path"] == json("tex/gone.png"), saved.dump().c_str());
     }
 
@@ -269,8 +264,8 @@ private slots:
     {
         test::TempDir dir;
         const std::string target = dir.file("m.json");
-        writeText(target, fullDocument().dump(2));
-        const std::string before = readAll(target);
+        test::writeTextFile(target, fullDocument().dump(2));
+        const std::string before = test::readFileBytes(target);
         std::string error;
         auto doc = loadMaterial(target, &error);
         QVERIFY2(doc, error.c_str());
@@ -278,17 +273,17 @@ private slots:
         // A crash between write and rename: the temporary is complete, then the save is abandoned.
         bool sawTemporary = false;
         error = saveMaterial(*doc, target, [&](const fs::path& temp) -> std::string {
-            sawTemporary = json::parse(readAll(temp))["name"] == "Changed" && temp.parent_path() == dir.path();
+            sawTemporary = json::parse(test::readFileBytes(temp.string()))["name"] == "Changed" && temp.parent_path() == dir.path();
             return "simulated crash";
         });
         QVERIFY(sawTemporary);
         QCOMPARE(error, target + ": simulated crash");
-        QCOMPARE(readAll(target), before);
+        QCOMPARE(test::readFileBytes(target), before);
         QCOMPARE(folderEntries(dir.path()), std::vector<std::string>{"m.json"});
         // The same when the writer throws.
         error = saveMaterial(*doc, target, [](const fs::path&) -> std::string { throw std::runtime_error("disk gone"); });
         QCOMPARE(error, target + ": interrupted: disk gone");
-        QCOMPARE(readAll(target), before);
+        QCOMPARE(test::readFileBytes(target), before);
         QCOMPARE(folderEntries(dir.path()), std::vector<std::string>{"m.json"});
     }
 
@@ -296,8 +291,8 @@ private slots:
     {
         test::TempDir dir;
         const std::string target = dir.file("m.json");
-        writeText(target, fullDocument().dump(2));
-        const std::string before = readAll(target);
+        test::writeTextFile(target, fullDocument().dump(2));
+        const std::string before = test::readFileBytes(target);
         std::string error;
         auto doc = loadMaterial(target, &error);
         QVERIFY2(doc, error.c_str());
@@ -311,7 +306,7 @@ private slots:
         int status = 0;
         QCOMPARE(waitpid(child, &status, 0), child);
         QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 3);
-        QCOMPARE(readAll(target), before);
+        QCOMPARE(test::readFileBytes(target), before);
         const auto reloaded = loadMaterial(target, &error);
         QVERIFY2(reloaded, error.c_str());
         QCOMPARE(reloaded->material.name, std::string("Test brick"));
@@ -319,7 +314,7 @@ private slots:
 
     void schemaAgreesWithTheReader()
     {
-        const json schema = json::parse(readAll(test::resourcePath("schema/material.schema.json")));
+        const json schema = json::parse(test::readFileBytes(test::resourcePath("schema/material.schema.json")));
         // The schema's defaults are the reader's defaults.
         json defaults = {{"schemaVersion", 1}};
         for (const auto& [key, property] : schema["properties"].items())
@@ -341,7 +336,7 @@ private slots:
 
     void schemaDescribesEveryParameterOfTheTable()
     {
-        const json schema = json::parse(readAll(test::resourcePath("schema/material.schema.json")));
+        const json schema = json::parse(test::readFileBytes(test::resourcePath("schema/material.schema.json")));
         const json defaults = json::parse(materialToJson(MaterialDocument{}, "/x"));
         for (const MaterialParameter& p : materialParameters()) {
             QVERIFY2(schema["properties"].contains(p.key), p.key);

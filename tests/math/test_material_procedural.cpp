@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 using namespace lookbench;
 using namespace lookbench::procedural;
@@ -200,12 +199,10 @@ private slots:
     void presetLibraryListsGeneratedFoldersOnly()
     {
         test::TempDir dir;
-        for (const char* id : {"b_second", "a_first"}) {
-            fs::create_directories(dir.file(std::string("presets/") + id));
-            std::ofstream(dir.file(std::string("presets/") + id + "/" + id + ".json")) << R"({"schemaVersion": 1})";
-        }
+        for (const char* id : {"b_second", "a_first"})
+            test::writeTextFile(dir.file(std::string("presets/") + id + "/" + id + ".json"), R"({"schemaVersion": 1})");
         fs::create_directories(dir.file("presets/not_a_preset"));
-        std::ofstream(dir.file("presets/flat.json")) << R"({"schemaVersion": 1})"; // source-tree layout: ignored
+        test::writeTextFile(dir.file("presets/flat.json"), R"({"schemaVersion": 1})"); // source-tree layout: ignored
         qputenv("LOOKBENCH_DATA_DIR", QByteArray::fromStdString(dir.path()));
         std::string error;
         const auto presets = builtInPresets(&error);

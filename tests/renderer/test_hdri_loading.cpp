@@ -7,7 +7,6 @@
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 using namespace lookbench;
@@ -142,9 +141,9 @@ private slots:
     {
         test::TempDir dir;
         const std::string corrupt = dir.file("corrupt.exr");
-        std::ofstream(corrupt) << "this is not an OpenEXR file, only text with an .exr name";
+        QVERIFY(test::writeTextFile(corrupt, "this is not an OpenEXR file, only text with an .exr name"));
         const std::string empty = dir.file("empty.hdr");
-        std::ofstream(empty).flush();
+        QVERIFY(test::writeTextFile(empty, ""));
         for (const std::string& path : {corrupt, empty, dir.file("missing.exr"), dir.path()}) {
             std::string error;
             QVERIFY(!loadHdri(path, nullptr, &error));

@@ -9,7 +9,6 @@
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 
 using namespace lookbench;
 using lookbench::test::FloatTarget;
@@ -56,12 +55,6 @@ Difference difference(const std::vector<glm::vec4>& gpu, const std::vector<float
     return d;
 }
 
-void writeFile(const std::string& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-}
-
 // A config whose display goes through a 1D LUT (sqrt) and a 3D LUT (a channel mix), to exercise the
 // LUT texture path of the GPU transform.
 std::string writeLutConfig(const test::TempDir& dir)
@@ -70,7 +63,7 @@ std::string writeLutConfig(const test::TempDir& dir)
     for (int i = 0; i < 4096; ++i)
         spi += "  " + std::to_string(std::sqrt(double(i) / 4095.0)) + "\n";
     spi += "}\n";
-    writeFile(dir.file("shape.spi1d"), spi);
+    test::writeTextFile(dir.file("shape.spi1d"), spi);
     std::string cube = "LUT_3D_SIZE 17\n";
     for (int b = 0; b < 17; ++b)
         for (int g = 0; g < 17; ++g)
@@ -79,8 +72,8 @@ std::string writeLutConfig(const test::TempDir& dir)
                 cube += std::to_string(0.8 * R + 0.2 * G) + " " + std::to_string(G * G) + " " +
                         std::to_string(0.5 * (B + R)) + "\n";
             }
-    writeFile(dir.file("mix.cube"), cube);
-    writeFile(dir.file("config.ocio"), R"(ocio_profile_version: 2
+    test::writeTextFile(dir.file("mix.cube"), cube);
+    test::writeTextFile(dir.file("config.ocio"), R"(ocio_profile_version: 2
 search_path: "."
 roles:
   default: linear
@@ -172,7 +165,7 @@ private slots:
     void brokenConfigIsReportedAndPreviousStays()
     {
         test::TempDir dir;
-        writeFile(dir.file("broken.ocio"), "ocio_profile_version: 2\ncolorspaces: [this is not\n");
+        test::writeTextFile(dir.file("broken.ocio"), "ocio_profile_version: 2\ncolorspaces: [this is not\n");
         std::string error;
         QVERIFY(!OcioConfig::loadFile(dir.file("broken.ocio"), &error));
         QVERIFY2(error.rfind(dir.file("broken.ocio"), 0) == 0 && error.size() > dir.file("broken.ocio").size() + 4,

@@ -63,11 +63,14 @@ std::string readFileBytes(const std::string& path)
     return bytes.str();
 }
 
-void writeTextFile(const std::string& path, const std::string& text)
+bool writeTextFile(const std::string& path, const std::string& text)
 {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-    std::ofstream(path, std::ios::binary) << text;
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    return bool(out);
 }
 
 std::string resourcePath(const std::string& relative)

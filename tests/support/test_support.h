@@ -39,9 +39,10 @@ private:
     std::string m_path;
 };
 
-// A whole file as bytes ("" if it cannot be read), and a text file written whole (its folder created).
+// A whole file as bytes ("" if it cannot be read), and a text file written whole (its folder
+// created; false when it could not be written).
 std::string readFileBytes(const std::string& path);
-void writeTextFile(const std::string& path, const std::string& text);
+bool writeTextFile(const std::string& path, const std::string& text);
 
 // An image file's pixels as OpenImageIO reads them, interleaved, rows from the top; width 0 when the
 // file cannot be opened or read.
