@@ -6,8 +6,10 @@
 #   tests/cli/test_*.cpp       run the built `lookbench` binary as a user would
 # Every test is a Qt Test executable; shared helpers live in tests/support/.
 set(CMAKE_AUTOMOC ON)
-file(GLOB LOOKBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(lookbench_test_support STATIC ${LOOKBENCH_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.h)
+# tests/support/*: the helpers and the headless renderer fixture every group may use.
+file(GLOB LOOKBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.h)
+add_library(lookbench_test_support STATIC ${LOOKBENCH_TEST_SUPPORT})
 target_include_directories(lookbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lookbench_test_support PUBLIC lookbench_renderer Qt6::Test)
 target_compile_definitions(lookbench_test_support PUBLIC

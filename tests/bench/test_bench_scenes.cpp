@@ -1,9 +1,8 @@
 // The benchmark's scenes are what the issue describes (the tutorial's 7 x 7 grid, a 1M-triangle
 // model) and the extra point lights they need shade like the first light. GL via a headless context.
-#include "bench/bench_parts.h"
 #include "bench/bench_scenes.h"
 #include "bench/bench_stats.h"
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
 #include "support/test_support.h"
 
 #include <QTest>
@@ -19,12 +18,8 @@ namespace {
 // is hit at the centre of the frame).
 std::vector<float> render(const SceneDescription& scene)
 {
-    ShaderLibrary shaders;
-    SceneRenderer renderer(shaders);
-    OffscreenTarget out(64, 64);
-    renderer.render(scene, out.target);
-    int w = 0, h = 0;
-    return renderer.readHdrPixels(&w, &h);
+    test::HeadlessRenderer gpu;
+    return gpu.renderHdr(scene, 64, 64).rgb;
 }
 
 SceneDescription pointLitSphere()

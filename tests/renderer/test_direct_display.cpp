@@ -2,9 +2,10 @@
 // tonemapper + sRGB goes straight from the forward pass to the 8-bit target. These tests compare it
 // byte for byte with the same frame through the HDR target and the display pass, check that an HDR
 // read afterwards gets the HDR frame, and that every other case keeps the two-pass path.
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QTest>
 
@@ -24,22 +25,9 @@ constexpr int kWidth = 96, kHeight = 64;
 constexpr int kMaxByteDifference = 1;
 constexpr double kMaxDifferingFraction = 0.05;
 
-struct Target {
-    gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-    gl::Framebuffer fbo = gl::createFramebuffer();
-    Target(GLenum format = GL_RGBA8)
-    {
-        glTextureStorage2D(colour.id(), 1, format, kWidth, kHeight);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-    }
-    RenderTarget target() const { return RenderTarget{fbo.id(), kWidth, kHeight}; }
-    std::vector<unsigned char> bytes() const
-    {
-        std::vector<unsigned char> b(size_t(kWidth) * kHeight * 4);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(b.size()), b.data());
-        return b;
-    }
+// A target of the frame's size; bytes() keeps GL's row order, as the glReadPixels compared with it.
+struct Target : ColourTarget {
+    Target(GLenum format = GL_RGBA8) : ColourTarget(kWidth, kHeight, format) {}
 };
 
 // Sphere, ground plane and the light's gizmo in view, over a six-colour sky bright enough for the
@@ -184,12 +172,10 @@ private slots:
                 QVERIFY2(c.distinctValues >= (mode == BackgroundMode::SolidColor ? 1 : 3), what);
             }
             // The HDR read of the same frame is scene-linear: the display exposure is not in it.
-            ShaderLibrary shaders;
-            SceneRenderer renderer(shaders);
-            renderer.setEnvironment(m_environment);
-            const HdrFrame exposed = renderHdr(renderer, scene, kWidth, kHeight);
+            HeadlessRenderer gpu(m_environment);
+            const HdrFrame exposed = gpu.renderHdr(scene, kWidth, kHeight);
             scene.display.exposureEV = 0.0f;
-            const HdrFrame unexposed = renderHdr(renderer, scene, kWidth, kHeight);
+            const HdrFrame unexposed = gpu.renderHdr(scene, kWidth, kHeight);
             QVERIFY2(exposed.rgb == unexposed.rgb, QByteArray::number(int(mode)));
         }
     }
@@ -278,23 +264,21 @@ private slots:
             {"gamma encoding", [](SceneDescription& s) { s.display.encoding = DisplayEncoding::Gamma; }},
             {"no encoding", [](SceneDescription& s) { s.display.encode = false; }},
         };
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(m_environment);
+        HeadlessRenderer gpu(m_environment);
         const Target target;
-        renderer.render(directScene(), target.target());
-        QVERIFY(renderer.lastFrame().directDisplay);
+        gpu.renderer.render(directScene(), target.target());
+        QVERIFY(gpu.renderer.lastFrame().directDisplay);
         for (const Case& c : cases) {
             SceneDescription scene = directScene();
             c.edit(scene);
-            renderer.render(scene, target.target());
-            QVERIFY2(!renderer.lastFrame().directDisplay, c.name);
+            gpu.renderer.render(scene, target.target());
+            QVERIFY2(!gpu.renderer.lastFrame().directDisplay, c.name);
         }
 
         // A float target: its values would be cut to 8 bits.
         const Target floatTarget(GL_RGBA16F);
-        renderer.render(directScene(), floatTarget.target());
-        QVERIFY(!renderer.lastFrame().directDisplay);
+        gpu.renderer.render(directScene(), floatTarget.target());
+        QVERIFY(!gpu.renderer.lastFrame().directDisplay);
         // A multisampled colour buffer, and one larger than the frame.
         for (int samples : {4, 1}) {
             gl::Renderbuffer colour = gl::createRenderbuffer();
@@ -302,20 +286,20 @@ private slots:
             glNamedRenderbufferStorageMultisample(colour.id(), samples, GL_RGBA8, kWidth + extra, kHeight);
             gl::Framebuffer fbo = gl::createFramebuffer();
             glNamedFramebufferRenderbuffer(fbo.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
-            renderer.render(directScene(), RenderTarget{fbo.id(), kWidth, kHeight});
-            QVERIFY2(!renderer.lastFrame().directDisplay, samples == 1 ? "larger buffer" : "multisampled buffer");
+            gpu.renderer.render(directScene(), RenderTarget{fbo.id(), kWidth, kHeight});
+            QVERIFY2(!gpu.renderer.lastFrame().directDisplay, samples == 1 ? "larger buffer" : "multisampled buffer");
         }
         // A blended material composites in scene-linear light.
-        renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
-        renderer.render(directScene(), target.target());
-        QVERIFY(!renderer.lastFrame().directDisplay);
-        renderer.setModel(nullptr);
-        renderer.render(directScene(), target.target());
-        QVERIFY(renderer.lastFrame().directDisplay);
+        gpu.renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
+        gpu.renderer.render(directScene(), target.target());
+        QVERIFY(!gpu.renderer.lastFrame().directDisplay);
+        gpu.renderer.setModel(nullptr);
+        gpu.renderer.render(directScene(), target.target());
+        QVERIFY(gpu.renderer.lastFrame().directDisplay);
         // Switched off.
-        renderer.setDirectDisplay(false);
-        renderer.render(directScene(), target.target());
-        QVERIFY(!renderer.lastFrame().directDisplay);
+        gpu.renderer.setDirectDisplay(false);
+        gpu.renderer.render(directScene(), target.target());
+        QVERIFY(!gpu.renderer.lastFrame().directDisplay);
     }
 
     void theResolveWritesMultisampledFramesDisplayed()
@@ -356,24 +340,22 @@ private slots:
 
     void exposureIsAUniformAndTheTonemapperAPermutation()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(m_environment);
+        HeadlessRenderer gpu(m_environment);
         const Target target;
         SceneDescription scene = directScene();
-        renderer.render(scene, target.target());
+        gpu.renderer.render(scene, target.target());
         const std::vector<unsigned char> before = target.bytes();
         scene.display.exposureEV = -1.0f;
         scene.display.whitePoint = 6.0f;
-        renderer.render(scene, target.target());
-        QVERIFY(renderer.lastFrame().directDisplay);
-        QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
+        gpu.renderer.render(scene, target.target());
+        QVERIFY(gpu.renderer.lastFrame().directDisplay);
+        QCOMPARE(gpu.renderer.lastFrame().programsCompiledThisFrame, 0);
         QVERIFY(target.bytes() != before);
         scene.display.tonemapper = Tonemapper::AgX;
-        renderer.render(scene, target.target());
-        QVERIFY(renderer.lastFrame().directDisplay);
-        QVERIFY(renderer.lastFrame().programsCompiledThisFrame > 0);
-        QVERIFY(shaders.anyProgramDefines("DIRECT_DISPLAY"));
+        gpu.renderer.render(scene, target.target());
+        QVERIFY(gpu.renderer.lastFrame().directDisplay);
+        QVERIFY(gpu.renderer.lastFrame().programsCompiledThisFrame > 0);
+        QVERIFY(gpu.shaders.anyProgramDefines("DIRECT_DISPLAY"));
     }
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the display-pass tests: HDR test images as GL textures, a float render target, readback.
+// HDR test images of the display-pass tests (test_display_pass.cpp, test_ocio.cpp), as GL textures.
 
 #include "gl/gl_objects.h"
 
@@ -46,28 +46,5 @@ inline gl::Texture uploadRgba32f(int width, int height, const glm::vec4* texels)
     glTextureSubImage2D(t.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, texels);
     return t;
 }
-
-// An RGBA32F colour target; read() returns its pixels bottom row first.
-struct FloatTarget {
-    int width, height;
-    gl::Texture colour;
-    gl::Framebuffer fbo;
-    FloatTarget(int w, int h) : width(w), height(h), colour(gl::createTexture(GL_TEXTURE_2D)), fbo(gl::createFramebuffer())
-    {
-        glTextureStorage2D(colour.id(), 1, GL_RGBA32F, w, h);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-    }
-    void clear(glm::vec4 value)
-    {
-        glClearNamedFramebufferfv(fbo.id(), GL_COLOR, 0, &value[0]);
-    }
-    std::vector<glm::vec4> read() const
-    {
-        std::vector<glm::vec4> pixels(size_t(width) * size_t(height));
-        glFinish();
-        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(pixels.size() * sizeof(glm::vec4)), pixels.data());
-        return pixels;
-    }
-};
 
 } // namespace lookbench::test

@@ -2,6 +2,7 @@
 #include "display/display_pass.h"
 #include "math/tonemap.h"
 #include "renderer/test_display_images.h"
+#include "support/headless_renderer.h"
 #include "support/test_support.h"
 
 #include <QTest>
@@ -9,7 +10,7 @@
 #include <cmath>
 
 using namespace lookbench;
-using lookbench::test::FloatTarget;
+using lookbench::test::ColourTarget;
 
 namespace {
 // The GPU evaluates the same float formulas, but llvmpipe's pow/exp2/log2 are approximations of a few
@@ -109,11 +110,11 @@ private slots:
         s.exposureEV = exposure;
         s.encode = encode;
         s.whitePoint = 6.0f;
-        FloatTarget target(m_image.width, m_image.height);
+        ColourTarget target(m_image.width, m_image.height, GL_RGBA32F);
         target.clear(glm::vec4(-1.0f));
         m_pass->draw(m_texture.id(), target.fbo.id(), target.width, target.height, s);
         QVERIFY2(m_pass->lastError().empty(), m_pass->lastError().c_str());
-        const Comparison c = compare(target.read(), m_image, 0, m_image.width, s);
+        const Comparison c = compare(target.texels(), m_image, 0, m_image.width, s);
         qInfo("%s", qPrintable(describe(c, s)));
         QVERIFY2(c.allFiniteInRange, qPrintable(describe(c, s)));
         QVERIFY2(c.maxError <= kGpuTolerance, qPrintable(describe(c, s)));
@@ -137,9 +138,9 @@ private slots:
         const gl::Texture texture = test::uploadRgba32f(n, 1, ramp.data());
         DisplaySettings s;
         s.tonemapper = Tonemapper::Linear;
-        FloatTarget target(n, 1);
+        ColourTarget target(n, 1, GL_RGBA32F);
         m_pass->draw(texture.id(), target.fbo.id(), n, 1, s);
-        const std::vector<glm::vec4> got = target.read();
+        const std::vector<glm::vec4> got = target.texels();
         double worst = 0.0;
         bool increasing = true;
         for (int i = 0; i < n; ++i)
@@ -164,9 +165,9 @@ private slots:
             s.gamma = 1.8f;
             s.exposureEV = -1.0f;
             s.view = view;
-            FloatTarget target(m_image.width, m_image.height);
+            ColourTarget target(m_image.width, m_image.height, GL_RGBA32F);
             m_pass->draw(m_texture.id(), target.fbo.id(), target.width, target.height, s);
-            const Comparison c = compare(target.read(), m_image, 0, m_image.width, s);
+            const Comparison c = compare(target.texels(), m_image, 0, m_image.width, s);
             QVERIFY2(c.allFiniteInRange && c.maxError <= kGpuTolerance,
                      qPrintable(QString("view %1: ").arg(int(view)) + describe(c, s)));
         }
@@ -177,22 +178,22 @@ private slots:
         // A 4-texel image of the published inputs, through the linear (unencoded) output.
         const glm::vec4 texels[4] = {{0.18f, 0.18f, 0.18f, 1}, {1, 1, 1, 1}, {1.0f, 0.5f, 0.1f, 1}, {1, 1, 1, 1}};
         gl::Texture texture = test::uploadRgba32f(4, 1, texels);
-        FloatTarget target(4, 1);
+        ColourTarget target(4, 1, GL_RGBA32F);
         DisplaySettings s;
         s.encode = false;
         s.tonemapper = Tonemapper::PbrNeutral;
         m_pass->draw(texture.id(), target.fbo.id(), 4, 1, s);
-        auto p = target.read();
+        auto p = target.texels();
         QVERIFY(std::abs(p[0].g - 0.14f) <= kGpuTolerance);
         QVERIFY(std::abs(p[1].g - 0.869091f) <= kGpuTolerance);
         QVERIFY(std::abs(p[2].r - 0.869091f) <= kGpuTolerance && std::abs(p[2].g - 0.422529f) <= kGpuTolerance &&
                 std::abs(p[2].b - 0.065279f) <= kGpuTolerance);
         s.tonemapper = Tonemapper::Reinhard;
         m_pass->draw(texture.id(), target.fbo.id(), 4, 1, s);
-        QVERIFY(std::abs(target.read()[3].r - 0.5f) <= kGpuTolerance);
+        QVERIFY(std::abs(target.texels()[3].r - 0.5f) <= kGpuTolerance);
         s.tonemapper = Tonemapper::AcesNarkowicz;
         m_pass->draw(texture.id(), target.fbo.id(), 4, 1, s);
-        QVERIFY(std::abs(target.read()[3].r - 0.803797f) <= kGpuTolerance);
+        QVERIFY(std::abs(target.texels()[3].r - 0.803797f) <= kGpuTolerance);
     }
 
     void wipeShowsTwoOperatorsFromOneTexture()
@@ -203,10 +204,10 @@ private slots:
         right.exposureEV = 1.0f;
         // 0.3 of 512 = 153.6: columns 0..153 have centres left of the divider.
         const auto panes = wipePanes(left, right, 0.3f);
-        FloatTarget target(m_image.width, m_image.height);
+        ColourTarget target(m_image.width, m_image.height, GL_RGBA32F);
         target.clear(glm::vec4(-1.0f));
         m_pass->drawPanes(m_texture.id(), target.fbo.id(), target.width, target.height, panes);
-        const auto pixels = target.read();
+        const auto pixels = target.texels();
         const Comparison l = compare(pixels, m_image, 0, 154, left);
         const Comparison r = compare(pixels, m_image, 154, m_image.width, right);
         QVERIFY2(l.allFiniteInRange && l.maxError <= kGpuTolerance, qPrintable(describe(l, left)));
@@ -227,9 +228,9 @@ private slots:
         // must show its own operator's value of it.
         std::vector<glm::vec4> texels(64 * 64, glm::vec4(3.0f, 1.5f, 0.25f, 1.0f));
         gl::Texture texture = test::uploadRgba32f(64, 64, texels.data());
-        FloatTarget target(64, 64);
+        ColourTarget target(64, 64, GL_RGBA32F);
         m_pass->drawPanes(texture.id(), target.fbo.id(), 64, 64, quadPanes(s));
-        const auto pixels = target.read();
+        const auto pixels = target.texels();
         auto check = [&](int x, int y, const DisplaySettings& settings) {
             const glm::vec3 got(pixels[size_t(y) * 64 + size_t(x)]);
             const glm::vec3 want = tonemap::displayPixel({3.0f, 1.5f, 0.25f}, settings);
@@ -246,7 +247,7 @@ private slots:
     {
         DisplaySettings s;
         s.tonemapper = Tonemapper::ReinhardExtended;
-        FloatTarget target(16, 16);
+        ColourTarget target(16, 16, GL_RGBA32F);
         m_pass->draw(m_texture.id(), target.fbo.id(), 16, 16, s);
         const size_t programs = m_shaders->compiledProgramCount();
         for (float ev = -4.0f; ev <= 4.0f; ev += 0.5f) {
@@ -263,17 +264,17 @@ private slots:
 
     void missingTextureIsReported()
     {
-        FloatTarget target(4, 4);
+        ColourTarget target(4, 4, GL_RGBA32F);
         target.clear(glm::vec4(0.25f));
         m_pass->draw(0, target.fbo.id(), 4, 4, DisplaySettings{});
         QVERIFY(m_pass->lastError().find("no HDR texture") != std::string::npos);
-        QCOMPARE(target.read()[0], glm::vec4(0.25f)); // nothing drawn
+        QCOMPARE(target.texels()[0], glm::vec4(0.25f)); // nothing drawn
         // A multisampled texture is not read as if it were a 2D one.
         gl::Texture multisampled = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
         glTextureStorage2DMultisample(multisampled.id(), 4, GL_RGBA16F, 4, 4, GL_TRUE);
         m_pass->draw(multisampled.id(), target.fbo.id(), 4, 4, DisplaySettings{});
         QVERIFY(m_pass->lastError().find("not a 2D texture") != std::string::npos);
-        QCOMPARE(target.read()[0], glm::vec4(0.25f));
+        QCOMPARE(target.texels()[0], glm::vec4(0.25f));
     }
 
     void stretchedToALargerTarget()
@@ -281,12 +282,12 @@ private slots:
         // Bilinear upscaling of a constant image is the constant: the pass samples the whole texture.
         std::vector<glm::vec4> texels(8 * 4, glm::vec4(0.5f, 0.25f, 2.0f, 1.0f));
         gl::Texture texture = test::uploadRgba32f(8, 4, texels.data());
-        FloatTarget target(40, 30);
+        ColourTarget target(40, 30, GL_RGBA32F);
         DisplaySettings s;
         s.tonemapper = Tonemapper::Hable;
         m_pass->draw(texture.id(), target.fbo.id(), 40, 30, s);
         const glm::vec3 want = tonemap::displayPixel({0.5f, 0.25f, 2.0f}, s);
-        for (const glm::vec4& p : target.read())
+        for (const glm::vec4& p : target.texels())
             QVERIFY(glm::all(glm::lessThanEqual(glm::abs(glm::vec3(p) - want), glm::vec3(kGpuTolerance))));
     }
 };

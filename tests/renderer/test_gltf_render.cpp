@@ -18,7 +18,8 @@
 // which rewrites tests/data/gltf_golden_textured.exr and passes. Tolerances are given where used.
 #include "math/tonemap.h"
 #include "render/model_gpu.h"
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
 #include "test_gltf_render_support.h"
 
 #include <OpenImageIO/imageio.h>
@@ -27,7 +28,6 @@
 #include <QTest>
 
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <map>
 #include <set>
@@ -40,8 +40,7 @@ using namespace lookbench::test::gltfrender;
 class GltfRenderTest : public QObject {
     Q_OBJECT
     std::unique_ptr<HeadlessContext> m_context;
-    std::unique_ptr<ShaderLibrary> m_shaders;
-    std::unique_ptr<SceneRenderer> m_renderer;
+    std::unique_ptr<HeadlessRenderer> m_gpu;
     Files m_files;
 
     // Renders through the shared renderer, or with `ownPrograms` through a fresh shader library so
@@ -49,39 +48,26 @@ class GltfRenderTest : public QObject {
     Frame render(const ModelData& model, const SceneDescription& scene,
                  std::shared_ptr<EnvironmentMaps> environment = nullptr, bool ownPrograms = false)
     {
-        std::unique_ptr<ShaderLibrary> library;
-        std::unique_ptr<SceneRenderer> own;
-        SceneRenderer* renderer = m_renderer.get();
+        std::unique_ptr<HeadlessRenderer> own;
+        HeadlessRenderer* gpu = m_gpu.get();
         if (ownPrograms) {
-            library = std::make_unique<ShaderLibrary>();
-            own = std::make_unique<SceneRenderer>(*library);
-            renderer = own.get();
+            own = std::make_unique<HeadlessRenderer>();
+            gpu = own.get();
         }
-        renderer->setEnvironment(std::move(environment));
-        renderer->setModel(std::make_shared<ModelData>(model));
-        gl::Framebuffer fbo = gl::createFramebuffer();
-        gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(colour.id(), 1, GL_RGBA8, kSize, kSize);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-        renderer->render(scene, RenderTarget{fbo.id(), kSize, kSize});
+        gpu->renderer.setEnvironment(std::move(environment));
+        gpu->renderer.setModel(std::make_shared<ModelData>(model));
+        DisplayFrame shown = gpu->renderDisplay(scene, kSize, kSize);
         Frame f;
-        f.hdr.rgb = renderer->readHdrPixels(&f.hdr.width, &f.hdr.height);
-        std::vector<std::uint8_t> gl(size_t(kSize) * kSize * 4);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(gl.size()), gl.data());
-        glPixelStorei(GL_PACK_ALIGNMENT, 4);
-        f.display.resize(gl.size());
-        for (int y = 0; y < kSize; ++y) // GL rows count from the bottom
-            std::memcpy(f.display.data() + size_t(y) * kSize * 4, gl.data() + size_t(kSize - 1 - y) * kSize * 4,
-                        size_t(kSize) * 4);
+        f.hdr = std::move(shown.hdr);
+        f.display = std::move(shown.display);
         // The sphere and plane are hidden, so the only PBR program compiled is the model's.
-        if (library)
+        if (own)
             for (const char* d : {"HAS_BASE_COLOR_MAP", "HAS_ORM_MAP", "HAS_OCCLUSION_MAP", "HAS_NORMAL_MAP",
                                   "HAS_EMISSIVE_MAP", "HAS_VERTEX_TANGENTS", "HAS_TEXTURE_TRANSFORMS", "HAS_UV1"})
-                if (library->anyProgramDefines(d))
+                if (own->shaders.anyProgramDefines(d))
                     f.key += std::string(d) + "|";
-        f.errors = renderer->takeTextureErrors();
-        renderer->setModel(nullptr);
+        f.errors = gpu->renderer.takeTextureErrors();
+        gpu->renderer.setModel(nullptr);
         return f;
     }
 
@@ -119,8 +105,7 @@ private slots:
     void initTestCase()
     {
         m_context = requireContext();
-        m_shaders = std::make_unique<ShaderLibrary>();
-        m_renderer = std::make_unique<SceneRenderer>(*m_shaders);
+        m_gpu = std::make_unique<HeadlessRenderer>();
     }
 
     void emissiveTexelLandsWhereTheTransformSendsIt()

@@ -5,8 +5,9 @@
 #include "gltf/gltf_loader.h"
 #include "math/test_gltf_fixtures.h"
 #include "scene/camera.h"
+#include "support/hdr_frame.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QByteArray>
 #include <QtGlobal>

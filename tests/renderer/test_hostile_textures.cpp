@@ -1,9 +1,10 @@
 // Material textures that would render wrong without a word: wider than the GPU's texture limit (they
 // rendered black), float files with NaN and Inf, colour with straight alpha. Each loads, says what
 // was changed in one note naming the file, and shades as its pixels say.
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <OpenImageIO/imageio.h>
 #include <QTest>
@@ -46,12 +47,10 @@ private slots:
         TempDir dir;
         const int w = limit + 16, h = 2; // one strip, just past the limit
         writeImage(dir.file("wide.exr"), w, h, 3, OIIO::TypeDesc::HALF, std::vector<float>(size_t(w) * h * 3, 0.5f));
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
-        const glm::vec3 c = centreWith(renderer, dir.file("wide.exr"), TextureColorSpace::Linear);
-        QVERIFY(renderer.takeTextureErrors().empty());
-        QCOMPARE(renderer.takeTextureNotes(),
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        const glm::vec3 c = centreWith(gpu.renderer, dir.file("wide.exr"), TextureColorSpace::Linear);
+        QVERIFY(gpu.renderer.takeTextureErrors().empty());
+        QCOMPARE(gpu.renderer.takeTextureNotes(),
                  std::vector<std::string>{dir.file("wide.exr") + ": reduced 2x from " + std::to_string(w) + "x2 to " +
                                           std::to_string(w / 2) + "x1 to fit the GPU limit of " + std::to_string(limit) +
                                           " per side"});
@@ -66,15 +65,13 @@ private slots:
         px[0] = nan;
         px[4] = inf;
         writeImage(dir.file("bad.exr"), 4, 4, 3, OIIO::TypeDesc::FLOAT, px);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
         SceneDescription scene = bareScene();
         scene.material.texture(TextureSlot::BaseColor).path = dir.file("bad.exr");
         scene.material.texture(TextureSlot::BaseColor).colorSpace = TextureColorSpace::Linear;
-        const HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
         QVERIFY(f.allFinite());
-        QCOMPARE(renderer.takeTextureNotes(),
+        QCOMPARE(gpu.renderer.takeTextureNotes(),
                  std::vector<std::string>{dir.file("bad.exr") + ": set 2 NaN or Inf channel values to 0"});
     }
     void straightAlphaDoesNotDarkenColour()
@@ -87,12 +84,10 @@ private slots:
         writeImage(dir.file("alpha.png"), 4, 4, 4, OIIO::TypeDesc::UINT8, px);
         writeImage(dir.file("opaque.png"), 4, 4, 3, OIIO::TypeDesc::UINT8,
                    std::vector<float>(4 * 4 * 3, 0.5f));
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
-        const glm::vec3 withAlpha = centreWith(renderer, dir.file("alpha.png"), TextureColorSpace::Linear);
-        const glm::vec3 opaque = centreWith(renderer, dir.file("opaque.png"), TextureColorSpace::Linear);
-        QVERIFY(renderer.takeTextureErrors().empty());
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        const glm::vec3 withAlpha = centreWith(gpu.renderer, dir.file("alpha.png"), TextureColorSpace::Linear);
+        const glm::vec3 opaque = centreWith(gpu.renderer, dir.file("opaque.png"), TextureColorSpace::Linear);
+        QVERIFY(gpu.renderer.takeTextureErrors().empty());
         QCOMPARE(withAlpha, opaque); // the material is opaque: alpha plays no part in its colour
     }
 };

@@ -4,9 +4,10 @@
 // composited over it as drawing the sky first would have. Both kinds of frame touch only the
 // pixels their draws can cover (coverage bounds), which changes no pixel.
 #include "math/cube_map.h"
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QTest>
 
@@ -119,23 +120,10 @@ std::shared_ptr<EnvironmentMaps> makeSmoothEnvironment(int size)
     return env;
 }
 
-// The displayed bytes of a frame (the resolve or the direct display writes them), then its HDR image.
-struct Frame {
-    std::vector<unsigned char> bytes;
-    HdrFrame hdr;
-    double coveredFraction = 1.0;
-};
-
-Frame renderFrame(SceneRenderer& renderer, SceneDescription scene, int samples)
+DisplayFrame renderFrame(SceneRenderer& renderer, SceneDescription scene, int samples)
 {
     scene.options.msaaSamples = samples;
-    const Rgba8Target target(kWidth, kHeight);
-    renderer.render(scene, target.target());
-    Frame f;
-    f.coveredFraction = renderer.lastFrame().coveredFraction;
-    f.bytes = target.bytes();
-    f.hdr.rgb = renderer.readHdrPixels(&f.hdr.width, &f.hdr.height);
-    return f;
+    return renderDisplay(renderer, scene, kWidth, kHeight);
 }
 } // namespace
 
@@ -167,19 +155,17 @@ private slots:
 
     void theResolvedSkyIsTheSkyboxForEveryBackground()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(m_environment);
+        HeadlessRenderer gpu(m_environment);
         for (BackgroundMode mode :
              {BackgroundMode::Environment, BackgroundMode::BlurredEnvironment, BackgroundMode::SolidColor}) {
             SceneDescription scene = skyScene();
             scene.environment.background = mode;
             scene.environment.backgroundColor = glm::vec3(0.2f, 0.4f, 0.8f);
             // Face edges are not flat: most of the frame still is.
-            verifySameAtOneAndFourSamples(renderer, scene, 0.8, "background " + QByteArray::number(int(mode)));
+            verifySameAtOneAndFourSamples(gpu.renderer, scene, 0.8, "background " + QByteArray::number(int(mode)));
         }
         // The sharp sky shows three distinct faces, so a wrong direction could not pass.
-        const HdrFrame four = renderWithSamples(renderer, skyScene(), 4);
+        const HdrFrame four = renderWithSamples(gpu.renderer, skyScene(), 4);
         std::vector<glm::vec3> colours;
         for (int y = 0; y < kHeight; y += 4)
             for (int x = 0; x < kWidth; x += 4)
@@ -187,30 +173,28 @@ private slots:
                     colours.push_back(four.at(x, y));
         QVERIFY2(colours.size() >= 3, QByteArray::number(int(colours.size())));
         // No environment: black, as the skybox shows.
-        renderer.setEnvironment(nullptr);
-        verifySameAtOneAndFourSamples(renderer, skyScene(), 0.99, "no environment");
-        QCOMPARE(renderWithSamples(renderer, skyScene(), 4).centre(), glm::vec3(0.0f));
+        gpu.renderer.setEnvironment(nullptr);
+        verifySameAtOneAndFourSamples(gpu.renderer, skyScene(), 0.99, "no environment");
+        QCOMPARE(renderWithSamples(gpu.renderer, skyScene(), 4).centre(), glm::vec3(0.0f));
     }
 
     void surfacesCompositeOverTheResolvedSky()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(m_environment);
+        HeadlessRenderer gpu(m_environment);
         // Opaque: the preview sphere in front of the sky.
         SceneDescription opaque = bareScene();
         opaque.environment.intensity = 2.0f;
-        verifySameAtOneAndFourSamples(renderer, opaque, 0.6, "opaque sphere");
+        verifySameAtOneAndFourSamples(gpu.renderer, opaque, 0.6, "opaque sphere");
         // Blended: a half-transparent emissive quad over the sky, which shows through it.
         SceneDescription blended = opaque;
         blended.objects.showSphere = false;
         blended.objects.showModel = true;
-        renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
-        verifySameAtOneAndFourSamples(renderer, blended, 0.6, "blended quad");
+        gpu.renderer.setModel(quadModel(AlphaMode::Blend, 0.5f, false));
+        verifySameAtOneAndFourSamples(gpu.renderer, blended, 0.6, "blended quad");
         SceneDescription skyOnly = blended;
         skyOnly.objects.showModel = false;
-        const glm::vec3 quad = renderWithSamples(renderer, blended, 4).centre();
-        const glm::vec3 sky = renderWithSamples(renderer, skyOnly, 4).centre();
+        const glm::vec3 quad = renderWithSamples(gpu.renderer, blended, 4).centre();
+        const glm::vec3 sky = renderWithSamples(gpu.renderer, skyOnly, 4).centre();
         // The quad is on screen (the comparison above covered it, not just sky).
         QVERIFY2(!close(quad, sky), QByteArray::number(quad.r) + " " + QByteArray::number(sky.r));
     }
@@ -220,16 +204,14 @@ private slots:
         // 1-sample frames draw the environment's sky from its bordered 2D faces
         // (scene/sky_faces.comp.glsl), the resolve still looks the cube up: across face edges and
         // at a corner of a smooth, coarse (8 x 8 texel) environment the two agree everywhere.
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeSmoothEnvironment(8));
+        HeadlessRenderer gpu(makeSmoothEnvironment(8));
         for (const auto& [yaw, pitch] : {std::pair{35.0f, 25.0f}, std::pair{45.0f, 35.26f}, std::pair{-100.0f, -50.0f}}) {
             SceneDescription scene = skyScene();
             scene.camera.yawDegrees = yaw;
             scene.camera.pitchDegrees = pitch;
             scene.camera.fovYDegrees = 90.0f; // three faces, their edges and the corner where they meet
-            const HdrFrame one = renderWithSamples(renderer, scene, 1);
-            const HdrFrame four = renderWithSamples(renderer, scene, 4);
+            const HdrFrame one = renderWithSamples(gpu.renderer, scene, 1);
+            const HdrFrame four = renderWithSamples(gpu.renderer, scene, 4);
             int differing = 0;
             QByteArray first;
             for (int y = 0; y < kHeight; ++y)
@@ -246,16 +228,14 @@ private slots:
         // The first frame builds every background mode's programs (the 1-sample skybox's from the
         // environment's faces among them); switching the mode afterwards compiles nothing.
         for (int samples : {1, 4}) {
-            ShaderLibrary shaders;
-            SceneRenderer renderer(shaders);
-            renderer.setEnvironment(m_environment);
+            HeadlessRenderer gpu(m_environment);
             SceneDescription scene = skyScene();
-            renderWithSamples(renderer, scene, samples);
+            renderWithSamples(gpu.renderer, scene, samples);
             for (BackgroundMode mode :
                  {BackgroundMode::BlurredEnvironment, BackgroundMode::SolidColor, BackgroundMode::Environment}) {
                 scene.environment.background = mode;
-                renderWithSamples(renderer, scene, samples);
-                QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
+                renderWithSamples(gpu.renderer, scene, samples);
+                QCOMPARE(gpu.renderer.lastFrame().programsCompiledThisFrame, 0);
             }
         }
     }
@@ -265,18 +245,16 @@ private slots:
         // A first frame filled by the sphere (coverage = the whole frame) already builds the
         // resolve's sky-only program, so pulling the camera back compiles nothing mid-drag.
         for (int samples : {4, 1}) {
-            ShaderLibrary shaders;
-            SceneRenderer renderer(shaders);
-            renderer.setEnvironment(m_environment);
+            HeadlessRenderer gpu(m_environment);
             SceneDescription scene = skyScene();
             scene.objects.showSphere = true;
             scene.camera.distance = 1.3f;
-            renderWithSamples(renderer, scene, samples);
-            QCOMPARE(renderer.lastFrame().coveredFraction, 1.0);
+            renderWithSamples(gpu.renderer, scene, samples);
+            QCOMPARE(gpu.renderer.lastFrame().coveredFraction, 1.0);
             scene.camera.distance = 8.0f;
-            renderWithSamples(renderer, scene, samples);
-            QVERIFY(renderer.lastFrame().coveredFraction < 0.5);
-            QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
+            renderWithSamples(gpu.renderer, scene, samples);
+            QVERIFY(gpu.renderer.lastFrame().coveredFraction < 0.5);
+            QCOMPARE(gpu.renderer.lastFrame().programsCompiledThisFrame, 0);
         }
     }
 
@@ -320,18 +298,18 @@ private slots:
                 // Stale samples outside the bounds must never show: the bounded renderer drew the
                 // filling sphere into all of them just before.
                 renderFrame(bounded, filling, samples);
-                const Frame a = renderFrame(bounded, *scene, samples);
-                const Frame b = renderFrame(everything, *scene, samples);
-                QVERIFY2(a.bytes == b.bytes, what);
+                const DisplayFrame a = renderFrame(bounded, *scene, samples);
+                const DisplayFrame b = renderFrame(everything, *scene, samples);
+                QVERIFY2(a.display == b.display, what);
                 QVERIFY2(a.hdr.rgb == b.hdr.rgb, what);
-                QCOMPARE(b.coveredFraction, 1.0);
+                QCOMPARE(b.stats.coveredFraction, 1.0);
                 if (scene == &filling)
-                    QVERIFY2(a.coveredFraction == 1.0, what);
+                    QVERIFY2(a.stats.coveredFraction == 1.0, what);
                 else if (scene == &empty)
-                    QVERIFY2(a.coveredFraction == 0.0, what);
+                    QVERIFY2(a.stats.coveredFraction == 0.0, what);
                 else
-                    QVERIFY2(a.coveredFraction > 0.02 && a.coveredFraction < 0.75,
-                             what + ": covered " + QByteArray::number(a.coveredFraction));
+                    QVERIFY2(a.stats.coveredFraction > 0.02 && a.stats.coveredFraction < 0.75,
+                             what + ": covered " + QByteArray::number(a.stats.coveredFraction));
             }
     }
 };

@@ -4,6 +4,7 @@
 #include "display/ocio_config.h"
 #include "math/tonemap.h"
 #include "renderer/test_display_images.h"
+#include "support/headless_renderer.h"
 #include "support/test_support.h"
 
 #include <QTest>
@@ -11,7 +12,7 @@
 #include <cmath>
 
 using namespace lookbench;
-using lookbench::test::FloatTarget;
+using lookbench::test::ColourTarget;
 
 namespace {
 // OCIO's GPU code evaluates the same ops in float; LUTs go through texture filtering (llvmpipe's is
@@ -251,10 +252,10 @@ private slots:
             }
             const auto image = test::makeRampImage(512);
             gl::Texture texture = test::uploadRgba32f(image.width, image.height, image.texels.data());
-            FloatTarget target(image.width, image.height);
+            ColourTarget target(image.width, image.height, GL_RGBA32F);
             pass.draw(texture.id(), target.fbo.id(), image.width, image.height, s);
             QVERIFY2(pass.lastError().empty(), pass.lastError().c_str());
-            const auto gpu = target.read();
+            const auto gpu = target.texels();
             const auto cpu = cpuDisplay(*cfg, image, s, &error);
             QVERIFY2(error.empty(), error.c_str());
             const Difference d = difference(gpu, cpu);
@@ -272,7 +273,7 @@ private slots:
             s.ocioGamma = gamma * 1.1f;
             pass.draw(texture.id(), target.fbo.id(), image.width, image.height, s);
             QCOMPARE(pass.ocioProgramCount(), programs);
-            const Difference moved = difference(target.read(), cpuDisplay(*cfg, image, s, &error));
+            const Difference moved = difference(target.texels(), cpuDisplay(*cfg, image, s, &error));
             QVERIFY2(moved.max <= kOcioTolerance, qPrintable(QString::number(moved.max)));
         }
     }
@@ -289,13 +290,13 @@ private slots:
         for (int i = 0; i < 256; ++i)
             texels.emplace_back(float(i) / 255.0f, 0.5f * float(i) / 255.0f, 0.001f * float(i), 1.0f);
         gl::Texture texture = test::uploadRgba32f(256, 1, texels.data());
-        FloatTarget target(256, 1);
+        ColourTarget target(256, 1, GL_RGBA32F);
         DisplaySettings s;
         s.encoding = DisplayEncoding::Ocio;
         s.ocioDisplay = "sRGB";
         s.ocioView = "Standard";
         pass.draw(texture.id(), target.fbo.id(), 256, 1, s);
-        const auto pixels = target.read();
+        const auto pixels = target.texels();
         for (int i = 0; i < 256; ++i)
             for (int c = 0; c < 3; ++c)
                 QVERIFY2(std::abs(pixels[size_t(i)][c] - tonemap::encodeSrgb(texels[size_t(i)][c])) <= kOcioTolerance,
@@ -317,11 +318,11 @@ private slots:
         QVERIFY2(error.find("Filmic") != std::string::npos, error.c_str());
         const glm::vec4 texel(1.0f, 1.0f, 1.0f, 1.0f);
         gl::Texture texture = test::uploadRgba32f(1, 1, &texel);
-        FloatTarget target(1, 1);
+        ColourTarget target(1, 1, GL_RGBA32F);
         pass.draw(texture.id(), target.fbo.id(), 1, 1, s);
         QVERIFY(pass.lastError().find("Filmic") != std::string::npos);
         // Shown with the pane's tonemapper and sRGB instead of going black.
-        QVERIFY(std::abs(target.read()[0].r - tonemap::encodeSrgb(0.5f)) <= 1e-4f);
+        QVERIFY(std::abs(target.texels()[0].r - tonemap::encodeSrgb(0.5f)) <= 1e-4f);
     }
 };
 

@@ -2,8 +2,6 @@
 // BRDF (white furnace, a smooth coloured environment), the difference view where the split-sum is
 // exact and where it is known to err, restarts of the accumulation, the cap, and error against run
 // time. Numbers are printed for the report; nothing here asserts a time.
-#include "ibl/ibl_baker.h"
-#include "image/hdr_image.h"
 #include "math/cube_map.h"
 #include "math/sampling.h"
 #include "math/reference_environment_sampling.h"
@@ -11,8 +9,10 @@
 #include "render/reference_renderer.h"
 #include "math/reference_sampling.h"
 #include "scene/camera.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QTest>
 
@@ -178,17 +178,13 @@ glm::dvec3 texelIntegral(GLuint cube, int size, const reference::ReferenceSurfac
     return sum * scale;
 }
 
+// A shipped HDRI baked at 128 (prefiltered at 64).
 std::shared_ptr<EnvironmentMaps> bakeHdri(ShaderLibrary& shaders, const char* name)
 {
-    std::string error;
-    const auto image = loadHdri(resourcePath(std::string("hdri/") + name), nullptr, &error);
-    if (!image)
-        qFatal("%s: %s", name, error.c_str());
     BakeSettings s;
     s.cubeSize = 128;
     s.prefilterSize = 64;
-    IblBaker baker(shaders);
-    return std::make_shared<EnvironmentMaps>(baker.bake(*image, s));
+    return bakeShippedHdri(shaders, name, s);
 }
 
 double rmsBetween(const std::vector<float>& a, const std::vector<float>& b)
@@ -222,10 +218,8 @@ private slots:
     {
         QFETCH(float, metallic);
         QFETCH(float, roughness);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.material.metallic = metallic;
         scene.material.roughness = roughness;
@@ -260,10 +254,8 @@ private slots:
     // accuracy of the LUT's E_ss (its 1 / Ess scaling is what compensates).
     void whiteFurnaceMetalWithCompensationIsOne()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
         scene.material.metallic = 1.0f;
@@ -289,12 +281,11 @@ private slots:
     {
         QFETCH(float, metallic);
         QFETCH(float, roughness);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         const LinearEnvironment e;
         const auto env = makeLinearEnvironment(e);
-        renderer.setEnvironment(env);
-        ReferenceRenderer reference(shaders, renderer);
+        gpu.renderer.setEnvironment(env);
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.material.baseColor = glm::vec3(0.9f, 0.6f, 0.3f);
         scene.material.metallic = metallic;
@@ -337,10 +328,8 @@ private slots:
     // a rough dielectric seen at grazing angles under the sunset HDRI is where it errs.
     void differenceIsZeroWhereSplitSumIsExact()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
         scene.material.metallic = 1.0f;
@@ -384,10 +373,9 @@ private slots:
 
     void differenceIsLargeForRoughDielectricAtGrazing()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(bakeHdri(shaders, "sunset.exr"));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu;
+        gpu.renderer.setEnvironment(bakeHdri(gpu.shaders, "sunset.exr"));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
         // Nearly black: the diffuse lobe, which both get about right, would hide the specular error.
@@ -424,10 +412,9 @@ private slots:
     // the real-time image, the split-sum's error on a smooth sphere being a few percent.
     void defaultSceneConvergesNearRealTime()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(bakeHdri(shaders, "studio.exr"));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu;
+        gpu.renderer.setEnvironment(bakeHdri(gpu.shaders, "studio.exr"));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         ReferenceSettings settings;
         settings.samplesPerFrame = 32;
         reference.setSettings(settings);
@@ -502,10 +489,8 @@ private slots:
     // (4) Anything a frame is made of restarts the mean; display settings do not.
     void accumulationRestartsOnSceneChanges()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(0.5f)));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.5f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         ReferenceSettings settings;
         settings.samplesPerFrame = 4;
         reference.setSettings(settings);
@@ -526,17 +511,15 @@ private slots:
         QCOMPARE(reference.stats().samplesPerPixel, 4);
         reference.render(scene, RenderTarget{0, kSize, kSize / 2});
         QCOMPARE(reference.stats().samplesPerPixel, 8);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(0.7f))); // environment
+        gpu.renderer.setEnvironment(makeConstantEnvironment(glm::vec3(0.7f))); // environment
         reference.render(scene, RenderTarget{0, kSize, kSize / 2});
         QCOMPARE(reference.stats().samplesPerPixel, 4);
     }
 
     void accumulationStopsAtTheCap()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(0.5f)));
-        ReferenceRenderer reference(shaders, renderer);
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.5f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         ReferenceSettings settings;
         settings.samplesPerFrame = 8;
         settings.maxSamplesPerPixel = 20;
@@ -554,11 +537,10 @@ private slots:
     // samples grow (glossy metal sphere).
     void errorFallsAsSamplesGrow()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         // Six faces of very different radiance: hard edges the lobes must resolve, no sun whose
         // rare hits would dominate the RMS at every sample count.
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
+        gpu.renderer.setEnvironment(makeFaceEnvironment(sixColours()));
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
         scene.material.metallic = 1.0f;
@@ -566,14 +548,14 @@ private slots:
         scene.material.baseColor = glm::vec3(0.9f, 0.7f, 0.5f);
         scene.camera.yawDegrees = 35.0f;
         scene.camera.pitchDegrees = 25.0f;
-        ReferenceRenderer truth(shaders, renderer);
+        ReferenceRenderer truth(gpu.shaders, gpu.renderer);
         ReferenceSettings ts;
         ts.samplesPerFrame = 64;
         truth.setSettings(ts);
         accumulate(truth, scene, 1024);
         const std::vector<float> converged = truth.readReferencePixels(nullptr, nullptr);
 
-        ReferenceRenderer reference(shaders, renderer);
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         std::vector<double> errors;
         for (int spp : {4, 16, 64, 256}) {
             accumulate(reference, scene, spp);

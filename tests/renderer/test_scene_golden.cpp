@@ -8,9 +8,10 @@
 // coverage along silhouettes (up to one sample in four, 0.25 of an edge pixel's contrast, on a few
 // pixels); the RMS bound stays far below what a shading change produces (roughness 0.35 -> 0.40 gives
 // RMS 0.037 on llvmpipe, checked below so the comparison is known to be able to fail).
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -67,10 +68,8 @@ private slots:
 
     void sphereAndPlaneMatchTheGolden()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
-        const HdrFrame frame = renderHdr(renderer, goldenScene(0.35f), kWidth, kHeight);
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
+        const HdrFrame frame = gpu.renderHdr(goldenScene(0.35f), kWidth, kHeight);
         QVERIFY(frame.allFinite());
         const std::string path = testDataPath("scene_golden_sphere.exr");
 
@@ -93,7 +92,7 @@ private slots:
         QVERIFY2(d.rms <= kMaxRms && d.maxAbs <= kMaxAbs, qPrintable(QString("RMS %1 max %2").arg(d.rms).arg(d.maxAbs)));
 
         // The same comparison rejects a small shading change.
-        const HdrFrame rougher = renderHdr(renderer, goldenScene(0.40f), kWidth, kHeight);
+        const HdrFrame rougher = gpu.renderHdr(goldenScene(0.40f), kWidth, kHeight);
         const Difference changed = compare(rougher.rgb, golden);
         qInfo("roughness 0.40 against the golden: RMS %.3g, max abs %.3g", changed.rms, changed.maxAbs);
         QVERIFY(changed.rms > kMaxRms);

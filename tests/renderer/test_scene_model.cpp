@@ -1,12 +1,11 @@
 // glTF models in the scene renderer, from ModelData built in code: the model's own materials with
 // their alpha modes (mask cutoff, premultiplied blend), double-sidedness, and the edited material
 // applied instead. Values are read back from the HDR result against exact expectations.
-#include "geometry/primitives.h"
 #include "gltf/model_data.h"
-#include "render/scene_renderer.h"
 #include "scene/camera.h"
+#include "support/headless_renderer.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -33,11 +32,9 @@ SceneDescription modelScene()
 
 glm::vec3 centreWith(std::shared_ptr<ModelData> model, const SceneDescription& scene)
 {
-    ShaderLibrary shaders;
-    SceneRenderer renderer(shaders);
-    renderer.setModel(std::move(model));
-    const glm::vec3 c = renderHdr(renderer, scene, kSize, kSize).centre();
-    return c;
+    HeadlessRenderer gpu;
+    gpu.renderer.setModel(std::move(model));
+    return gpu.renderHdr(scene, kSize, kSize).centre();
 }
 
 } // namespace
@@ -117,17 +114,16 @@ private slots:
         SceneDescription scene = modelScene();
         scene.light.enabled = true;
         scene.light.position = glm::vec3(3.0f, 0.0f, 1.0f);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setModel(litQuad(true));
-        const HdrFrame vertex = renderHdr(renderer, scene, kSize, kSize);
-        renderer.setModel(litQuad(false));
-        const HdrFrame derived = renderHdr(renderer, scene, kSize, kSize);
-        renderer.setModel(nullptr);
+        HeadlessRenderer gpu;
+        gpu.renderer.setModel(litQuad(true));
+        const HdrFrame vertex = gpu.renderHdr(scene, kSize, kSize);
+        gpu.renderer.setModel(litQuad(false));
+        const HdrFrame derived = gpu.renderHdr(scene, kSize, kSize);
+        gpu.renderer.setModel(nullptr);
         scene.light.position = glm::vec3(-3.0f, 0.0f, 1.0f);
-        renderer.setModel(litQuad(false));
-        const HdrFrame otherSide = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY(shaders.anyProgramDefines("HAS_NORMAL_MAP") && shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
+        gpu.renderer.setModel(litQuad(false));
+        const HdrFrame otherSide = gpu.renderHdr(scene, kSize, kSize);
+        QVERIFY(gpu.shaders.anyProgramDefines("HAS_NORMAL_MAP") && gpu.shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
         const glm::vec3 a = vertex.centre(), b = derived.centre(), c = otherSide.centre();
         // Derivatives of a flat quad are exact up to fp32 rounding: 1e-3 relative is generous.
         QVERIFY2(near(a, b, kTol) || glm::length(a - b) < 1e-3f * glm::length(a), str(a) + " vs " + str(b));
@@ -157,14 +153,13 @@ private slots:
         const glm::vec3 acrossEdge(halfWidth + 0.5f, 0.0f, 0.0f), farRight(20.0f * halfWidth, 0.0f, 0.0f),
             behindEye = 2.0f * (eye - scene.camera.target);
 
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setModel(withCopies({acrossEdge, farRight, behindEye}));
-        const HdrFrame all = renderHdr(renderer, scene, kSize, kSize);
-        QCOMPARE(renderer.lastFrame().culledDraws, 2);
-        renderer.setModel(withCopies({acrossEdge}));
-        const HdrFrame visibleOnly = renderHdr(renderer, scene, kSize, kSize);
-        QCOMPARE(renderer.lastFrame().culledDraws, 0);
+        HeadlessRenderer gpu;
+        gpu.renderer.setModel(withCopies({acrossEdge, farRight, behindEye}));
+        const HdrFrame all = gpu.renderHdr(scene, kSize, kSize);
+        QCOMPARE(gpu.renderer.lastFrame().culledDraws, 2);
+        gpu.renderer.setModel(withCopies({acrossEdge}));
+        const HdrFrame visibleOnly = gpu.renderHdr(scene, kSize, kSize);
+        QCOMPARE(gpu.renderer.lastFrame().culledDraws, 0);
         QVERIFY(all.rgb == visibleOnly.rgb);
         // The copy across the edge was drawn: the right-most column is lit, and the gap between the
         // two quads (x from 1 to halfWidth - 0.5) shows the background.

@@ -1,9 +1,10 @@
 // Height and normal maps on the ground plane: parallax occlusion changes what the plane shows (and
 // compiles only when a height map is present), a flat-top height map changes nothing, self-shadowing
 // darkens, and the normal map's tangent frame and green convention point where CONVENTIONS.md says.
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -94,22 +95,22 @@ private slots:
         scene.material.texture(TextureSlot::BaseColor).path = m_checker;
         scene.material.parallaxScale = 0.08f;
         std::vector<std::string> errors;
-        const auto renderWith = [&](const std::string& height, ShaderLibrary& shaders) {
-            SceneRenderer renderer(shaders);
-            renderer.setEnvironment(makeFaceEnvironment(sixColours()));
+        // A renderer and shader library each, so each one's programs say what its frame compiled.
+        const auto renderWith = [&](const std::string& height, HeadlessRenderer& gpu) {
             scene.material.texture(TextureSlot::Height).path = height;
-            HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
-            for (auto& e : renderer.takeTextureErrors())
+            HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
+            for (auto& e : gpu.renderer.takeTextureErrors())
                 errors.push_back(e);
             return f;
         };
-        ShaderLibrary plainShaders, bumpShaders, flatShaders;
-        const HdrFrame plain = renderWith("", plainShaders);
-        const HdrFrame bumps = renderWith(m_bumps, bumpShaders);
-        const HdrFrame flat = renderWith(m_flatTop, flatShaders);
+        HeadlessRenderer plainGpu(makeFaceEnvironment(sixColours())), bumpGpu(makeFaceEnvironment(sixColours())),
+            flatGpu(makeFaceEnvironment(sixColours()));
+        const HdrFrame plain = renderWith("", plainGpu);
+        const HdrFrame bumps = renderWith(m_bumps, bumpGpu);
+        const HdrFrame flat = renderWith(m_flatTop, flatGpu);
         QVERIFY2(errors.empty(), errors.empty() ? "" : errors.front().c_str());
-        QVERIFY(!plainShaders.anyProgramDefines("HAS_HEIGHT_MAP"));
-        QVERIFY(bumpShaders.anyProgramDefines("HAS_HEIGHT_MAP"));
+        QVERIFY(!plainGpu.shaders.anyProgramDefines("HAS_HEIGHT_MAP"));
+        QVERIFY(bumpGpu.shaders.anyProgramDefines("HAS_HEIGHT_MAP"));
         QVERIFY(plain.allFinite() && bumps.allFinite() && flat.allFinite());
         const double changed = meanAbsDifference(plain, bumps);
         const double unchanged = meanAbsDifference(plain, flat);
@@ -129,12 +130,11 @@ private slots:
         scene.light.enabled = true;
         scene.light.position = glm::vec3(4.0f, 0.0f, 0.0f); // low, across the plane: long shadows
         scene.light.intensity = 40.0f;
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        const HdrFrame lit = renderHdr(renderer, scene, kSize, kSize);
+        HeadlessRenderer gpu;
+        const HdrFrame lit = gpu.renderHdr(scene, kSize, kSize);
         scene.material.parallaxShadows = true;
-        const HdrFrame shadowed = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY(shaders.anyProgramDefines("PARALLAX_SHADOWS"));
+        const HdrFrame shadowed = gpu.renderHdr(scene, kSize, kSize);
+        QVERIFY(gpu.shaders.anyProgramDefines("PARALLAX_SHADOWS"));
         qInfo("mean lit %.4f shadowed %.4f", meanValue(lit), meanValue(shadowed));
         QVERIFY(meanValue(shadowed) < 0.9 * meanValue(lit));
         QVERIFY(shadowed.allFinite());
@@ -147,16 +147,14 @@ private slots:
         SceneDescription scene = planeScene();
         scene.light.enabled = true;
         scene.light.position = glm::vec3(0.0f, 0.5f, -3.0f);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
-        const HdrFrame none = renderHdr(renderer, scene, kSize, kSize);
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
+        const HdrFrame none = gpu.renderHdr(scene, kSize, kSize);
         scene.material.texture(TextureSlot::Normal).path = m_normalUpGl;
-        const HdrFrame gl = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame gl = gpu.renderHdr(scene, kSize, kSize);
         scene.material.texture(TextureSlot::Normal).path = m_normalUpDx;
         scene.material.normalConvention = NormalConvention::DirectX;
-        const HdrFrame dx = renderHdr(renderer, scene, kSize, kSize);
-        QVERIFY(shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
+        const HdrFrame dx = gpu.renderHdr(scene, kSize, kSize);
+        QVERIFY(gpu.shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
         QVERIFY(meanAbsDifference(none, gl) > 0.01 * meanValue(none));
         // 8-bit normals 0.8 and 0.2 are 204/255 and 51/255: exactly mirrored about 127.5/255.
         QVERIFY2(meanAbsDifference(gl, dx) < 1e-4, qPrintable(QString::number(meanAbsDifference(gl, dx))));
@@ -171,12 +169,11 @@ private slots:
         scene.light.enabled = true;
         scene.material.baseColor = glm::vec3(0.8f);
         scene.material.roughness = 0.9f;
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         const auto meanWithLight = [&](const std::string& map, const glm::vec3& light) {
             scene.material.texture(TextureSlot::Normal).path = map;
             scene.light.position = light;
-            return meanValue(renderHdr(renderer, scene, kSize, kSize));
+            return meanValue(gpu.renderHdr(scene, kSize, kSize));
         };
         const double rightLit = meanWithLight(m_normalRight, {3.0f, 0.0f, 0.0f});
         const double leftLit = meanWithLight(m_normalRight, {-3.0f, 0.0f, 0.0f});

@@ -1,8 +1,9 @@
 // The scene renderer end to end on headless EGL: pixel values of the HDR result are read back and
 // compared with what the scene implies (environment faces, exposure, permutations).
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QTest>
 
@@ -29,12 +30,10 @@ private slots:
 
     void sphereIsLitAndFinite()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
         SceneDescription scene = bareScene();
         scene.light.enabled = true;
-        const HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
         QCOMPARE(f.width, kSize);
         QCOMPARE(f.height, kSize);
         QVERIFY(f.allFinite());
@@ -43,23 +42,22 @@ private slots:
         // The sphere is not the sky: the sky straight ahead is the -Z face (yellow), the sphere's
         // grey dielectric is lit mostly by the +Z face and the light.
         QVERIFY2(!nearScaled(c, sixColours()[5], 0.05f), str(c));
-        QVERIFY(renderer.lastFrame().shaderKey.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
-        QVERIFY(renderer.lastFrame().shaderKey.find("USE_IBL") != std::string::npos);
-        QVERIFY(renderer.lastFrame().drawCalls >= 3); // sphere, gizmo, sky
-        QVERIFY(renderer.takeTextureErrors().empty());
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("USE_IBL") != std::string::npos);
+        QVERIFY(gpu.renderer.lastFrame().drawCalls >= 3); // sphere, gizmo, sky
+        QVERIFY(gpu.renderer.takeTextureErrors().empty());
     }
 
     void lowerRoughnessGivesSharperHighlight()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         SceneDescription scene = bareScene();
         scene.light.enabled = true;
         scene.light.position = glm::vec3(0.0f, 0.0f, 6.0f); // behind the camera: highlight at the centre
         scene.material.baseColor = glm::vec3(0.2f);
         const auto measure = [&](float roughness, float* peak) {
             scene.material.roughness = roughness;
-            const HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
+            const HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
             float p = 0.0f;
             for (int y = 0; y < f.height; ++y)
                 for (int x = 0; x < f.width; ++x)
@@ -81,46 +79,42 @@ private slots:
 
     void environmentRotationMovesTheReflection()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
         const FaceColours faces = sixColours();
-        renderer.setEnvironment(makeFaceEnvironment(faces));
+        HeadlessRenderer gpu(makeFaceEnvironment(faces));
         SceneDescription scene = bareScene();
         scene.material.baseColor = glm::vec3(1.0f);
         scene.material.metallic = 1.0f;
         scene.material.roughness = 0.0f;
         // Head on, the mirror's centre reflects +Z.
-        HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
+        HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
         QVERIFY2(nearScaled(f.centre(), faces[4], kMirrorTolerance), str(f.centre()));
         // The environment turned +90 degrees about +Y brings its -X face to +Z.
         scene.environment.rotationDegrees = 90.0f;
-        f = renderHdr(renderer, scene, kSize, kSize);
+        f = gpu.renderHdr(scene, kSize, kSize);
         QVERIFY2(nearScaled(f.centre(), faces[1], kMirrorTolerance), str(f.centre()));
         // The sky turns with it: straight ahead (-Z) now shows the environment's +X face.
         scene.objects.showSphere = false;
-        f = renderHdr(renderer, scene, kSize, kSize);
+        f = gpu.renderHdr(scene, kSize, kSize);
         QVERIFY2(nearScaled(f.centre(), faces[0], 2e-3f), str(f.centre()));
         scene.environment.rotationDegrees = 0.0f;
-        f = renderHdr(renderer, scene, kSize, kSize);
+        f = gpu.renderHdr(scene, kSize, kSize);
         QVERIFY2(nearScaled(f.centre(), faces[5], 2e-3f), str(f.centre()));
     }
 
     void backgroundModesDiffer()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
         const FaceColours faces = sixColours();
-        renderer.setEnvironment(makeFaceEnvironment(faces));
+        HeadlessRenderer gpu(makeFaceEnvironment(faces));
         SceneDescription scene = bareScene();
         scene.objects.showSphere = false;
         scene.environment.background = BackgroundMode::Environment;
-        const glm::vec3 sharp = renderHdr(renderer, scene, kSize, kSize).centre();
+        const glm::vec3 sharp = gpu.renderHdr(scene, kSize, kSize).centre();
         scene.environment.background = BackgroundMode::BlurredEnvironment;
         scene.environment.backgroundBlurRoughness = 0.5f; // LOD 2 of 5: half way to the average
-        const glm::vec3 blurred = renderHdr(renderer, scene, kSize, kSize).centre();
+        const glm::vec3 blurred = gpu.renderHdr(scene, kSize, kSize).centre();
         scene.environment.background = BackgroundMode::SolidColor;
         scene.environment.backgroundColor = glm::vec3(0.25f, 0.5f, 0.75f);
-        const HdrFrame solid = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame solid = gpu.renderHdr(scene, kSize, kSize);
         // 2e-3: half-float storage of values below 1 (2^-11 relative) with room for one rounding.
         QVERIFY2(nearScaled(sharp, faces[5], 2e-3f), str(sharp));
         QVERIFY2(nearScaled(blurred, glm::mix(faces[5], averageColour(faces), 0.5f), 2e-3f), str(blurred));
@@ -131,15 +125,13 @@ private slots:
 
     void exposureAndIntensityScaleSkyAndShadingAlike()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
         SceneDescription scene = bareScene();
         scene.material.roughness = 0.4f;
-        const HdrFrame base = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame base = gpu.renderHdr(scene, kSize, kSize);
         scene.environment.exposureEV = 1.0f;
         scene.environment.intensity = 1.5f; // 2^1 * 1.5 = 3x
-        const HdrFrame brighter = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame brighter = gpu.renderHdr(scene, kSize, kSize);
         // The sphere (diffuse + specular) and the sky (corner) scale by the same factor.
         for (const auto& [x, y] : {std::pair{kSize / 2, kSize / 2}, std::pair{2, 2}, std::pair{kSize / 2, kSize / 3}}) {
             const glm::vec3 a = base.at(x, y) * 3.0f, b = brighter.at(x, y);
@@ -149,13 +141,11 @@ private slots:
 
     void slidersNeverRecompile()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
         SceneDescription scene = bareScene();
         scene.light.enabled = true;
-        renderHdr(renderer, scene, 32, 32);
-        const size_t programs = shaders.compiledProgramCount();
+        gpu.renderHdr(scene, 32, 32);
+        const size_t programs = gpu.shaders.compiledProgramCount();
         scene.material.roughness = 0.9f;
         scene.material.metallic = 0.7f;
         scene.material.baseColor = glm::vec3(0.3f, 0.6f, 0.1f);
@@ -166,38 +156,34 @@ private slots:
         scene.light.intensity = 5.0f;
         scene.objects.sphereTransform.rotationDegrees = glm::vec3(10.0f, 20.0f, 30.0f);
         scene.camera.yawDegrees = 45.0f;
-        renderHdr(renderer, scene, 32, 32);
-        QCOMPARE(renderer.lastFrame().programsCompiledThisFrame, 0);
-        QCOMPARE(shaders.compiledProgramCount(), programs);
+        gpu.renderHdr(scene, 32, 32);
+        QCOMPARE(gpu.renderer.lastFrame().programsCompiledThisFrame, 0);
+        QCOMPARE(gpu.shaders.compiledProgramCount(), programs);
         // No maps: no tangent-frame work and no parallax in any program.
-        QVERIFY(!shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
-        QVERIFY(!shaders.anyProgramDefines("HAS_HEIGHT_MAP"));
-        QVERIFY(!shaders.anyProgramDefines("MATERIAL_TRANSMISSION"));
+        QVERIFY(!gpu.shaders.anyProgramDefines("HAS_VERTEX_TANGENTS"));
+        QVERIFY(!gpu.shaders.anyProgramDefines("HAS_HEIGHT_MAP"));
+        QVERIFY(!gpu.shaders.anyProgramDefines("MATERIAL_TRANSMISSION"));
     }
 
     void lightOffCompilesNoPunctualCode()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeFaceEnvironment(sixColours()));
-        renderHdr(renderer, bareScene(), 32, 32);
-        QVERIFY(!shaders.anyProgramDefines("USE_PUNCTUAL_LIGHT"));
-        QCOMPARE(renderer.lastFrame().drawCalls, 2); // sphere and sky, no gizmo
+        HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
+        gpu.renderHdr(bareScene(), 32, 32);
+        QVERIFY(!gpu.shaders.anyProgramDefines("USE_PUNCTUAL_LIGHT"));
+        QCOMPARE(gpu.renderer.lastFrame().drawCalls, 2); // sphere and sky, no gizmo
     }
 
     void transmissionRefractsTheEnvironment()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
         const FaceColours faces = sixColours();
-        renderer.setEnvironment(makeFaceEnvironment(faces));
+        HeadlessRenderer gpu(makeFaceEnvironment(faces));
         SceneDescription scene = bareScene();
         scene.material.baseColor = glm::vec3(1.0f);
         scene.material.roughness = 0.0f;
-        const glm::vec3 opaque = renderHdr(renderer, scene, kSize, kSize).centre();
+        const glm::vec3 opaque = gpu.renderHdr(scene, kSize, kSize).centre();
         scene.material.transmission = 1.0f;
-        const glm::vec3 clear = renderHdr(renderer, scene, kSize, kSize).centre();
-        QVERIFY(shaders.anyProgramDefines("MATERIAL_TRANSMISSION"));
+        const glm::vec3 clear = gpu.renderHdr(scene, kSize, kSize).centre();
+        QVERIFY(gpu.shaders.anyProgramDefines("MATERIAL_TRANSMISSION"));
         // Head on, the refracted ray goes straight through to -Z (yellow, little blue); the opaque
         // white dielectric shows the diffuse irradiance of the +Z face (blue).
         QVERIFY2(clear.b < 0.3f && clear.r > 0.8f && clear.g > 0.8f, str(clear));
@@ -208,38 +194,32 @@ private slots:
     {
         // Solid background 0.25, linear tonemapper, sRGB encoding: the target holds the sRGB code
         // value of 0.25 (0.5371), read back from an RGBA32F target (no 8-bit rounding in the way).
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         SceneDescription scene = bareScene();
         scene.objects.showSphere = false;
         scene.environment.background = BackgroundMode::SolidColor;
         scene.environment.backgroundColor = glm::vec3(0.25f);
         scene.display.tonemapper = Tonemapper::Linear;
         scene.display.encoding = DisplayEncoding::Srgb;
-        gl::Framebuffer fbo = gl::createFramebuffer();
-        gl::Texture colour = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(colour.id(), 1, GL_RGBA32F, 16, 16);
-        glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, colour.id(), 0);
-        renderer.render(scene, RenderTarget{fbo.id(), 16, 16});
-        std::vector<float> px(16 * 16 * 4);
-        glGetTextureImage(colour.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+        const ColourTarget target(16, 16, GL_RGBA32F);
+        gpu.renderer.render(scene, target.target());
+        const std::vector<glm::vec4> px = target.texels();
         const float expected = 1.055f * std::pow(0.25f, 1.0f / 2.4f) - 0.055f;
-        QVERIFY2(std::abs(px[0] - expected) < 1e-3f && std::abs(px[8 * 16 * 4 + 8 * 4 + 1] - expected) < 1e-3f,
-                 qPrintable(QString::number(px[0])));
-        QVERIFY(renderer.takeTextureErrors().empty());
+        QVERIFY2(std::abs(px[0].r - expected) < 1e-3f && std::abs(px[8 * 16 + 8].g - expected) < 1e-3f,
+                 qPrintable(QString::number(px[0].r)));
+        QVERIFY(gpu.renderer.takeTextureErrors().empty());
     }
 
     void msaaSmoothsTheSilhouette()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
+        HeadlessRenderer gpu;
         SceneDescription scene = bareScene();
         scene.environment.background = BackgroundMode::SolidColor;
         scene.environment.backgroundColor = glm::vec3(0.0f);
         scene.material.emissiveColor = glm::vec3(1.0f);
         const auto partial = [&](int samples) {
             scene.options.msaaSamples = samples;
-            const HdrFrame f = renderHdr(renderer, scene, 64, 64);
+            const HdrFrame f = gpu.renderHdr(scene, 64, 64);
             int n = 0;
             for (float v : f.rgb)
                 n += v > 0.02f && v < 0.98f;

@@ -2,9 +2,10 @@
 // dielectric or metal, at any roughness, as exactly 1 when multiple scattering is compensated
 // (Fdez-Aguera 2019: FssEss + FmsEms + diffuse share = 1 identically). Without the compensation the
 // rough metal loses energy: that difference is what the toggle is for.
-#include "render/scene_renderer.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
-#include "test_scene_support.h"
 
 #include <QTest>
 
@@ -69,39 +70,35 @@ private slots:
     {
         QFETCH(float, metallic);
         QFETCH(float, roughness);
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
         SceneDescription scene = bareScene();
         scene.material.baseColor = glm::vec3(1.0f);
         scene.material.metallic = metallic;
         scene.material.roughness = roughness;
         scene.options.multiScatter = true;
-        const HdrFrame f = renderHdr(renderer, scene, kSize, kSize);
+        const HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
         const Extremes e = sphereExtremes(f);
         qInfo("furnace metallic %.0f roughness %.2f: min %.6f max %.6f", double(metallic), double(roughness),
               double(e.min), double(e.max));
         QVERIFY2(std::abs(e.min - 1.0f) <= kFurnaceTolerance && std::abs(e.max - 1.0f) <= kFurnaceTolerance,
                  qPrintable(QString("min %1 max %2").arg(e.min, 0, 'g', 7).arg(e.max, 0, 'g', 7)));
-        QVERIFY(renderer.lastFrame().shaderKey.find("USE_MULTISCATTER") != std::string::npos);
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("USE_MULTISCATTER") != std::string::npos);
     }
 
     void singleScatterLosesEnergyOnRoughMetal()
     {
-        ShaderLibrary shaders;
-        SceneRenderer renderer(shaders);
-        renderer.setEnvironment(makeConstantEnvironment(glm::vec3(1.0f)));
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
         SceneDescription scene = bareScene();
         scene.material.baseColor = glm::vec3(1.0f);
         scene.material.metallic = 1.0f;
         scene.material.roughness = 1.0f;
         scene.options.multiScatter = false;
-        const Extremes off = sphereExtremes(renderHdr(renderer, scene, kSize, kSize));
+        const Extremes off = sphereExtremes(gpu.renderHdr(scene, kSize, kSize));
         qInfo("single scatter, rough metal: mean %.4f", double(off.mean));
         // E_ss of GGX at alpha = 1 averages well under 0.9 (Kulla & Conty 2017, fig. 2).
         QVERIFY2(off.mean < 0.9f, qPrintable(QString::number(off.mean)));
         QVERIFY(off.max <= 1.0f + kFurnaceTolerance);
-        QVERIFY(renderer.lastFrame().shaderKey.find("USE_MULTISCATTER") == std::string::npos);
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("USE_MULTISCATTER") == std::string::npos);
     }
 };
 
