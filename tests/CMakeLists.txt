@@ -15,6 +15,11 @@ target_link_libraries(lookbench_test_support PUBLIC lookbench_renderer Qt6::Test
 target_compile_definitions(lookbench_test_support PUBLIC
   LOOKBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOOKBENCH_BINARY="$<TARGET_FILE:lookbench>")
+# tests/support/editor/*: the editor fixture; it needs lookbench_editor, so only the app tests link it.
+file(GLOB LOOKBENCH_EDITOR_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/editor/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/editor/*.h)
+add_library(lookbench_editor_test_support STATIC ${LOOKBENCH_EDITOR_TEST_SUPPORT})
+target_link_libraries(lookbench_editor_test_support PUBLIC lookbench_test_support lookbench_editor)
 
 find_program(XVFB_RUN xvfb-run)
 
@@ -49,7 +54,7 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DRENDERER=${CMAKE_SOURCE_DIR}/r
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 set_tests_properties(layering PROPERTIES LABELS math)
 lookbench_add_tests(cli)
-lookbench_add_tests(app lookbench_editor)
+lookbench_add_tests(app lookbench_editor_test_support)
 
 # Google Benchmark targets for the CPU parts (not tests: timing never decides pass or fail here).
 # Run them by hand: build/tests/bench_<name> --benchmark_repetitions=5 --benchmark_report_aggregates_only

@@ -7,16 +7,14 @@
 #include "editor/main_window.h"
 #include "editor/panels/display_panel.h"
 #include "editor/viewport/compare_overlay.h"
-#include "editor/viewport/environment_loader.h"
 #include "editor/viewport/viewport_widget.h"
 #include "editor/widgets/float_control.h"
 #include "math/tonemap.h"
+#include "support/editor/editor_fixture.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
-#include <QSettings>
-#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -36,20 +34,16 @@ int edge(float fraction, int size)
     return std::clamp(int(std::ceil(double(fraction) * size - 0.5)), 0, size);
 }
 
-struct Displayed {
-    QImage image;             // RGB888, rows from the top
-    std::vector<float> hdr;   // the same frame, scene-linear RGB, rows from the top
-    int width = 0, height = 0;
-
+// The display image (RGB888) and the same frame's scene-linear pixels, both rows from the top.
+struct Displayed : test::EditorFrame {
     glm::vec3 code(int x, int y) const
     {
-        const QRgb p = image.pixel(x, y);
+        const QRgb p = display.pixel(x, y);
         return {float(qRed(p)), float(qGreen(p)), float(qBlue(p))};
     }
     glm::vec3 expected(int x, int y, const DisplaySettings& s) const
     {
-        const size_t i = (size_t(y) * size_t(width) + size_t(x)) * 3;
-        return tonemap::displayPixel({hdr[i], hdr[i + 1], hdr[i + 2]}, s) * 255.0f;
+        return tonemap::displayPixel(hdr.at(x, y), s) * 255.0f;
     }
 };
 
@@ -101,28 +95,14 @@ void choose(QComboBox* box, const QVariant& data)
 
 class EditorCompareTest : public QObject {
     Q_OBJECT
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
-    SceneDocument* doc() { return m_window->document(); }
-    ViewportWidget* view() { return m_window->viewport(); }
-    DisplayPanel* panel() { return m_window->displayPanel(); }
+    test::EditorFixture m_editor;
+    MainWindow* window() { return m_editor.window(); }
+    SceneDocument* doc() { return m_editor.document(); }
+    ViewportWidget* view() { return m_editor.viewport(); }
+    DisplayPanel* panel() { return window()->displayPanel(); }
 
-    Displayed render(int w = kW, int h = kH)
-    {
-        Displayed d;
-        d.image = view()->renderDisplayImage(w, h).convertToFormat(QImage::Format_RGB888);
-        d.hdr = view()->lastHdrFrame(&d.width, &d.height);
-        if (d.image.size() != QSize(w, h) || d.width != w || d.height != h ||
-            d.hdr.size() != size_t(w) * size_t(h) * 3)
-            qFatal("render %dx%d gave an image of %dx%d and an HDR frame of %dx%d", w, h, d.image.width(),
-                   d.image.height(), d.width, d.height);
-        return d;
-    }
-    void undoAll()
-    {
-        while (doc()->undoStack()->canUndo())
-            doc()->undoStack()->undo();
-    }
+    Displayed render(int w = kW, int h = kH) { return {m_editor.renderDisplay(w, h)}; }
+    void undoAll() { m_editor.undoAll(); }
     // Wipe: Reinhard on the left (pane A = the main display settings), ACES Narkowicz on the right.
     void setUpWipe()
     {
@@ -133,18 +113,7 @@ class EditorCompareTest : public QObject {
     }
 
 private slots:
-    void initTestCase()
-    {
-        QVERIFY(m_dir.isValid());
-        auto settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_window = std::make_unique<MainWindow>(nullptr, settings);
-        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
-        m_window->resize(1000, 700);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QTRY_VERIFY_WITH_TIMEOUT(view()->rendererReady(), 30000);
-        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
-    }
+    void initTestCase() { QVERIFY(m_editor.open(QSize(1000, 700))); }
     void cleanup() { undoAll(); }
 
     void wipeHalvesMatchTheirOperators()
@@ -263,19 +232,16 @@ private slots:
     void exportedComparisonHasPanesAndLabels()
     {
         setUpWipe();
-        const QString path = m_dir.filePath("compare.png");
+        const QString path = m_editor.filePath("compare.png");
         constexpr int w = 320, h = 240;
         QString error;
-        QVERIFY2(m_window->exportComparison(path, w, h, &error), qPrintable(error));
-        int hw = 0, hh = 0;
+        QVERIFY2(window()->exportComparison(path, w, h, &error), qPrintable(error));
         Displayed d;
-        d.hdr = view()->lastHdrFrame(&hw, &hh); // the export's own frame
-        QCOMPARE(hw, w);
-        QCOMPARE(hh, h);
-        d.width = w;
-        d.height = h;
-        d.image = QImage(path).convertToFormat(QImage::Format_RGB888);
-        QCOMPARE(d.image.size(), QSize(w, h));
+        d.hdr = m_editor.lastHdrFrame(); // the export's own frame
+        QCOMPARE(d.hdr.width, w);
+        QCOMPARE(d.hdr.height, h);
+        d.display = QImage(path).convertToFormat(QImage::Format_RGB888);
+        QCOMPARE(d.display.size(), QSize(w, h));
 
         // Where the labels go (they depend only on the size and the scene).
         QImage scratch(w, h, QImage::Format_RGB888);
@@ -304,12 +270,12 @@ private slots:
 
         // With the comparison off there is nothing to export, and the message names the file.
         undoAll();
-        QVERIFY(!m_window->exportComparison(m_dir.filePath("off.png"), w, h, &error));
+        QVERIFY(!window()->exportComparison(m_editor.filePath("off.png"), w, h, &error));
         QVERIFY2(error.contains("off.png") && error.contains("no comparison"), qPrintable(error));
-        QVERIFY(!QFileInfo::exists(m_dir.filePath("off.png")));
+        QVERIFY(!QFileInfo::exists(m_editor.filePath("off.png")));
     }
 
-    void cleanupTestCase() { m_window.reset(); }
+    void cleanupTestCase() { m_editor.closeWindow(); }
 };
 
 // The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.

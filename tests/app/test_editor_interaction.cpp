@@ -6,17 +6,15 @@
 #include "editor/main_window.h"
 #include "editor/panels/material_panel.h"
 #include "editor/panels/texture_slot_widget.h"
-#include "editor/viewport/environment_loader.h"
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/viewport_widget.h"
 #include "gltf/model_data.h"
+#include "support/editor/editor_fixture.h"
 #include "support/test_support.h"
 
 #include <QMimeData>
 #include <QStatusBar>
-#include <QSettings>
 #include <QSignalSpy>
-#include <QTemporaryDir>
 #include <QTest>
 
 using namespace lookbench;
@@ -24,11 +22,6 @@ using namespace lookbench::editor;
 
 namespace {
 constexpr int kW = 96, kH = 72;
-glm::vec3 centre(const std::vector<float>& rgb)
-{
-    const size_t i = (size_t(kH / 2) * kW + size_t(kW / 2)) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-}
 QString writeChecker(const QString& path)
 {
     QImage image(32, 32, QImage::Format_RGB32);
@@ -42,32 +35,26 @@ QString writeChecker(const QString& path)
 
 class EditorInteractionTest : public QObject {
     Q_OBJECT
-    QTemporaryDir m_dir;
-    std::unique_ptr<MainWindow> m_window;
-    SceneDocument* doc() { return m_window->document(); }
-    ViewportWidget* view() { return m_window->viewport(); }
+    test::EditorFixture m_editor;
+    MainWindow* window() { return m_editor.window(); }
+    SceneDocument* doc() { return m_editor.document(); }
+    ViewportWidget* view() { return m_editor.viewport(); }
+    // The centre pixel of the current scene rendered off screen.
+    glm::vec3 centre() { return m_editor.renderHdr(kW, kH).centre(); }
 
 private slots:
-    void initTestCase()
-    {
-        auto settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_window = std::make_unique<MainWindow>(nullptr, settings);
-        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
-    }
+    void initTestCase() { QVERIFY(m_editor.open()); }
 
     void openModelShowsItAndUndoRemovesIt()
     {
         doc()->edit("hide sphere", [](SceneDescription& s) { s.objects.showSphere = false; });
-        const glm::vec3 empty = centre(view()->renderHdrImage(kW, kH));
+        const glm::vec3 empty = centre();
         const QString quad = QString::fromStdString(test::testDataPath("scene_red_quad.gltf"));
-        m_window->openModel(quad);
-        QTRY_VERIFY_WITH_TIMEOUT(!m_window->modelLoader()->isBusy() && m_window->modelLoader()->current(), 30000);
+        window()->openModel(quad);
+        QTRY_VERIFY_WITH_TIMEOUT(!window()->modelLoader()->isBusy() && window()->modelLoader()->current(), 30000);
         QCOMPARE(QString::fromStdString(doc()->scene().objects.modelPath), QFileInfo(quad).absoluteFilePath());
         // The quad's own material is red (baseColorFactor 1, 0, 0) and it faces the default camera.
-        const glm::vec3 red = centre(view()->renderHdrImage(kW, kH));
+        const glm::vec3 red = centre();
         QVERIFY2(red.r > 0.05f && red.r > 3.0f * red.g && red.r > 3.0f * red.b,
                  qPrintable(QString("%1 %2 %3").arg(red.r).arg(red.g).arg(red.b)));
         // Frame (F) aims at the model's centre (its bounds are [-1, 1] x [-1, 1] x 0).
@@ -81,23 +68,21 @@ private slots:
         // Undo of "Open model" takes it out of the scene; redo brings it back from the cache at once.
         doc()->undoStack()->undo();
         QVERIFY(doc()->scene().objects.modelPath.empty());
-        QVERIFY(!m_window->modelLoader()->current());
-        QVERIFY(glm::length(centre(view()->renderHdrImage(kW, kH)) - empty) < 1e-4f);
+        QVERIFY(!window()->modelLoader()->current());
+        QVERIFY(glm::length(centre() - empty) < 1e-4f);
         doc()->undoStack()->redo();
-        QVERIFY(m_window->modelLoader()->current());
-        QVERIFY(!m_window->modelLoader()->isBusy());
-        QVERIFY(glm::length(centre(view()->renderHdrImage(kW, kH)) - red) < 1e-4f);
+        QVERIFY(window()->modelLoader()->current());
+        QVERIFY(!window()->modelLoader()->isBusy());
+        QVERIFY(glm::length(centre() - red) < 1e-4f);
     }
 
     void brokenModelIsReportedAndChangesNothing()
     {
-        QFile bad(m_dir.filePath("broken.gltf"));
-        QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("{ \"asset\": ");
-        bad.close();
+        const QString bad = m_editor.filePath("broken.gltf");
+        QVERIFY(test::writeTextFile(bad.toStdString(), "{ \"asset\": "));
         const SceneDescription before = doc()->scene();
-        QSignalSpy finished(m_window->modelLoader(), &ModelLoader::finished);
-        m_window->openModel(bad.fileName());
+        QSignalSpy finished(window()->modelLoader(), &ModelLoader::finished);
+        window()->openModel(bad);
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
         QCOMPARE(finished.first().at(1).toBool(), false);
         QVERIFY2(finished.first().at(0).toString().contains("broken.gltf"), qPrintable(finished.first().at(0).toString()));
@@ -106,9 +91,9 @@ private slots:
 
     void droppedFilesGoWhereTheyBelong()
     {
-        const QString checker = writeChecker(m_dir.filePath("checker.png"));
+        const QString checker = writeChecker(m_editor.filePath("checker.png"));
         // A real drop event on the Normal slot.
-        TextureSlotWidget* normal = m_window->materialPanel()->slotWidget(TextureSlot::Normal);
+        TextureSlotWidget* normal = window()->materialPanel()->slotWidget(TextureSlot::Normal);
         QMimeData mime;
         mime.setUrls({QUrl::fromLocalFile(checker)});
         QDragEnterEvent enter(QPoint(5, 5), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
@@ -118,21 +103,21 @@ private slots:
         QApplication::sendEvent(normal, &drop);
         QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::Normal).path), checker);
         // On the window: an image becomes the base colour, a JSON is opened as the material.
-        m_window->openDroppedFiles({checker});
+        window()->openDroppedFiles({checker});
         QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::BaseColor).path), checker);
-        const QString json = m_dir.filePath("dropped.json");
+        const QString json = m_editor.filePath("dropped.json");
         QString error;
-        QVERIFY2(m_window->saveMaterialAs(json, &error), qPrintable(error));
+        QVERIFY2(window()->saveMaterialAs(json, &error), qPrintable(error));
         doc()->edit("rough", [](SceneDescription& s) { s.material.roughness = 0.77f; });
         QMimeData jsonMime;
         jsonMime.setUrls({QUrl::fromLocalFile(json)});
         // Qt delivers a drop to the widget that accepted the drag's enter event: enter first.
         QDragEnterEvent windowEnter(QPoint(20, 20), Qt::CopyAction, &jsonMime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(m_window.get(), &windowEnter);
+        QApplication::sendEvent(window(), &windowEnter);
         QVERIFY(windowEnter.isAccepted());
         QDropEvent windowDrop(QPointF(20, 20), Qt::CopyAction, &jsonMime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(m_window.get(), &windowDrop);
-        QVERIFY2(windowDrop.isAccepted(), qPrintable(m_window->statusBar()->currentMessage()));
+        QApplication::sendEvent(window(), &windowDrop);
+        QVERIFY2(windowDrop.isAccepted(), qPrintable(window()->statusBar()->currentMessage()));
         QCOMPARE(doc()->materialPath(), QFileInfo(json).absoluteFilePath());
         QCOMPARE(doc()->scene().material.roughness, 0.5f);
         QVERIFY(!doc()->isModified());

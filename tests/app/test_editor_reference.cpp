@@ -5,18 +5,16 @@
 #include "editor/document/scene_document.h"
 #include "editor/main_window.h"
 #include "editor/panels/material_panel.h"
-#include "editor/viewport/environment_loader.h"
 #include "editor/viewport/reference_overlay.h"
 #include "editor/viewport/reference_view.h"
 #include "editor/viewport/viewport_widget.h"
 #include "editor/widgets/float_control.h"
+#include "support/editor/editor_fixture.h"
 
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenuBar>
-#include <QSettings>
-#include <QTemporaryDir>
 #include <QTest>
 
 using namespace lookbench;
@@ -29,25 +27,16 @@ constexpr int kCap = 24;
 
 class EditorReferenceTest : public QObject {
     Q_OBJECT
-    QTemporaryDir m_dir;
-    std::shared_ptr<QSettings> m_settings;
-    std::unique_ptr<MainWindow> m_window;
+    test::EditorFixture m_editor;
 
-    ViewportWidget* view() { return m_window->viewport(); }
+    MainWindow* window() { return m_editor.window(); }
+    ViewportWidget* view() { return m_editor.viewport(); }
     ReferenceViewController* reference() { return view()->reference(); }
 
 private slots:
     void initTestCase()
     {
-        QVERIFY(m_dir.isValid());
-        m_settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_window = std::make_unique<MainWindow>(nullptr, m_settings);
-        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
-        m_window->resize(900, 640); // keeps a llvmpipe reference frame at a fraction of a second
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QTRY_VERIFY_WITH_TIMEOUT(view()->rendererReady(), 30000);
-        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
+        QVERIFY(m_editor.open(QSize(900, 640))); // keeps a llvmpipe reference frame at a fraction of a second
         ReferenceSettings s;
         s.samplesPerFrame = kSamplesPerFrame;
         s.maxSamplesPerPixel = kCap;
@@ -57,7 +46,7 @@ private slots:
     void togglesAreInTheViewMenu()
     {
         QStringList texts;
-        for (QAction* menu : m_window->menuBar()->actions())
+        for (QAction* menu : window()->menuBar()->actions())
             if (menu->menu() && menu->text().contains("View"))
                 for (QAction* a : menu->menu()->actions())
                     texts << a->text();
@@ -100,8 +89,8 @@ private slots:
         int lowest = reference()->stats().samplesPerPixel;
         const auto c = connect(reference(), &ReferenceViewController::statsChanged, this,
                                [&](const ReferenceStats& s) { lowest = std::min(lowest, s.samplesPerPixel); });
-        m_window->materialPanel()->roughness()->spinBox()->setValue(0.2);
-        QCOMPARE(m_window->document()->scene().material.roughness, 0.2f);
+        window()->materialPanel()->roughness()->spinBox()->setValue(0.2);
+        QCOMPARE(window()->document()->scene().material.roughness, 0.2f);
         QTRY_VERIFY_WITH_TIMEOUT(lowest == kSamplesPerFrame, 60000); // restarted: one frame's samples
         QTRY_VERIFY_WITH_TIMEOUT(reference()->stats().converged, 120000); // and accumulates to the cap again
         QCOMPARE(reference()->stats().samplesPerPixel, kCap);
@@ -136,7 +125,7 @@ private slots:
         QVERIFY2(corner != QColor(31, 31, 31), qPrintable(corner.name())); // the studio HDRI again
     }
 
-    void cleanupTestCase() { m_window.reset(); }
+    void cleanupTestCase() { m_editor.closeWindow(); }
 };
 
 QTEST_MAIN(EditorReferenceTest)

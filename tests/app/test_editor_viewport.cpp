@@ -15,12 +15,12 @@
 #include "editor/widgets/float_control.h"
 #include "editor/widgets/vec3_control.h"
 #include "image/hdr_image.h"
+#include "support/editor/editor_fixture.h"
+#include "support/test_support.h"
 
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QSettings>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
@@ -32,18 +32,11 @@ using namespace lookbench::editor;
 namespace {
 constexpr int kW = 160, kH = 120;
 
-struct Frame {
-    std::vector<float> rgb; // kW x kH, rows from the top
-    glm::vec3 at(int x, int y) const
-    {
-        const size_t i = (size_t(y) * kW + size_t(x)) * 3;
-        return {rgb[i], rgb[i + 1], rgb[i + 2]};
-    }
-    float luminance(int x, int y) const { return glm::dot(at(x, y), glm::vec3(0.2126f, 0.7152f, 0.0722f)); }
-};
+using test::HdrFrame;
+using test::luminance;
 
 // Mean absolute difference over a pixel rectangle, per channel averaged.
-float meanDiff(const Frame& a, const Frame& b, int x0, int y0, int x1, int y1)
+float meanDiff(const HdrFrame& a, const HdrFrame& b, int x0, int y0, int x1, int y1)
 {
     double sum = 0.0;
     for (int y = y0; y < y1; ++y)
@@ -70,58 +63,36 @@ QString writePattern(const QString& path, bool checker)
 
 class EditorViewportTest : public QObject {
     Q_OBJECT
-    QTemporaryDir m_dir;
-    std::shared_ptr<QSettings> m_settings;
-    std::unique_ptr<MainWindow> m_window;
+    test::EditorFixture m_editor;
 
-    SceneDocument* doc() { return m_window->document(); }
-    ViewportWidget* view() { return m_window->viewport(); }
-    Frame render()
-    {
-        Frame f{view()->renderHdrImage(kW, kH)};
-        if (f.rgb.size() != size_t(kW) * kH * 3)
-            qFatal("renderHdrImage returned %zu floats", f.rgb.size());
-        return f;
-    }
+    MainWindow* window() { return m_editor.window(); }
+    SceneDocument* doc() { return m_editor.document(); }
+    ViewportWidget* view() { return m_editor.viewport(); }
+    HdrFrame render() { return m_editor.renderHdr(kW, kH); }
     void edit(const std::function<void(SceneDescription&)>& change) { doc()->edit("test", change); }
-    void waitForEnvironment()
-    {
-        QTRY_VERIFY_WITH_TIMEOUT(view()->hasEnvironment() && !m_window->environmentLoader()->isBusy(), 180000);
-    }
-    void undoAll()
-    {
-        while (doc()->undoStack()->canUndo())
-            doc()->undoStack()->undo();
-    }
+    void undoAll() { m_editor.undoAll(); }
 
 private slots:
     void initTestCase()
     {
-        QVERIFY(m_dir.isValid());
-        m_settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        m_window = std::make_unique<MainWindow>(nullptr, m_settings);
-        m_window->setSavePrompt([](const QString&) { return QMessageBox::Discard; });
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QTRY_VERIFY_WITH_TIMEOUT(view()->rendererReady(), 30000);
-        waitForEnvironment();
+        QVERIFY(m_editor.open());
         // The built-in default scene: the shipped default HDRI and the sphere.
-        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+        QCOMPARE(QFileInfo(window()->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
         QVERIFY(doc()->scene().objects.showSphere);
     }
     void cleanup()
     {
-        if (m_window) // the last test closes it
+        if (window()) // the last test closes it
             undoAll();
     }
 
     void sphereIsLitAndFinite()
     {
-        const Frame f = render();
+        const HdrFrame f = render();
         for (float v : f.rgb)
             QVERIFY2(std::isfinite(v) && v >= 0.0f, "every scene-linear pixel is finite and non-negative");
         // The sphere (radius 1 at 3.2 m, fov 40) covers the centre; lit by the studio HDRI and the light.
-        QVERIFY2(f.luminance(kW / 2, kH / 2) > 0.02f, qPrintable(QString::number(f.luminance(kW / 2, kH / 2))));
+        QVERIFY2(luminance(f.at(kW / 2, kH / 2)) > 0.02f, qPrintable(QString::number(luminance(f.at(kW / 2, kH / 2)))));
         // The displayed frame, too: grabbed from the widget's framebuffer, not black at the centre.
         const QImage shown = view()->grabFramebuffer();
         const qreal dpr = view()->devicePixelRatioF();
@@ -134,16 +105,16 @@ private slots:
     {
         // Driven through the Material panel's controls as a user would.
         auto highlight = [this](double roughness) {
-            m_window->materialPanel()->roughness()->spinBox()->setValue(roughness);
-            const Frame f = render();
+            window()->materialPanel()->roughness()->spinBox()->setValue(roughness);
+            const HdrFrame f = render();
             float peak = 0.0f;
             for (int y = 0; y < kH; ++y)
                 for (int x = kW / 4; x < 3 * kW / 4; ++x)
-                    peak = std::max(peak, f.luminance(x, y));
+                    peak = std::max(peak, luminance(f.at(x, y)));
             int bright = 0; // pixels within half of the peak: the highlight's area
             for (int y = 0; y < kH; ++y)
                 for (int x = kW / 4; x < 3 * kW / 4; ++x)
-                    bright += f.luminance(x, y) > 0.5f * peak;
+                    bright += luminance(f.at(x, y)) > 0.5f * peak;
             return std::pair{peak, bright};
         };
         const auto [roughPeak, roughArea] = highlight(0.7);
@@ -157,47 +128,45 @@ private slots:
 
     void heightMapChangesThePlane()
     {
-        m_window->objectPanel()->setShown(SceneObject::Sphere, false);
-        m_window->objectPanel()->setShown(SceneObject::Plane, true);
+        window()->objectPanel()->setShown(SceneObject::Sphere, false);
+        window()->objectPanel()->setShown(SceneObject::Plane, true);
         Camera top = doc()->scene().camera;
         top.pitchDegrees = 50.0f;
         top.target = glm::vec3(0.0f, -1.0f, 0.0f);
         doc()->setCamera(top);
         edit([](SceneDescription& s) { s.material.parallaxScale = 0.1f; });
         // Parallax moves UVs: only a textured surface shows it, so the plane gets a checker first.
-        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::BaseColor)->tryLoad(
-            writePattern(m_dir.filePath("checker.png"), true)));
-        const Frame flat = render();
-        const QString height = writePattern(m_dir.filePath("stripes.png"), false);
-        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::Height)->tryLoad(height));
+        QVERIFY(window()->materialPanel()->slotWidget(TextureSlot::BaseColor)->tryLoad(
+            writePattern(m_editor.filePath("checker.png"), true)));
+        const HdrFrame flat = render();
+        const QString height = writePattern(m_editor.filePath("stripes.png"), false);
+        QVERIFY(window()->materialPanel()->slotWidget(TextureSlot::Height)->tryLoad(height));
         QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::Height).path), height);
-        QVERIFY(m_window->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
-        const Frame bumped = render();
+        QVERIFY(window()->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
+        const HdrFrame bumped = render();
         const float d = meanDiff(flat, bumped, 0, kH / 3, kW, kH);
         QVERIFY2(d > 0.002f, qPrintable(QString::number(d)));
         // Undo of the texture load brings the flat plane back exactly.
         doc()->undoStack()->undo();
         QVERIFY(doc()->scene().material.texture(TextureSlot::Height).empty());
-        QVERIFY(!m_window->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
+        QVERIFY(!window()->materialPanel()->slotWidget(TextureSlot::Height)->hasThumbnail());
         QVERIFY(meanDiff(flat, render(), 0, 0, kW, kH) < 1e-6f);
         doc()->setCamera(Camera{});
     }
 
     void invalidTextureIsRefusedAndSlotKeepsItsMap()
     {
-        const QString good = writePattern(m_dir.filePath("good.png"), true);
-        TextureSlotWidget* slot = m_window->materialPanel()->slotWidget(TextureSlot::BaseColor);
+        const QString good = writePattern(m_editor.filePath("good.png"), true);
+        TextureSlotWidget* slot = window()->materialPanel()->slotWidget(TextureSlot::BaseColor);
         QVERIFY(slot->tryLoad(good));
-        QFile bad(m_dir.filePath("broken.png"));
-        QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("this is not a PNG");
-        bad.close();
+        const QString bad = m_editor.filePath("broken.png");
+        QVERIFY(test::writeTextFile(bad.toStdString(), "this is not a PNG"));
         const int steps = doc()->undoStack()->count();
-        QVERIFY(!slot->tryLoad(bad.fileName()));
+        QVERIFY(!slot->tryLoad(bad));
         QVERIFY2(slot->errorText().contains("broken.png"), qPrintable(slot->errorText()));
         QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::BaseColor).path), good);
         QCOMPARE(doc()->undoStack()->count(), steps);
-        QVERIFY(!slot->tryLoad(m_dir.filePath("does-not-exist.png")));
+        QVERIFY(!slot->tryLoad(m_editor.filePath("does-not-exist.png")));
         QVERIFY(slot->errorText().contains("does-not-exist.png"));
     }
 
@@ -208,16 +177,16 @@ private slots:
             s.material.roughness = 0.05f;
             s.light.enabled = false;
         });
-        const Frame before = render();
-        m_window->environmentPanel()->rotation()->spinBox()->setValue(90.0);
+        const HdrFrame before = render();
+        window()->environmentPanel()->rotation()->spinBox()->setValue(90.0);
         QCOMPARE(doc()->scene().environment.rotationDegrees, 90.0f);
-        const Frame after = render();
+        const HdrFrame after = render();
         // The sphere's centre region: a mirror shows a different part of the studio.
         const float d = meanDiff(before, after, kW / 2 - 20, kH / 2 - 20, kW / 2 + 20, kH / 2 + 20);
         qInfo("mean |difference| on the mirror sphere after a 90 degree turn: %.4f", d);
         QVERIFY2(d > 0.01f, qPrintable(QString::number(d)));
         // A full turn is where it started (the same texels, so within RGBA16F rounding).
-        m_window->environmentPanel()->rotation()->spinBox()->setValue(0.0);
+        window()->environmentPanel()->rotation()->spinBox()->setValue(0.0);
         QVERIFY(meanDiff(before, render(), 0, 0, kW, kH) < 1e-4f);
     }
 
@@ -225,14 +194,14 @@ private slots:
     {
         edit([](SceneDescription& s) { s.objects.showSphere = false; });
         auto withMode = [this](int index) {
-            QComboBox* box = m_window->environmentPanel()->backgroundBox();
+            QComboBox* box = window()->environmentPanel()->backgroundBox();
             box->setCurrentIndex(index);
             emit box->activated(index);
             return render();
         };
-        const Frame sharp = withMode(0);
-        const Frame blurred = withMode(1);
-        const Frame solid = withMode(2);
+        const HdrFrame sharp = withMode(0);
+        const HdrFrame blurred = withMode(1);
+        const HdrFrame solid = withMode(2);
         QCOMPARE(doc()->scene().environment.background, BackgroundMode::SolidColor);
         QVERIFY2(meanDiff(sharp, blurred, 0, 0, kW, kH) > 0.005f, qPrintable(QString::number(meanDiff(sharp, blurred, 0, 0, kW, kH))));
         // Solid colour is the linear background colour itself (not scaled by the environment's EV).
@@ -244,23 +213,21 @@ private slots:
 
     void resizingAndHidingDocksKeepRenderingCorrect()
     {
-        for (QDockWidget* dock : m_window->docks())
+        for (QDockWidget* dock : window()->docks())
             dock->hide();
-        m_window->resize(900, 640);
-        QTRY_COMPARE_WITH_TIMEOUT(view()->width(), m_window->centralWidget()->width(), 5000);
+        window()->resize(900, 640);
+        QTRY_COMPARE_WITH_TIMEOUT(view()->width(), window()->centralWidget()->width(), 5000);
         const int frames = view()->framesRendered();
         const QImage shown = view()->grabFramebuffer();
         QVERIFY(view()->framesRendered() > frames);
         const qreal dpr = view()->devicePixelRatioF();
         QCOMPARE(shown.width(), int(std::lround(view()->width() * dpr)));
         QCOMPARE(shown.height(), int(std::lround(view()->height() * dpr)));
-        int w = 0, h = 0;
-        const std::vector<float> hdr = view()->lastHdrFrame(&w, &h);
-        QCOMPARE(w, shown.width());
-        QCOMPARE(h, shown.height());
-        const size_t centre = (size_t(h / 2) * size_t(w) + size_t(w / 2)) * 3;
-        QVERIFY(std::isfinite(hdr[centre]) && hdr[centre] > 0.02f);
-        for (QDockWidget* dock : m_window->docks())
+        const HdrFrame hdr = m_editor.lastHdrFrame();
+        QCOMPARE(hdr.width, shown.width());
+        QCOMPARE(hdr.height, shown.height());
+        QVERIFY(std::isfinite(hdr.centre().r) && hdr.centre().r > 0.02f);
+        for (QDockWidget* dock : window()->docks())
             dock->show();
     }
 
@@ -282,21 +249,21 @@ private slots:
     void undoRedoOfEachPanelEdit()
     {
         const SceneDescription start = doc()->scene();
-        const Frame startFrame = render();
-        m_window->materialPanel()->metallic()->spinBox()->setValue(1.0);
-        m_window->environmentPanel()->exposure()->spinBox()->setValue(1.0);
-        m_window->lightPanel()->intensity()->spinBox()->setValue(80.0);
-        m_window->objectPanel()->position()->component(1)->setValue(0.5);
-        m_window->objectPanel()->setShown(SceneObject::Plane, true);
+        const HdrFrame startFrame = render();
+        window()->materialPanel()->metallic()->spinBox()->setValue(1.0);
+        window()->environmentPanel()->exposure()->spinBox()->setValue(1.0);
+        window()->lightPanel()->intensity()->spinBox()->setValue(80.0);
+        window()->objectPanel()->position()->component(1)->setValue(0.5);
+        window()->objectPanel()->setShown(SceneObject::Plane, true);
         QCOMPARE(doc()->undoStack()->count(), 5);
-        QVERIFY(m_window->isWindowModified());
+        QVERIFY(window()->isWindowModified());
         QVERIFY(meanDiff(startFrame, render(), 0, 0, kW, kH) > 0.01f);
         undoAll();
         QVERIFY(doc()->scene() == start);
         // The panels show the document again.
-        QCOMPARE(m_window->materialPanel()->metallic()->value(), double(start.material.metallic));
-        QCOMPARE(m_window->lightPanel()->intensity()->value(), double(start.light.intensity));
-        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(window()->materialPanel()->metallic()->value(), double(start.material.metallic));
+        QCOMPARE(window()->lightPanel()->intensity()->value(), double(start.light.intensity));
+        QVERIFY(!window()->isWindowModified());
         QVERIFY(meanDiff(startFrame, render(), 0, 0, kW, kH) < 1e-6f);
         while (doc()->undoStack()->canRedo())
             doc()->undoStack()->redo();
@@ -307,7 +274,7 @@ private slots:
 
     void iblMapsPanelShowsLabelledMips()
     {
-        IblMapsPanel* panel = m_window->iblMapsPanel();
+        IblMapsPanel* panel = window()->iblMapsPanel();
         const int levels = view()->prefilterLevels();
         QVERIFY(levels >= 2);
         const int last = panel->mapBox()->findData(levels - 1);
@@ -333,7 +300,7 @@ private slots:
     void switchingHdriKeepsOldUntilReadyAndReportsErrors()
     {
         const QString sunset = QFileInfo(defaultHdriPath()).dir().filePath("sunset.exr");
-        const Frame studio = render();
+        const HdrFrame studio = render();
         // The bake runs in a shared context on its own thread: the UI's event loop keeps turning
         // (a 1 ms timer fires) while the new HDRI loads and bakes.
         QVERIFY(view()->bakesOffUiThread());
@@ -341,29 +308,27 @@ private slots:
         QTimer ticker;
         connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
         ticker.start(1);
-        m_window->openHdri(sunset);
-        QVERIFY(m_window->environmentLoader()->isBusy() || m_window->environmentLoader()->bakedPath() == sunset);
-        waitForEnvironment();
+        window()->openHdri(sunset);
+        QVERIFY(window()->environmentLoader()->isBusy() || window()->environmentLoader()->bakedPath() == sunset);
+        QVERIFY(m_editor.waitForEnvironment());
         ticker.stop();
         qInfo("UI timer ticks while sunset.exr loaded and baked: %d", ticks);
         QVERIFY(ticks > 5);
-        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        QCOMPARE(window()->environmentLoader()->bakedPath(), sunset);
         QVERIFY(meanDiff(studio, render(), 0, 0, kW, kH) > 0.01f);
 
-        QFile bad(m_dir.filePath("corrupt.exr"));
-        QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("not an exr");
-        bad.close();
-        const Frame beforeBad = render();
-        m_window->openHdri(bad.fileName());
-        QTRY_VERIFY_WITH_TIMEOUT(!m_window->environmentLoader()->isBusy(), 30000);
-        QVERIFY2(m_window->environmentPanel()->statusText().contains("corrupt.exr"),
-                 qPrintable(m_window->environmentPanel()->statusText()));
-        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        const QString bad = m_editor.filePath("corrupt.exr");
+        QVERIFY(test::writeTextFile(bad.toStdString(), "not an exr"));
+        const HdrFrame beforeBad = render();
+        window()->openHdri(bad);
+        QTRY_VERIFY_WITH_TIMEOUT(!window()->environmentLoader()->isBusy(), 30000);
+        QVERIFY2(window()->environmentPanel()->statusText().contains("corrupt.exr"),
+                 qPrintable(window()->environmentPanel()->statusText()));
+        QCOMPARE(window()->environmentLoader()->bakedPath(), sunset);
         QVERIFY(meanDiff(beforeBad, render(), 0, 0, kW, kH) < 1e-6f);
         undoAll();
-        waitForEnvironment();
-        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+        QVERIFY(m_editor.waitForEnvironment());
+        QCOMPARE(QFileInfo(window()->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
     }
 
     // A wide HDRI shows a coarse preview bake (64 cube) before its full one (256); a 1024-wide one
@@ -379,26 +344,26 @@ private slots:
                 p[1] = 0.3f;
                 p[2] = 0.2f + float(x) / float(w);
             }
-        const QString wide = m_dir.filePath("wide4096.exr");
+        const QString wide = m_editor.filePath("wide4096.exr");
         QCOMPARE(QString::fromStdString(writeExr(wide.toStdString(), w, h, rgb.data(), true)), QString());
 
         std::vector<int> sizes;
         QStringList progress;
         const auto c1 = connect(view(), &ViewportWidget::environmentChanged, [&] { sizes.push_back(view()->environmentSize()); });
-        const auto c2 = connect(m_window->environmentLoader(), &EnvironmentLoader::progress,
+        const auto c2 = connect(window()->environmentLoader(), &EnvironmentLoader::progress,
                                 [&](const QString& t) { progress << t; });
-        m_window->openHdri(wide);
-        waitForEnvironment();
-        QCOMPARE(m_window->environmentLoader()->bakedPath(), wide);
+        window()->openHdri(wide);
+        QVERIFY(m_editor.waitForEnvironment());
+        QCOMPARE(window()->environmentLoader()->bakedPath(), wide);
         QCOMPARE(sizes, (std::vector<int>{64, 256}));
         QVERIFY2(progress.filter("Preview of wide4096.exr").size() == 1, qPrintable(progress.join(" | ")));
 
         sizes.clear();
         undoAll(); // back to the 1024-wide studio.exr
-        waitForEnvironment();
+        QVERIFY(m_editor.waitForEnvironment());
         disconnect(c1);
         disconnect(c2);
-        QCOMPARE(QFileInfo(m_window->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
+        QCOMPARE(QFileInfo(window()->environmentLoader()->bakedPath()).fileName(), QString("studio.exr"));
         QCOMPARE(sizes, (std::vector<int>{256}));
     }
 
@@ -409,40 +374,40 @@ private slots:
         // fence on the UI context's last frames). Each frame must be the fresh bake's, not a mix.
         const QString sunset = QFileInfo(defaultHdriPath()).dir().filePath("sunset.exr");
         const QString studio = QFileInfo(defaultHdriPath()).dir().filePath("studio.exr");
-        m_window->openHdri(studio);
-        waitForEnvironment();
-        const Frame studioFirst = render();
+        window()->openHdri(studio);
+        QVERIFY(m_editor.waitForEnvironment());
+        const HdrFrame studioFirst = render();
         const int before = view()->recycledEnvironments();
-        m_window->openHdri(sunset);
-        waitForEnvironment();
-        const Frame sunsetFirst = render();
-        m_window->openHdri(studio);
-        waitForEnvironment();
-        const Frame studioAgain = render();
-        m_window->openHdri(sunset);
-        waitForEnvironment();
-        const Frame sunsetAgain = render();
-        QCOMPARE(m_window->environmentLoader()->bakedPath(), sunset);
+        window()->openHdri(sunset);
+        QVERIFY(m_editor.waitForEnvironment());
+        const HdrFrame sunsetFirst = render();
+        window()->openHdri(studio);
+        QVERIFY(m_editor.waitForEnvironment());
+        const HdrFrame studioAgain = render();
+        window()->openHdri(sunset);
+        QVERIFY(m_editor.waitForEnvironment());
+        const HdrFrame sunsetAgain = render();
+        QCOMPARE(window()->environmentLoader()->bakedPath(), sunset);
         QVERIFY2(view()->recycledEnvironments() >= before + 3, qPrintable(QString::number(view()->recycledEnvironments())));
         // The bakes are deterministic: a reused texture holds exactly what a fresh one would.
         QCOMPARE(meanDiff(studioFirst, studioAgain, 0, 0, kW, kH), 0.0f);
         QCOMPARE(meanDiff(sunsetFirst, sunsetAgain, 0, 0, kW, kH), 0.0f);
         QVERIFY(meanDiff(studioFirst, sunsetFirst, 0, 0, kW, kH) > 0.01f);
         undoAll();
-        waitForEnvironment();
+        QVERIFY(m_editor.waitForEnvironment());
     }
 
     void exportPngAndExr()
     {
-        const QString png = m_dir.filePath("shot.png");
+        const QString png = m_editor.filePath("shot.png");
         QString error;
-        QVERIFY2(m_window->exportImage(png, 200, 150, &error), qPrintable(error));
+        QVERIFY2(window()->exportImage(png, 200, 150, &error), qPrintable(error));
         const QImage image(png);
         QCOMPARE(image.size(), QSize(200, 150));
         const QColor centre = image.pixelColor(100, 75);
         QVERIFY2(centre.red() + centre.green() + centre.blue() > 30, qPrintable(centre.name()));
-        const QString exr = m_dir.filePath("shot.exr");
-        QVERIFY2(m_window->exportImage(exr, 200, 150, &error), qPrintable(error));
+        const QString exr = m_editor.filePath("shot.exr");
+        QVERIFY2(window()->exportImage(exr, 200, 150, &error), qPrintable(error));
         HdrLoadReport report;
         std::string loadError;
         const auto hdr = loadHdri(exr.toStdString(), &report, &loadError);
@@ -456,8 +421,8 @@ private slots:
         QVERIFY(std::abs(hdr->at(100, 75).g - direct[i + 1]) < 1e-3f * std::max(1.0f, direct[i + 1]));
         // At the viewport's own size the export is the frame on screen, the right way up.
         const QImage shown = view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
-        const QString same = m_dir.filePath("same.png");
-        QVERIFY(m_window->exportImage(same, shown.width(), shown.height(), &error));
+        const QString same = m_editor.filePath("same.png");
+        QVERIFY(window()->exportImage(same, shown.width(), shown.height(), &error));
         const QImage exported = QImage(same).convertToFormat(QImage::Format_RGB888);
         QCOMPARE(exported.size(), shown.size());
         double diff = 0.0;
@@ -469,7 +434,7 @@ private slots:
         diff /= 3.0 * (shown.height() / 4) * (shown.width() / 4);
         qInfo("export vs screen: mean |difference| %.3f of 255", diff);
         QVERIFY2(diff < 1.0, qPrintable(QString::number(diff))); // identical renders; MSAA resolve may differ by a level
-        QVERIFY(!m_window->exportImage(m_dir.filePath("shot.bmp"), 10, 10, &error));
+        QVERIFY(!window()->exportImage(m_editor.filePath("shot.bmp"), 10, 10, &error));
         QVERIFY(error.contains("shot.bmp"));
     }
 
@@ -479,21 +444,21 @@ private slots:
             s.material.name = "Brushed";
             s.material.roughness = 0.2f;
         });
-        QVERIFY(m_window->isWindowModified());
-        QVERIFY(m_window->windowTitle().contains("[*]"));
-        const QString path = m_dir.filePath("brushed.json");
+        QVERIFY(window()->isWindowModified());
+        QVERIFY(window()->windowTitle().contains("[*]"));
+        const QString path = m_editor.filePath("brushed.json");
         QString error;
-        QVERIFY2(m_window->saveMaterialAs(path, &error), qPrintable(error));
-        QVERIFY(!m_window->isWindowModified());
-        QVERIFY(m_window->windowTitle().startsWith("brushed.json"));
-        QCOMPARE(m_window->recentMaterials().first(), QFileInfo(path).absoluteFilePath());
+        QVERIFY2(window()->saveMaterialAs(path, &error), qPrintable(error));
+        QVERIFY(!window()->isWindowModified());
+        QVERIFY(window()->windowTitle().startsWith("brushed.json"));
+        QCOMPARE(window()->recentMaterials().first(), QFileInfo(path).absoluteFilePath());
         edit([](SceneDescription& s) { s.material.roughness = 0.9f; });
-        QVERIFY(m_window->isWindowModified());
-        QVERIFY(m_window->openMaterial(path, &error));
+        QVERIFY(window()->isWindowModified());
+        QVERIFY(window()->openMaterial(path, &error));
         QCOMPARE(doc()->scene().material.roughness, 0.2f);
-        QCOMPARE(m_window->materialPanel()->roughness()->value(), 0.2);
-        QVERIFY(!m_window->isWindowModified());
-        QVERIFY(!m_window->openMaterial(m_dir.filePath("missing.json"), &error));
+        QCOMPARE(window()->materialPanel()->roughness()->value(), 0.2);
+        QVERIFY(!window()->isWindowModified());
+        QVERIFY(!window()->openMaterial(m_editor.filePath("missing.json"), &error));
         QVERIFY(error.contains("missing.json"));
         QCOMPARE(doc()->materialPath(), QFileInfo(path).absoluteFilePath());
     }
@@ -502,25 +467,26 @@ private slots:
     {
         edit([](SceneDescription& s) { s.material.metallic = 0.5f; });
         int asked = 0;
-        m_window->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Cancel; });
-        QVERIFY(!m_window->close());
+        window()->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Cancel; });
+        QVERIFY(!window()->close());
         QCOMPARE(asked, 1);
-        QVERIFY(m_window->isVisible());
-        m_window->docks().at(0)->hide(); // the material dock
-        m_window->environmentPanel()->rotation()->spinBox()->setValue(33.0);
-        m_window->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Discard; });
-        QVERIFY(m_window->close());
+        QVERIFY(window()->isVisible());
+        window()->docks().at(0)->hide(); // the material dock
+        window()->environmentPanel()->rotation()->spinBox()->setValue(33.0);
+        window()->setSavePrompt([&](const QString&) { ++asked; return QMessageBox::Discard; });
+        QVERIFY(window()->close());
         QCOMPARE(asked, 2);
-        m_window.reset();
+        m_editor.closeWindow();
 
-        MainWindow again(nullptr, m_settings);
-        again.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        // A new window on the same settings file.
+        QVERIFY(m_editor.show());
+        const MainWindow& again = *window();
         QVERIFY(!again.docks().at(0)->isVisible());
         QVERIFY(again.docks().at(1)->isVisible());
         QCOMPARE(again.document()->scene().environment.rotationDegrees, 33.0f);
         QVERIFY(!again.isWindowModified());
-        QTRY_VERIFY_WITH_TIMEOUT(again.viewport()->hasEnvironment() && !again.environmentLoader()->isBusy(), 180000);
+        QVERIFY(m_editor.waitForEnvironment());
+        m_editor.closeWindow();
     }
 };
 

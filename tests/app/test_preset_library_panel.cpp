@@ -8,6 +8,8 @@
 #include "editor/viewport/viewport_widget.h"
 #include "material/material_json.h"
 #include "material/preset_library.h"
+#include "support/editor/editor_fixture.h"
+#include "support/test_support.h"
 
 #include <QDockWidget>
 #include <QDir>
@@ -15,7 +17,6 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -153,11 +154,7 @@ private slots:
     void unreadablePresetIsReportedNamingItsFile()
     {
         const QString broken = m_dir.filePath("broken/broken.json");
-        QVERIFY(QDir().mkpath(m_dir.filePath("broken")));
-        QFile f(broken);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("{\"schemaVersion\": 1, \"roughness\": ");
-        f.close();
+        QVERIFY(test::writeTextFile(broken.toStdString(), "{\"schemaVersion\": 1, \"roughness\": "));
         PresetLibraryPanel panel(nullptr, {{"broken", broken.toStdString()}}, m_dir.filePath("cache2"), kThumb);
         QSignalSpy messages(&panel, &PresetLibraryPanel::message);
         QVERIFY(messages.wait(5000));
@@ -168,11 +165,9 @@ private slots:
 
     void clickAndDropOnTheViewportApplyThePreset()
     {
-        auto settings = std::make_shared<QSettings>(m_dir.filePath("settings.ini"), QSettings::IniFormat);
-        MainWindow window(nullptr, settings);
-        window.setSavePrompt([](const QString&) { return QMessageBox::Discard; });
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        test::EditorFixture editor;
+        QVERIFY(editor.show());
+        MainWindow& window = *editor.window();
         auto* panel = window.findChild<PresetLibraryPanel*>();
         QVERIFY(panel);
         auto* dock = window.findChild<QDockWidget*>("presetDock");
