@@ -6,13 +6,20 @@
 #   tests/cli/test_*.cpp       run the built `lookbench` binary as a user would
 # Every test is a Qt Test executable; shared helpers live in tests/support/.
 set(CMAKE_AUTOMOC ON)
-file(GLOB LOOKBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(lookbench_test_support STATIC ${LOOKBENCH_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.h)
+# tests/support/*: the helpers and the headless renderer fixture every group may use.
+file(GLOB LOOKBENCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.h)
+add_library(lookbench_test_support STATIC ${LOOKBENCH_TEST_SUPPORT})
 target_include_directories(lookbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lookbench_test_support PUBLIC lookbench_renderer Qt6::Test)
 target_compile_definitions(lookbench_test_support PUBLIC
   LOOKBENCH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOOKBENCH_BINARY="$<TARGET_FILE:lookbench>")
+# tests/support/editor/*: the editor fixture; it needs lookbench_editor, so only the app tests link it.
+file(GLOB LOOKBENCH_EDITOR_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/editor/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/editor/*.h)
+add_library(lookbench_editor_test_support STATIC ${LOOKBENCH_EDITOR_TEST_SUPPORT})
+target_link_libraries(lookbench_editor_test_support PUBLIC lookbench_test_support lookbench_editor)
 
 find_program(XVFB_RUN xvfb-run)
 
@@ -51,7 +58,7 @@ add_test(NAME shader_conventions COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURC
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_shader_conventions.cmake)
 set_tests_properties(shader_conventions PROPERTIES LABELS math)
 lookbench_add_tests(cli)
-lookbench_add_tests(app lookbench_editor)
+lookbench_add_tests(app lookbench_editor_test_support)
 
 # Google Benchmark targets for the CPU parts (not tests: timing never decides pass or fail here).
 # Run them by hand: build/tests/bench_<name> --benchmark_repetitions=5 --benchmark_report_aggregates_only

@@ -4,15 +4,15 @@
 #include "display/ocio_config.h"
 #include "math/tonemap.h"
 #include "renderer/test_display_images.h"
+#include "support/headless_renderer.h"
 #include "support/test_support.h"
 
 #include <QTest>
 
 #include <cmath>
-#include <fstream>
 
 using namespace lookbench;
-using lookbench::test::FloatTarget;
+using lookbench::test::ColourTarget;
 
 namespace {
 // OCIO's GPU code evaluates the same ops in float; LUTs go through texture filtering (llvmpipe's is
@@ -56,12 +56,6 @@ Difference difference(const std::vector<glm::vec4>& gpu, const std::vector<float
     return d;
 }
 
-void writeFile(const std::string& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-}
-
 // A config whose display goes through a 1D LUT (sqrt) and a 3D LUT (a channel mix), to exercise the
 // LUT texture path of the GPU transform.
 std::string writeLutConfig(const test::TempDir& dir)
@@ -70,7 +64,7 @@ std::string writeLutConfig(const test::TempDir& dir)
     for (int i = 0; i < 4096; ++i)
         spi += "  " + std::to_string(std::sqrt(double(i) / 4095.0)) + "\n";
     spi += "}\n";
-    writeFile(dir.file("shape.spi1d"), spi);
+    test::writeTextFile(dir.file("shape.spi1d"), spi);
     std::string cube = "LUT_3D_SIZE 17\n";
     for (int b = 0; b < 17; ++b)
         for (int g = 0; g < 17; ++g)
@@ -79,8 +73,8 @@ std::string writeLutConfig(const test::TempDir& dir)
                 cube += std::to_string(0.8 * R + 0.2 * G) + " " + std::to_string(G * G) + " " +
                         std::to_string(0.5 * (B + R)) + "\n";
             }
-    writeFile(dir.file("mix.cube"), cube);
-    writeFile(dir.file("config.ocio"), R"(ocio_profile_version: 2
+    test::writeTextFile(dir.file("mix.cube"), cube);
+    test::writeTextFile(dir.file("config.ocio"), R"(ocio_profile_version: 2
 search_path: "."
 roles:
   default: linear
@@ -172,7 +166,7 @@ private slots:
     void brokenConfigIsReportedAndPreviousStays()
     {
         test::TempDir dir;
-        writeFile(dir.file("broken.ocio"), "ocio_profile_version: 2\ncolorspaces: [this is not\n");
+        test::writeTextFile(dir.file("broken.ocio"), "ocio_profile_version: 2\ncolorspaces: [this is not\n");
         std::string error;
         QVERIFY(!OcioConfig::loadFile(dir.file("broken.ocio"), &error));
         QVERIFY2(error.rfind(dir.file("broken.ocio"), 0) == 0 && error.size() > dir.file("broken.ocio").size() + 4,
@@ -258,10 +252,10 @@ private slots:
             }
             const auto image = test::makeRampImage(512);
             gl::Texture texture = test::uploadRgba32f(image.width, image.height, image.texels.data());
-            FloatTarget target(image.width, image.height);
+            ColourTarget target(image.width, image.height, GL_RGBA32F);
             pass.draw(texture.id(), target.fbo.id(), image.width, image.height, s);
             QVERIFY2(pass.lastError().empty(), pass.lastError().c_str());
-            const auto gpu = target.read();
+            const auto gpu = target.texels();
             const auto cpu = cpuDisplay(*cfg, image, s, &error);
             QVERIFY2(error.empty(), error.c_str());
             const Difference d = difference(gpu, cpu);
@@ -279,7 +273,7 @@ private slots:
             s.ocioGamma = gamma * 1.1f;
             pass.draw(texture.id(), target.fbo.id(), image.width, image.height, s);
             QCOMPARE(pass.ocioProgramCount(), programs);
-            const Difference moved = difference(target.read(), cpuDisplay(*cfg, image, s, &error));
+            const Difference moved = difference(target.texels(), cpuDisplay(*cfg, image, s, &error));
             QVERIFY2(moved.max <= kOcioTolerance, qPrintable(QString::number(moved.max)));
         }
     }
@@ -296,13 +290,13 @@ private slots:
         for (int i = 0; i < 256; ++i)
             texels.emplace_back(float(i) / 255.0f, 0.5f * float(i) / 255.0f, 0.001f * float(i), 1.0f);
         gl::Texture texture = test::uploadRgba32f(256, 1, texels.data());
-        FloatTarget target(256, 1);
+        ColourTarget target(256, 1, GL_RGBA32F);
         DisplaySettings s;
         s.encoding = DisplayEncoding::Ocio;
         s.ocioDisplay = "sRGB";
         s.ocioView = "Standard";
         pass.draw(texture.id(), target.fbo.id(), 256, 1, s);
-        const auto pixels = target.read();
+        const auto pixels = target.texels();
         for (int i = 0; i < 256; ++i)
             for (int c = 0; c < 3; ++c)
                 QVERIFY2(std::abs(pixels[size_t(i)][c] - tonemap::encodeSrgb(texels[size_t(i)][c])) <= kOcioTolerance,
@@ -324,11 +318,11 @@ private slots:
         QVERIFY2(error.find("Filmic") != std::string::npos, error.c_str());
         const glm::vec4 texel(1.0f, 1.0f, 1.0f, 1.0f);
         gl::Texture texture = test::uploadRgba32f(1, 1, &texel);
-        FloatTarget target(1, 1);
+        ColourTarget target(1, 1, GL_RGBA32F);
         pass.draw(texture.id(), target.fbo.id(), 1, 1, s);
         QVERIFY(pass.lastError().find("Filmic") != std::string::npos);
         // Shown with the pane's tonemapper and sRGB instead of going black.
-        QVERIFY(std::abs(target.read()[0].r - tonemap::encodeSrgb(0.5f)) <= 1e-4f);
+        QVERIFY(std::abs(target.texels()[0].r - tonemap::encodeSrgb(0.5f)) <= 1e-4f);
     }
 };
 
