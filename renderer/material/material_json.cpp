@@ -1,15 +1,14 @@
 #include "material/material_json.h"
 
 #include "core/atomic_file.h"
+#include "core/document_paths.h"
 #include "core/input_file.h"
+#include "core/json_fields.h"
 #include "core/json_text.h"
 #include "material/material_parameters.h"
 
 #include <charconv>
-#include <climits>
-#include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 namespace lookbench {
 namespace fs = std::filesystem;
@@ -19,129 +18,6 @@ namespace {
 
 constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
-
-// A field that cannot be read: which one ("textures.normal.colorSpace") and why.
-struct FieldError {
-    std::string field;
-    std::string reason;
-};
-
-// An integer as the file wrote it: 18446744073709551615 is not -1.
-std::string integerText(const json& value)
-{
-    return value.dump();
-}
-
-// Integers beyond 64 bits reach us as doubles (nlohmann cannot hold them): still integers to the user.
-bool isHugeInteger(const json& value)
-{
-    if (!value.is_number_float())
-        return false;
-    const double d = value.get<double>();
-    return std::isfinite(d) && d == std::floor(d) && std::fabs(d) >= 9.2e18;
-}
-
-// An unsigned value above the signed range reads as LLONG_MAX, so range checks see it as huge.
-long long integerValue(const json& value)
-{
-    if (value.is_number_unsigned() && value.get<unsigned long long>() > (unsigned long long)LLONG_MAX)
-        return LLONG_MAX;
-    return value.get<long long>();
-}
-
-// Reads the known keys of one JSON object, erasing each from `rest` so that what is left over is
-// exactly the unknown fields.
-class ObjectReader {
-public:
-    ObjectReader(const json& object, json& rest, std::string prefix)
-        : m_object(object), m_rest(rest), m_prefix(std::move(prefix))
-    {
-    }
-
-    std::string field(const std::string& key) const { return m_prefix + key; }
-
-    const json* take(const std::string& key)
-    {
-        const auto it = m_object.find(key);
-        if (it == m_object.end())
-            return nullptr;
-        m_rest.erase(key);
-        return &*it;
-    }
-
-    void number(const std::string& key, float& out, double min, double max)
-    {
-        if (const json* v = take(key))
-            out = checkedNumber(*v, field(key), min, max);
-    }
-
-    void integer(const std::string& key, int& out, int min, int max)
-    {
-        const json* v = take(key);
-        if (!v)
-            return;
-        if (isHugeInteger(*v))
-            throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-                                             "], got an integer beyond 64 bits"};
-        if (!v->is_number_integer())
-            throw FieldError{field(key), "expected an integer, got " + jsonTypeName(*v)};
-        const long long value = integerValue(*v);
-        if (value < min || value > max)
-            throw FieldError{field(key), "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-                                             "], got " + integerText(*v)};
-        out = int(value);
-    }
-
-    void boolean(const std::string& key, bool& out)
-    {
-        if (const json* v = take(key)) {
-            if (!v->is_boolean())
-                throw FieldError{field(key), "expected a boolean, got " + jsonTypeName(*v)};
-            out = v->get<bool>();
-        }
-    }
-
-    void string(const std::string& key, std::string& out)
-    {
-        if (const json* v = take(key)) {
-            if (!v->is_string())
-                throw FieldError{field(key), "expected a string, got " + jsonTypeName(*v)};
-            out = v->get<std::string>();
-        }
-    }
-
-    template <int N>
-    void vector(const std::string& key, glm::vec<N, float>& out, double min, double max)
-    {
-        const json* v = take(key);
-        if (!v)
-            return;
-        if (!v->is_array() || v->size() != size_t(N))
-            throw FieldError{field(key), "expected an array of " + std::to_string(N) + " numbers, got " +
-                                             (v->is_array() ? "an array of " + std::to_string(v->size())
-                                                            : jsonTypeName(*v))};
-        for (int i = 0; i < N; ++i)
-            out[i] = checkedNumber((*v)[size_t(i)], field(key) + "[" + std::to_string(i) + "]", min, max);
-    }
-
-private:
-    static float checkedNumber(const json& v, const std::string& name, double min, double max)
-    {
-        if (!v.is_number())
-            throw FieldError{name, "expected a number, got " + jsonTypeName(v)};
-        const double value = v.get<double>();
-        if (!std::isfinite(value) || value < min || value > max) {
-            std::ostringstream s;
-            s << "must be in [" << min << ", " << max << "], got " << value;
-            throw FieldError{name, s.str()};
-        }
-        return float(value);
-    }
-
-    const json& m_object;
-    json& m_rest;
-    std::string m_prefix;
-};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)
 {
@@ -241,23 +117,6 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
     doc.unknownFields = std::move(rest);
 }
 
-// Relative to `folder`, unless the two only share the filesystem root: "../../../../usr/share/x.png"
-// helps nobody, and an absolute path survives moving the JSON file alone.
-std::string portablePath(const std::string& path, const fs::path& folder)
-{
-    if (path.empty() || !fs::path(path).is_absolute())
-        return path;
-    const fs::path relative = fs::path(path).lexically_relative(folder);
-    if (relative.empty())
-        return path;
-    size_t up = 0, depth = 0;
-    for (const auto& part : relative)
-        up += part == "..";
-    for (const auto& part : folder.relative_path())
-        depth += !part.empty();
-    return up >= depth && depth > 0 ? path : relative.generic_string();
-}
-
 json textureToJson(const TextureRef& t, const json& unknown, const fs::path& folder)
 {
     json out = unknown.is_object() ? unknown : json::object();
@@ -298,10 +157,7 @@ const char* colorSpaceName(TextureColorSpace space)
 
 std::string resolveTexturePath(const std::string& path, const fs::path& folder)
 {
-    if (path.empty())
-        return {};
-    const fs::path p(path);
-    return (p.is_absolute() ? p : fs::absolute(folder) / p).lexically_normal().string();
+    return resolveDocumentPath(path, folder);
 }
 
 std::string describeMissingTexture(const MissingTexture& missing)
