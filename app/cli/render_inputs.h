@@ -1,0 +1,47 @@
+#pragma once
+// What `lookbench render` draws: a saved look (--look) if given, with the options given beside it
+// overriding its values, else the options and their defaults. Every file is read and checked here,
+// before any GL work; a file a look names is reported with the look and the key that named it.
+
+#include "gltf/model_data.h"
+#include "image/hdr_image.h"
+#include "scene/scene_description.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lookbench {
+class OcioConfig; // display/ocio_config.h
+}
+
+namespace lookbench::cli {
+
+// The command line's values, already checked for syntax and range; nullopt: not given.
+struct RenderRequest {
+    std::optional<std::string> look, material, hdri, geometry;
+    std::optional<float> exposureEV;
+    std::optional<int> samples;
+    std::optional<Tonemapper> tonemapper;
+    bool noLight = false;
+    float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
+};
+
+struct RenderInputs {
+    SceneDescription scene;
+    std::optional<ModelData> model;
+    HdrImage hdri;
+    std::string hdriPath;       // the file lit with (the shipped studio.exr when nothing names one)
+    std::string lookPath;       // "" without --look
+    std::shared_ptr<const OcioConfig> ocioConfig; // the look's; nullptr: $OCIO, else the shipped one
+    std::string samplesSource;  // where the MSAA count came from, for messages
+    std::string description;    // "sphere", "plane", the model file, "look studio.lookbench"
+    std::vector<std::string> notes; // what loading changed or warned about, each a line for stderr
+};
+
+// The scene, model, HDRI and OCIO config to render, or nullopt with *error naming the file at fault
+// ("look.lookbench: environment.hdriPath: /x/sky.exr: file not found").
+std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std::string* error);
+
+} // namespace lookbench::cli
