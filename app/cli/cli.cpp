@@ -89,7 +89,7 @@ int unknownCommand(const char* word)
 void printHelp()
 {
     std::printf("Lookbench %s: material authoring and look development.\n\n"
-                "Usage:\n  lookbench [MATERIAL.json]       open the editor\n"
+                "Usage:\n  lookbench [MATERIAL.json | LOOK.lookbench]\n                                  open the editor\n"
                 "  lookbench COMMAND [OPTIONS]     run headless (no display server needed)\n"
                 "  lookbench COMMAND --help        options of one command\n\nCommands:\n",
                 LOOKBENCH_VERSION);

@@ -46,12 +46,14 @@ int run(int argc, char** argv)
     QApplication::setApplicationVersion(LOOKBENCH_VERSION);
     MainWindow window;
     window.show();
-    // `lookbench path/to/material.json` opens it; an error is shown and the default scene stays.
+    // `lookbench material.json` or `lookbench scene.lookbench` opens it; an error is shown and the
+    // default scene stays.
     const QStringList args = QApplication::arguments();
     if (args.size() > 1) {
         QString error;
-        if (!window.openMaterial(args.at(1), &error))
-            QMessageBox::warning(&window, QObject::tr("Open material"), error);
+        const bool look = args.at(1).endsWith(".lookbench", Qt::CaseInsensitive);
+        if (!(look ? window.openLook(args.at(1), &error) : window.openMaterial(args.at(1), &error)))
+            QMessageBox::warning(&window, look ? QObject::tr("Open look") : QObject::tr("Open material"), error);
     }
     return app.exec();
 }

@@ -52,6 +52,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
 
     connect(m_document, &SceneDocument::modifiedChanged, this, &MainWindow::refreshTitle);
     connect(m_document, &SceneDocument::materialPathChanged, this, &MainWindow::refreshTitle);
+    connect(m_document, &SceneDocument::lookPathChanged, this, &MainWindow::refreshTitle);
     connect(m_document, &SceneDocument::changed, this, [this](SceneParts parts) {
         if (parts & ScenePart::Material)
             refreshTitle(); // the material's name is in the title
@@ -71,7 +72,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     connect(m_modelLoader, &ModelLoader::finished, this, [this](const QString& t, bool ok) {
         m_objectPanel->showModelProgress(t, -1);
         showMessage(t, !ok);
+        onModelFinished(ok);
     });
+    connect(m_environmentLoader, &EnvironmentLoader::environmentReady, this, &MainWindow::onEnvironmentReady);
+    connect(m_environmentLoader, &EnvironmentLoader::environmentFailed, this, &MainWindow::onEnvironmentFailed);
     connect(m_objectPanel, &ObjectPanel::cancelModelRequested, m_modelLoader, &ModelLoader::cancel);
     connect(m_objectPanel, &ObjectPanel::openModelRequested, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("glTF (*.gltf *.glb)"));
@@ -87,7 +91,24 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
 
     resize(1280, 800);
     restoreSettings();
+    offerRecentHdris();
     refreshTitle();
+}
+
+void MainWindow::offerRecentHdris()
+{
+    RecentFiles recent(*m_settings, "hdris");
+    QStringList gone;
+    for (const QString& path : recent.files()) {
+        if (QFileInfo(path).isFile()) {
+            m_environmentPanel->offerHdri(path);
+        } else {
+            recent.remove(path);
+            gone << QFileInfo(path).fileName();
+        }
+    }
+    if (!gone.isEmpty())
+        showMessage(tr("Recent HDRIs no longer found, removed from the list: %1").arg(gone.join(", ")), false);
 }
 
 MainWindow::~MainWindow()
@@ -139,7 +160,7 @@ void MainWindow::buildDocks()
     auto* presets = new PresetLibraryPanel;
     tabifyDockWidget(object, addDock(presets, tr("Presets"), "presetDock", Qt::RightDockWidgetArea));
     connect(presets, &PresetLibraryPanel::presetApplied, this, [this](const QString& path) {
-        if (maybeSave())
+        if (maybeSave(SaveScope::Material))
             openMaterial(path);
     });
     connect(presets, &PresetLibraryPanel::message, this, [this](const QString& m) { showMessage(m, true); });
@@ -153,10 +174,11 @@ void MainWindow::buildMenus()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open material..."), QKeySequence::Open, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open material"), {}, tr("Material (*.json)"));
-        if (!path.isEmpty() && maybeSave())
+        if (!path.isEmpty() && maybeSave(SaveScope::Material))
             openMaterial(path);
     });
     m_recentMenu = file->addMenu(tr("Open &recent"));
+    m_recentModelMenu = file->addMenu(tr("Open recent mo&del"));
     file->addAction(tr("&Save material"), QKeySequence::Save, this, [this] { saveMaterial(); });
     file->addAction(tr("Save material &as..."), QKeySequence::SaveAs, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save material"), m_document->materialPath(),
@@ -164,6 +186,34 @@ void MainWindow::buildMenus()
         if (!path.isEmpty())
             saveMaterialAs(path);
     });
+    file->addSeparator();
+    file->addAction(tr("Open &look..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open look"), {}, tr("Look (*.lookbench)"));
+        if (!path.isEmpty() && maybeSave(SaveScope::Look))
+            openLook(path);
+    });
+    file->addAction(tr("Save loo&k"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), this, [this] { saveLook(); });
+    file->addAction(tr("Save look as..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save look"), m_document->lookPath(),
+                                                          tr("Look (*.lookbench)"));
+        if (!path.isEmpty())
+            saveLookAs(path);
+    });
+    file->addSeparator();
+    QMenu* exportMenu = file->addMenu(tr("Export &material"));
+    for (const auto& [label, filter] : {std::pair{tr("As glTF 2.0..."), tr("glTF 2.0 (*.gltf)")},
+                                        std::pair{tr("As archive..."), tr("Material archive (*.zip)")}})
+        exportMenu->addAction(label, this, [this, filter] {
+            const QString path = QFileDialog::getSaveFileName(this, tr("Export material"), {}, filter);
+            if (!path.isEmpty())
+                exportMaterialTo(path);
+        });
+    exportMenu->addAction(tr("As preset folder..."), this, [this] {
+        const QString path = QFileDialog::getExistingDirectory(this, tr("Export material to a folder"));
+        if (!path.isEmpty())
+            exportMaterialTo(path);
+    });
+    file->addAction(tr("&Import material..."), this, [this] { chooseAndImportMaterial(); });
     file->addSeparator();
     file->addAction(tr("Open &model..."), this, [this] { emit m_objectPanel->openModelRequested(); });
     file->addAction(tr("Open &HDRI..."), this, [this] { emit m_environmentPanel->openHdriRequested(); });
@@ -239,10 +289,20 @@ void MainWindow::refreshRecentMenu()
     const QStringList files = recentMaterials();
     for (const QString& path : files)
         m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave())
+            if (maybeSave(SaveScope::Material))
                 openMaterial(path);
         })->setToolTip(path);
     m_recentMenu->setEnabled(!files.isEmpty());
+    m_recentModelMenu->clear();
+    RecentFiles models(*m_settings, "models");
+    for (const QString& path : models.files()) {
+        if (!QFileInfo(path).isFile()) {
+            models.remove(path); // gone since: not offered
+            continue;
+        }
+        m_recentModelMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openModel(path); })->setToolTip(path);
+    }
+    m_recentModelMenu->setEnabled(!m_recentModelMenu->isEmpty());
 }
 
 QStringList MainWindow::recentMaterials() const
@@ -257,11 +317,15 @@ QList<QDockWidget*> MainWindow::docks() const
 
 void MainWindow::refreshTitle()
 {
+    // The material's star is Qt's [*]; the look, when it has a file, gets its own.
     const QString path = m_document->materialPath();
-    const QString name = path.isEmpty() ? QString::fromStdString(m_document->scene().material.name) + tr(" (unsaved)")
-                                        : QFileInfo(path).fileName();
-    setWindowTitle(name + "[*] - Lookbench");
-    setWindowModified(m_document->isModified());
+    QString title = path.isEmpty() ? QString::fromStdString(m_document->scene().material.name) + tr(" (unsaved)")
+                                   : QFileInfo(path).fileName();
+    title += "[*]";
+    if (const QString look = m_document->lookPath(); !look.isEmpty())
+        title += QString::fromUtf8(" \u00b7 ") + QFileInfo(look).fileName() + (m_document->isLookModified() ? "*" : "");
+    setWindowTitle(title + " - Lookbench");
+    setWindowModified(m_document->isMaterialModified());
 }
 
 void MainWindow::showMessage(const QString& text, bool error)
@@ -284,12 +348,24 @@ void MainWindow::storeSettings()
     m_settings->sync();
 }
 
-bool MainWindow::maybeSave()
+bool MainWindow::lookNeedsSaving() const
 {
-    if (!m_document->isModified())
+    // An untitled look is kept in the session settings between runs; only a look file can lose work.
+    return !m_document->lookPath().isEmpty() && m_document->isLookModified();
+}
+
+bool MainWindow::maybeSave(SaveScope scope)
+{
+    const bool material = (scope != SaveScope::Look) && m_document->isMaterialModified();
+    const bool look = (scope != SaveScope::Material) && lookNeedsSaving();
+    if (!material && !look)
         return true;
-    const QString question = tr("The material \"%1\" has unsaved changes. Save them?")
-                                 .arg(QString::fromStdString(m_document->scene().material.name));
+    const QString materialName = QString::fromStdString(m_document->scene().material.name);
+    const QString lookName = QFileInfo(m_document->lookPath()).fileName();
+    const QString question =
+        material && look ? tr("The material \"%1\" and the look \"%2\" have unsaved changes. Save them?").arg(materialName, lookName)
+        : material       ? tr("The material \"%1\" has unsaved changes. Save them?").arg(materialName)
+                         : tr("The look \"%1\" has unsaved changes. Save them?").arg(lookName);
     const auto answer = m_savePrompt ? m_savePrompt(question)
                                      : QMessageBox::question(this, tr("Unsaved changes"), question,
                                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
@@ -297,13 +373,13 @@ bool MainWindow::maybeSave()
     if (answer == QMessageBox::Cancel)
         return false;
     if (answer == QMessageBox::Save)
-        return saveMaterial();
+        return (!material || saveMaterial()) && (!look || saveLook());
     return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    if (!maybeSave()) {
+    if (!maybeSave(SaveScope::All)) {
         event->ignore();
         return;
     }

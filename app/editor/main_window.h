@@ -4,6 +4,7 @@
 // kept in QSettings between runs. Everything a menu does is also a public call, for the tests.
 
 #include "material/material_json.h"
+#include "scene/look_file.h"
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -52,6 +53,16 @@ public:
     bool openMaterial(const QString& path, QString* error = nullptr);
     bool saveMaterial(QString* error = nullptr); // to the current path; Save As when there is none
     bool saveMaterialAs(const QString& path, QString* error = nullptr);
+    // The look (.lookbench): everything but the material, plus a reference to it, which opening
+    // the look opens too.
+    bool openLook(const QString& path, QString* error = nullptr);
+    bool saveLook(QString* error = nullptr); // to the current path; Save As when there is none
+    bool saveLookAs(const QString& path, QString* error = nullptr);
+    // The material as OUT.gltf (glTF 2.0), OUT.zip (archive) or a folder (material.json + textures/).
+    bool exportMaterialTo(const QString& path, QString* error = nullptr);
+    // Material `materialIndex` of a .gltf/.glb, or an archive's, copied into the user's data folder and
+    // opened as an unsaved material.
+    bool importMaterialFrom(const QString& path, int materialIndex = 0, QString* error = nullptr);
     void openModel(const QString& path);
     void openHdri(const QString& path);
     // PNG: display-encoded; EXR: scene-linear. Size in pixels.
@@ -80,7 +91,16 @@ private:
     void refreshTitle();
     void refreshRecentMenu();
     void showMessage(const QString& text, bool error);
-    bool maybeSave(); // false: the user cancelled
+    enum class SaveScope { Material, Look, All };
+    // Asks to save what `scope` covers and has unsaved changes; false: the user cancelled.
+    bool maybeSave(SaveScope scope);
+    bool lookNeedsSaving() const;
+    void chooseAndImportMaterial();
+    void onEnvironmentReady(const QString& path);
+    void onEnvironmentFailed(const QString& path);
+    void onModelFinished(bool ok);
+    // Offers the recent HDRIs in the Environment panel; files gone since are dropped with a note.
+    void offerRecentHdris(); // File > Import material: a file, then a material when it has several
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
 
     std::shared_ptr<QSettings> m_settings;
@@ -95,8 +115,12 @@ private:
     EnvironmentLoader* m_environmentLoader = nullptr;
     ModelLoader* m_modelLoader = nullptr;
     QMenu* m_recentMenu = nullptr;
+    QMenu* m_recentModelMenu = nullptr;
+    QString m_pendingModel; // a model being opened, recent once it loads
+    int m_hdriEdit = -1;    // undo index right after the HDRI edit of openHdri(), while it loads
     QList<QDockWidget*> m_docks;
     MaterialDocument m_materialFile; // keeps the file's unknown fields for the next save
+    LookDocument m_lookFile;         // the same for the look
     SavePrompt m_savePrompt;
 };
 

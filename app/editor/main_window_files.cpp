@@ -9,6 +9,7 @@
 #include "editor/viewport/compare_overlay.h"
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/viewport_widget.h"
+#include "core/data_paths.h"
 #include "image/hdr_image.h"
 
 #include <QDragEnterEvent>
@@ -19,6 +20,7 @@
 #include <QSaveFile>
 #include <QSettings>
 
+
 namespace lookbench::editor {
 namespace {
 bool fail(QString* error, const QString& message)
@@ -26,6 +28,12 @@ bool fail(QString* error, const QString& message)
     if (error)
         *error = message;
     return false;
+}
+
+// Whether `path` lies in the installed (or built) data folders, whose presets are read-only.
+bool insideDataFolder(const QString& path)
+{
+    return isInDataFolders(path.toStdString());
 }
 } // namespace
 
@@ -40,8 +48,16 @@ bool MainWindow::openMaterial(const QString& path, QString* error)
         return fail(error, QString::fromStdString(message));
     }
     m_materialFile = *loaded;
-    m_document->loadMaterial(loaded->material, QFileInfo(path).absoluteFilePath());
-    RecentFiles(*m_settings, "materials").add(path);
+    if (insideDataFolder(path)) {
+        // A built-in preset is never the open document: the user edits an unsaved copy, and Save asks
+        // where it goes.
+        m_materialFile.sourcePath.clear();
+        m_materialFile.material.name += tr(" (copy)").toStdString();
+        m_document->loadMaterial(m_materialFile.material, {});
+    } else {
+        m_document->loadMaterial(loaded->material, QFileInfo(path).absoluteFilePath());
+        RecentFiles(*m_settings, "materials").add(path);
+    }
     refreshRecentMenu();
     if (!loaded->missingTextures.empty()) {
         QStringList missing;
@@ -50,7 +66,10 @@ bool MainWindow::openMaterial(const QString& path, QString* error)
         showMessage(tr("%1: unreadable textures (kept in the material): %2").arg(QFileInfo(path).fileName(), missing.join(", ")),
                     true);
     } else {
-        showMessage(tr("Opened %1").arg(path), false);
+        showMessage(m_document->materialPath().isEmpty()
+                        ? tr("Opened a copy of the built-in %1: Save asks where it goes").arg(QFileInfo(path).fileName())
+                        : tr("Opened %1").arg(path),
+                    false);
     }
     return true;
 }
@@ -68,6 +87,11 @@ bool MainWindow::saveMaterial(QString* error)
 
 bool MainWindow::saveMaterialAs(const QString& path, QString* error)
 {
+    if (insideDataFolder(path)) {
+        const QString message = tr("%1: the built-in presets are read-only; save the material elsewhere").arg(path);
+        showMessage(message, true);
+        return fail(error, message);
+    }
     MaterialDocument file = m_materialFile;
     file.material = m_document->scene().material;
     const std::string message = lookbench::saveMaterial(file, path.toStdString());
@@ -86,14 +110,48 @@ bool MainWindow::saveMaterialAs(const QString& path, QString* error)
 
 void MainWindow::openModel(const QString& path)
 {
-    RecentFiles(*m_settings, "models").add(path);
+    // Recent once it loaded (onModelFinished).
+    m_pendingModel = QFileInfo(path).absoluteFilePath();
     m_modelLoader->open(path);
 }
 
 void MainWindow::openHdri(const QString& path)
 {
-    RecentFiles(*m_settings, "hdris").add(path);
     m_environmentPanel->chooseHdri(path);
+    m_hdriEdit = m_document->undoStack()->index();
+}
+
+void MainWindow::onEnvironmentReady(const QString& path)
+{
+    if (path == defaultHdriPath())
+        return;
+    RecentFiles(*m_settings, "hdris").add(path);
+    m_environmentPanel->offerHdri(path);
+}
+
+void MainWindow::onEnvironmentFailed(const QString& path)
+{
+    // A file that cannot be loaded joins no list, and the document goes back to the environment on
+    // screen: the edit that chose it is undone (Redo tries again).
+    RecentFiles(*m_settings, "hdris").remove(path);
+    const std::string& wanted = m_document->scene().environment.hdriPath;
+    if (QFileInfo(QString::fromStdString(wanted)).absoluteFilePath() == QFileInfo(path).absoluteFilePath() &&
+        m_hdriEdit >= 0 && m_document->undoStack()->index() == m_hdriEdit)
+        m_document->undoStack()->undo();
+    m_hdriEdit = -1;
+    m_environmentPanel->forgetHdri(path);
+}
+
+void MainWindow::onModelFinished(bool ok)
+{
+    if (m_pendingModel.isEmpty())
+        return;
+    if (ok)
+        RecentFiles(*m_settings, "models").add(m_pendingModel);
+    else
+        RecentFiles(*m_settings, "models").remove(m_pendingModel);
+    m_pendingModel.clear();
+    refreshRecentMenu();
 }
 
 bool MainWindow::exportImage(const QString& path, int width, int height, QString* error)
@@ -160,7 +218,7 @@ void MainWindow::openDroppedFiles(const QStringList& paths)
     for (const QString& path : paths) {
         const QString suffix = QFileInfo(path).suffix().toLower();
         if (suffix == "json") {
-            if (maybeSave())
+            if (maybeSave(SaveScope::Material))
                 openMaterial(path);
         } else if (suffix == "gltf" || suffix == "glb") {
             openModel(path);

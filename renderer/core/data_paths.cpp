@@ -45,6 +45,26 @@ fs::path dataDirectory()
     return {};
 }
 
+bool isInDataFolders(const fs::path& path)
+{
+    std::error_code ec;
+    const fs::path file = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    if (ec)
+        return false;
+    for (const auto& candidate : candidates()) {
+        const fs::path dir = fs::weakly_canonical(candidate, ec);
+        if (ec || dir.empty() || !fs::is_directory(dir, ec))
+            continue;
+        auto d = dir.begin();
+        auto f = file.begin();
+        while (d != dir.end() && f != file.end() && *d == *f)
+            ++d, ++f;
+        if (d == dir.end())
+            return true;
+    }
+    return false;
+}
+
 fs::path dataFile(const std::string& relative)
 {
     std::error_code ec;

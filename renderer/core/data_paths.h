@@ -16,5 +16,8 @@ std::filesystem::path dataFile(const std::string& relative);
 
 // The running executable's path (/proc/self/exe).
 std::filesystem::path executablePath();
+// Whether `path` lies in any folder the data is read from (installed, build tree, source resources):
+// what the editor must never write, such as the built-in presets.
+bool isInDataFolders(const std::filesystem::path& path);
 
 } // namespace lookbench

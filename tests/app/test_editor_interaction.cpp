@@ -120,7 +120,7 @@ private slots:
         QVERIFY2(windowDrop.isAccepted(), qPrintable(window()->statusBar()->currentMessage()));
         QCOMPARE(doc()->materialPath(), QFileInfo(json).absoluteFilePath());
         QCOMPARE(doc()->scene().material.roughness, 0.5f);
-        QVERIFY(!doc()->isModified());
+        QVERIFY(!doc()->isMaterialModified()); // the HDRI and model dropped above are look changes
         QCOMPARE(QString::fromStdString(doc()->scene().material.texture(TextureSlot::Normal).path), checker);
     }
 

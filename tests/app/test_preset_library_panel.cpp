@@ -183,8 +183,9 @@ private slots:
         const QRect rect = panel->list()->visualItemRect(gold);
         QVERIFY(!rect.isEmpty());
         QTest::mouseClick(panel->list()->viewport(), Qt::LeftButton, {}, rect.center());
-        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("gold"));
-        QCOMPARE(window.document()->materialPath(), QFileInfo(jsonOf("gold")).absoluteFilePath());
+        // Built-in presets are read-only: the document is an unsaved copy.
+        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("gold") + " (copy)");
+        QVERIFY(window.document()->materialPath().isEmpty());
 
         // What a drag of the chrome item carries, as the list's model produces it for a real drag.
         QListWidgetItem* chrome = panel->itemFor("chrome");
@@ -202,9 +203,9 @@ private slots:
         QDropEvent drop(QPointF(centre), Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view, &drop);
         QVERIFY(drop.isAccepted());
-        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("chrome"));
+        QCOMPARE(QString::fromStdString(window.document()->scene().material.name), names.at("chrome") + " (copy)");
         QVERIFY(!window.document()->isModified());
-        QCOMPARE(window.document()->materialPath(), QFileInfo(jsonOf("chrome")).absoluteFilePath());
+        QVERIFY(window.document()->materialPath().isEmpty());
     }
 };
 

@@ -6,9 +6,41 @@
 
 namespace lookbench::editor {
 
-SceneDocument::SceneDocument(QObject* parent) : QObject(parent)
+namespace {
+// The scene as the look compares it: without the material and the camera (navigation).
+SceneDescription lookPart(SceneDescription scene)
 {
-    connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+    scene.material = Material{};
+    scene.camera = Camera{};
+    return scene;
+}
+
+// "Roughness (material)", "Tonemapper (look)": which document an undo entry changes.
+QString entryText(const QString& text, SceneParts parts)
+{
+    const bool material = parts & ScenePart::Material;
+    const bool look = (parts & ~SceneParts(ScenePart::Material)) != SceneParts();
+    if (material && look)
+        return SceneDocument::tr("%1 (material and look)").arg(text);
+    return material ? SceneDocument::tr("%1 (material)").arg(text) : SceneDocument::tr("%1 (look)").arg(text);
+}
+} // namespace
+
+SceneDocument::SceneDocument(QObject* parent) : QObject(parent), m_savedLook(lookPart(m_scene)) {}
+
+bool SceneDocument::isLookModified() const
+{
+    return !(lookPart(m_scene) == m_savedLook);
+}
+
+void SceneDocument::refreshModified()
+{
+    const bool material = isMaterialModified(), look = isLookModified();
+    if (material == m_materialWasModified && look == m_lookWasModified)
+        return;
+    m_materialWasModified = material;
+    m_lookWasModified = look;
+    emit modifiedChanged(material || look);
 }
 
 void SceneDocument::edit(const QString& text, const std::function<void(SceneDescription&)>& change, int mergeKey)
@@ -16,9 +48,10 @@ void SceneDocument::edit(const QString& text, const std::function<void(SceneDesc
     SceneDescription after = m_scene;
     change(after);
     after.camera = m_scene.camera; // edits never carry the camera: undo must not move the view
-    if (differingParts(m_scene, after) == SceneParts())
+    const SceneParts parts = differingParts(m_scene, after);
+    if (parts == SceneParts())
         return;
-    m_undo.push(new SceneEditCommand(this, m_scene, std::move(after), text, mergeKey, m_mergeSerial));
+    m_undo.push(new SceneEditCommand(this, m_scene, std::move(after), entryText(text, parts), mergeKey, m_mergeSerial));
 }
 
 void SceneDocument::setCamera(const Camera& camera)
@@ -33,8 +66,9 @@ void SceneDocument::reset(const SceneDescription& scene, const QString& material
 {
     const SceneParts parts = differingParts(m_scene, scene);
     m_scene = scene;
+    m_savedMaterial = scene.material;
+    m_savedLook = lookPart(scene);
     m_undo.clear();
-    m_undo.setClean();
     ++m_mergeSerial;
     if (m_materialPath != materialPath) {
         m_materialPath = materialPath;
@@ -42,23 +76,53 @@ void SceneDocument::reset(const SceneDescription& scene, const QString& material
     }
     if (parts != SceneParts())
         emit changed(parts);
+    refreshModified();
 }
 
 void SceneDocument::loadMaterial(const Material& material, const QString& path)
 {
+    const SceneDescription savedLook = m_savedLook;
     SceneDescription scene = m_scene;
     scene.material = material;
     reset(scene, path);
+    m_savedLook = savedLook;
+    refreshModified();
+}
+
+void SceneDocument::loadLook(const SceneDescription& look, const QString& path)
+{
+    const Material savedMaterial = m_savedMaterial;
+    SceneDescription scene = look;
+    scene.material = m_scene.material;
+    reset(scene, m_materialPath);
+    m_savedMaterial = savedMaterial;
+    if (m_lookPath != path) {
+        m_lookPath = path;
+        emit lookPathChanged(m_lookPath);
+    }
+    refreshModified();
 }
 
 void SceneDocument::markSaved(const QString& path)
 {
-    m_undo.setClean();
+    m_savedMaterial = m_scene.material;
     ++m_mergeSerial;
     if (m_materialPath != path) {
         m_materialPath = path;
         emit materialPathChanged(m_materialPath);
     }
+    refreshModified();
+}
+
+void SceneDocument::markLookSaved(const QString& path)
+{
+    m_savedLook = lookPart(m_scene);
+    ++m_mergeSerial;
+    if (m_lookPath != path) {
+        m_lookPath = path;
+        emit lookPathChanged(m_lookPath);
+    }
+    refreshModified();
 }
 
 int SceneDocument::mergeKeyFor(const char* control)
@@ -75,6 +139,7 @@ void SceneDocument::applySnapshot(const SceneDescription& snapshot)
     m_scene = std::move(next);
     if (parts != SceneParts())
         emit changed(parts);
+    refreshModified();
 }
 
 } // namespace lookbench::editor

@@ -1,7 +1,12 @@
 #pragma once
-// The editor's document: the SceneDescription being edited, its undo history and the material file
-// it came from. Panels edit it (through edit()), the viewport and the panels listen to changed().
-// Camera moves are view navigation: they notify but are not undoable and never mark the file modified.
+// The editor's state: the SceneDescription being edited, made of two documents saved apart: the
+// *material* (its JSON file) and the *look* (environment, light, objects, display, comparison,
+// options, camera: a .lookbench file). Each has its own modified flag, from its content against what
+// was last opened or saved, so undoing back to the saved state is clean again. One undo history
+// holds the edits of both, each entry naming its document ("Roughness (material)", "Tonemapper
+// (look)"). Panels edit through edit(); the viewport and the panels listen to changed().
+// Camera moves are view navigation: they notify, are saved with a look, but are not undoable and
+// never mark either document modified.
 
 #include "editor/document/scene_parts.h"
 #include "scene/scene_description.h"
@@ -33,15 +38,23 @@ public:
     // Navigation: not undoable, never marks the document modified.
     void setCamera(const Camera& camera);
 
-    // Starts over on `scene` with an empty history (a new or just-opened document).
+    // Starts over on `scene` with an empty history; both documents unmodified.
     void reset(const SceneDescription& scene, const QString& materialPath = {});
-    // Replaces the material as a file open does: history cleared, not modified, path remembered.
+    // Replaces the material as a file open does: history cleared, the material unmodified, path
+    // remembered (empty: an unsaved material, e.g. a copy of a built-in preset). The look keeps its state.
     void loadMaterial(const Material& material, const QString& path);
-    // After a successful save to `path`: clean from here on.
+    // Replaces the look as a file open does (the material stays): history cleared, look unmodified.
+    void loadLook(const SceneDescription& look, const QString& path);
+    // After a successful save of the material to `path`: the material is clean from here on.
     void markSaved(const QString& path);
+    // After a successful save of the look to `path`.
+    void markLookSaved(const QString& path);
 
     QString materialPath() const { return m_materialPath; }
-    bool isModified() const { return !m_undo.isClean(); }
+    QString lookPath() const { return m_lookPath; }
+    bool isMaterialModified() const { return !(m_scene.material == m_savedMaterial); }
+    bool isLookModified() const;
+    bool isModified() const { return isMaterialModified() || isLookModified(); }
 
     // A stable merge key for a named control (never 0 or -1).
     static int mergeKeyFor(const char* control);
@@ -50,14 +63,22 @@ signals:
     void changed(lookbench::editor::SceneParts parts);
     void modifiedChanged(bool modified);
     void materialPathChanged(const QString& path);
+    void lookPathChanged(const QString& path);
 
 private:
     friend class SceneEditCommand;
     void applySnapshot(const SceneDescription& snapshot);
+    // Emits modifiedChanged when either document's flag changed since the last call.
+    void refreshModified();
 
     SceneDescription m_scene;
     QUndoStack m_undo;
     QString m_materialPath;
+    QString m_lookPath;
+    Material m_savedMaterial;
+    SceneDescription m_savedLook; // material and camera are not compared
+    bool m_materialWasModified = false;
+    bool m_lookWasModified = false;
     int m_mergeSerial = 0;
 };
 

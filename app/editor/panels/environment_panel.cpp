@@ -97,6 +97,25 @@ void EnvironmentPanel::chooseHdri(const QString& path)
                      [&](SceneDescription& d) { d.environment.hdriPath = value; });
 }
 
+void EnvironmentPanel::offerHdri(const QString& path)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (m_hdri->findData(absolute) < 0) {
+        const QSignalBlocker block(m_hdri);
+        m_hdri->addItem(QFileInfo(absolute).completeBaseName(), absolute);
+    }
+}
+
+void EnvironmentPanel::forgetHdri(const QString& path)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (builtInHdris().contains(absolute))
+        return;
+    const QSignalBlocker block(m_hdri);
+    if (const int index = m_hdri->findData(absolute); index >= 0 && index != m_hdri->currentIndex())
+        m_hdri->removeItem(index);
+}
+
 void EnvironmentPanel::showBakeProgress(const QString& text, int percent)
 {
     m_progress->show();
@@ -126,7 +145,7 @@ void EnvironmentPanel::refresh(SceneParts parts)
         const QSignalBlocker block(m_hdri);
         int index = m_hdri->findData(path);
         if (index < 0 && !path.isEmpty()) {
-            m_hdri->addItem(QFileInfo(path).fileName(), path);
+            m_hdri->addItem(QFileInfo(path).completeBaseName(), path);
             index = m_hdri->count() - 1;
         }
         m_hdri->setCurrentIndex(index);

@@ -29,6 +29,9 @@ public:
 
     // Sets the document's HDRI (undoable); the bake follows through the document's change signal.
     void chooseHdri(const QString& path);
+    // Offers `path` in the HDRI list (recent files), or takes it out again (a file that failed to load).
+    void offerHdri(const QString& path);
+    void forgetHdri(const QString& path);
     // Bake feedback: percent in [0, 100]; text names the file (and the error, if any).
     void showBakeProgress(const QString& text, int percent);
     void showBakeFinished(const QString& text, bool ok);

@@ -98,6 +98,7 @@ void EnvironmentLoader::onLoaded()
         m_requested.clear();
         m_failedPath = loaded->path;
         emit finished(tr("Could not load the environment: %1").arg(QString::fromStdString(loaded->error)), false);
+        emit environmentFailed(loaded->path);
         return;
     }
     m_pending = std::move(loaded);
@@ -140,11 +141,13 @@ void EnvironmentLoader::onBaked(const QString& path, const QString& name, const 
     if (!error.empty()) {
         m_failedPath = path;
         emit finished(tr("Could not bake the environment: %1").arg(QString::fromStdString(error)), false);
+        emit environmentFailed(path);
         return;
     }
     m_bakedPath = path;
     m_failedPath.clear();
     emit finished(tr("Environment: %1").arg(name), true);
+    emit environmentReady(path);
     sync(); // the document may have moved on while this one baked
 }
 

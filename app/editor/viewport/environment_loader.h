@@ -33,6 +33,9 @@ public:
 signals:
     void progress(const QString& text, int percent);
     void finished(const QString& text, bool ok);
+    // The environment at `path` is on screen, or could not be loaded or baked.
+    void environmentReady(const QString& path);
+    void environmentFailed(const QString& path);
 
 private:
     struct Loaded;
