@@ -3,6 +3,7 @@
 #include "editor/main_window.h"
 
 #include "editor/document/scene_document.h"
+#include "editor/error_out.h"
 #include "gltf/material_gltf.h"
 #include "material/material_archive.h"
 
@@ -14,15 +15,6 @@
 #include <QStandardPaths>
 
 namespace lookbench::editor {
-namespace {
-bool fail(QString* error, const QString& message)
-{
-    if (error)
-        *error = message;
-    return false;
-}
-} // namespace
-
 bool MainWindow::exportMaterialTo(const QString& path, QString* error)
 {
     MaterialDocument file = m_materialFile;
@@ -34,7 +26,7 @@ bool MainWindow::exportMaterialTo(const QString& path, QString* error)
                                                   : exportMaterialFolder(file, out);
     if (!message.empty()) {
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     showMessage(tr("Exported %1 to %2").arg(QString::fromStdString(file.material.name), path), false);
     return true;
@@ -54,10 +46,10 @@ bool MainWindow::importMaterialFrom(const QString& path, int materialIndex, QStr
              : importMaterialArchive(path.toStdString(), folder.toStdString(), &message);
     if (!imported) {
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     if (!maybeSave(SaveScope::Material))
-        return fail(error, tr("Import cancelled"));
+        return failWith(error, tr("Import cancelled"));
     m_materialFile = *imported;
     m_materialFile.sourcePath.clear();
     m_document->loadMaterial(imported->material, {});

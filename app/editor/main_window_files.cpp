@@ -2,6 +2,7 @@
 #include "editor/main_window.h"
 
 #include "editor/document/scene_document.h"
+#include "editor/error_out.h"
 #include "editor/panels/environment_panel.h"
 #include "editor/panels/material_panel.h"
 #include "editor/panels/texture_slot_widget.h"
@@ -23,12 +24,6 @@
 
 namespace lookbench::editor {
 namespace {
-bool fail(QString* error, const QString& message)
-{
-    if (error)
-        *error = message;
-    return false;
-}
 
 // Whether `path` lies in the installed (or built) data folders, whose presets are read-only.
 bool insideDataFolder(const QString& path)
@@ -45,7 +40,7 @@ bool MainWindow::openMaterial(const QString& path, QString* error)
         RecentFiles(*m_settings, "materials").remove(path);
         refreshRecentMenu();
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     m_materialFile = *loaded;
     if (insideDataFolder(path)) {
@@ -79,7 +74,7 @@ bool MainWindow::saveMaterial(QString* error)
     if (m_document->materialPath().isEmpty()) {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save material"), {}, tr("Material (*.json)"));
         if (path.isEmpty())
-            return fail(error, tr("Save cancelled"));
+            return failWith(error, tr("Save cancelled"));
         return saveMaterialAs(path, error);
     }
     return saveMaterialAs(m_document->materialPath(), error);
@@ -90,14 +85,14 @@ bool MainWindow::saveMaterialAs(const QString& path, QString* error)
     if (insideDataFolder(path)) {
         const QString message = tr("%1: the built-in presets are read-only; save the material elsewhere").arg(path);
         showMessage(message, true);
-        return fail(error, message);
+        return failWith(error, message);
     }
     MaterialDocument file = m_materialFile;
     file.material = m_document->scene().material;
     const std::string message = lookbench::saveMaterial(file, path.toStdString());
     if (!message.empty()) {
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     m_materialFile = file;
     m_materialFile.sourcePath = path.toStdString();
@@ -158,7 +153,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height, QString
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
-        return fail(error, tr("%1: the size %2 x %3 is outside 1..16384").arg(path).arg(width).arg(height));
+        return failWith(error, tr("%1: the size %2 x %3 is outside 1..16384").arg(path).arg(width).arg(height));
     QString message;
     if (suffix == "png") {
         const QImage image = m_viewport->renderDisplayImage(width, height);
@@ -178,7 +173,7 @@ bool MainWindow::exportImage(const QString& path, int width, int height, QString
     }
     if (!message.isEmpty()) {
         showMessage(message, true);
-        return fail(error, message);
+        return failWith(error, message);
     }
     showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(width).arg(height), false);
     return true;
@@ -207,7 +202,7 @@ bool MainWindow::exportComparison(const QString& path, int width, int height, QS
     }
     if (!message.isEmpty()) {
         showMessage(message, true);
-        return fail(error, message);
+        return failWith(error, message);
     }
     showMessage(tr("Exported comparison %1 (%2 x %3)").arg(path).arg(width).arg(height), false);
     return true;

@@ -3,6 +3,7 @@
 #include "editor/main_window.h"
 
 #include "editor/document/scene_document.h"
+#include "editor/error_out.h"
 #include "editor/settings/recent_files.h"
 #include "scene/look_file.h"
 
@@ -11,22 +12,13 @@
 #include <QSettings>
 
 namespace lookbench::editor {
-namespace {
-bool fail(QString* error, const QString& message)
-{
-    if (error)
-        *error = message;
-    return false;
-}
-} // namespace
-
 bool MainWindow::openLook(const QString& path, QString* error)
 {
     std::string message;
     std::optional<LookDocument> loaded = lookbench::loadLook(path.toStdString(), &message);
     if (!loaded) {
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     m_lookFile = *loaded;
     m_document->loadLook(loaded->scene, QFileInfo(path).absoluteFilePath());
@@ -49,7 +41,7 @@ bool MainWindow::saveLook(QString* error)
     if (m_document->lookPath().isEmpty()) {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save look"), {}, tr("Look (*.lookbench)"));
         if (path.isEmpty())
-            return fail(error, tr("Save cancelled"));
+            return failWith(error, tr("Save cancelled"));
         return saveLookAs(path, error);
     }
     return saveLookAs(m_document->lookPath(), error);
@@ -63,7 +55,7 @@ bool MainWindow::saveLookAs(const QString& path, QString* error)
     const std::string message = lookbench::saveLook(file, path.toStdString());
     if (!message.empty()) {
         showMessage(QString::fromStdString(message), true);
-        return fail(error, QString::fromStdString(message));
+        return failWith(error, QString::fromStdString(message));
     }
     m_lookFile = file;
     m_lookFile.sourcePath = path.toStdString();

@@ -7,7 +7,6 @@
 #include "editor/main_window.h"
 #include "editor/panels/environment_panel.h"
 #include "material/material_json.h"
-#include "material/preset_library.h"
 #include "support/test_support.h"
 
 #include <QComboBox>
@@ -18,17 +17,6 @@
 
 using namespace lookbench;
 using namespace lookbench::editor;
-
-namespace {
-std::string presetPath(const std::string& id)
-{
-    std::string error;
-    for (const PresetEntry& e : builtInPresets(&error))
-        if (e.id == id)
-            return e.jsonPath.string();
-    return {};
-}
-} // namespace
 
 class EditorDocumentsTest : public QObject {
     Q_OBJECT
@@ -117,7 +105,7 @@ private slots:
 
     void builtInPresetsAreReadOnly()
     {
-        const std::string gold = presetPath("gold");
+        const std::string gold = test::builtInPresetJson("gold");
         QVERIFY(!gold.empty());
         const std::string before = test::readFileBytes(gold);
         QVERIFY(!before.empty());

@@ -1,7 +1,6 @@
 // `lookbench export` and `lookbench import` as a script runs them: a built-in preset out to glTF, an
 // archive and a folder and back in renders the same image with the same texture bytes; a file with
 // several materials asks which; bad inputs exit 1 naming the file and leave nothing behind.
-#include "material/preset_library.h"
 #include "support/test_support.h"
 
 #include <QTest>
@@ -20,14 +19,6 @@ QString q(const std::string& s)
     return QString::fromStdString(s);
 }
 
-std::string presetJson(const std::string& id)
-{
-    std::string error;
-    for (const PresetEntry& e : builtInPresets(&error))
-        if (e.id == id)
-            return e.jsonPath.string();
-    return {};
-}
 
 // The rendered PNG's bytes ("" when the render failed).
 std::string render(const std::string& material, const std::string& out)
@@ -53,7 +44,7 @@ private slots:
     void gltfRoundTripRendersTheSame()
     {
         TempDir dir;
-        const std::string bricks = presetJson("bricks"); // four maps, parallax: the richest preset
+        const std::string bricks = builtInPresetJson("bricks"); // four maps, parallax: the richest preset
         QVERIFY(!bricks.empty());
         const ProcessResult out = runLookbench({"export", "--material", q(bricks), "--to", q(dir.file("b.gltf"))});
         QVERIFY2(out.exitCode == 0, qPrintable(out.err));
@@ -72,7 +63,7 @@ private slots:
     void archiveAndFolderRoundTripsKeepTextureBytes()
     {
         TempDir dir;
-        const std::string bricks = presetJson("bricks");
+        const std::string bricks = builtInPresetJson("bricks");
         const fs::path presetFolder = fs::path(bricks).parent_path();
         for (const char* to : {"b.zip", "folder"}) {
             const ProcessResult out = runLookbench({"export", "--material", q(bricks), "--to", q(dir.file(to))});
@@ -139,7 +130,7 @@ private slots:
     void badArgumentsNameTheProblem()
     {
         TempDir dir;
-        const std::string gold = presetJson("gold");
+        const std::string gold = builtInPresetJson("gold");
         const ProcessResult mtlxLike = runLookbench({"export", "--material", q(gold), "--to", q(dir.file("g.obj"))});
         QCOMPARE(mtlxLike.exitCode, 1);
         QVERIFY2(mtlxLike.err.contains("g.obj") && mtlxLike.err.contains("unknown output type"), qPrintable(mtlxLike.err));

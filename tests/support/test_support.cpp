@@ -1,5 +1,7 @@
 #include "support/test_support.h"
 
+#include "material/preset_library.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <QProcess>
@@ -81,6 +83,15 @@ std::string resourcePath(const std::string& relative)
 std::string testDataPath(const std::string& relative)
 {
     return std::string(LOOKBENCH_TEST_DATA) + "/" + relative;
+}
+
+std::string builtInPresetJson(const std::string& id)
+{
+    std::string error;
+    for (const PresetEntry& e : builtInPresets(&error))
+        if (e.id == id)
+            return e.jsonPath.string();
+    return {};
 }
 
 namespace {

@@ -72,5 +72,7 @@ QByteArray str(const glm::vec3& v);
 // The source tree's resources/ and tests/data folders.
 std::string resourcePath(const std::string& relative);
 std::string testDataPath(const std::string& relative);
+// The JSON file of built-in preset `id` ("gold", "bricks"...); "" when there is none.
+std::string builtInPresetJson(const std::string& id);
 
 } // namespace lookbench::test
