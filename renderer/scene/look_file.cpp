@@ -10,6 +10,7 @@
 #include "math/tonemap.h"
 
 #include <algorithm>
+#include <charconv>
 
 namespace lookbench {
 namespace fs = std::filesystem;
@@ -44,6 +45,13 @@ constexpr Named<DisplayView> kViews[] = {
     {DisplayView::Image, "image"}, {DisplayView::FalseColour, "false-colour"}, {DisplayView::Clipping, "clipping"}};
 constexpr Named<CompareView::Mode> kCompareModes[] = {
     {CompareView::Mode::Off, "off"}, {CompareView::Mode::Wipe, "wipe"}, {CompareView::Mode::Quad, "quad"}};
+
+// 0.05, not 0.050000: a float in messages as the file would write it.
+std::string shortText(float value)
+{
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
 
 // "a, b or c" for messages.
 std::string alternatives(const std::vector<std::string>& names)
@@ -211,8 +219,8 @@ void readCamera(ObjectReader& r, Camera& c)
     r.number("nearPlane", c.nearPlane, kMinCameraPlane, kMaxCameraDistance);
     r.number("farPlane", c.farPlane, kMinCameraPlane, kMaxFarPlane);
     if (!(c.nearPlane < c.farPlane))
-        throw FieldError{r.field("farPlane"), "must be greater than nearPlane (" + std::to_string(c.nearPlane) +
-                                                  "), got " + std::to_string(c.farPlane)};
+        throw FieldError{r.field("farPlane"), "must be greater than nearPlane (" + shortText(c.nearPlane) +
+                                                  "), got " + shortText(c.farPlane)};
 }
 
 void readDisplay(ObjectReader& r, DisplaySettings& d)

@@ -291,7 +291,7 @@ private slots:
         QTest::addRow("distance zero") << R"({"camera": {"distance": 0}})" << "camera.distance" << "got 0";
         QTest::addRow("pitch 90") << R"({"camera": {"pitchDegrees": 90}})" << "camera.pitchDegrees" << "got 90";
         QTest::addRow("near beyond far") << R"({"camera": {"nearPlane": 10, "farPlane": 5}})" << "camera.farPlane"
-                                         << "greater than nearPlane";
+                                         << "must be greater than nearPlane (10), got 5";
         QTest::addRow("target short") << R"({"camera": {"target": [0, 0]}})" << "camera.target"
                                       << "an array of 2";
         QTest::addRow("target huge") << R"({"camera": {"target": [0, 0, 1e300]}})" << "camera.target[2]"
