@@ -36,7 +36,7 @@ std::vector<std::string> loadWarnings(const std::string& path, size_t* primitive
 std::string writeText(const test::TempDir& dir, const std::string& name, const std::string& text)
 {
     const std::string path = dir.file(name);
-    writeFile(path, text.data(), text.size());
+    test::writeTextFile(path, text);
     return path;
 }
 

@@ -3,12 +3,13 @@
 // exporter would: wrong types, bad indices, cycles) and one binary buffer, written as .gltf with an
 // embedded data URI or an external .bin, or as .glb.
 
+#include "support/test_support.h"
+
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -35,15 +36,16 @@ inline std::string base64(const std::vector<std::uint8_t>& data)
     return out;
 }
 
+// Binary files through test_support's whole-file helpers.
 inline void writeFile(const std::string& path, const void* data, size_t size)
 {
-    std::ofstream(path, std::ios::binary).write(static_cast<const char*>(data), std::streamsize(size));
+    lookbench::test::writeTextFile(path, std::string(static_cast<const char*>(data), size));
 }
 
 inline std::vector<std::uint8_t> readFile(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = lookbench::test::readFileBytes(path);
+    return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
 }
 
 // An RGBA8 PNG file, written with OpenImageIO.

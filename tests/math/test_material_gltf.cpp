@@ -8,7 +8,6 @@
 #include <QTest>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 using namespace lookbench;
@@ -17,7 +16,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string readAll(const fs::path& p) { return test::readFileBytes(p.string()); }
 
 // A size x size RGB 8-bit PNG of one colour.
 void writePng(const fs::path& path, glm::vec3 rgb, int size = 4)
@@ -95,7 +93,7 @@ private slots:
         QCOMPARE(exportMaterialGltf(doc, gltf), std::string());
         QVERIFY(fs::is_regular_file(dir.file("out/sphere.bin")));
 
-        const json j = json::parse(readAll(gltf));
+        const json j = json::parse(test::readFileBytes(fs::path(gltf).string()));
         QVERIFY(j["asset"]["version"] == "2.0");
         const json& position = j["accessors"][size_t(j["meshes"][0]["primitives"][0]["attributes"]["POSITION"])];
         QVERIFY(position["count"] == 65 * 33); // (segments + 1) x (rings + 1) of the 64 x 32 sphere
@@ -128,7 +126,7 @@ private slots:
         for (TextureSlot s : usedSlots) {
             const std::string expected = dir.file(std::string("out/sphere_") + textureSlotName(s) + ".png");
             QCOMPARE(r.texture(s).path, expected);
-            QCOMPARE(readAll(expected), readAll(m.texture(s).path)); // copied byte for byte
+            QCOMPARE(test::readFileBytes(fs::path(expected).string()), test::readFileBytes(fs::path(m.texture(s).path).string())); // copied byte for byte
         }
         QCOMPARE(r.texture(TextureSlot::BaseColor).colorSpace, TextureColorSpace::Srgb);
         QCOMPARE(r.texture(TextureSlot::Orm).colorSpace, TextureColorSpace::Raw);
@@ -164,7 +162,7 @@ private slots:
              {{{"name", "two maps"},
                {"occlusionTexture", {{"index", 0}, {"strength", 0.5}}},
                {"pbrMetallicRoughness", {{"metallicRoughnessTexture", {{"index", 1}}}, {"baseColorTexture", {{"index", 2}}}}}}}}};
-        std::ofstream(dir.file("two.gltf")) << gltf.dump();
+        test::writeTextFile(dir.file("two.gltf"), gltf.dump());
         std::string error;
         const auto doc = importGltfMaterial(dir.file("two.gltf"), 0, &error, dir.file("extracted"));
         QVERIFY2(doc, error.c_str());
@@ -181,18 +179,18 @@ private slots:
     {
         test::TempDir dir;
         writePng(dir.file("src.png"), glm::vec3(0.2f, 0.4f, 0.6f));
-        const std::string png = readAll(dir.file("src.png"));
+        const std::string png = test::readFileBytes(dir.file("src.png"));
         const json gltf = {{"asset", {{"version", "2.0"}}},
                            {"images", {{{"uri", "data:image/png;base64," + base64(png)}, {"mimeType", "image/png"}}}},
                            {"textures", {{{"source", 0}}}},
                            {"materials", {{{"emissiveTexture", {{"index", 0}}}, {"emissiveFactor", {1, 1, 1}}}}}};
-        std::ofstream(dir.file("embedded.gltf")) << gltf.dump();
+        test::writeTextFile(dir.file("embedded.gltf"), gltf.dump());
         std::string error;
         const auto doc = importGltfMaterial(dir.file("embedded.gltf"), 0, &error);
         QVERIFY2(doc, error.c_str());
         const std::string extracted = dir.file("embedded_textures/embedded_emissive.png");
         QCOMPARE(doc->material.texture(TextureSlot::Emissive).path, extracted);
-        QCOMPARE(readAll(extracted), png);
+        QCOMPARE(test::readFileBytes(fs::path(extracted).string()), png);
         QCOMPARE(doc->material.name, std::string("embedded 0")); // unnamed: file stem and index
         QCOMPARE(doc->material.emissiveColor, glm::vec3(1.0f));
     }
@@ -201,13 +199,13 @@ private slots:
     {
         test::TempDir dir;
         writePng(dir.file("src.png"), glm::vec3(0.2f, 0.4f, 0.6f));
-        const std::string png = readAll(dir.file("src.png"));
+        const std::string png = test::readFileBytes(dir.file("src.png"));
         const json gltf = {{"asset", {{"version", "2.0"}}},
                            {"images", {{{"uri", "data:image/png;base64," + base64(png)}, {"mimeType", "image/png"}}}},
                            {"textures", {{{"source", 0}}}},
                            {"materials", {{{"name", "Imported"}, {"pbrMetallicRoughness",
                                             {{"baseColorTexture", {{"index", 0}}}, {"roughnessFactor", 0.25}}}}}}};
-        std::ofstream(dir.file("model.gltf")) << gltf.dump();
+        test::writeTextFile(dir.file("model.gltf"), gltf.dump());
         QCOMPARE(importGltfMaterialAsPreset(dir.file("model.gltf"), 0, dir.file("preset")), std::string());
         std::string error;
         const auto preset = loadMaterial(dir.file("preset/material.json"), &error);
@@ -215,7 +213,7 @@ private slots:
         QCOMPARE(preset->material.name, std::string("Imported"));
         QCOMPARE(preset->material.roughness, 0.25f);
         QCOMPARE(preset->material.texture(TextureSlot::BaseColor).path, dir.file("preset/textures/baseColor.png"));
-        QCOMPARE(readAll(dir.file("preset/textures/baseColor.png")), png);
+        QCOMPARE(test::readFileBytes(dir.file("preset/textures/baseColor.png")), png);
         QVERIFY(!fs::exists(dir.file("preset/.gltf-import"))); // scratch extraction removed
         QVERIFY(importGltfMaterialAsPreset(dir.file("model.gltf"), 1, dir.file("p2")).find("materials[1]") != std::string::npos);
     }
@@ -226,10 +224,10 @@ private slots:
         std::string error;
         QVERIFY(!importGltfMaterial(dir.file("none.gltf"), 0, &error));
         QCOMPARE(error, dir.file("none.gltf") + ": file not found");
-        std::ofstream(dir.file("broken.gltf")) << "{ not json";
+        test::writeTextFile(dir.file("broken.gltf"), "{ not json");
         QVERIFY(!importGltfMaterial(dir.file("broken.gltf"), 0, &error));
         QVERIFY2(error.find(dir.file("broken.gltf") + ": not a readable glTF file: ") == 0, error.c_str());
-        std::ofstream(dir.file("one.gltf")) << R"({"asset": {"version": "2.0"}, "materials": [{"name": "only"}]})";
+        test::writeTextFile(dir.file("one.gltf"), R"({"asset": {"version": "2.0"}, "materials": [{"name": "only"}]})");
         QVERIFY(!importGltfMaterial(dir.file("one.gltf"), 3, &error));
         QCOMPARE(error, dir.file("one.gltf") + ": materials[3]: no such material (the file has 1)");
         // A transform of the wrong type is a bad file, not a crash; a stray '%' in a URI stays literal.
@@ -239,12 +237,12 @@ private slots:
                           {"materials", {{{"pbrMetallicRoughness",
                                            {{"baseColorTexture",
                                              {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", "big"}}}}}}}}}}}}};
-        std::ofstream(dir.file("odd.gltf")) << odd.dump();
+        test::writeTextFile(dir.file("odd.gltf"), odd.dump());
         QVERIFY(!importGltfMaterial(dir.file("odd.gltf"), 0, &error));
         QVERIFY2(error.find(dir.file("odd.gltf") + ": malformed material extension or extras: ") == 0, error.c_str());
-        std::ofstream(dir.file("percent.gltf"))
-            << R"({"asset": {"version": "2.0"}, "images": [{"uri": "100%zz.png"}], "textures": [{"source": 0}],
-                  "materials": [{"emissiveTexture": {"index": 0}}]})";
+        test::writeTextFile(dir.file("percent.gltf"),
+                            R"({"asset": {"version": "2.0"}, "images": [{"uri": "100%zz.png"}], "textures": [{"source": 0}],
+                  "materials": [{"emissiveTexture": {"index": 0}}]})");
         const auto percent = importGltfMaterial(dir.file("percent.gltf"), 0, &error);
         QVERIFY2(percent, error.c_str());
         QCOMPARE(percent->material.texture(TextureSlot::Emissive).path, dir.file("100%zz.png"));
