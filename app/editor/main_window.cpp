@@ -164,6 +164,7 @@ void MainWindow::buildDocks()
             openMaterial(path);
     });
     connect(presets, &PresetLibraryPanel::message, this, [this](const QString& m) { showMessage(m, true); });
+    connect(presets, &PresetLibraryPanel::importRequested, this, &MainWindow::importMaterialChoosing);
     material->raise();
     if (!ocio)
         showMessage(tr("OCIO unavailable: %1").arg(QString::fromStdString(ocioError)), true);

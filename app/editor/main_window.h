@@ -95,7 +95,9 @@ private:
     // Asks to save what `scope` covers and has unsaved changes; false: the user cancelled.
     bool maybeSave(SaveScope scope);
     bool lookNeedsSaving() const;
-    void chooseAndImportMaterial();
+    void chooseAndImportMaterial(); // File > Import material: a file, then importMaterialChoosing()
+    // Imports from `path`, asking which material when a glTF file has several.
+    void importMaterialChoosing(const QString& path);
     void onEnvironmentReady(const QString& path);
     void onEnvironmentFailed(const QString& path);
     void onModelFinished(bool ok);

@@ -63,8 +63,12 @@ void MainWindow::chooseAndImportMaterial()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import material"), {},
                                                       tr("glTF or material archive (*.gltf *.glb *.zip)"));
-    if (path.isEmpty())
-        return;
+    if (!path.isEmpty())
+        importMaterialChoosing(path);
+}
+
+void MainWindow::importMaterialChoosing(const QString& path)
+{
     int index = 0;
     if (!path.endsWith(".zip", Qt::CaseInsensitive)) {
         std::string message;

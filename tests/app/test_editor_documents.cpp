@@ -6,10 +6,15 @@
 #include "editor/document/scene_document.h"
 #include "editor/main_window.h"
 #include "editor/panels/environment_panel.h"
+#include "editor/panels/preset_library_panel.h"
 #include "material/material_json.h"
 #include "support/test_support.h"
 
+#include <QApplication>
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -196,6 +201,19 @@ private slots:
             QVERIFY2(test::near(m.baseColor, exported.baseColor, 1e-6f), test::str(m.baseColor));
             QVERIFY(doc()->materialPath().isEmpty());
         }
+        // Dropped on the Presets dock, an archive imports too.
+        doc()->edit("Rename", [](SceneDescription& s) { s.material.name = "Other"; });
+        auto* presets = m_window->findChild<PresetLibraryPanel*>();
+        QVERIFY(presets);
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(m_dir.filePath("copper.zip"))});
+        QDragEnterEvent enter(QPoint(5, 5), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(presets, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(5, 5), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(presets, &drop);
+        QVERIFY(drop.isAccepted());
+        QCOMPARE(QString::fromStdString(doc()->scene().material.name), QString("Copper"));
         // A missing file: an error naming it, the material unchanged.
         QVERIFY(!m_window->importMaterialFrom(m_dir.filePath("none.gltf"), 0, &error));
         QVERIFY2(error.contains("none.gltf"), qPrintable(error));

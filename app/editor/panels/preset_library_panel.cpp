@@ -7,6 +7,8 @@
 
 #include <QCryptographicHash>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -41,6 +43,19 @@ protected:
 private:
     const PresetLibraryPanel* m_panel;
 };
+
+// The dropped files a material can be imported from.
+QStringList importableFiles(const QMimeData* mime)
+{
+    QStringList files;
+    if (mime)
+        for (const QUrl& url : mime->urls()) {
+            const QString suffix = QFileInfo(url.toLocalFile()).suffix().toLower();
+            if (url.isLocalFile() && (suffix == "gltf" || suffix == "glb" || suffix == "zip"))
+                files << url.toLocalFile();
+        }
+    return files;
+}
 
 QIcon pendingThumbnailIcon(int size)
 {
@@ -90,6 +105,7 @@ PresetLibraryPanel::PresetLibraryPanel(QWidget* parent, std::vector<PresetEntry>
                                        int thumbnailSize)
     : QWidget(parent), m_size(thumbnailSize)
 {
+    setAcceptDrops(true);
     m_search = new QLineEdit(this);
     m_search->setObjectName("presetSearch");
     m_search->setPlaceholderText(tr("Search presets"));
@@ -283,6 +299,22 @@ QMimeData* PresetLibraryPanel::createDragData(const QString& id) const
     mime->setUrls({QUrl::fromLocalFile(p->jsonPath)});
     mime->setText(p->id);
     return mime;
+}
+
+void PresetLibraryPanel::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!importableFiles(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void PresetLibraryPanel::dropEvent(QDropEvent* event)
+{
+    const QStringList files = importableFiles(event->mimeData());
+    if (files.isEmpty())
+        return;
+    event->acceptProposedAction();
+    for (const QString& file : files)
+        emit importRequested(file);
 }
 
 } // namespace lookbench::editor

@@ -60,8 +60,14 @@ public:
 
 signals:
     void presetApplied(const QString& jsonPath);
+    // A .gltf, .glb or .zip dropped on the panel: import a material from it.
+    void importRequested(const QString& path);
     void thumbnailsFinished();
     void message(const QString& text); // a preset that could not be read or rendered, naming its file
+
+protected:
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     struct Preset {
