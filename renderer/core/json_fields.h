@@ -70,4 +70,29 @@ private:
     std::string m_prefix;
 };
 
+// Parses `text` as a document (core/json_text.h limits) and hands its root to `read`, which throws
+// FieldError on a bad field. Every failure becomes "<source>: <where>: <reason>" in *error; `what`
+// names the document in the message of an unexpected exception ("material", "look").
+template <class Read>
+bool readJsonDocument(const std::string& text, const std::string& source, const char* what, std::string* error,
+                      Read&& read)
+{
+    const auto fail = [&](const std::string& message) {
+        if (error)
+            *error = source + ": " + message;
+        return false;
+    };
+    nlohmann::json root;
+    if (std::string why = parseJsonDocument(text, kMaxDocumentJsonDepth, root); !why.empty())
+        return fail(why);
+    try {
+        read(root);
+    } catch (const FieldError& e) {
+        return fail(e.field + ": " + e.reason);
+    } catch (const std::exception& e) { // json::exception from a value conversion, bad_alloc
+        return fail(std::string("cannot read the ") + what + ": " + e.what());
+    }
+    return true;
+}
+
 } // namespace lookbench

@@ -40,10 +40,14 @@ int enabledExtraLights(const SceneDescription& scene)
                     kMaxExtraPointLights);
 }
 
-DrawList buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, int width, int height,
-                       ShaderKey sceneKey, ShaderKey editedFeatures, const DrawSources& sources, bool coverageBounds)
+void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, int width, int height,
+                   ShaderKey sceneKey, ShaderKey editedFeatures, const DrawSources& sources, bool coverageBounds,
+                   DrawList& list)
 {
-    DrawList list;
+    list.opaque.clear();
+    list.blended.clear();
+    list.culled.clear();
+    list.gizmo.reset();
     ScreenCoverage cover(frame.view, frame.projection, width, height);
     const ShaderKey editedKey = ShaderKey::fromBits(sceneKey.bits() | editedFeatures.bits());
 
@@ -127,7 +131,6 @@ DrawList buildDrawList(const SceneDescription& scene, const FrameUniforms& frame
         cover.add(o.model, g.boxMin, g.boxMax, g.sphereCentre, g.sphereRadius);
     }
     list.coverage = coverageBounds ? cover.rect() : PixelRect{0, 0, width, height};
-    return list;
 }
 
 } // namespace lookbench::render

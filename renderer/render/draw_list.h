@@ -64,8 +64,9 @@ int enabledExtraLights(const SceneDescription& scene);
 
 // `frame` gives the camera (view, projection, position) of a width x height frame; `editedFeatures`
 // the edited material's bits (materialKey() of an empty scene key). coverageBounds false: the
-// coverage is the whole viewport.
-DrawList buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, int width, int height,
-                       ShaderKey sceneKey, ShaderKey editedFeatures, const DrawSources& sources, bool coverageBounds);
+// coverage is the whole viewport. `list` is refilled in place, so a steady scene allocates nothing.
+void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, int width, int height,
+                   ShaderKey sceneKey, ShaderKey editedFeatures, const DrawSources& sources, bool coverageBounds,
+                   DrawList& list);
 
 } // namespace lookbench::render

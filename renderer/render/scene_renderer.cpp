@@ -58,6 +58,7 @@ struct SceneRenderer::Impl {
     // in a depth value.
     gl::Sampler heightSampler = gl::createSampler();
     gl::Buffer frameUbo = gl::createBuffer();
+    DrawList drawList; // this frame's, refilled in place
     DrawSubmission draws;
     GpuTimerRing timers;
     MaterialTextures editedTextures;
@@ -140,9 +141,9 @@ void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const Fram
         editedTextureRefs = scene.material.textures;
         editedTexturesValid = true;
     }
-    const DrawList list = buildDrawList(scene, frame, targets.width(), targets.height(), sceneKey,
-                                        materialKey(ShaderKey{}, scene.material, editedTextures), sources,
-                                        coverageBounds);
+    DrawList& list = drawList;
+    buildDrawList(scene, frame, targets.width(), targets.height(), sceneKey,
+                  materialKey(ShaderKey{}, scene.material, editedTextures), sources, coverageBounds, list);
     draws.build(list, {&sphere, &plane, &gizmo, modelGpu.get()}, {materialUniforms(scene.material), &editedTextures},
                 [this](const ShaderKey& k) { return pbrProgram(k); });
     culledDraws = int(list.culled.size());

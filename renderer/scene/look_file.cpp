@@ -393,23 +393,9 @@ std::optional<LookDocument> parseLook(const std::string& text, const fs::path& s
 {
     const fs::path folder = fs::absolute(sourcePath).parent_path();
     LookDocument doc;
-    json root;
-    if (std::string why = parseJsonDocument(text, kMaxDocumentJsonDepth, root); !why.empty()) {
-        if (error)
-            *error = sourcePath.string() + ": " + why;
+    if (!readJsonDocument(text, sourcePath.string(), "look", error,
+                          [&](const json& root) { readDocument(root, doc, folder); }))
         return std::nullopt;
-    }
-    try {
-        readDocument(root, doc, folder);
-    } catch (const FieldError& e) {
-        if (error)
-            *error = sourcePath.string() + ": " + e.field + ": " + e.reason;
-        return std::nullopt;
-    } catch (const std::exception& e) { // json::exception from a value conversion, bad_alloc
-        if (error)
-            *error = sourcePath.string() + ": cannot read the look: " + e.what();
-        return std::nullopt;
-    }
     doc.sourcePath = sourcePath;
     return doc;
 }

@@ -45,7 +45,10 @@ SceneDescription sphereOnly()
 DrawList build(const SceneDescription& scene, const DrawSources& sources, bool bounds = true)
 {
     const FrameUniforms frame = makeFrameUniforms(scene, 1, kWidth, kHeight);
-    return buildDrawList(scene, frame, kWidth, kHeight, sceneFeatures(scene, true), ShaderKey{}, sources, bounds);
+    DrawList list;
+    list.culled.push_back(ShaderKey{}); // refilled, not appended to
+    buildDrawList(scene, frame, kWidth, kHeight, sceneFeatures(scene, true), ShaderKey{}, sources, bounds, list);
+    return list;
 }
 
 // Where a world point lands in pixels (bottom-left origin, as PixelRect).
