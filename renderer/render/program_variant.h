@@ -3,15 +3,15 @@
 // pass and each #define it is built with. Equal keys are one program; packed() drops what a pass
 // cannot use, so a scene setting that does not reach a pass never builds a second copy of it.
 //
-//   bits  0-23  material features (ShaderFeature, render/shader_key.h), normalised    PBR;
+//   bits  0-31  material features (ShaderFeature, render/shader_key.h), normalised    PBR;
 //               sky passes keep USE_IBL (bit 7) only
-//   bits 24-25  EXTRA_POINT_LIGHTS = 0..3 (only with USE_PUNCTUAL_LIGHT)              PBR
-//   bit  26     REFERENCE_IBL: the reference mode's Monte Carlo environment term      PBR
-//   bits 28-31  output: 0 scene-linear HDR, 1 + Tonemapper for DIRECT_DISPLAY with
+//   bits 32-33  EXTRA_POINT_LIGHTS = 0..3 (only with USE_PUNCTUAL_LIGHT)              PBR
+//   bit  34     REFERENCE_IBL: the reference mode's Monte Carlo environment term      PBR
+//   bits 36-39  output: 0 scene-linear HDR, 1 + Tonemapper for DIRECT_DISPLAY with
 //               its TONEMAP_* (the display folded into the pass)                       every pass
-//   bits 32-34  ProgramPass
-//   bits 35-36  BackgroundMode: SKY_ENVIRONMENT / SKY_BLURRED / SKY_COLOUR             sky passes
-//   bits 37-40  RESOLVE_SAMPLES = 0..8 (the sky resolve's sample count)                sky resolve
+//   bits 40-42  ProgramPass
+//   bits 43-44  BackgroundMode: SKY_ENVIRONMENT / SKY_BLURRED / SKY_COLOUR             sky passes
+//   bits 45-48  RESOLVE_SAMPLES = 0..8 (the sky resolve's sample count)                sky resolve
 
 #include "core/display_settings.h"
 #include "gl/shader_library.h"
@@ -50,13 +50,13 @@ struct ProgramVariant {
 };
 
 namespace variant_bits {
-constexpr int kFeatures = 0, kFeatureWidth = 24;
-constexpr int kExtraLights = 24, kExtraLightWidth = 2;
-constexpr int kReferenceIbl = 26;
-constexpr int kOutput = 28, kOutputWidth = 4;
-constexpr int kPass = 32, kPassWidth = 3;
-constexpr int kBackground = 35, kBackgroundWidth = 2;
-constexpr int kResolveSamples = 37, kResolveSampleWidth = 4;
+constexpr int kFeatures = 0, kFeatureWidth = 32;
+constexpr int kExtraLights = 32, kExtraLightWidth = 2;
+constexpr int kReferenceIbl = 34;
+constexpr int kOutput = 36, kOutputWidth = 4;
+constexpr int kPass = 40, kPassWidth = 3;
+constexpr int kBackground = 43, kBackgroundWidth = 2;
+constexpr int kResolveSamples = 45, kResolveSampleWidth = 4;
 } // namespace variant_bits
 
 static_assert(kShaderFeatureBits <= variant_bits::kFeatureWidth);

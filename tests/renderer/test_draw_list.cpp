@@ -273,11 +273,11 @@ private slots:
         v.referenceIbl = true;
         v.directDisplay = Tonemapper::AgX;
         const std::uint64_t k = v.packed();
-        QCOMPARE(k & 0xffffffu, std::uint64_t(v.features.normalised().bits()));
-        QCOMPARE((k >> 24) & 3u, std::uint64_t(2));
-        QCOMPARE((k >> 26) & 1u, std::uint64_t(1));
-        QCOMPARE((k >> 28) & 15u, std::uint64_t(1 + int(Tonemapper::AgX)));
-        QCOMPARE((k >> 32) & 7u, std::uint64_t(ProgramPass::Pbr));
+        QCOMPARE(k & 0xffffffffu, std::uint64_t(v.features.normalised().bits()));
+        QCOMPARE((k >> 32) & 3u, std::uint64_t(2));
+        QCOMPARE((k >> 34) & 1u, std::uint64_t(1));
+        QCOMPARE((k >> 36) & 15u, std::uint64_t(1 + int(Tonemapper::AgX)));
+        QCOMPARE((k >> 40) & 7u, std::uint64_t(ProgramPass::Pbr));
         const ShaderDefines d = v.defines();
         QCOMPARE(QString::fromStdString(d.at("EXTRA_POINT_LIGHTS")), QString("2"));
         QVERIFY(d.count("REFERENCE_IBL") && d.count("DIRECT_DISPLAY") && d.count("TONEMAP_AGX"));
@@ -285,7 +285,7 @@ private slots:
         // Without a punctual light the extra lights are not part of the program.
         v.features.set(ShaderFeature::UsePunctualLight, false);
         QVERIFY(!v.defines().count("EXTRA_POINT_LIGHTS"));
-        QCOMPARE((v.packed() >> 24) & 3u, std::uint64_t(0));
+        QCOMPARE((v.packed() >> 32) & 3u, std::uint64_t(0));
 
         ProgramVariant sky;
         sky.pass = ProgramPass::SkyResolve;
@@ -295,11 +295,11 @@ private slots:
         sky.resolveSamples = 8;
         sky.referenceIbl = true; // PBR only: dropped
         const std::uint64_t s = sky.packed();
-        QCOMPARE(s & 0xffffffu, std::uint64_t(ShaderFeature::UseIbl));
-        QCOMPARE((s >> 26) & 1u, std::uint64_t(0));
-        QCOMPARE((s >> 32) & 7u, std::uint64_t(ProgramPass::SkyResolve));
-        QCOMPARE((s >> 35) & 3u, std::uint64_t(BackgroundMode::SolidColor));
-        QCOMPARE((s >> 37) & 15u, std::uint64_t(8));
+        QCOMPARE(s & 0xffffffffu, std::uint64_t(ShaderFeature::UseIbl));
+        QCOMPARE((s >> 34) & 1u, std::uint64_t(0));
+        QCOMPARE((s >> 40) & 7u, std::uint64_t(ProgramPass::SkyResolve));
+        QCOMPARE((s >> 43) & 3u, std::uint64_t(BackgroundMode::SolidColor));
+        QCOMPARE((s >> 45) & 15u, std::uint64_t(8));
         const ShaderDefines sd = sky.defines();
         QVERIFY(sd.count("SKY_COLOUR") && sd.count("USE_IBL") && !sd.count("HAS_NORMAL_MAP"));
         QCOMPARE(QString::fromStdString(sd.at("RESOLVE_SAMPLES")), QString("8"));
