@@ -33,7 +33,7 @@ int runBake(const QStringList& args)
     parser.addOption({"out", "Folder for irradiance.exr, prefilter_<m>.exr, brdf_lut.exr, report.json.", "DIR"});
     parser.addOption({"cube-size", "Environment cube face size, a power of two (default 256).", "N"});
     parser.addOption({"prefilter-size", "Prefiltered cube face size at roughness 0 (default 128, at most the cube size).", "N"});
-    parser.addOption({"samples", "GGX samples per prefilter texel (default 64).", "N"});
+    parser.addOption({"samples", "GGX samples per prefilter texel at mip 1, doubling per coarser mip (default 64).", "N"});
     parser.addOption({"irradiance", "Irradiance method: sh9 (default) or convolution.", "METHOD"});
     parser.addOption({"force", "Write into a folder that holds other files too (they are kept; stale bake files "
                                "go). Without it such a folder is refused."});

@@ -225,7 +225,7 @@ std::string writeMaps(IblBaker& baker, const EnvironmentMaps& maps, const std::v
     for (int m = 0; m < maps.prefilterLevels; ++m) {
         const int face = std::max(1, maps.prefilterSize >> m);
         const double roughness = maps.prefilterLevels > 1 ? double(m) / (maps.prefilterLevels - 1) : 0.0;
-        HdrImage level = baker.cubeToLatLong(maps.prefiltered.id(), m, std::max(8, 4 * face), std::max(4, 2 * face));
+        HdrImage level = baker.prefilterToLatLong(maps, info.settings, m, std::max(8, 4 * face), std::max(4, 2 * face));
         if (auto e = writeExr((dir / ("prefilter_" + std::to_string(m) + ".exr")).string(), level.width, level.height,
                               flatten(level).data(), false,
                               {{"lookbench:roughness", roundTripString(roughness)}, {"lookbench:mip", std::to_string(m)}});

@@ -27,7 +27,7 @@ namespace irradiance_convolve { constexpr GLint kSize = 0, kSourceSize = 1; }
 namespace sh_project { constexpr GLint kSize = 0; }
 namespace sh_reduce { constexpr GLint kGroups = 0; }
 namespace irradiance_from_sh { constexpr GLint kSize = 0; }
-namespace prefilter { constexpr GLint kSize = 0, kSampleCount = 1; }
+namespace prefilter { constexpr GLint kSize = 0, kSampleCount = 1, kTargetSize = 2; }
 namespace cube_to_lat_long { constexpr GLint kTargetSize = 0, kLod = 1; }
 namespace brdf_lut { constexpr GLint kSize = 0, kSampleCount = 1; }
 
@@ -55,6 +55,12 @@ struct TimedPass {
 int BakeSettings::resolvedPrefilterLevels() const
 {
     return prefilterLevels > 0 ? prefilterLevels : std::max(1, log2Int(prefilterSize) - 1);
+}
+
+int BakeSettings::prefilterSamplesAt(int mip) const
+{
+    const long long n = (long long)prefilterSamples << std::clamp(mip - 1, 0, 16);
+    return int(std::min(n, 65536LL));
 }
 
 std::string validateBakeSettings(const BakeSettings& s)
@@ -185,17 +191,39 @@ void IblBaker::irradiancePass(const BakeSettings& s, EnvironmentMaps& maps)
         maps.irradianceSH[i] = glm::vec3(values[i * 4], values[i * 4 + 1], values[i * 4 + 2]);
 }
 
+int IblBaker::uploadPrefilterSamples(const BakeSettings& s, int mip, GLuint buffer) const
+{
+    const int levels = s.resolvedPrefilterLevels();
+    const double roughness = levels > 1 ? double(mip) / (levels - 1) : 0.0;
+    const float maxEnvLod = float(std::max(0, log2Int(s.cubeSize) - log2Int(std::max(1, s.prefilterMinSourceFace))));
+    const auto set = prefilterSamples(roughness, unsigned(s.prefilterSamplesAt(mip)), s.cubeSize, maxEnvLod,
+                                      s.prefilterLodBias);
+    std::vector<float> packed;
+    packed.reserve(set.size() * 8); // std430 PrefilterSample: vec4 direction + LOD, vec4 weight
+    for (const auto& p : set)
+        packed.insert(packed.end(), {p.direction.x, p.direction.y, p.direction.z, p.lod, p.weight, 0.0f, 0.0f, 0.0f});
+    glNamedBufferSubData(buffer, 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
+    return int(set.size());
+}
+
+namespace {
+gl::Buffer prefilterSampleBuffer(const BakeSettings& s)
+{
+    gl::Buffer samples = gl::createBuffer();
+    glNamedBufferStorage(samples.id(), GLsizeiptr(s.prefilterSamplesAt(s.resolvedPrefilterLevels())) * 8 * sizeof(float),
+                         nullptr, GL_DYNAMIC_STORAGE_BIT);
+    return samples;
+}
+} // namespace
+
 void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports)
 {
     const int levels = s.resolvedPrefilterLevels();
     maps.prefiltered = takeCube(s.prefilterSize, levels);
     maps.prefilterSize = s.prefilterSize;
     maps.prefilterLevels = levels;
-    const float maxEnvLod = float(std::max(0, log2Int(s.cubeSize) - log2Int(std::max(1, s.prefilterMinSourceFace))));
     const GLuint program = m_shaders.compute("ibl/prefilter.comp.glsl");
-    gl::Buffer samples = gl::createBuffer();
-    glNamedBufferStorage(samples.id(), GLsizeiptr(s.prefilterSamples) * 4 * sizeof(float), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT);
+    gl::Buffer samples = prefilterSampleBuffer(s);
     std::vector<TimedPass> passes(levels);
     for (int m = 0; m < levels; ++m) {
         const int size = std::max(1, s.prefilterSize >> m);
@@ -212,15 +240,10 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
                                GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, size, size, 6);
             report.samples = 1;
         } else {
-            const auto set = prefilterSamples(roughness, unsigned(s.prefilterSamples), s.cubeSize, maxEnvLod, s.prefilterLodBias);
-            std::vector<float> packed;
-            packed.reserve(set.size() * 4);
-            for (const auto& p : set)
-                packed.insert(packed.end(), {p.direction.x, p.direction.y, p.direction.z, p.lod});
-            glNamedBufferSubData(samples.id(), 0, GLsizeiptr(packed.size() * sizeof(float)), packed.data());
+            const int count = uploadPrefilterSamples(s, m, samples.id());
             glUseProgram(program);
             glProgramUniform1i(program, prefilter::kSize, size);
-            glProgramUniform1i(program, prefilter::kSampleCount, int(set.size()));
+            glProgramUniform1i(program, prefilter::kSampleCount, count);
             glBindTextureUnit(0, maps.environment.id());
             glBindImageTexture(0, maps.prefiltered.id(), m, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
@@ -228,7 +251,7 @@ void IblBaker::prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::
             // The next level rewrites the sample buffer: this dispatch must have read it first.
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
                             GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-            report.samples = s.prefilterSamples;
+            report.samples = s.prefilterSamplesAt(m);
         }
         passes[m].timer->end();
     }
@@ -316,6 +339,34 @@ HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
     glProgramUniform1f(program, cube_to_lat_long::kLod, float(lod));
     glBindTextureUnit(0, cube);
     glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glDispatchCompute(groupsFor(width), groupsFor(height), 1);
+    glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
+    HdrImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(size_t(width) * height);
+    glGetTextureImage(target.id(), 0, GL_RGB, GL_FLOAT, GLsizei(image.pixels.size() * sizeof(glm::vec3)),
+                      image.pixels.data());
+    return image;
+}
+
+HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSettings& s, int mip, int width,
+                                      int height)
+{
+    if (mip == 0)
+        return cubeToLatLong(maps.prefiltered.id(), 0, width, height);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    gl::Texture target = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(target.id(), 1, GL_RGBA32F, width, height);
+    gl::Buffer samples = prefilterSampleBuffer(s);
+    const int count = uploadPrefilterSamples(s, mip, samples.id());
+    const GLuint program = m_shaders.compute("ibl/prefilter.comp.glsl", {{"LAT_LONG_TARGET", "1"}});
+    glUseProgram(program);
+    glProgramUniform2i(program, prefilter::kTargetSize, width, height);
+    glProgramUniform1i(program, prefilter::kSampleCount, count);
+    glBindTextureUnit(0, maps.environment.id());
+    glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
     glDispatchCompute(groupsFor(width), groupsFor(height), 1);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
     HdrImage image;

@@ -25,18 +25,23 @@ struct BakeSettings {
     // the dominant mip 1); `lookbench bake --prefilter-size 256` for sharper mirrors.
     int prefilterSize = 128;
     int prefilterLevels = 0;     // 0: down to 4x4 faces, i.e. log2(prefilterSize) - 1
-    int prefilterSamples = 64;   // GGX samples per texel (filtered importance sampling)
+    // GGX samples per texel of mip 1 (filtered importance sampling). Each coarser mip doubles it while
+    // its texel count falls 4x, so the rough mips, where a sun aliases worst, get the most samples
+    // for half the cost of the mip before (prefilterSamplesAt).
+    int prefilterSamples = 64;
     // Filtered importance sampling reads environment mip 0.5 log2(omega_s / omega_p) + lodBias
     // (Colbert & Krivanek use +1: one level blurrier than the sample footprint, against fireflies).
-    float prefilterLodBias = 1.0f;
-    // Coarsest environment mip a sample may read, as a face edge: box-filtered cube mips below 4x4
-    // represent a linear gradient across a face poorly (measured: 4x4 faces give 2x the error of 8x8
-    // on a linear environment), so rough lobes read no coarser than 8x8.
-    int prefilterMinSourceFace = 8;
+    float prefilterLodBias = 0.0f;
+    // Coarsest environment mip a sample may read, as a face edge: reading bilinearly between the
+    // centres of coarse box-filtered texels shrinks a gradient (measured on a linear environment with
+    // b = 0.9 a: 4.8 % off with an 8x8 floor, 1.5 % with 16x16), so rough lobes read no coarser.
+    int prefilterMinSourceFace = 16;
     int irradianceSize = 32;     // irradiance cube face edge
     IrradianceMethod irradianceMethod = IrradianceMethod::SphericalHarmonics;
     int irradianceSourceSize = 32; // face edge of the environment mip that SH projection / convolution reads
     int resolvedPrefilterLevels() const;
+    // Samples per texel of prefilter mip m (m >= 1): prefilterSamples * 2^(m - 1), at most 65536.
+    int prefilterSamplesAt(int mip) const;
 };
 
 // Returns "" or what is wrong with the settings (e.g. "--cube-size must be a power of two").
@@ -71,6 +76,11 @@ public:
 
     // Resamples mip `lod` of a cube map into a width x height lat-long image (GPU, bilinear).
     HdrImage cubeToLatLong(GLuint cube, int lod, int width, int height);
+    // Prefilter mip `mip` of `maps` evaluated afresh at the centres of a width x height lat-long image
+    // (the same samples as the cube's mip): bilinear resampling of a 4x4-face mip would add several
+    // percent to the bake files. Mip 0 is the environment itself, resampled.
+    HdrImage prefilterToLatLong(const EnvironmentMaps& maps, const BakeSettings& settings, int mip, int width,
+                                int height);
 
     // The GPU BRDF LUT pass (the embedded table is its CPU twin): size x size (A, B) in GPU layout.
     std::vector<float> computeBrdfLutOnGpu(int size, unsigned samples, double* gpuMs = nullptr);
@@ -78,6 +88,8 @@ public:
 private:
     void environmentPass(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps);
     void irradiancePass(const BakeSettings& s, EnvironmentMaps& maps);
+    // Fills `buffer` with mip m's samples (math/prefilter_samples.h), std430 layout; returns the count.
+    int uploadPrefilterSamples(const BakeSettings& s, int mip, GLuint buffer) const;
     void prefilterPass(const BakeSettings& s, EnvironmentMaps& maps, std::vector<PassReport>* reports);
     gl::Texture takeCube(int size, int levels);
     ShaderLibrary& m_shaders;

@@ -133,10 +133,11 @@ double prefilterLinearFactor(double roughness)
     if (roughness <= 0.0)
         return 1.0;
     const double alpha = roughness * roughness;
-    const double cutoff = lobeCutoffAngle(alpha);
-    // Simpson over theta_l in [0, cutoff]: c = int cos^2 D sin / int cos D sin (the 2 pi cancels).
-    const int steps = 20000;
-    const double h = cutoff / steps;
+    // Simpson over the whole hemisphere of theta_l: c = int cos^2 D sin / int cos D sin (the 2 pi
+    // cancels). GGX's tail is long: cutting it where D < 1e-4 D(0), as the reference sum does, drops
+    // about 1% of the lobe and raises c by 0.0024 at r = 0.2.
+    const int steps = 200000;
+    const double h = 0.5 * kPi / steps;
     double num = 0.0, den = 0.0;
     for (int i = 0; i <= steps; ++i) {
         const double t = i * h;

@@ -2,6 +2,7 @@
 // Each check prints samples, milliseconds and the error it found, so the log reads as error vs cost.
 #include "support/test_support.h"
 
+#include "ibl/bake_output.h"
 #include "ibl/bake_validation.h"
 #include "ibl/brdf_lut.h"
 #include "ibl/ibl_baker.h"
@@ -119,11 +120,18 @@ private slots:
 
     // L(w) = a + b dot(d, w) with d off every axis: irradiance a + 2/3 b dot(d, n) within 1%, prefilter
     // a + b c(r) dot(d, R) within 3% (CONVENTIONS.md). Frame bugs at n = +-Y show only off-axis.
+    void linearEnvironment_data()
+    {
+        QTest::addColumn<double>("b");
+        // a = 1: b = 0.9 spans 0.1..1.9, the dim side is where relative errors grow.
+        for (double b : {0.0, 0.3, 0.5, 0.7, 0.9})
+            QTest::newRow(qPrintable(QString("b=%1a").arg(b))) << b;
+    }
     void linearEnvironment()
     {
+        QFETCH(double, b);
         const glm::dvec3 d = glm::normalize(glm::dvec3(0.3, 0.5, -0.8));
-        // a = 1, b = 0.5: values span 0.5..1.5, so relative errors are not dominated by a near-zero floor.
-        const double a = 1.0, b = 0.5;
+        const double a = 1.0;
         const HdrImage image = makeImage(512, 256, [&](const glm::dvec3& w) { return glm::vec3(float(a + b * glm::dot(d, w))); });
         BakeSettings s = smallSettings();
         s.cubeSize = 128;
@@ -144,6 +152,7 @@ private slots:
               100 * worst);
         QVERIFY2(worst <= 0.01, qPrintable(QString::number(worst)));
 
+        double worstMip = 0.0;
         for (int m = 0; m < maps.prefilterLevels; ++m) {
             const int size = maps.prefilterSize >> m;
             const double r = double(m) / (maps.prefilterLevels - 1);
@@ -156,9 +165,42 @@ private slots:
                         const double expected = a + b * c * glm::dot(d, cubeTexelDirection(f, x, y, size));
                         e = std::max(e, std::abs(texels[(size_t(f) * size + y) * size + x].g - expected) / expected);
                     }
-            qInfo("prefilter mip %d (r=%.3f, c=%.4f): %d samples, %.2f ms, max relative error %.3f%%", m, r, c,
-                  s.prefilterSamples, reports[2 + m].gpuMs, 100 * e);
-            QVERIFY2(e <= 0.03, qPrintable(QString("mip %1: %2").arg(m).arg(e)));
+            qInfo("prefilter mip %d (r=%.3f, c=%.4f): %lld samples, %.2f ms, max relative error %.3f%%", m, r, c,
+                  reports[2 + m].samples, reports[2 + m].gpuMs, 100 * e);
+            worstMip = std::max(worstMip, e);
+        }
+        QVERIFY2(worstMip <= 0.03, qPrintable(QString::number(worstMip)));
+    }
+
+    // The same bound in the files `lookbench bake` writes: each lat-long texel of prefilter_<m>.exr
+    // against a + b c(r) dot(d, w) at that texel's own direction (no resampling of coarse cube mips).
+    void linearEnvironmentInBakeFiles()
+    {
+        const glm::dvec3 d = glm::normalize(glm::dvec3(0.3, 0.5, -0.8));
+        const double a = 1.0, b = 0.9;
+        const HdrImage image = makeImage(512, 256, [&](const glm::dvec3& w) { return glm::vec3(float(a + b * glm::dot(d, w))); });
+        BakeSettings s = smallSettings();
+        s.cubeSize = 128;
+        s.prefilterSize = 128;
+        std::vector<PassReport> reports;
+        const auto maps = m_baker->bake(image, s, &reports);
+        test::TempDir dir;
+        const std::string folder = dir.file("bake");
+        QCOMPARE(QString::fromStdString(writeBakeOutput(*m_baker, maps, reports, BakeOutputInfo{"linear", {}, s, ""}, folder)),
+                 QString());
+        for (int m = 0; m < maps.prefilterLevels; ++m) {
+            const double c = prefilterLinearFactor(double(m) / (maps.prefilterLevels - 1));
+            std::string error;
+            const auto level = loadHdri(folder + "/prefilter_" + std::to_string(m) + ".exr", nullptr, &error);
+            QVERIFY2(level, error.c_str());
+            double e = 0.0;
+            for (int y = 0; y < level->height; ++y)
+                for (int x = 0; x < level->width; ++x) {
+                    const double expected = a + b * c * glm::dot(d, latLongPixelDirection(x, y, level->width, level->height));
+                    e = std::max(e, std::abs(level->at(x, y).g - expected) / expected);
+                }
+            qInfo("prefilter_%d.exr (%dx%d): max relative error %.3f%%", m, level->width, level->height, 100 * e);
+            QVERIFY2(e <= 0.03, qPrintable(QString("prefilter_%1.exr: %2").arg(m).arg(e)));
         }
     }
 
