@@ -3,16 +3,13 @@
 
 #include "core/atomic_file.h"
 #include "geometry/primitives.h"
-#include "image/rgba_reader.h"
 #include "gltf/gltf_material_factors.h"
 #include "gltf/gltf_value.h"
+#include "gltf/material_gltf_textures.h"
 #include "material/material_parameters.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
+#include <cctype>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace lookbench {
@@ -32,35 +29,6 @@ bool keepImageUri(const std::string*, const std::string*, const tinygltf::Image*
     return false;
 }
 
-std::string copyFile(const fs::path& from, const fs::path& to)
-{
-    std::ifstream in(from, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in && !in.eof())
-        return from.string() + ": cannot read the texture";
-    return writeFileAtomically(to, s.str());
-}
-
-// A DirectX-convention normal map becomes OpenGL convention: g' = 1 - g.
-std::string copyFlippingGreen(const fs::path& from, const fs::path& to)
-{
-    OIIO::ImageBuf in(from.string(), 0, 0, nullptr, &unassociatedAlphaConfig());
-    if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        return from.string() + ": cannot read the normal map: " + in.geterror();
-    const int channels = in.nchannels();
-    std::vector<float> scale(size_t(channels), 1.0f), offset(size_t(channels), 0.0f);
-    if (channels >= 2) {
-        scale[1] = -1.0f;
-        offset[1] = 1.0f;
-    }
-    OIIO::ImageBuf out = OIIO::ImageBufAlgo::mad(in, scale, offset);
-    const OIIO::TypeDesc format = in.nativespec().format;
-    return replaceFileAtomically(to, [&](const fs::path& temp) -> std::string {
-        return out.write(temp.string(), format) ? std::string() : out.geterror();
-    });
-}
-
 template <typename T>
 size_t appendBytes(std::vector<unsigned char>& buffer, const T* data, size_t count)
 {
@@ -73,7 +41,7 @@ size_t appendBytes(std::vector<unsigned char>& buffer, const T* data, size_t cou
     return offset;
 }
 
-int addView(tinygltf::Model& model, size_t offset, size_t length, int target)
+int addView(tinygltf::Model& model, size_t offset, size_t length, int target = 0)
 {
     tinygltf::BufferView view;
     view.buffer = 0;
@@ -163,15 +131,38 @@ json lookbenchExtras(const Material& m)
     return extras;
 }
 
+// A file name as a glTF URI: bytes outside RFC 3986's unreserved set percent-encoded ("my gold.bin"
+// is "my%20gold.bin"), so that readers, and the validator, resolve it to the file written.
+std::string uriOf(const std::string& fileName)
+{
+    static const char* hex = "0123456789ABCDEF";
+    std::string uri;
+    for (unsigned char c : fileName) {
+        if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+            uri += char(c);
+        } else {
+            uri += '%';
+            uri += hex[c >> 4];
+            uri += hex[c & 15];
+        }
+    }
+    return uri;
+}
+
 } // namespace
 
-std::string exportMaterialGltf(const MaterialDocument& document, const fs::path& gltfPath)
+namespace {
+
+// How the textures travel: files beside a .gltf and its .bin, or images in the BIN chunk of a .glb.
+enum class Container { Gltf, Glb };
+
+std::string exportMaterial(const MaterialDocument& document, const fs::path& outPath, Container container)
 {
     const Material& m = document.material;
     for (const auto& missing : findMissingTextures(m))
-        return gltfPath.string() + ": " + describeMissingTexture(missing);
-    const fs::path folder = fs::absolute(gltfPath).parent_path();
-    const std::string stem = gltfPath.stem().string();
+        return outPath.string() + ": " + describeMissingTexture(missing);
+    const fs::path folder = fs::absolute(outPath).parent_path();
+    const std::string stem = outPath.stem().string();
     std::error_code ec;
     fs::create_directories(folder, ec);
 
@@ -179,33 +170,59 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
     model.asset.version = "2.0";
     model.asset.generator = "Lookbench " LOOKBENCH_VERSION;
     addSphereMesh(model);
-    model.buffers[0].uri = stem + ".bin";
+    std::vector<unsigned char>& bin = model.buffers[0].data;
 
-    tinygltf::Sampler sampler;
-    sampler.minFilter = kLinearMipmapLinear;
-    sampler.magFilter = kLinear;
-    sampler.wrapS = sampler.wrapT = kRepeat;
-    model.samplers.push_back(sampler);
 
-    // One image and texture per used slot, the file copied beside the .gltf.
+    // One image and texture per used slot: a file beside the .gltf, or bytes in the .glb's buffer.
     std::array<int, kTextureSlotCount> textureOf;
     textureOf.fill(-1);
-    std::array<std::string, kTextureSlotCount> uriOf;
+    json heightImage; // where our import finds the height map: a file name (.gltf) or an image index (.glb)
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
         const TextureRef& t = m.textures[i];
         if (t.empty())
             continue;
-        const std::string uri = stem + "_" + textureSlotName(TextureSlot(i)) + fs::path(t.path).extension().string();
-        const bool flip = TextureSlot(i) == TextureSlot::Normal && m.normalConvention == NormalConvention::DirectX;
-        if (std::string e = flip ? copyFlippingGreen(t.path, folder / uri) : copyFile(t.path, folder / uri); !e.empty())
-            return e;
-        uriOf[i] = uri;
-        if (TextureSlot(i) == TextureSlot::Height)
-            continue; // glTF has no height slot: referenced from extras only
+        const TextureSlot slot = TextureSlot(i);
+        const bool flip = slot == TextureSlot::Normal && m.normalConvention == NormalConvention::DirectX;
+        const std::string base = stem + "_" + textureSlotName(slot);
         tinygltf::Image image;
-        image.uri = uri;
-        image.name = textureSlotName(TextureSlot(i));
+        image.name = textureSlotName(slot);
+        if (container == Container::Gltf && slot == TextureSlot::Height) {
+            // Only our import reads it (glTF has no height slot): the file as it is, in any format.
+            const auto bytes = readWholeFile(t.path);
+            if (!bytes)
+                return t.path + ": cannot read the texture";
+            const std::string file = base + fs::path(t.path).extension().string();
+            if (std::string e = writeFileAtomically(folder / file, *bytes); !e.empty())
+                return e;
+            heightImage = uriOf(file);
+            continue;
+        }
+        std::string error;
+        auto encoded = gltfImageBytes(t.path, flip, &error);
+        if (!encoded)
+            return error;
+        if (container == Container::Gltf) {
+            const std::string file = base + encoded->extension;
+            if (std::string e = writeFileAtomically(folder / file, encoded->bytes); !e.empty())
+                return e;
+            image.uri = uriOf(file);
+        } else {
+            const size_t offset = appendBytes(bin, encoded->bytes.data(), encoded->bytes.size());
+            image.bufferView = addView(model, offset, encoded->bytes.size());
+            image.mimeType = encoded->mimeType;
+        }
         model.images.push_back(image);
+        if (slot == TextureSlot::Height) {
+            heightImage = int(model.images.size() - 1); // an image, but no texture: glTF has no slot for it
+            continue;
+        }
+        if (model.samplers.empty()) { // one, when some texture uses it (the validator notes an unused one)
+            tinygltf::Sampler sampler;
+            sampler.minFilter = kLinearMipmapLinear;
+            sampler.magFilter = kLinear;
+            sampler.wrapS = sampler.wrapT = kRepeat;
+            model.samplers.push_back(sampler);
+        }
         tinygltf::Texture texture;
         texture.source = int(model.images.size() - 1);
         texture.sampler = 0;
@@ -243,24 +260,52 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
         mat.emissiveTexture.index = t;
         mat.emissiveTexture.extensions = uvTransform;
     }
-    if (transformed)
+    // The extension is used only where a texture carries it (the validator warns otherwise).
+    if (transformed && !model.textures.empty())
         used.push_back("KHR_texture_transform");
     model.extensionsUsed = used;
 
     json lookbench = lookbenchExtras(m);
-    if (!uriOf[size_t(TextureSlot::Height)].empty())
-        lookbench["heightTexture"] = uriOf[size_t(TextureSlot::Height)];
+    if (heightImage.is_string())
+        lookbench["heightTexture"] = heightImage;
+    else if (heightImage.is_number())
+        lookbench["heightImage"] = heightImage;
     mat.extras = toValue(json{{"lookbench", lookbench}});
     model.materials.push_back(mat);
 
-    // The .bin is written by tinygltf beside the temporary .gltf under its final name.
-    return replaceFileAtomically(gltfPath, [&](const fs::path& temp) -> std::string {
-        tinygltf::TinyGLTF writer;
-        writer.SetImageWriter(keepImageUri, nullptr);
-        if (!writer.WriteGltfSceneToFile(&model, temp.string(), false, false, true, false))
-            return "tinygltf could not write the file";
-        return {};
-    });
+    // tinygltf serialises into memory; every file is then written atomically by us.
+    tinygltf::TinyGLTF writer;
+    writer.SetImageWriter(keepImageUri, nullptr);
+    std::ostringstream out;
+    if (container == Container::Glb) {
+        if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+            return outPath.string() + ": tinygltf could not write the file";
+        return writeFileAtomically(outPath, out.str());
+    }
+    const std::string binName = stem + ".bin";
+    const size_t binBytes = bin.size();
+    if (std::string e = writeFileAtomically(folder / binName,
+                                            std::string_view(reinterpret_cast<const char*>(bin.data()), bin.size()));
+        !e.empty())
+        return e;
+    bin.clear(); // not embedded: the buffer entry names the .bin written above
+    if (!writer.WriteGltfSceneToStream(&model, out, true, false))
+        return outPath.string() + ": tinygltf could not write the file";
+    json gltf = json::parse(out.str());
+    gltf["buffers"][0] = json{{"byteLength", binBytes}, {"uri", uriOf(binName)}};
+    return writeFileAtomically(outPath, gltf.dump(2) + "\n");
+}
+
+} // namespace
+
+std::string exportMaterialGltf(const MaterialDocument& document, const fs::path& gltfPath)
+{
+    return exportMaterial(document, gltfPath, Container::Gltf);
+}
+
+std::string exportMaterialGlb(const MaterialDocument& document, const fs::path& glbPath)
+{
+    return exportMaterial(document, glbPath, Container::Glb);
 }
 
 } // namespace lookbench

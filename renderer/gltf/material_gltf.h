@@ -1,11 +1,13 @@
 #pragma once
 // The material in glTF 2.0, for use in other tools and back.
 // Export: a UV sphere carrying the material, as <name>.gltf + <name>.bin with the textures copied
-// beside it. The core glTF material gets base colour, metallic/roughness + occlusion (our ORM map is
+// beside it, or as one binary <name>.glb with the textures in its BIN chunk. Images are PNG or JPEG
+// (material_gltf_textures.h re-encodes other formats as PNG). The core glTF material gets base colour, metallic/roughness + occlusion (our ORM map is
 // glTF's channel layout, so one image serves both), normal (scale = normalStrength), emissive
 // (+ KHR_materials_emissive_strength), KHR_materials_ior, KHR_materials_transmission and
 // KHR_texture_transform for UV tiling/offset. What glTF has no slot for (the height map, parallax
-// settings) goes into material.extras.lookbench, which importGltfMaterial() reads back. A DirectX
+// settings) goes into material.extras.lookbench, which importGltfMaterial() reads back (the height map
+// as a file name, heightTexture, beside a .gltf, or as an image index, heightImage, in a .glb). A DirectX
 // normal map is exported with its green channel flipped, since glTF normal maps are OpenGL convention.
 // Import: material i of a .gltf/.glb becomes a MaterialDocument; embedded images (bufferView or data
 // URI) and a separate occlusion map are written as files into an extraction folder.
@@ -22,6 +24,10 @@ namespace lookbench {
 // Writes `gltfPath` (a .gltf), its .bin and the textures (<stem>_<slot>.<ext>) into its folder.
 // Refuses missing textures, naming the slot. Returns "" or "<path>: <reason>".
 std::string exportMaterialGltf(const MaterialDocument& document, const std::filesystem::path& gltfPath);
+
+// Writes `glbPath`, one binary glTF file holding the sphere and every texture. Returns "" or
+// "<path>: <reason>"; the file is written atomically.
+std::string exportMaterialGlb(const MaterialDocument& document, const std::filesystem::path& glbPath);
 
 // The names of the materials of a .gltf/.glb ("" for unnamed ones), or nullopt with *error set.
 std::optional<std::vector<std::string>> gltfMaterialNames(const std::filesystem::path& path, std::string* error);

@@ -101,7 +101,12 @@ public:
     {
         if (index < 0 || size_t(index) >= m_model.textures.size())
             return {};
-        const int source = m_model.textures[size_t(index)].source;
+        return imageFile(m_model.textures[size_t(index)].source, slotName, error);
+    }
+
+    // The file of glTF image `source`, extracting it first when it is embedded. "" if there is none.
+    std::string imageFile(int source, const std::string& slotName, std::string* error)
+    {
         if (source < 0 || size_t(source) >= m_model.images.size())
             return {};
         const tinygltf::Image& image = m_model.images[size_t(source)];
@@ -271,6 +276,8 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         readLookbenchExtras(lb, m);
         if (lb.contains("heightTexture") && lb["heightTexture"].is_string())
             m.texture(TextureSlot::Height).path = importer.folderFile(lb["heightTexture"].get<std::string>());
+        else if (lb.contains("heightImage") && lb["heightImage"].is_number_integer())
+            m.texture(TextureSlot::Height).path = importer.imageFile(lb["heightImage"].get<int>(), "height", &failure);
     }
     if (!failure.empty()) {
         if (error)

@@ -1,0 +1,66 @@
+#include "gltf/material_gltf_textures.h"
+
+#include "core/file_names.h"
+#include "image/rgba_reader.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace lookbench {
+namespace fs = std::filesystem;
+
+std::optional<std::string> readWholeFile(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return std::nullopt;
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (!in && !in.eof())
+        return std::nullopt;
+    return s.str();
+}
+
+std::optional<GltfImageBytes> gltfImageBytes(const fs::path& source, bool flipGreen, std::string* error)
+{
+    const std::string ext = lowerExtension(source);
+    const bool png = ext == ".png", jpeg = ext == ".jpg" || ext == ".jpeg";
+    if ((png || jpeg) && !flipGreen) {
+        auto bytes = readWholeFile(source);
+        if (!bytes) {
+            *error = source.string() + ": cannot read the texture";
+            return std::nullopt;
+        }
+        return GltfImageBytes{std::move(*bytes), png ? ".png" : ".jpg", png ? "image/png" : "image/jpeg"};
+    }
+    OIIO::ImageBuf in(source.string(), 0, 0, nullptr, &unassociatedAlphaConfig());
+    if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+        *error = source.string() + ": cannot read the texture: " + in.geterror();
+        return std::nullopt;
+    }
+    OIIO::ImageBuf image = in;
+    if (flipGreen && in.nchannels() >= 2) {
+        // g' = 1 - g: a DirectX normal map in the OpenGL convention glTF uses.
+        std::vector<float> scale(size_t(in.nchannels()), 1.0f), offset(size_t(in.nchannels()), 0.0f);
+        scale[1] = -1.0f;
+        offset[1] = 1.0f;
+        image = OIIO::ImageBufAlgo::mad(in, scale, offset);
+    }
+    const OIIO::TypeDesc stored = in.nativespec().format;
+    const OIIO::TypeDesc format = stored.size() > 1 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput proxy(encoded);
+    image.set_write_ioproxy(&proxy);
+    if (!image.write("texture.png", format, "png")) {
+        *error = source.string() + ": cannot encode the texture as PNG: " + image.geterror();
+        return std::nullopt;
+    }
+    return GltfImageBytes{std::string(encoded.begin(), encoded.end()), ".png", "image/png"};
+}
+
+} // namespace lookbench
