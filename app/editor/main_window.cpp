@@ -202,13 +202,11 @@ void MainWindow::buildMenus()
     });
     file->addSeparator();
     QMenu* exportMenu = file->addMenu(tr("Export &material"));
-    for (const auto& [label, filter] : {std::pair{tr("As glTF 2.0..."), tr("glTF 2.0 (*.gltf)")},
-                                        std::pair{tr("As archive..."), tr("Material archive (*.zip)")}})
-        exportMenu->addAction(label, this, [this, filter] {
-            const QString path = QFileDialog::getSaveFileName(this, tr("Export material"), {}, filter);
-            if (!path.isEmpty())
-                exportMaterialTo(path);
-        });
+    for (const auto& [label, filter] :
+         {std::pair{tr("As glTF 2.0..."), tr("glTF 2.0 (*.gltf);;glTF 2.0 binary (*.glb)")},
+          std::pair{tr("As MaterialX..."), tr("MaterialX 1.39 (*.mtlx)")},
+          std::pair{tr("As archive..."), tr("Material archive (*.zip)")}})
+        exportMenu->addAction(label, this, [this, filter] { chooseAndExportMaterial(filter); });
     exportMenu->addAction(tr("As preset folder..."), this, [this] {
         const QString path = QFileDialog::getExistingDirectory(this, tr("Export material to a folder"));
         if (!path.isEmpty())

@@ -96,6 +96,9 @@ private:
     bool maybeSave(SaveScope scope);
     bool lookNeedsSaving() const;
     void chooseAndImportMaterial(); // File > Import material: a file, then importMaterialChoosing()
+    // File > Export material: a file of one of `filters` ("glTF 2.0 (*.gltf);;..."), its suffix added
+    // from the chosen filter when the name has none, then exportMaterialTo().
+    void chooseAndExportMaterial(const QString& filters);
     // Imports from `path`, asking which material when a glTF file has several.
     void importMaterialChoosing(const QString& path);
     void onEnvironmentReady(const QString& path);

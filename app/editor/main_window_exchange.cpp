@@ -1,11 +1,12 @@
-// MainWindow's material exchange: export as glTF 2.0, an archive or a folder; import from glTF or an
-// archive into the user's data folder, opened as an unsaved material (Save asks where it goes).
+// MainWindow's material exchange: export as glTF 2.0 (.gltf or .glb), MaterialX, an archive or a folder; import from
+// glTF or an archive into the user's data folder, opened as an unsaved material (Save asks where it goes).
 #include "editor/main_window.h"
 
 #include "editor/document/scene_document.h"
 #include "editor/error_out.h"
 #include "gltf/material_gltf.h"
 #include "material/material_archive.h"
+#include "material/materialx_export.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -21,15 +22,35 @@ bool MainWindow::exportMaterialTo(const QString& path, QString* error)
     file.material = m_document->scene().material;
     const QString suffix = QFileInfo(path).suffix().toLower();
     const std::filesystem::path out = path.toStdString();
-    const std::string message = suffix == "gltf" ? exportMaterialGltf(file, out)
-                                : suffix == "zip" ? exportMaterialArchive(file, out)
-                                                  : exportMaterialFolder(file, out);
+    std::vector<std::string> notes;
+    const std::string message = suffix == "gltf"   ? exportMaterialGltf(file, out)
+                                : suffix == "glb"  ? exportMaterialGlb(file, out)
+                                : suffix == "mtlx" ? exportMaterialX(file, out, &notes)
+                                : suffix == "zip"  ? exportMaterialArchive(file, out)
+                                                   : exportMaterialFolder(file, out);
     if (!message.empty()) {
         showMessage(QString::fromStdString(message), true);
         return failWith(error, QString::fromStdString(message));
     }
-    showMessage(tr("Exported %1 to %2").arg(QString::fromStdString(file.material.name), path), false);
+    QString shown = tr("Exported %1 to %2").arg(QString::fromStdString(file.material.name), path);
+    if (!notes.empty())
+        shown +=
+            tr(" (%n setting(s) without a MaterialX input kept as lookbench_* attributes)", nullptr, int(notes.size()));
+    showMessage(shown, false);
     return true;
+}
+
+void MainWindow::chooseAndExportMaterial(const QString& filters)
+{
+    QString selected;
+    QString path = QFileDialog::getSaveFileName(this, tr("Export material"), {}, filters, &selected);
+    if (path.isEmpty())
+        return;
+    // "glTF 2.0 binary (*.glb)" -> ".glb": a name typed without a suffix would otherwise be a folder.
+    const QString wanted = selected.section("(*", 1).section(")", 0, 0);
+    if (!wanted.isEmpty() && QFileInfo(path).suffix().isEmpty())
+        path += wanted;
+    exportMaterialTo(path);
 }
 
 bool MainWindow::importMaterialFrom(const QString& path, int materialIndex, QString* error)

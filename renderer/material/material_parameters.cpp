@@ -6,43 +6,52 @@ namespace lookbench {
 namespace {
 
 constexpr MaterialParameter number(const char* key, const char* label, double min, double max, double uiMin,
-                                   double uiMax, int decimals, float Material::*field, GltfMapping gltf)
+                                   double uiMax, int decimals, float Material::*field, GltfMapping gltf,
+                                   MaterialXMapping mtlx)
 {
     MaterialParameter p{key, label, ParameterKind::Number, min, max, uiMin, uiMax, decimals, field};
     p.gltf = gltf;
+    p.mtlx = mtlx;
     return p;
 }
 
-constexpr MaterialParameter integer(const char* key, double min, double max, int Material::*field, GltfMapping gltf)
+constexpr MaterialParameter integer(const char* key, double min, double max, int Material::*field, GltfMapping gltf,
+                                    MaterialXMapping mtlx)
 {
     MaterialParameter p{key, "", ParameterKind::Integer, min, max, min, max, 0};
     p.integer = field;
     p.gltf = gltf;
+    p.mtlx = mtlx;
     return p;
 }
 
-constexpr MaterialParameter boolean(const char* key, const char* label, bool Material::*field, GltfMapping gltf)
+constexpr MaterialParameter boolean(const char* key, const char* label, bool Material::*field, GltfMapping gltf,
+                                    MaterialXMapping mtlx)
 {
     MaterialParameter p{key, label, ParameterKind::Boolean, 0, 1, 0, 1, 0};
     p.boolean = field;
     p.gltf = gltf;
+    p.mtlx = mtlx;
     return p;
 }
 
-constexpr MaterialParameter colour(const char* key, const char* label, glm::vec3 Material::*field, GltfMapping gltf)
+constexpr MaterialParameter colour(const char* key, const char* label, glm::vec3 Material::*field, GltfMapping gltf,
+                                   MaterialXMapping mtlx)
 {
     MaterialParameter p{key, label, ParameterKind::Colour, 0, 1, 0, 1, 3};
     p.colour = field;
     p.gltf = gltf;
+    p.mtlx = mtlx;
     return p;
 }
 
-constexpr MaterialParameter vec2(const char* key, const char* label, double min, double max, double uiMin,
-                                 double uiMax, int decimals, glm::vec2 Material::*field, GltfMapping gltf)
+constexpr MaterialParameter vec2(const char* key, const char* label, double min, double max, double uiMin, double uiMax,
+                                 int decimals, glm::vec2 Material::*field, GltfMapping gltf, MaterialXMapping mtlx)
 {
     MaterialParameter p{key, label, ParameterKind::Vec2, min, max, uiMin, uiMax, decimals};
     p.vec2 = field;
     p.gltf = gltf;
+    p.mtlx = mtlx;
     return p;
 }
 
@@ -61,34 +70,52 @@ constexpr GltfMapping gltfExtension(const char* name, const char* key, double ab
 constexpr GltfMapping gltfExtras{GltfPlace::Extras};
 constexpr GltfMapping noGltf{GltfPlace::None};
 
-// Each row: key, label, valid range, ui range, decimals, field, then where glTF keeps it. glTF keeps
+// The MaterialX column (OpenPBR's input names). Every row names one too.
+constexpr MaterialXMapping mtlxSurface(const char* input)
+{
+    return {MaterialXPlace::Surface, input, ""};
+}
+
+constexpr MaterialXMapping mtlxNodeInput(const char* node, const char* input)
+{
+    return {MaterialXPlace::NodeInput, input, node};
+}
+
+constexpr MaterialXMapping mtlxAttribute{MaterialXPlace::Attribute};
+constexpr MaterialXMapping mtlxUvTransform{MaterialXPlace::UvTransform};
+
+// Each row: key, label, valid range, ui range, decimals, field, then where glTF and MaterialX keep it. glTF keeps
 // occlusion strength and normal scale on their texture infos, so they travel with a bound texture.
 const std::array kParameters = {
     colour("baseColor", "Base colour", &Material::baseColor,
-           gltfCore("pbrMetallicRoughness.baseColorFactor", 1.0, GltfConversion::RgbOfRgba)),
+           gltfCore("pbrMetallicRoughness.baseColorFactor", 1.0, GltfConversion::RgbOfRgba), mtlxSurface("base_color")),
     number("metallic", "Metallic", 0.0, 1.0, 0.0, 1.0, 3, &Material::metallic,
-           gltfCore("pbrMetallicRoughness.metallicFactor", 1.0)),
+           gltfCore("pbrMetallicRoughness.metallicFactor", 1.0), mtlxSurface("base_metalness")),
     number("roughness", "Roughness", 0.0, 1.0, 0.0, 1.0, 3, &Material::roughness,
-           gltfCore("pbrMetallicRoughness.roughnessFactor", 1.0)),
+           gltfCore("pbrMetallicRoughness.roughnessFactor", 1.0), mtlxSurface("specular_roughness")),
     number("aoStrength", "AO strength", 0.0, 1.0, 0.0, 1.0, 3, &Material::aoStrength,
-           gltfCore("occlusionTexture.strength", 1.0)),
+           gltfCore("occlusionTexture.strength", 1.0), mtlxAttribute),
     number("normalStrength", "Normal strength", 0.0, 8.0, 0.0, 4.0, 3, &Material::normalStrength,
-           gltfCore("normalTexture.scale", 1.0)),
-    number("parallaxScale", "Parallax scale", 0.0, 0.25, 0.0, 0.2, 4, &Material::parallaxScale, gltfExtras),
-    integer("parallaxMinSteps", 1, 256, &Material::parallaxMinSteps, gltfExtras),
-    integer("parallaxMaxSteps", 1, 256, &Material::parallaxMaxSteps, gltfExtras),
-    boolean("parallaxShadows", "Self-shadowing", &Material::parallaxShadows, gltfExtras),
-    colour("emissiveColor", "Emissive colour", &Material::emissiveColor, gltfCore("emissiveFactor", 0.0)),
+           gltfCore("normalTexture.scale", 1.0), mtlxNodeInput("normalmap", "scale")),
+    number("parallaxScale", "Parallax scale", 0.0, 0.25, 0.0, 0.2, 4, &Material::parallaxScale, gltfExtras,
+           mtlxAttribute),
+    integer("parallaxMinSteps", 1, 256, &Material::parallaxMinSteps, gltfExtras, mtlxAttribute),
+    integer("parallaxMaxSteps", 1, 256, &Material::parallaxMaxSteps, gltfExtras, mtlxAttribute),
+    boolean("parallaxShadows", "Self-shadowing", &Material::parallaxShadows, gltfExtras, mtlxAttribute),
+    colour("emissiveColor", "Emissive colour", &Material::emissiveColor, gltfCore("emissiveFactor", 0.0),
+           mtlxSurface("emission_color")),
     number("emissiveStrength", "Emissive strength", 0.0, 1000.0, 0.0, 100.0, 2, &Material::emissiveStrength,
-           gltfExtension("KHR_materials_emissive_strength", "emissiveStrength", 1.0)),
+           gltfExtension("KHR_materials_emissive_strength", "emissiveStrength", 1.0),
+           mtlxSurface("emission_luminance")),
     number("ior", "IOR", 1.0, 4.0, 1.0, 3.0, 3, &Material::ior,
-           gltfExtension("KHR_materials_ior", "ior", 1.5, GltfConversion::ZeroIsMax)),
+           gltfExtension("KHR_materials_ior", "ior", 1.5, GltfConversion::ZeroIsMax), mtlxSurface("specular_ior")),
     number("transmission", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
-           gltfExtension("KHR_materials_transmission", "transmissionFactor", 0.0)),
-    number("specularOcclusion", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras),
-    // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures.
-    vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf),
-    vec2("uvOffset", "", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf),
+           gltfExtension("KHR_materials_transmission", "transmissionFactor", 0.0), mtlxSurface("transmission_weight")),
+    number("specularOcclusion", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras, mtlxAttribute),
+    // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
+    // MaterialX: the texcoord transform the image nodes read).
+    vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),
+    vec2("uvOffset", "", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf, mtlxUvTransform),
 };
 
 } // namespace

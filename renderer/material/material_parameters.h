@@ -1,10 +1,10 @@
 #pragma once
 // The material's parameters, each declared once: JSON key, kind, valid range, the editor's range and
 // precision, label, the Material field it lives in (whose initialiser is its default) and where glTF
-// keeps it. The JSON reader and writer, the Material panel's rows, the schema test and the glTF
+// and MaterialX keep it. The JSON reader and writer, the Material panel's rows, the schema test and the glTF
 // import and export are driven by this table, so a new scalar or colour parameter is one line here
-// plus its shading. Name, normal convention and the texture slots have shapes of their own and are
-// handled beside it.
+// plus its shading. The MaterialX export (material/materialx_export.h) reads the MaterialX column. Name, normal
+// convention and the texture slots have shapes of their own and are handled beside it.
 
 #include "material/material.h"
 
@@ -39,6 +39,21 @@ struct GltfMapping {
     GltfConversion conversion = GltfConversion::None;
 };
 
+// Where MaterialX keeps a parameter, as plain data: material/materialx_export.cpp writes it.
+enum class MaterialXPlace {
+    Unset,       // no row keeps this (the table's test checks): a new parameter says where it goes
+    Surface,     // input `input` of the open_pbr_surface node (times its texture, where one is bound)
+    NodeInput,   // input `input` of the node the export makes for a texture (`node`: "normalmap")
+    UvTransform, // the texture coordinate transform every image node reads
+    Attribute,   // no MaterialX input: custom attribute lookbench_<JSON key> on the surfacematerial, noted
+};
+
+struct MaterialXMapping {
+    MaterialXPlace place = MaterialXPlace::Unset;
+    const char* input = ""; // Surface, NodeInput: the input's name ("base_color", "scale")
+    const char* node = "";  // NodeInput: the node's category ("normalmap")
+};
+
 struct MaterialParameter {
     const char* key;   // JSON key
     const char* label; // what the Material panel calls it ("" when the panel shows no row for it)
@@ -53,6 +68,7 @@ struct MaterialParameter {
     glm::vec3 Material::*colour = nullptr;
     glm::vec2 Material::*vec2 = nullptr;
     GltfMapping gltf{}; // where glTF keeps it
+    MaterialXMapping mtlx{}; // where MaterialX keeps it
 };
 
 // Every parameter, in the order the Material panel shows them.
