@@ -6,6 +6,7 @@
 
 #include <zip.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -83,16 +84,69 @@ std::optional<ArchivePlan> planArchive(const MaterialDocument& document, const f
     return plan;
 }
 
-// An archive entry name that stays inside the destination folder.
+// An archive entry name that stays inside the destination folder: relative ("/etc/x" and "C:/x" are
+// not), no "..", no backslash (which some tools read as a separator).
 bool safeEntryName(const std::string& name)
 {
     if (name.empty() || name.front() == '/' || name.find('\\') != std::string::npos)
+        return false;
+    if (name.size() >= 2 && name[1] == ':')
         return false;
     for (const auto& part : fs::path(name))
         if (part == "..")
             return false;
     return true;
 }
+
+// Why an entry is not a plain file or folder ("it is a symbolic link"), from the Unix mode a zip made
+// on Unix keeps in its external attributes; "" for a file or folder. A link is never extracted: it
+// could point anywhere, and a later entry written through it would land outside the destination.
+std::string entryTypeProblem(zip_t* zip, zip_uint64_t index)
+{
+    zip_uint8_t system = 0;
+    zip_uint32_t attributes = 0;
+    if (zip_file_get_external_attributes(zip, index, 0, &system, &attributes) != 0 || system != ZIP_OPSYS_UNIX)
+        return {};
+    const zip_uint32_t type = (attributes >> 16) & 0170000;
+    if (type == 0120000)
+        return "it is a symbolic link";
+    if (type != 0 && type != 0100000 && type != 0040000)
+        return "it is not a plain file or folder";
+    return {};
+}
+
+// What an import wrote, removed again when it fails half-way (a truncated entry): a refused archive
+// leaves the destination as it found it.
+class ExtractionUndo {
+  public:
+    // Call before creating `dir` and its parents: records the ones that do not exist yet. Files that
+    // were there before are not recorded (they are overwritten, never removed).
+    void creatingFolder(const fs::path& dir)
+    {
+        std::error_code ec;
+        for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+            m_folders.push_back(p);
+            if (p == p.parent_path())
+                break;
+        }
+    }
+    void wroteFile(const fs::path& file) { m_files.push_back(file); }
+    void keep() { m_files.clear(), m_folders.clear(); }
+    ~ExtractionUndo()
+    {
+        std::error_code ec;
+        for (const fs::path& f : m_files)
+            fs::remove(f, ec);
+        // Deepest first; a folder that holds anything not ours stays.
+        std::sort(m_folders.begin(), m_folders.end(),
+                  [](const fs::path& a, const fs::path& b) { return a.native().size() > b.native().size(); });
+        for (const fs::path& d : m_folders)
+            fs::remove(d, ec);
+    }
+
+  private:
+    std::vector<fs::path> m_files, m_folders;
+};
 
 } // namespace
 
@@ -208,6 +262,8 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
         const std::string name = st.name;
         if (!safeEntryName(name))
             return fail("entry \"" + name + "\": refused, it would be written outside the destination folder");
+        if (std::string why = entryTypeProblem(zip.get(), zip_uint64_t(i)); !why.empty())
+            return fail("entry \"" + name + "\": refused, " + why);
         total += (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
         if (total > kMaxArchiveBytes)
             return fail("refused: more than " + std::to_string(kMaxArchiveBytes >> 30) + " GiB uncompressed");
@@ -228,7 +284,8 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
             return fail(std::string(kArchiveMaterialFile) + ": is " + formatBytes(st.size) + ", more than the " +
                         formatBytes(maxInputBytes(InputKind::MaterialJson)) + " limit for a material file");
         std::string text(size_t(st.size), '\0');
-        if (zip_fread(file.get(), text.data(), st.size) != zip_int64_t(st.size))
+        char past = 0;
+        if (zip_fread(file.get(), text.data(), st.size) != zip_int64_t(st.size) || zip_fread(file.get(), &past, 1) != 0)
             return fail(std::string(kArchiveMaterialFile) + ": truncated or corrupt");
         const fs::path inDestination = destination / kArchiveMaterialFile;
         std::string why;
@@ -236,12 +293,15 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
             return fail(std::string(kArchiveMaterialFile) + why.substr(inDestination.string().size()));
     }
 
+    ExtractionUndo undo;
     for (const auto& [index, name] : entries) {
         const fs::path target = destination / name;
         if (name.back() == '/') {
+            undo.creatingFolder(target);
             fs::create_directories(target, ec);
             continue;
         }
+        undo.creatingFolder(target.parent_path());
         fs::create_directories(target.parent_path(), ec);
         if (ec)
             return fail(target.parent_path().string() + ": cannot create folder: " + ec.message());
@@ -251,12 +311,21 @@ std::optional<MaterialDocument> importMaterialArchive(const fs::path& zipPath, c
         if (!file)
             return fail("entry \"" + name + "\": " + zip_strerror(zip.get()));
         std::string bytes(size_t(st.size), '\0');
-        if (zip_fread(file.get(), bytes.data(), st.size) != zip_int64_t(st.size))
-            return fail("entry \"" + name + "\": truncated or corrupt");
+        // libzip checks the CRC when a read reaches the end: one more read must give 0, not an error.
+        char past = 0;
+        if (zip_fread(file.get(), bytes.data(), st.size) != zip_int64_t(st.size) ||
+            zip_fread(file.get(), &past, 1) != 0)
+            return fail("entry \"" + name + "\": truncated or corrupt (" + zip_file_strerror(file.get()) + ")");
+        const bool existed = fs::exists(target, ec);
         if (std::string e = writeFileAtomically(target, bytes); !e.empty())
             return fail(e);
+        if (!existed)
+            undo.wroteFile(target);
     }
-    return loadMaterial(destination / kArchiveMaterialFile, error);
+    auto loaded = loadMaterial(destination / kArchiveMaterialFile, error);
+    if (loaded)
+        undo.keep();
+    return loaded;
 }
 
 } // namespace lookbench

@@ -31,7 +31,9 @@ std::string exportMaterialArchive(const MaterialDocument& document, const std::f
 std::optional<MaterialDocument> importMaterialFolder(const std::filesystem::path& folder, std::string* error);
 
 // Extracts `zipPath` into `destination` (created if needed) and loads its material.json. Entries with
-// absolute paths or ".." components are refused before anything is written.
+// absolute paths or ".." components, and symbolic links (or any entry that is not a plain file or
+// folder), are refused before anything is written; an entry found corrupt while extracting removes
+// what this import had written, so a refused archive leaves the destination as it was.
 std::optional<MaterialDocument> importMaterialArchive(const std::filesystem::path& zipPath,
                                                       const std::filesystem::path& destination, std::string* error);
 

@@ -130,6 +130,56 @@ private slots:
         QVERIFY2(error.find("refused") != std::string::npos, error.c_str());
     }
 
+    void importRefusesLinksAndLeavesNothing()
+    {
+        test::TempDir dir;
+        const std::string zipPath = dir.file("link.zip");
+        int code = 0;
+        zip_t* z = zip_open(zipPath.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
+        QVERIFY(z);
+        const std::string json = R"({"schemaVersion": 1})", target = "/etc/passwd";
+        zip_file_add(z, "material.json", zip_source_buffer(z, json.data(), json.size(), 0), 0);
+        const zip_int64_t link =
+            zip_file_add(z, "textures/baseColor.png", zip_source_buffer(z, target.data(), target.size(), 0), 0);
+        QVERIFY(link >= 0);
+        // What `zip --symlinks` stores: the Unix mode S_IFLNK | 0777 in the high half, the target as data.
+        QCOMPARE(zip_file_set_external_attributes(z, zip_uint64_t(link), 0, ZIP_OPSYS_UNIX, (0120777u << 16)), 0);
+        QCOMPARE(zip_close(z), 0);
+        std::string error;
+        QVERIFY(!importMaterialArchive(zipPath, dir.file("dest"), &error));
+        QCOMPARE(error, zipPath + ": entry \"textures/baseColor.png\": refused, it is a symbolic link");
+        QVERIFY(!fs::exists(dir.file("dest/material.json")));
+        QCOMPARE(makeZip(dir.file("drive.zip"), {{"material.json", "{}"}, {"C:/Windows/x.txt", "x"}}), std::string());
+        QVERIFY(!importMaterialArchive(dir.file("drive.zip"), dir.file("dest"), &error));
+        QVERIFY2(error.find("outside the destination folder") != std::string::npos, error.c_str());
+    }
+
+    void corruptEntryRemovesWhatWasExtracted()
+    {
+        // The entries' names and the material are fine, so extraction starts; the second entry's data
+        // fails its CRC. material.json, written first, and the textures folder are removed again.
+        test::TempDir dir;
+        std::string noise(60000, '\0');
+        unsigned state = 12345;
+        for (char& c : noise)
+            c = char((state = state * 1103515245u + 12345u) >> 24);
+        QCOMPARE(
+            makeZip(dir.file("c.zip"), {{"material.json", R"({"schemaVersion": 1})"}, {"textures/noise.png", noise}}),
+            std::string());
+        std::string bytes = test::readFileBytes(dir.file("c.zip"));
+        QVERIFY(bytes.size() > 60000);
+        for (size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i)
+            bytes[i] = char(~bytes[i]);
+        QVERIFY(test::writeTextFile(dir.file("c.zip"), bytes));
+        QVERIFY(test::writeTextFile(dir.file("dest/keep.txt"), "the user's own file"));
+        std::string error;
+        QVERIFY(!importMaterialArchive(dir.file("c.zip"), dir.file("dest"), &error));
+        QVERIFY2(error.find("textures/noise.png") != std::string::npos, error.c_str());
+        QVERIFY(!fs::exists(dir.file("dest/material.json")));
+        QVERIFY(!fs::exists(dir.file("dest/textures")));
+        QCOMPARE(test::readFileBytes(dir.file("dest/keep.txt")), std::string("the user's own file"));
+    }
+
     void importRefusesBrokenArchives()
     {
         test::TempDir dir;
