@@ -188,11 +188,11 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         image.name = textureSlotName(slot);
         if (container == Container::Gltf && slot == TextureSlot::Height) {
             // Only our import reads it (glTF has no height slot): the file as it is, in any format.
-            const auto bytes = readWholeFile(t.path);
-            if (!bytes)
-                return t.path + ": cannot read the texture";
+            std::string bytes;
+            if (std::string why = readTextureFile(t.path, bytes); !why.empty())
+                return why;
             const std::string file = base + fs::path(t.path).extension().string();
-            if (std::string e = writeFileAtomically(folder / file, *bytes); !e.empty())
+            if (std::string e = writeFileAtomically(folder / file, bytes); !e.empty())
                 return e;
             heightImage = uriOf(file);
             continue;

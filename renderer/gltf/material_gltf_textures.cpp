@@ -1,29 +1,22 @@
 #include "gltf/material_gltf_textures.h"
 
 #include "core/file_names.h"
+#include "core/input_file.h"
 #include "image/rgba_reader.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace lookbench {
 namespace fs = std::filesystem;
 
-std::optional<std::string> readWholeFile(const fs::path& path)
+std::string readTextureFile(const fs::path& path, std::string& bytes)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return std::nullopt;
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in && !in.eof())
-        return std::nullopt;
-    return s.str();
+    const std::string why = readInputFile(path, InputKind::Texture, bytes);
+    return why.empty() ? why : path.string() + ": " + why;
 }
 
 std::optional<GltfImageBytes> gltfImageBytes(const fs::path& source, bool flipGreen, std::string* error)
@@ -31,12 +24,16 @@ std::optional<GltfImageBytes> gltfImageBytes(const fs::path& source, bool flipGr
     const std::string ext = lowerExtension(source);
     const bool png = ext == ".png", jpeg = ext == ".jpg" || ext == ".jpeg";
     if ((png || jpeg) && !flipGreen) {
-        auto bytes = readWholeFile(source);
-        if (!bytes) {
-            *error = source.string() + ": cannot read the texture";
+        std::string bytes;
+        if (std::string why = readTextureFile(source, bytes); !why.empty()) {
+            *error = why;
             return std::nullopt;
         }
-        return GltfImageBytes{std::move(*bytes), png ? ".png" : ".jpg", png ? "image/png" : "image/jpeg"};
+        return GltfImageBytes{std::move(bytes), png ? ".png" : ".jpg", png ? "image/png" : "image/jpeg"};
+    }
+    if (std::string why = checkInputFile(source, InputKind::Texture); !why.empty()) {
+        *error = source.string() + ": " + why;
+        return std::nullopt;
     }
     OIIO::ImageBuf in(source.string(), 0, 0, nullptr, &unassociatedAlphaConfig());
     if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {

@@ -19,7 +19,8 @@ struct GltfImageBytes {
 // "<source>: <reason>".
 std::optional<GltfImageBytes> gltfImageBytes(const std::filesystem::path& source, bool flipGreen, std::string* error);
 
-// The file's bytes, or nullopt when it cannot be read.
-std::optional<std::string> readWholeFile(const std::filesystem::path& path);
+// A texture file's bytes through core/input_file.h (a folder, FIFO or oversized file is refused, not
+// read). Returns "" or "<path>: <reason>".
+std::string readTextureFile(const std::filesystem::path& path, std::string& bytes);
 
 } // namespace lookbench

@@ -2,15 +2,13 @@
 #include "material/materialx_export.h"
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
 #include "material/material_parameters.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <map>
-#include <optional>
 #include <set>
 #include <sstream>
 
@@ -388,18 +386,6 @@ class GraphWriter {
     std::string m_texcoord;                           // the transformed texcoord node, "" for uv0 as is
 };
 
-std::optional<std::string> readBytes(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return std::nullopt;
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in && !in.eof())
-        return std::nullopt;
-    return s.str();
-}
-
 } // namespace
 
 std::string materialXName(const std::string& text)
@@ -436,10 +422,10 @@ std::string exportMaterialX(const MaterialDocument& document, const fs::path& mt
             continue;
         files[i] =
             mtlxPath.stem().string() + "_" + textureSlotName(TextureSlot(i)) + fs::path(t.path).extension().string();
-        const auto bytes = readBytes(t.path);
-        if (!bytes)
-            return t.path + ": cannot read the texture";
-        if (std::string e = writeFileAtomically(folder / files[i], *bytes); !e.empty())
+        std::string bytes;
+        if (std::string why = readInputFile(t.path, InputKind::Texture, bytes); !why.empty())
+            return t.path + ": " + why;
+        if (std::string e = writeFileAtomically(folder / files[i], bytes); !e.empty())
             return e;
     }
     return writeFileAtomically(mtlxPath, materialXDocument(m, files, notes));
