@@ -26,6 +26,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -157,7 +158,9 @@ void MainWindow::buildDocks()
     environment->raise();
     tabifyDockWidget(material, object);
     // Preset library: a click, or a drop on the viewport, opens the preset as File > Open does.
-    auto* presets = new PresetLibraryPanel;
+    auto* presets = new PresetLibraryPanel(nullptr, PresetLibraryPanel::builtIn(), PresetLibraryPanel::defaultCacheFolder(),
+                                           96, UserPresetLibrary::defaultFolder());
+    connectPresetLibrary(presets);
     tabifyDockWidget(object, addDock(presets, tr("Presets"), "presetDock", Qt::RightDockWidgetArea));
     connect(presets, &PresetLibraryPanel::presetApplied, this, [this](const QString& path) {
         if (maybeSave(SaveScope::Material))
@@ -166,6 +169,7 @@ void MainWindow::buildDocks()
     connect(presets, &PresetLibraryPanel::message, this, [this](const QString& m) { showMessage(m, true); });
     connect(presets, &PresetLibraryPanel::importRequested, this, &MainWindow::importMaterialChoosing);
     material->raise();
+    connectOcioConfig();
     if (!ocio)
         showMessage(tr("OCIO unavailable: %1").arg(QString::fromStdString(ocioError)), true);
 }
@@ -187,6 +191,7 @@ void MainWindow::buildMenus()
         if (!path.isEmpty())
             saveMaterialAs(path);
     });
+    file->addAction(tr("Save as pre&set..."), this, &MainWindow::chooseAndSaveAsPreset);
     file->addSeparator();
     file->addAction(tr("Open &look..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open look"), {}, tr("Look (*.lookbench)"));
@@ -275,7 +280,13 @@ void MainWindow::buildMenus()
     connect(fov, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         Camera c = m_document->scene().camera;
         c.fovYDegrees = float(v);
-        m_document->setCamera(c);
+        m_document->moveCamera(tr("Field of view"), c, SceneDocument::mergeKeyFor("fieldOfView"));
+    });
+    connect(m_document, &SceneDocument::changed, fov, [this, fov](SceneParts parts) {
+        if (parts & ScenePart::Camera) { // undo, a look opened, Home
+            const QSignalBlocker block(fov);
+            fov->setValue(double(m_document->scene().camera.fovYDegrees));
+        }
     });
     QToolBar* reference = addToolBar(tr("Reference"));
     reference->setObjectName("referenceToolBar");

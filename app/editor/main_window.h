@@ -4,6 +4,7 @@
 // kept in QSettings between runs. Everything a menu does is also a public call, for the tests.
 
 #include "material/material_json.h"
+#include "material/preset_library.h"
 #include "scene/look_file.h"
 
 #include <QMainWindow>
@@ -26,6 +27,7 @@ class LightPanel;
 class MaterialPanel;
 class ModelLoader;
 class ObjectPanel;
+class PresetLibraryPanel;
 class SceneDocument;
 class ViewportWidget;
 
@@ -47,6 +49,7 @@ public:
     EnvironmentLoader* environmentLoader() const { return m_environmentLoader; }
     ModelLoader* modelLoader() const { return m_modelLoader; }
     QList<QDockWidget*> docks() const;
+    PresetLibraryPanel* presetLibraryPanel() const { return m_presetPanel; }
 
     // File operations; each returns false and sets *error ("<file>: <reason>") on failure, which is
     // also shown in the status bar.
@@ -63,6 +66,9 @@ public:
     // Material `materialIndex` of a .gltf/.glb, or an archive's, copied into the user's data folder and
     // opened as an unsaved material.
     bool importMaterialFrom(const QString& path, int materialIndex = 0, QString* error = nullptr);
+    // File > Save as preset...: the material, its textures copied, into the user's preset library
+    // (the Presets dock renders its thumbnail). The open document is unchanged.
+    bool saveAsPreset(const QString& name, const PresetMetadata& metadata, QString* error = nullptr);
     void openModel(const QString& path);
     void openHdri(const QString& path);
     // PNG: display-encoded; EXR: scene-linear. Size in pixels.
@@ -103,6 +109,10 @@ private:
     void onModelFinished(bool ok);
     // Offers the recent HDRIs in the Environment panel; files gone since are dropped with a note.
     void offerRecentHdris(); // File > Import material: a file, then a material when it has several
+    void connectPresetLibrary(PresetLibraryPanel* panel); // main_window_presets.cpp
+    // The Display panel's OCIO config to the viewport; the session's choice restored (main_window_looks.cpp).
+    void connectOcioConfig();
+    void chooseAndSaveAsPreset();
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
 
     std::shared_ptr<QSettings> m_settings;
@@ -116,6 +126,7 @@ private:
     IblMapsPanel* m_iblPanel = nullptr;
     EnvironmentLoader* m_environmentLoader = nullptr;
     ModelLoader* m_modelLoader = nullptr;
+    PresetLibraryPanel* m_presetPanel = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_recentModelMenu = nullptr;
     QString m_pendingModel; // a model being opened, recent once it loads

@@ -4,6 +4,8 @@
 
 #include "editor/document/scene_document.h"
 #include "editor/error_out.h"
+#include "editor/panels/display_panel.h"
+#include "editor/viewport/viewport_widget.h"
 #include "editor/settings/recent_files.h"
 #include "scene/look_file.h"
 
@@ -12,6 +14,16 @@
 #include <QSettings>
 
 namespace lookbench::editor {
+void MainWindow::connectOcioConfig()
+{
+    m_viewport->setOcioConfig(m_displayPanel->ocioConfig());
+    connect(m_displayPanel, &DisplayPanel::ocioConfigChanged, m_viewport, &ViewportWidget::setOcioConfig);
+    // Remembered for the next session's untitled look; "" is $OCIO (or the shipped config).
+    connect(m_document, &SceneDocument::ocioConfigPathChanged, this,
+            [this](const QString& path) { m_settings->setValue("display/ocioConfig", path); });
+    m_document->restoreOcioConfigPath(m_settings->value("display/ocioConfig").toString());
+}
+
 bool MainWindow::openLook(const QString& path, QString* error)
 {
     std::string message;
@@ -21,7 +33,8 @@ bool MainWindow::openLook(const QString& path, QString* error)
         return failWith(error, QString::fromStdString(message));
     }
     m_lookFile = *loaded;
-    m_document->loadLook(loaded->scene, QFileInfo(path).absoluteFilePath());
+    m_document->loadLook(loaded->scene, QFileInfo(path).absoluteFilePath(),
+                         QString::fromStdString(loaded->ocioConfigPath));
     RecentFiles(*m_settings, "looks").add(path);
     showMessage(tr("Opened look %1").arg(path), false);
     // The look names its material; a material with unsaved edits is asked about first.
@@ -52,6 +65,7 @@ bool MainWindow::saveLookAs(const QString& path, QString* error)
     LookDocument file = m_lookFile;
     file.scene = m_document->scene();
     file.materialPath = m_document->materialPath().toStdString();
+    file.ocioConfigPath = m_document->ocioConfigPath().toStdString();
     const std::string message = lookbench::saveLook(file, path.toStdString());
     if (!message.empty()) {
         showMessage(QString::fromStdString(message), true);

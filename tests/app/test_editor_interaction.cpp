@@ -64,6 +64,8 @@ private slots:
         doc()->setCamera(away);
         QTest::keyClick(view(), Qt::Key_F);
         QVERIFY(glm::length(doc()->scene().camera.target) < 1e-4f);
+        doc()->undoStack()->undo(); // F is a camera move of its own in the history
+        QVERIFY(doc()->scene().camera == away);
         doc()->setCamera(start);
         // Undo of "Open model" takes it out of the scene; redo brings it back from the cache at once.
         doc()->undoStack()->undo();
@@ -135,10 +137,13 @@ private slots:
                          Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view(), &move);
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(40, 0));
-        // 40 px at 0.3 degrees per pixel; navigation is not an edit.
+        // 40 px at 0.3 degrees per pixel; the drag is one undo entry of the look (issue 18).
         QVERIFY2(std::abs(doc()->scene().camera.yawDegrees - (before.yawDegrees - 12.0f)) < 1e-4f,
                  qPrintable(QString::number(doc()->scene().camera.yawDegrees)));
-        QCOMPARE(doc()->undoStack()->count(), steps);
+        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+        QCOMPARE(doc()->undoStack()->undoText(), QString("Orbit camera (look)"));
+        doc()->undoStack()->undo();
+        QVERIFY(doc()->scene().camera == before);
 
         const glm::vec3 light = doc()->scene().light.position;
         QTest::mousePress(view(), Qt::LeftButton, Qt::ControlModifier, c);

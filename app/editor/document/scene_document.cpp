@@ -1,6 +1,9 @@
 #include "editor/document/scene_document.h"
 
+#include "editor/document/camera_move_command.h"
 #include "editor/document/scene_edit_command.h"
+
+#include <QDateTime>
 
 #include <QHash>
 
@@ -26,11 +29,48 @@ QString entryText(const QString& text, SceneParts parts)
 }
 } // namespace
 
+// Changes the look's OCIO config path (the display panel loads the file and reports a broken one).
+class OcioConfigCommand : public QUndoCommand {
+public:
+    OcioConfigCommand(SceneDocument* document, QString before, QString after)
+        : QUndoCommand(SceneDocument::tr("OCIO config (look)")), m_document(document), m_before(std::move(before)),
+          m_after(std::move(after))
+    {
+    }
+    void undo() override { m_document->applyOcioConfigPath(m_before); }
+    void redo() override { m_document->applyOcioConfigPath(m_after); }
+
+private:
+    SceneDocument* m_document;
+    QString m_before, m_after;
+};
+
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent), m_savedLook(lookPart(m_scene)) {}
 
 bool SceneDocument::isLookModified() const
 {
-    return !(lookPart(m_scene) == m_savedLook);
+    return !(lookPart(m_scene) == m_savedLook) || m_ocioConfigPath != m_savedOcioConfigPath;
+}
+
+void SceneDocument::setOcioConfigPath(const QString& path)
+{
+    if (path != m_ocioConfigPath)
+        m_undo.push(new OcioConfigCommand(this, m_ocioConfigPath, path));
+}
+
+void SceneDocument::restoreOcioConfigPath(const QString& path)
+{
+    m_savedOcioConfigPath = path;
+    applyOcioConfigPath(path);
+}
+
+void SceneDocument::applyOcioConfigPath(const QString& path)
+{
+    if (path != m_ocioConfigPath) {
+        m_ocioConfigPath = path;
+        emit ocioConfigPathChanged(path);
+    }
+    refreshModified();
 }
 
 void SceneDocument::refreshModified()
@@ -62,6 +102,35 @@ void SceneDocument::setCamera(const Camera& camera)
     emit changed(ScenePart::Camera);
 }
 
+void SceneDocument::beginCameraGesture()
+{
+    m_gestureStart = m_scene.camera;
+}
+
+void SceneDocument::endCameraGesture(const QString& text)
+{
+    if (!m_gestureStart)
+        return;
+    const Camera before = *m_gestureStart;
+    m_gestureStart.reset();
+    if (before == m_scene.camera)
+        return; // a click without a drag
+    m_undo.push(new CameraMoveCommand(this, before, m_scene.camera, entryText(text, ScenePart::Camera), 0,
+                                      QDateTime::currentMSecsSinceEpoch()));
+}
+
+void SceneDocument::moveCamera(const QString& text, const Camera& camera, int mergeKey)
+{
+    if (camera == m_scene.camera)
+        return;
+    if (m_gestureStart) { // inside a gesture: part of its entry
+        setCamera(camera);
+        return;
+    }
+    m_undo.push(new CameraMoveCommand(this, m_scene.camera, camera, entryText(text, ScenePart::Camera), mergeKey,
+                                      QDateTime::currentMSecsSinceEpoch()));
+}
+
 void SceneDocument::reset(const SceneDescription& scene, const QString& materialPath)
 {
     const SceneParts parts = differingParts(m_scene, scene);
@@ -70,6 +139,7 @@ void SceneDocument::reset(const SceneDescription& scene, const QString& material
     m_savedLook = lookPart(scene);
     m_undo.clear();
     ++m_mergeSerial;
+    m_gestureStart.reset(); // a gesture across a reset would undo to a camera of the old history
     if (m_materialPath != materialPath) {
         m_materialPath = materialPath;
         emit materialPathChanged(m_materialPath);
@@ -89,13 +159,15 @@ void SceneDocument::loadMaterial(const Material& material, const QString& path)
     refreshModified();
 }
 
-void SceneDocument::loadLook(const SceneDescription& look, const QString& path)
+void SceneDocument::loadLook(const SceneDescription& look, const QString& path, const QString& ocioConfigPath)
 {
     const Material savedMaterial = m_savedMaterial;
     SceneDescription scene = look;
     scene.material = m_scene.material;
     reset(scene, m_materialPath);
     m_savedMaterial = savedMaterial;
+    m_savedOcioConfigPath = ocioConfigPath;
+    applyOcioConfigPath(ocioConfigPath);
     if (m_lookPath != path) {
         m_lookPath = path;
         emit lookPathChanged(m_lookPath);
@@ -117,6 +189,7 @@ void SceneDocument::markSaved(const QString& path)
 void SceneDocument::markLookSaved(const QString& path)
 {
     m_savedLook = lookPart(m_scene);
+    m_savedOcioConfigPath = m_ocioConfigPath;
     ++m_mergeSerial;
     if (m_lookPath != path) {
         m_lookPath = path;

@@ -5,8 +5,9 @@
 // was last opened or saved, so undoing back to the saved state is clean again. One undo history
 // holds the edits of both, each entry naming its document ("Roughness (material)", "Tonemapper
 // (look)"). Panels edit through edit(); the viewport and the panels listen to changed().
-// Camera moves are view navigation: they notify, are saved with a look, but are not undoable and
-// never mark either document modified.
+// Camera moves are view navigation: saved with a look but never marking either document modified.
+// Each completed move (a mouse gesture, a wheel burst, F, Home) is one undo entry "Orbit camera
+// (look)", so Ctrl+Z after moving the camera undoes the move, not the material edit before it.
 
 #include "editor/document/scene_parts.h"
 #include "scene/scene_description.h"
@@ -16,6 +17,7 @@
 #include <QUndoStack>
 
 #include <functional>
+#include <optional>
 
 namespace lookbench::editor {
 
@@ -35,8 +37,17 @@ public:
     void edit(const QString& text, const std::function<void(SceneDescription&)>& change, int mergeKey = 0);
     void endMerge() { ++m_mergeSerial; }
 
-    // Navigation: not undoable, never marks the document modified.
+    // Navigation, never marking a document modified. setCamera() records nothing: a live update
+    // during a gesture, or a camera a load brings.
     void setCamera(const Camera& camera);
+    // A mouse gesture (press .. release) is one undo entry: begin remembers the camera, end records
+    // "<text> (look)" when it moved in between.
+    void beginCameraGesture();
+    void endCameraGesture(const QString& text);
+    bool inCameraGesture() const { return m_gestureStart.has_value(); }
+    // One recorded step (a wheel notch, a key, Frame, Reset); steps with the same mergeKey > 0 in
+    // quick succession (camera_move_command.h) are one entry.
+    void moveCamera(const QString& text, const Camera& camera, int mergeKey = 0);
 
     // Starts over on `scene` with an empty history; both documents unmodified.
     void reset(const SceneDescription& scene, const QString& materialPath = {});
@@ -44,7 +55,7 @@ public:
     // remembered (empty: an unsaved material, e.g. a copy of a built-in preset). The look keeps its state.
     void loadMaterial(const Material& material, const QString& path);
     // Replaces the look as a file open does (the material stays): history cleared, look unmodified.
-    void loadLook(const SceneDescription& look, const QString& path);
+    void loadLook(const SceneDescription& look, const QString& path, const QString& ocioConfigPath = {});
     // After a successful save of the material to `path`: the material is clean from here on.
     void markSaved(const QString& path);
     // After a successful save of the look to `path`.
@@ -56,6 +67,13 @@ public:
     bool isLookModified() const;
     bool isModified() const { return isMaterialModified() || isLookModified(); }
 
+    // The OCIO config file the look's display settings refer to ("" = $OCIO, else the shipped one).
+    // Part of the look: saved in it, marks it modified, one undo entry "OCIO config (look)".
+    QString ocioConfigPath() const { return m_ocioConfigPath; }
+    void setOcioConfigPath(const QString& path);
+    // The session's remembered config at start-up: not an edit, the look stays unmodified.
+    void restoreOcioConfigPath(const QString& path);
+
     // A stable merge key for a named control (never 0 or -1).
     static int mergeKeyFor(const char* control);
 
@@ -64,9 +82,12 @@ signals:
     void modifiedChanged(bool modified);
     void materialPathChanged(const QString& path);
     void lookPathChanged(const QString& path);
+    void ocioConfigPathChanged(const QString& path);
 
 private:
     friend class SceneEditCommand;
+    friend class OcioConfigCommand;
+    void applyOcioConfigPath(const QString& path);
     void applySnapshot(const SceneDescription& snapshot);
     // Emits modifiedChanged when either document's flag changed since the last call.
     void refreshModified();
@@ -80,6 +101,9 @@ private:
     bool m_materialWasModified = false;
     bool m_lookWasModified = false;
     int m_mergeSerial = 0;
+    QString m_ocioConfigPath;
+    QString m_savedOcioConfigPath;
+    std::optional<Camera> m_gestureStart; // the camera when the current mouse gesture began
 };
 
 } // namespace lookbench::editor

@@ -3,6 +3,7 @@
 #include "core/display_settings.h"
 #include "display/ocio_config.h"
 #include "editor/document/scene_document.h"
+#include "editor/panels/ocio_config_chooser.h"
 #include "editor/widgets/float_control.h"
 
 #include <QComboBox>
@@ -37,8 +38,10 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
     : QWidget(parent), m_document(document), m_ocio(std::move(ocio)), m_exposure(new FloatControl(-10, 10, 2, this)),
       m_tonemapper(new QComboBox(this)), m_whitePoint(new FloatControl(1, 20, 2, this)), m_encoding(new QComboBox(this)),
       m_gamma(new FloatControl(1, 3, 2, this)), m_ocioDisplay(new QComboBox(this)), m_ocioView(new QComboBox(this)),
-      m_ocioLook(new QComboBox(this)), m_viewMode(new QComboBox(this))
+      m_ocioLook(new QComboBox(this)), m_viewMode(new QComboBox(this)),
+      m_chooser(new OcioConfigChooser(document, m_ocio, this))
 {
+    m_ocio = m_chooser->current(); // the look's own config, when it names one that loads
     auto* form = new QFormLayout(this);
     form->addRow(tr("Exposure (EV)"), m_exposure);
     addTonemappers(m_tonemapper);
@@ -46,23 +49,22 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
     form->addRow(tr("White point"), m_whitePoint);
     m_encoding->addItem(tr("sRGB"), int(DisplayEncoding::Srgb));
     m_encoding->addItem(tr("Gamma"), int(DisplayEncoding::Gamma));
-    if (m_ocio)
-        m_encoding->addItem(tr("OCIO display / view"), int(DisplayEncoding::Ocio));
     form->addRow(tr("Encoding"), m_encoding);
     form->addRow(tr("Gamma"), m_gamma);
+    form->addRow(tr("OCIO config"), m_chooser);
     form->addRow(tr("OCIO display"), m_ocioDisplay);
     form->addRow(tr("OCIO view"), m_ocioView);
     form->addRow(tr("OCIO look"), m_ocioLook);
     addViews(m_viewMode);
     form->addRow(tr("View"), m_viewMode);
     form->addRow(buildCompareSection());
-    if (m_ocio) {
-        for (const std::string& d : m_ocio->displays())
-            m_ocioDisplay->addItem(QString::fromStdString(d), QString::fromStdString(d));
-        m_ocioLook->addItem(tr("(view's own)"), QString());
-        for (const std::string& l : m_ocio->looks())
-            m_ocioLook->addItem(QString::fromStdString(l), QString::fromStdString(l));
-    }
+    fillOcioLists();
+    connect(m_chooser, &OcioConfigChooser::configChanged, this, [this](std::shared_ptr<const OcioConfig> config) {
+        m_ocio = std::move(config);
+        fillOcioLists();
+        refresh(kAllSceneParts);
+        emit ocioConfigChanged(m_ocio);
+    });
 
     connect(m_exposure, &FloatControl::valueEdited, this, [this](double v) {
         m_document->edit(tr("Display exposure"), [&](SceneDescription& d) { d.display.exposureEV = float(v); },
@@ -114,6 +116,25 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
     });
     connect(m_document, &SceneDocument::changed, this, &DisplayPanel::refresh);
     refresh(kAllSceneParts);
+}
+
+void DisplayPanel::fillOcioLists()
+{
+    const QSignalBlocker blockDisplay(m_ocioDisplay), blockLook(m_ocioLook), blockEncoding(m_encoding);
+    m_ocioDisplay->clear();
+    m_ocioLook->clear();
+    const int ocioEntry = m_encoding->findData(int(DisplayEncoding::Ocio));
+    if (ocioEntry >= 0 && !m_ocio)
+        m_encoding->removeItem(ocioEntry);
+    if (!m_ocio)
+        return;
+    if (ocioEntry < 0)
+        m_encoding->addItem(tr("OCIO display / view"), int(DisplayEncoding::Ocio));
+    for (const std::string& d : m_ocio->displays())
+        m_ocioDisplay->addItem(QString::fromStdString(d), QString::fromStdString(d));
+    m_ocioLook->addItem(tr("(view's own)"), QString());
+    for (const std::string& l : m_ocio->looks())
+        m_ocioLook->addItem(QString::fromStdString(l), QString::fromStdString(l));
 }
 
 QWidget* DisplayPanel::buildCompareSection()

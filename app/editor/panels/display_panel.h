@@ -2,6 +2,8 @@
 // Display dock: exposure, tonemapper, encoding (sRGB / gamma / OCIO display-view-look) and the
 // false-colour and clipping views; a Compare section splits the viewport into a wipe (2 panes) or a
 // quad (4), pane A being the settings above and panes B..D each with its own tonemapper, exposure, view.
+// The OCIO config itself is chosen in the panel too (OcioConfigChooser); its displays, views and
+// looks fill the combos.
 
 #include "editor/document/scene_parts.h"
 
@@ -19,6 +21,7 @@ class OcioConfig;
 namespace lookbench::editor {
 
 class FloatControl;
+class OcioConfigChooser;
 class SceneDocument;
 
 class DisplayPanel : public QWidget {
@@ -32,6 +35,10 @@ public:
     QComboBox* viewModeBox() const { return m_viewMode; }
     QComboBox* ocioDisplayBox() const { return m_ocioDisplay; }
     QComboBox* ocioViewBox() const { return m_ocioView; }
+    QComboBox* ocioLookBox() const { return m_ocioLook; }
+    OcioConfigChooser* ocioChooser() const { return m_chooser; }
+    // The config the combos list and the viewport should use (null: none could be loaded).
+    std::shared_ptr<const OcioConfig> ocioConfig() const { return m_ocio; }
     FloatControl* exposure() const { return m_exposure; }
     QComboBox* compareModeBox() const { return m_compareMode; }
     FloatControl* compareDivider() const { return m_compareDivider; }
@@ -40,8 +47,12 @@ public:
     FloatControl* compareExposure(int pane) const { return m_panes[size_t(pane - 1)].exposure; }
     QComboBox* compareViewBox(int pane) const { return m_panes[size_t(pane - 1)].view; }
 
+signals:
+    void ocioConfigChanged(std::shared_ptr<const lookbench::OcioConfig> config);
+
 private:
     void refresh(SceneParts parts);
+    void fillOcioLists(); // displays, looks and the encoding's OCIO entry, from m_ocio
     void fillOcioViews(const std::string& display);
     QWidget* buildCompareSection();
     void refreshCompare();
@@ -62,6 +73,7 @@ private:
     QComboBox* m_ocioView;
     QComboBox* m_ocioLook;
     QComboBox* m_viewMode;
+    OcioConfigChooser* m_chooser;
     QComboBox* m_compareMode = nullptr;
     FloatControl* m_compareDivider = nullptr;
     std::array<PaneControls, 3> m_panes{};

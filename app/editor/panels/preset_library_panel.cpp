@@ -1,6 +1,7 @@
 #include "editor/panels/preset_library_panel.h"
 
 #include "display/display_image.h"
+#include "editor/error_out.h"
 #include "gl/headless_context.h"
 #include "material/material_json.h"
 #include "preview/thumbnail_renderer.h"
@@ -11,20 +12,24 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QFileInfo>
+#include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QStandardPaths>
+#include <QToolButton>
 #include <QUrl>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cstring>
+#include <utility>
 
 namespace lookbench::editor {
 namespace {
-
-constexpr int kIndexRole = Qt::UserRole + 1;
 
 // The list hands drags to the panel so what a drag carries is defined (and tested) in one place.
 class PresetList : public QListWidget {
@@ -57,13 +62,6 @@ QStringList importableFiles(const QMimeData* mime)
     return files;
 }
 
-QIcon pendingThumbnailIcon(int size)
-{
-    QPixmap pixmap(size, size);
-    pixmap.fill(QColor(118, 118, 118)); // the rig's 0.18 grey background as PBR Neutral shows it, roughly
-    return QIcon(pixmap);
-}
-
 QImage toImage(const ThumbnailImage& thumbnail)
 {
     const std::vector<std::uint8_t> rgb = thumbnail.rgb8();
@@ -71,6 +69,21 @@ QImage toImage(const ThumbnailImage& thumbnail)
     for (int y = 0; y < thumbnail.size; ++y)
         std::memcpy(image.scanLine(y), rgb.data() + size_t(y) * size_t(thumbnail.size) * 3, size_t(thumbnail.size) * 3);
     return image;
+}
+
+// A user preset's own thumbnail, when it is at least as new as its material and of the right size.
+QImage freshUserThumbnail(const QString& jsonPath, const QString& thumbnailPath, int size)
+{
+    const QFileInfo thumb(thumbnailPath), json(jsonPath);
+    if (!thumb.isFile() || thumb.lastModified() < json.lastModified())
+        return {};
+    const QImage image(thumbnailPath);
+    return image.size() == QSize(size, size) ? image : QImage();
+}
+
+QString userId(const std::string& folder)
+{
+    return QStringLiteral("user/") + QString::fromStdString(folder);
 }
 
 } // namespace
@@ -92,8 +105,7 @@ QString PresetLibraryPanel::cacheFileName(const QString& jsonPath, int thumbnail
     if (!file.open(QIODevice::ReadOnly))
         return {};
     // The preset's textures are not hashed: the built-in ones are generated from the JSON's own
-    // parameters, and a user's preset that changes a texture but not its JSON keeps a stale
-    // thumbnail until the cache is cleared, which is cheaper than hashing megabytes on every start.
+    // parameters, and hashing megabytes of maps on every start would cost more than it saves.
     QCryptographicHash hash(QCryptographicHash::Sha1);
     hash.addData(file.readAll());
     hash.addData(ThumbnailRig::kVersion);
@@ -102,69 +114,54 @@ QString PresetLibraryPanel::cacheFileName(const QString& jsonPath, int thumbnail
 }
 
 PresetLibraryPanel::PresetLibraryPanel(QWidget* parent, std::vector<PresetEntry> presets, QString cacheFolder,
-                                       int thumbnailSize)
+                                       int thumbnailSize, QString userFolder)
     : QWidget(parent), m_size(thumbnailSize)
 {
     setAcceptDrops(true);
     m_search = new QLineEdit(this);
     m_search->setObjectName("presetSearch");
-    m_search->setPlaceholderText(tr("Search presets"));
+    m_search->setPlaceholderText(tr("Search name, category, description, tags"));
     m_search->setClearButtonEnabled(true);
+    m_saveButton = new QToolButton(this);
+    m_saveButton->setObjectName("saveAsPreset");
+    m_saveButton->setText(tr("Save as preset..."));
+    m_saveButton->setToolTip(tr("Save the current material, its textures and a thumbnail into your preset library"));
     m_list = new PresetList(this);
     m_list->setObjectName("presetList");
     m_list->setViewMode(QListView::IconMode);
     m_list->setIconSize(QSize(m_size, m_size));
-    m_list->setGridSize(QSize(m_size + 16, m_size + 36));
     m_list->setResizeMode(QListView::Adjust);
     m_list->setMovement(QListView::Static);
     m_list->setWordWrap(true);
+    m_list->setTextElideMode(Qt::ElideMiddle); // only a word wider than 2.5 thumbnails; the tooltip has it whole
     m_list->setUniformItemSizes(true);
     m_list->setSelectionMode(QAbstractItemView::SingleSelection);
     m_list->setDragEnabled(true);
     m_list->setDragDropMode(QAbstractItemView::DragOnly);
     m_list->setDefaultDropAction(Qt::CopyAction);
+    m_list->setContextMenuPolicy(Qt::CustomContextMenu);
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_search, 1);
+    top->addWidget(m_saveButton);
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(m_search);
+    layout->addLayout(top);
     layout->addWidget(m_list, 1);
 
     connect(m_search, &QLineEdit::textChanged, this, &PresetLibraryPanel::setFilter);
     connect(m_list, &QListWidget::itemClicked, this,
             [this](QListWidgetItem* item) { applyPreset(item->data(Qt::UserRole).toString()); });
+    connect(m_list, &QWidget::customContextMenuRequested, this, &PresetLibraryPanel::showContextMenu);
+    connect(m_saveButton, &QToolButton::clicked, this, &PresetLibraryPanel::saveAsPresetRequested);
 
-    const QIcon pending = pendingThumbnailIcon(m_size);
-    std::vector<int> toRender;
-    for (const PresetEntry& entry : presets) {
-        Preset preset;
-        preset.id = QString::fromStdString(entry.id);
-        preset.jsonPath = QString::fromStdString(entry.jsonPath.string());
-        std::string error;
-        const auto document = loadMaterial(entry.jsonPath, &error);
-        preset.name = document ? QString::fromStdString(document->material.name) : preset.id;
-        const QString key = cacheFileName(preset.jsonPath, m_size);
-        if (!key.isEmpty() && !cacheFolder.isEmpty())
-            preset.cachePath = QDir(cacheFolder).filePath(key);
-
-        const int index = int(m_presets.size());
-        auto* item = new QListWidgetItem(pending, preset.name, m_list);
-        item->setData(Qt::UserRole, preset.id);
-        item->setData(kIndexRole, index);
-        item->setToolTip(preset.jsonPath);
-        if (!document) {
-            item->setToolTip(QString::fromStdString(error));
-            item->setFlags(item->flags() & ~(Qt::ItemIsEnabled | Qt::ItemIsDragEnabled));
-            // Queued: whoever connects to message() right after construction still hears it.
-            QMetaObject::invokeMethod(
-                this, [this, error] { emit message(QString::fromStdString(error)); }, Qt::QueuedConnection);
-        } else if (QImage cached(preset.cachePath); !preset.cachePath.isEmpty() && cached.size() == QSize(m_size, m_size)) {
-            preset.thumbnail = cached;
-            item->setIcon(QIcon(QPixmap::fromImage(cached)));
-            ++m_fromCache;
-        } else {
-            toRender.push_back(index);
-        }
-        m_presets.push_back(std::move(preset));
+    for (const PresetEntry& entry : presets)
+        addPreset(entry, cacheFolder, -1);
+    if (!userFolder.isEmpty()) {
+        m_user.emplace(userFolder);
+        reloadUserPresets(); // also renders what is missing
+    } else {
+        refreshGrid();
+        startWorker();
     }
-    startRendering(toRender);
 }
 
 PresetLibraryPanel::~PresetLibraryPanel()
@@ -173,26 +170,71 @@ PresetLibraryPanel::~PresetLibraryPanel()
     m_worker.waitForFinished(); // results it posted after this are dropped with the panel
 }
 
-void PresetLibraryPanel::startRendering(const std::vector<int>& indices)
+void PresetLibraryPanel::addPreset(const PresetEntry& entry, const QString& cacheFolder, int row)
 {
-    if (indices.empty())
+    Preset preset;
+    preset.id = entry.user ? userId(entry.id) : QString::fromStdString(entry.id);
+    preset.jsonPath = QString::fromStdString(entry.jsonPath.string());
+    preset.text.user = entry.user;
+    std::string error;
+    const auto document = loadMaterial(entry.jsonPath, &error);
+    preset.text.name = document ? QString::fromStdString(document->material.name) : QString::fromStdString(entry.id);
+    if (document) {
+        const PresetMetadata metadata = presetMetadata(*document);
+        preset.text.description = QString::fromStdString(metadata.description);
+        preset.text.category = QString::fromStdString(metadata.category);
+        for (const std::string& tag : metadata.tags)
+            preset.text.tags << QString::fromStdString(tag);
+    }
+    if (entry.user) {
+        preset.cachePath = UserPresetLibrary::thumbnailPath(preset.jsonPath);
+    } else if (const QString key = cacheFileName(preset.jsonPath, m_size); !key.isEmpty() && !cacheFolder.isEmpty()) {
+        preset.cachePath = QDir(cacheFolder).filePath(key);
+    }
+
+    auto* item = new QListWidgetItem(presetTileIcon({}, m_size, entry.user), preset.text.name);
+    m_list->insertItem(row < 0 ? m_list->count() : row, item);
+    item->setData(Qt::UserRole, preset.id);
+    item->setToolTip(presetTileToolTip(preset.text));
+    if (!document) {
+        item->setToolTip(QString::fromStdString(error));
+        item->setFlags(item->flags() & ~(Qt::ItemIsEnabled | Qt::ItemIsDragEnabled));
+        // Queued: whoever connects to message() right after construction still hears it.
+        QMetaObject::invokeMethod(
+            this, [this, error] { emit message(QString::fromStdString(error)); }, Qt::QueuedConnection);
+    } else {
+        QImage cached = entry.user ? freshUserThumbnail(preset.jsonPath, preset.cachePath, m_size)
+                                   : QImage(preset.cachePath);
+        if (!preset.cachePath.isEmpty() && cached.size() == QSize(m_size, m_size)) {
+            preset.thumbnail = cached;
+            item->setIcon(presetTileIcon(cached, m_size, entry.user));
+            ++m_fromCache;
+        } else {
+            queueRender(preset);
+        }
+    }
+    m_presets.push_back(std::move(preset));
+}
+
+void PresetLibraryPanel::queueRender(const Preset& preset)
+{
+    m_queue.push_back({preset.id, preset.jsonPath.toStdString(), preset.cachePath, !preset.text.user});
+    ++m_pending;
+}
+
+void PresetLibraryPanel::startWorker()
+{
+    if (m_queue.empty() || m_worker.isRunning())
         return;
-    struct Job {
-        int index;
-        std::string jsonPath;
-        QString cachePath;
-    };
     std::vector<Job> jobs;
-    for (int i : indices)
-        jobs.push_back({i, m_presets[size_t(i)].jsonPath.toStdString(), m_presets[size_t(i)].cachePath});
-    m_pending = int(jobs.size());
+    jobs.swap(m_queue);
     const int size = m_size;
     auto cancel = m_cancel;
     // `this` outlives the worker (the destructor waits for it), so posting to it is safe.
     m_worker = QtConcurrent::run([this, jobs, size, cancel] {
-        auto post = [this](int index, QImage image, QString error) {
+        auto post = [this](QString id, QImage image, QString error) {
             QMetaObject::invokeMethod(
-                this, [this, index, image, error] { showThumbnail(index, image, error); }, Qt::QueuedConnection);
+                this, [this, id, image, error] { showThumbnail(id, image, error); }, Qt::QueuedConnection);
         };
         std::string error;
         std::unique_ptr<HeadlessContext> context = HeadlessContext::create(&error);
@@ -201,42 +243,157 @@ void PresetLibraryPanel::startRendering(const std::vector<int>& indices)
             if (cancel->load())
                 break;
             if (!studio) {
-                post(job.index, {}, tr("Preset thumbnails unavailable: %1").arg(QString::fromStdString(error)));
+                post(job.id, {}, tr("Preset thumbnails unavailable: %1").arg(QString::fromStdString(error)));
                 continue;
             }
             std::string renderError;
             const auto thumbnail = studio->renderFile(job.jsonPath, size, &renderError);
             if (!thumbnail) {
-                post(job.index, {}, QString::fromStdString(renderError));
+                post(job.id, {}, QString::fromStdString(renderError));
                 continue;
             }
             // A cache that cannot be written only costs a re-render next time; the thumbnail is shown.
-            if (!job.cachePath.isEmpty() && QDir().mkpath(QFileInfo(job.cachePath).absolutePath()))
+            // A user preset deleted meanwhile has no folder, and none is made for it.
+            const QString folder = QFileInfo(job.cachePath).absolutePath();
+            if (!job.cachePath.isEmpty() && (job.createFolder ? QDir().mkpath(folder) : QFileInfo(folder).isDir()))
                 writePng8(job.cachePath.toStdString(), thumbnail->size, thumbnail->size, thumbnail->rgb.data());
-            post(job.index, toImage(*thumbnail), {});
+            post(job.id, toImage(*thumbnail), {});
         }
         studio.reset(); // its GL objects go while the worker's context is current
+        // Jobs queued meanwhile: started once this run has ended (it is about to).
+        QMetaObject::invokeMethod(
+            this,
+            [this] {
+                m_worker.waitForFinished();
+                startWorker();
+            },
+            Qt::QueuedConnection);
     });
 }
 
-void PresetLibraryPanel::showThumbnail(int index, const QImage& image, const QString& error)
+void PresetLibraryPanel::showThumbnail(const QString& id, const QImage& image, const QString& error)
 {
-    Preset& preset = m_presets[size_t(index)];
-    QListWidgetItem* item = itemFor(preset.id);
+    Preset* preset = find(id); // null: deleted or renamed while it rendered
+    QListWidgetItem* item = itemFor(id);
     if (image.isNull()) {
         if (item)
             item->setToolTip(error);
         if (error != m_lastError) // no context or no HDRI fails every preset alike: say it once
             emit message(error);
         m_lastError = error;
-    } else {
-        preset.thumbnail = image;
+    } else if (preset) {
+        preset->thumbnail = image;
         ++m_rendered;
         if (item)
-            item->setIcon(QIcon(QPixmap::fromImage(image)));
+            item->setIcon(presetTileIcon(image, m_size, preset->text.user));
     }
     if (--m_pending == 0)
         emit thumbnailsFinished();
+}
+
+void PresetLibraryPanel::reloadUserPresets()
+{
+    if (!m_user)
+        return;
+    for (int row = m_list->count() - 1; row >= 0; --row)
+        if (isUserPreset(m_list->item(row)->data(Qt::UserRole).toString()))
+            delete m_list->takeItem(row);
+    std::erase_if(m_presets, [](const Preset& p) { return p.text.user; });
+    m_pending -= int(std::erase_if(m_queue, [](const Job& j) { return !j.createFolder; })); // queued again below
+    int row = 0;
+    for (const PresetEntry& entry : m_user->presets())
+        addPreset(entry, {}, row++); // the user's own first
+    refreshGrid();
+    setFilter(m_search->text());
+    startWorker();
+}
+
+void PresetLibraryPanel::refreshGrid()
+{
+    QStringList names;
+    for (const Preset& p : m_presets)
+        names << p.text.name;
+    m_list->setGridSize(presetGridSize(names, m_list->font(), m_size));
+}
+
+bool PresetLibraryPanel::isUserPreset(const QString& id) const
+{
+    const Preset* p = find(id);
+    return p && p->text.user;
+}
+
+QString PresetLibraryPanel::userPresetId(const QString& jsonPath) const
+{
+    const QString clean = QFileInfo(jsonPath).absoluteFilePath();
+    for (const Preset& p : m_presets)
+        if (p.text.user && QFileInfo(p.jsonPath).absoluteFilePath() == clean)
+            return p.id;
+    return {};
+}
+
+bool PresetLibraryPanel::renameUserPreset(const QString& id, const QString& newName, QString* error)
+{
+    const Preset* p = find(id);
+    if (!p || !p->text.user || !m_user)
+        return failWith(error, tr("%1: not one of your presets (built-in presets are read-only)").arg(id));
+    const QString oldPath = p->jsonPath;
+    if (m_beforeChange && !m_beforeChange(oldPath))
+        return failWith(error, QString());
+    QString why;
+    const QString newPath = m_user->rename(oldPath, newName, &why);
+    if (newPath.isEmpty()) {
+        emit message(why);
+        return failWith(error, why);
+    }
+    reloadUserPresets();
+    emit userPresetRenamed(oldPath, newPath);
+    return true;
+}
+
+bool PresetLibraryPanel::deleteUserPreset(const QString& id, QString* error)
+{
+    const Preset* p = find(id);
+    if (!p || !p->text.user || !m_user)
+        return failWith(error, tr("%1: not one of your presets (built-in presets are read-only)").arg(id));
+    const QString path = p->jsonPath;
+    const QString question =
+        tr("Delete your preset \"%1\" with its textures and thumbnail? This cannot be undone.").arg(p->text.name);
+    const bool yes = m_confirm ? m_confirm(question)
+                               : QMessageBox::question(this, tr("Delete preset"), question,
+                                                       QMessageBox::Yes | QMessageBox::Cancel,
+                                                       QMessageBox::Cancel) == QMessageBox::Yes;
+    if (!yes || (m_beforeChange && !m_beforeChange(path)))
+        return failWith(error, QString());
+    QString why;
+    if (!m_user->remove(path, &why)) {
+        emit message(why);
+        return failWith(error, why);
+    }
+    reloadUserPresets();
+    emit userPresetDeleted(path);
+    return true;
+}
+
+void PresetLibraryPanel::showContextMenu(const QPoint& at)
+{
+    QListWidgetItem* item = m_list->itemAt(at);
+    const QString id = item ? item->data(Qt::UserRole).toString() : QString();
+    QMenu menu(this);
+    if (item && (item->flags() & Qt::ItemIsEnabled))
+        menu.addAction(tr("Apply"), this, [this, id] { applyPreset(id); });
+    if (isUserPreset(id)) {
+        menu.addAction(tr("Rename..."), this, [this, id] {
+            bool ok = false;
+            const QString name = QInputDialog::getText(this, tr("Rename preset"), tr("New name:"), QLineEdit::Normal,
+                                                       find(id) ? find(id)->text.name : QString(), &ok);
+            if (ok)
+                renameUserPreset(id, name);
+        });
+        menu.addAction(tr("Delete..."), this, [this, id] { deleteUserPreset(id); });
+    }
+    menu.addSeparator();
+    menu.addAction(tr("Save current material as preset..."), this, &PresetLibraryPanel::saveAsPresetRequested);
+    menu.exec(m_list->viewport()->mapToGlobal(at));
 }
 
 void PresetLibraryPanel::setFilter(const QString& text)
@@ -246,10 +403,8 @@ void PresetLibraryPanel::setFilter(const QString& text)
     const QString needle = text.trimmed();
     for (int row = 0; row < m_list->count(); ++row) {
         QListWidgetItem* item = m_list->item(row);
-        const Preset& preset = m_presets[size_t(item->data(kIndexRole).toInt())];
-        const bool match = needle.isEmpty() || preset.name.contains(needle, Qt::CaseInsensitive) ||
-                           preset.id.contains(needle, Qt::CaseInsensitive);
-        item->setHidden(!match);
+        const Preset* preset = find(item->data(Qt::UserRole).toString());
+        item->setHidden(!preset || !presetTileMatches(preset->text, preset->id, needle));
     }
 }
 
@@ -278,10 +433,21 @@ const PresetLibraryPanel::Preset* PresetLibraryPanel::find(const QString& id) co
     return nullptr;
 }
 
+PresetLibraryPanel::Preset* PresetLibraryPanel::find(const QString& id)
+{
+    return const_cast<Preset*>(std::as_const(*this).find(id));
+}
+
 QImage PresetLibraryPanel::thumbnail(const QString& id) const
 {
     const Preset* p = find(id);
     return p ? p->thumbnail : QImage();
+}
+
+QString PresetLibraryPanel::jsonPathOf(const QString& id) const
+{
+    const Preset* p = find(id);
+    return p ? p->jsonPath : QString();
 }
 
 void PresetLibraryPanel::applyPreset(const QString& id)

@@ -87,6 +87,8 @@ void ViewportWidget::initializeGL()
         if (!m_backgroundBaker->isValid())
             m_backgroundBaker.reset();
         m_renderer->setModel(m_model);
+        if (m_ocio)
+            m_renderer->setOcioConfig(m_ocio);
         m_reference->create(*m_shaders, *m_renderer);
         emit rendererInitialized();
     } catch (const std::exception& e) {
@@ -229,6 +231,17 @@ std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::st
     return error;
 }
 
+void ViewportWidget::setOcioConfig(std::shared_ptr<const OcioConfig> config)
+{
+    m_ocio = std::move(config);
+    if (m_renderer) {
+        makeCurrent(); // the display pass releases the old config's LUT textures
+        m_renderer->setOcioConfig(m_ocio);
+        doneCurrent();
+    }
+    update();
+}
+
 void ViewportWidget::setModel(std::shared_ptr<const ModelData> model)
 {
     m_model = std::move(model);
@@ -321,14 +334,14 @@ void ViewportWidget::frameVisible()
         return; // nothing shown, nothing to frame
     Camera c = s.camera;
     frameBounds(c, lo, hi, float(width()) / float(std::max(height(), 1)));
-    m_document->setCamera(c);
+    m_document->moveCamera(tr("Frame visible"), c);
 }
 
 void ViewportWidget::resetView()
 {
     Camera c;
     c.fovYDegrees = m_document->scene().camera.fovYDegrees;
-    m_document->setCamera(c);
+    m_document->moveCamera(tr("Reset view"), c);
 }
 
 void ViewportWidget::onDocumentChanged(SceneParts parts)
@@ -352,6 +365,8 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
         m_drag = Drag::Pan;
     else if (event->button() == Qt::RightButton)
         m_drag = Drag::Zoom;
+    if (m_drag == Drag::Orbit || m_drag == Drag::Pan || m_drag == Drag::Zoom)
+        m_document->beginCameraGesture(); // the whole drag is one undo entry
     event->accept();
 }
 
@@ -398,6 +413,10 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent*)
 {
     if (m_drag == Drag::Light || m_drag == Drag::Divider)
         m_document->endMerge();
+    if (m_drag == Drag::Orbit || m_drag == Drag::Pan || m_drag == Drag::Zoom)
+        m_document->endCameraGesture(m_drag == Drag::Orbit ? tr("Orbit camera")
+                                     : m_drag == Drag::Pan ? tr("Pan camera")
+                                                           : tr("Zoom camera"));
     m_drag = Drag::None;
 }
 
@@ -405,7 +424,7 @@ void ViewportWidget::wheelEvent(QWheelEvent* event)
 {
     Camera c = m_document->scene().camera;
     zoomByNotches(c, float(event->angleDelta().y()) / 120.0f);
-    m_document->setCamera(c);
+    m_document->moveCamera(tr("Zoom camera"), c, SceneDocument::mergeKeyFor("wheelZoom")); // a burst is one entry
     event->accept();
 }
 
@@ -424,7 +443,9 @@ void ViewportWidget::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Home: resetView(); return;
     default: QOpenGLWidget::keyPressEvent(event); return;
     }
-    m_document->setCamera(c);
+    const bool zoom = event->key() == Qt::Key_Plus || event->key() == Qt::Key_Equal || event->key() == Qt::Key_Minus;
+    m_document->moveCamera(zoom ? tr("Zoom camera") : tr("Orbit camera"), c,
+                           SceneDocument::mergeKeyFor(zoom ? "keyZoom" : "keyOrbit"));
 }
 
 } // namespace lookbench::editor

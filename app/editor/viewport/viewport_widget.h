@@ -22,6 +22,7 @@ namespace lookbench {
 class SceneRenderer;
 class ShaderLibrary;
 class IblBaker;
+class OcioConfig;
 class BackgroundBaker;
 struct EnvironmentMaps;
 struct ModelData;
@@ -62,6 +63,8 @@ public:
     // How many replaced environments went back to a baker for reuse (tests).
     int recycledEnvironments() const { return m_recycledEnvironments; }
     void setModel(std::shared_ptr<const ModelData> model);
+    // The OCIO config the display and OCIO texture colour spaces use (null: OcioConfig::startup()).
+    void setOcioConfig(std::shared_ptr<const OcioConfig> config);
 
     // Renders the current scene at width x height device pixels off screen. PNG: display-encoded
     // 8-bit image; EXR: scene-linear RGB floats (rows from the top). Empty on failure.
@@ -121,6 +124,7 @@ private:
     std::shared_ptr<EnvironmentMaps> m_environment; // non-const: handed back to a baker when replaced
     int m_recycledEnvironments = 0;
     std::shared_ptr<const ModelData> m_model;
+    std::shared_ptr<const OcioConfig> m_ocio;
     int m_framesRendered = 0;
     Drag m_drag = Drag::None;
     QPointF m_lastMouse;
