@@ -1,6 +1,6 @@
 // The preset library dock: thumbnails of every built-in preset rendered under the fixed rig on the
 // panel's worker thread, cached by content hash and reloaded from the cache; the search field
-// filters by name; a click and a drop on the viewport apply the preset to the editor's document.
+// filters by name, id, category, description and tags; a click and a drop on the viewport apply the preset to the editor's document.
 #include "editor/document/scene_document.h"
 #include "editor/editor_main.h"
 #include "editor/main_window.h"
@@ -22,6 +22,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <map>
 
 using namespace lookbench;
@@ -127,23 +128,39 @@ private slots:
         QVERIFY(PresetLibraryPanel::cacheFileName(m_dir.filePath("absent.json"), 96).isEmpty());
     }
 
-    void searchFiltersByName()
+    void searchFiltersByNameCategoryDescriptionAndTags()
     {
         PresetLibraryPanel panel(nullptr, m_presets, m_dir.filePath("cache"), kThumb);
-        const auto names = presetNames(m_presets);
+        // Everything a preset is searched by, read from its file independently of the panel.
+        std::map<QString, QStringList> searched;
+        for (const PresetEntry& p : m_presets) {
+            std::string error;
+            const auto doc = loadMaterial(p.jsonPath, &error);
+            QVERIFY2(doc, error.c_str());
+            const PresetMetadata m = presetMetadata(*doc);
+            QStringList fields{QString::fromStdString(p.id), QString::fromStdString(doc->material.name),
+                               QString::fromStdString(m.category), QString::fromStdString(m.description)};
+            for (const std::string& tag : m.tags)
+                fields << QString::fromStdString(tag);
+            searched[QString::fromStdString(p.id)] = fields;
+        }
         QCOMPARE(panel.visiblePresetIds().size(), int(m_presets.size()));
 
         QTest::keyClicks(panel.searchField(), "GOLD");
         QCOMPARE(panel.visiblePresetIds(), QStringList{"gold"});
 
-        for (const QString needle : {"metal", "plastic", "zzz"}) {
+        // "metal": names and the metal category; "mortar": a description only; "zzz": nothing.
+        for (const QString needle : {"metal", "plastic", "mortar", "zzz"}) {
             panel.searchField()->clear();
             QTest::keyClicks(panel.searchField(), needle);
             QStringList expected;
-            for (const auto& [id, name] : names)
-                if (id.contains(needle, Qt::CaseInsensitive) || name.contains(needle, Qt::CaseInsensitive))
+            for (const auto& [id, fields] : searched)
+                if (std::any_of(fields.begin(), fields.end(),
+                                [&](const QString& f) { return f.contains(needle, Qt::CaseInsensitive); }))
                     expected << id;
             QCOMPARE(panel.visiblePresetIds(), expected);
+            if (needle == "mortar") // the bricks' description: "Running-bond red brick with recessed mortar."
+                QVERIFY(expected.contains("bricks"));
         }
         QVERIFY(panel.visiblePresetIds().isEmpty()); // "zzz"
         panel.setFilter("");

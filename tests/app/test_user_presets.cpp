@@ -16,6 +16,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QIcon>
 #include <QLineEdit>
@@ -289,6 +290,37 @@ private slots:
         QVERIFY(window()->saveAsPreset("Bricks, smooth", {}, &error));
         QVERIFY(folderBytes(QFileInfo(m_bricks).absolutePath()) == m_bricksBytes);
         QVERIFY(QFileInfo(QDir(userRoot()).filePath("bricks_smooth/material.json")).isFile());
+        QVERIFY(waitForThumbnails(panel()));
+    }
+
+    void hostileCasesStayInsideTheLibrary()
+    {
+        const QDir root(userRoot());
+        const QStringList before = root.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+        // A name that is a path lands in one folder inside the library.
+        QString error;
+        QVERIFY2(window()->saveAsPreset("../../etc", {}, &error), qPrintable(error));
+        QVERIFY(QFileInfo(root.filePath("etc/material.json")).isFile());
+        QVERIFY(!QFileInfo::exists(QFileInfo(root.absolutePath()).absolutePath() + "/etc"));
+        // A texture that cannot be read: refused, naming the slot, and nothing is left behind.
+        doc()->edit("Base colour map", [](SceneDescription& s) {
+            s.material.texture(TextureSlot::BaseColor).path = "/nonexistent/albedo.png";
+        });
+        QVERIFY(!window()->saveAsPreset("Broken maps", {}, &error));
+        QVERIFY2(error.contains("textures.baseColor") && error.contains("/nonexistent/albedo.png"), qPrintable(error));
+        QCOMPARE(root.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden), QStringList(before) << "etc");
+        // A preset folder that is a link to elsewhere: deleting it removes the link, not what it points at.
+        QTemporaryDir elsewhere;
+        const QString outside = elsewhere.filePath("linked/material.json");
+        QVERIFY(test::writeTextFile(outside.toStdString(), "{\"schemaVersion\": 1, \"name\": \"Linked\"}"));
+        QVERIFY(QFile::link(elsewhere.filePath("linked"), root.filePath("linked")));
+        panel()->reloadUserPresets();
+        const QString id = panel()->userPresetId(root.filePath("linked/material.json"));
+        QVERIFY(!id.isEmpty());
+        panel()->setConfirm([](const QString&) { return true; });
+        QVERIFY2(panel()->deleteUserPreset(id, &error), qPrintable(error));
+        QVERIFY(!QFileInfo::exists(root.filePath("linked")));
+        QVERIFY(QFileInfo(outside).isFile());
         QVERIFY(waitForThumbnails(panel()));
     }
 };

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QStandardPaths>
 
@@ -107,8 +108,8 @@ QString UserPresetLibrary::save(MaterialDocument document, const QString& name, 
             failWith(error, tr("%1: cannot move the new preset into place").arg(target));
         else
             return QDir(target).filePath(kUserPresetFile);
-    } else {
-        failWith(error, QString::fromStdString(message));
+    } else { // the message names the hidden staging folder: name the preset's instead
+        failWith(error, QString::fromStdString(message).replace(staging, QDir(m_folder).filePath(id)));
     }
     QDir(staging).removeRecursively();
     return {};
@@ -154,6 +155,11 @@ bool UserPresetLibrary::remove(const QString& jsonPath, QString* error) const
     const QString folder = presetFolderOf(jsonPath, error);
     if (folder.isEmpty())
         return false;
+    if (QFileInfo(folder).isSymLink()) { // a link the user made: the link goes, never what it points at
+        if (!QFile::remove(folder))
+            return failWith(error, tr("%1: cannot delete the link").arg(folder));
+        return true;
+    }
     const QString hidden = QDir(m_folder).filePath(hiddenName("deleting", QFileInfo(folder).fileName()));
     if (!QDir().rename(folder, hidden))
         return failWith(error, tr("%1: cannot delete the preset").arg(folder));
