@@ -16,6 +16,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QIcon>
@@ -170,6 +171,8 @@ private slots:
     void namesAreShownWhole()
     {
         QListWidget* list = panel()->list();
+        window()->findChild<QDockWidget*>("presetDock")->raise();
+        QTRY_VERIFY(list->isVisible());
         const QSize grid = list->gridSize();
         for (int row = 0; row < list->count(); ++row) {
             QListWidgetItem* item = list->item(row);
@@ -183,12 +186,15 @@ private slots:
             option.displayAlignment = Qt::AlignHCenter | Qt::AlignTop;
             option.features = QStyleOptionViewItem::WrapText | QStyleOptionViewItem::HasDisplay |
                               QStyleOptionViewItem::HasDecoration;
-            option.rect = QRect(QPoint(), grid);
+            const QRect shown = list->visualItemRect(item); // where the view paints it
+            QVERIFY(grid.width() >= shown.width() && grid.height() >= shown.height());
+            // The name laid out as the delegate paints it, wrapped in the painted width, must fit in it.
+            option.rect = QRect(QPoint(), QSize(shown.width(), grid.height()));
             option.textElideMode = Qt::ElideNone;
-            const QSize hint = list->itemDelegate()->sizeHint(option, list->indexFromItem(item));
-            QVERIFY2(hint.height() <= grid.height() && hint.width() <= grid.width(),
-                     qPrintable(QString("%1: needs %2x%3, cell %4x%5").arg(item->text()).arg(hint.width())
-                                    .arg(hint.height()).arg(grid.width()).arg(grid.height())));
+            const QSize needs = list->itemDelegate()->sizeHint(option, list->indexFromItem(item));
+            QVERIFY2(needs.width() <= shown.width() && needs.height() <= shown.height(),
+                     qPrintable(QString("%1: needs %2x%3, painted in %4x%5").arg(item->text()).arg(needs.width())
+                                    .arg(needs.height()).arg(shown.width()).arg(shown.height())));
             // And the lines of the name each fit the width the cell wraps them in.
             const QFontMetrics fm(list->font());
             for (const QString& word : item->text().split(' '))

@@ -134,7 +134,9 @@ PresetLibraryPanel::PresetLibraryPanel(QWidget* parent, std::vector<PresetEntry>
     m_list->setMovement(QListView::Static);
     m_list->setWordWrap(true);
     m_list->setTextElideMode(Qt::ElideMiddle); // only a word wider than 2.5 thumbnails; the tooltip has it whole
-    m_list->setUniformItemSizes(true);
+    // Not uniform: a uniform view sizes every cell like the first item, so "Brushed aluminium" under a
+    // one-line "Bricks" was cut to "Brushed..." (issue 18). Each item is as tall as its name needs.
+    m_list->setUniformItemSizes(false);
     m_list->setSelectionMode(QAbstractItemView::SingleSelection);
     m_list->setDragEnabled(true);
     m_list->setDragDropMode(QAbstractItemView::DragOnly);
