@@ -113,6 +113,7 @@ private:
     // The Display panel's OCIO config to the viewport; the session's choice restored (main_window_looks.cpp).
     void connectOcioConfig();
     void chooseAndSaveAsPreset();
+    void keepOpenMaterialAsCopy(const QString& jsonPath); // the open user preset is being deleted
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
 
     std::shared_ptr<QSettings> m_settings;

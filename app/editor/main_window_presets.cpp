@@ -8,7 +8,12 @@
 #include "editor/panels/preset_library_panel.h"
 #include "editor/presets/save_preset_dialog.h"
 
+#include "material/material_archive.h"
+
+#include <QDateTime>
+#include <QDir>
 #include <QFileInfo>
+#include <QStandardPaths>
 
 namespace lookbench::editor {
 
@@ -28,12 +33,9 @@ void MainWindow::connectPresetLibrary(PresetLibraryPanel* panel)
         if (isOpen(from))
             openMaterial(to); // its name and its texture paths changed with it
     });
-    connect(panel, &PresetLibraryPanel::userPresetDeleted, this, [this, isOpen](const QString& path) {
-        if (!isOpen(path))
-            return;
-        m_materialFile.sourcePath.clear();
-        m_document->loadMaterial(m_document->scene().material, {});
-        showMessage(tr("The open preset was deleted: the material is now unsaved, Save asks where it goes"), false);
+    connect(panel, &PresetLibraryPanel::userPresetAboutToBeDeleted, this, [this, isOpen](const QString& path) {
+        if (isOpen(path))
+            keepOpenMaterialAsCopy(path);
     });
     // Saving over a user preset refreshes its tile (its thumbnail is older than it now).
     connect(m_document, &SceneDocument::modifiedChanged, this, [this] {
@@ -41,6 +43,35 @@ void MainWindow::connectPresetLibrary(PresetLibraryPanel* panel)
             library && !m_document->isMaterialModified() && library->contains(m_document->materialPath()))
             m_presetPanel->reloadUserPresets();
     });
+}
+
+void MainWindow::keepOpenMaterialAsCopy(const QString& jsonPath)
+{
+    // The document outlives its file: it and its textures are copied where imports go, and it
+    // becomes an unsaved material, so the textures it shows do not vanish with the preset.
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss-zzz");
+    const QString folder =
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+            .filePath("imported/" + QFileInfo(QFileInfo(jsonPath).absolutePath()).fileName() + "-" + stamp);
+    MaterialDocument file = m_materialFile;
+    file.material = m_document->scene().material;
+    std::string message = exportMaterialFolder(file, folder.toStdString());
+    std::optional<MaterialDocument> copy;
+    if (message.empty())
+        copy = importMaterialFolder(folder.toStdString(), &message);
+    if (!copy) {
+        showMessage(tr("The open preset is being deleted and its material could not be kept: %1")
+                        .arg(QString::fromStdString(message)),
+                    true);
+        return;
+    }
+    m_materialFile = *copy;
+    m_materialFile.sourcePath.clear();
+    m_document->loadMaterial(copy->material, {});
+    showMessage(tr("The open preset was deleted: the material is now unsaved (its textures kept in %1), Save asks "
+                   "where it goes")
+                    .arg(folder),
+                false);
 }
 
 bool MainWindow::saveAsPreset(const QString& name, const PresetMetadata& metadata, QString* error)

@@ -279,8 +279,12 @@ private slots:
         QVERIFY(!QFileInfo::exists(QFileInfo(json).absolutePath()));
         QVERIFY(!panel()->itemFor(id));
         QVERIFY(QDir(userRoot()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty());
-        // The open document was that preset: it is an unsaved material now.
+        // The open document was that preset: it is an unsaved material now, its textures kept elsewhere.
         QVERIFY(doc()->materialPath().isEmpty());
+        QCOMPARE(QString::fromStdString(doc()->scene().material.name), QString("Copper, satin"));
+        const std::string kept = doc()->scene().material.texture(TextureSlot::BaseColor).path;
+        QVERIFY2(!QString::fromStdString(kept).startsWith(userRoot()), kept.c_str());
+        QVERIFY(test::readFileBytes(kept) == m_bricksBytes.at("albedo.png"));
         QVERIFY(!panel()->deleteUserPreset("bricks", &error));
         QVERIFY(QFileInfo(m_bricks).isFile());
     }

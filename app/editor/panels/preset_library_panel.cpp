@@ -366,6 +366,7 @@ bool PresetLibraryPanel::deleteUserPreset(const QString& id, QString* error)
                                                        QMessageBox::Cancel) == QMessageBox::Yes;
     if (!yes || (m_beforeChange && !m_beforeChange(path)))
         return failWith(error, QString());
+    emit userPresetAboutToBeDeleted(path);
     QString why;
     if (!m_user->remove(path, &why)) {
         emit message(why);

@@ -94,6 +94,7 @@ signals:
     void importRequested(const QString& path);
     void saveAsPresetRequested(); // the dock's "Save as preset..." button or menu entry
     void userPresetRenamed(const QString& oldJsonPath, const QString& newJsonPath);
+    void userPresetAboutToBeDeleted(const QString& jsonPath); // confirmed; its files are still there
     void userPresetDeleted(const QString& jsonPath);
     void thumbnailsFinished();
     void message(const QString& text); // a preset that could not be read or rendered, naming its file
