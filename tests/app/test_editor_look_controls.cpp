@@ -214,6 +214,23 @@ private slots:
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, c);
         QCOMPARE(doc()->undoStack()->index(), steps);
     }
+
+    void chosenConfigIsRememberedForTheNextSession()
+    {
+        QVERIFY2(chooser()->chooseFile(m_linearConfig), qPrintable(chooser()->errorText()));
+        m_editor.closeWindow();
+        QVERIFY(m_editor.show()); // the same settings, as when the editor is opened again
+        QCOMPARE(doc()->ocioConfigPath(), m_linearConfig);
+        QVERIFY(!doc()->isLookModified()); // restored, not edited
+        QCOMPARE(chooser()->sourceLabel()->text(), QString("linear_test.ocio"));
+        QVERIFY(comboTexts(display()->ocioDisplayBox()).contains("Linear test"));
+        // Back to the default is remembered too.
+        chooser()->useDefault();
+        m_editor.closeWindow();
+        QVERIFY(m_editor.show());
+        QVERIFY(doc()->ocioConfigPath().isEmpty());
+        QVERIFY(!comboTexts(display()->ocioDisplayBox()).contains("Linear test"));
+    }
 };
 
 // The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.
