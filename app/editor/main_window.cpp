@@ -26,8 +26,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QScrollArea>
-#include <QSignalBlocker>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
 

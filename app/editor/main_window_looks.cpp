@@ -5,8 +5,8 @@
 #include "editor/document/scene_document.h"
 #include "editor/error_out.h"
 #include "editor/panels/display_panel.h"
-#include "editor/viewport/viewport_widget.h"
 #include "editor/settings/recent_files.h"
+#include "editor/viewport/viewport_widget.h"
 #include "scene/look_file.h"
 
 #include <QFileDialog>
