@@ -9,6 +9,7 @@
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/viewport_widget.h"
 #include "gltf/model_data.h"
+#include "scene/framing.h"
 #include "support/editor/editor_fixture.h"
 #include "support/test_support.h"
 
@@ -57,13 +58,15 @@ private slots:
         const glm::vec3 red = centre();
         QVERIFY2(red.r > 0.05f && red.r > 3.0f * red.g && red.r > 3.0f * red.b,
                  qPrintable(QString("%1 %2 %3").arg(red.r).arg(red.g).arg(red.b)));
-        // Frame (F) aims at the model's centre (its bounds are [-1, 1] x [-1, 1] x 0).
+        // Frame (F) centres the model on screen (its bounds are [-1, 1] x [-1, 1] x 0).
         const Camera start = doc()->scene().camera;
         Camera away = start;
         away.target = glm::vec3(5.0f);
         doc()->setCamera(away);
         QTest::keyClick(view(), Qt::Key_F);
-        QVERIFY(glm::length(doc()->scene().camera.target) < 1e-4f);
+        const std::optional<glm::vec4> r = projectedBox(doc()->scene().camera, Box{{-1, -1, 0}, {1, 1, 0}},
+                                                        float(view()->width()) / float(view()->height()));
+        QVERIFY(r && std::abs(r->x + r->z) < 0.02f && std::abs(r->y + r->w) < 0.02f);
         doc()->setCamera(start);
         // Undo of "Open model" takes it out of the scene; redo brings it back from the cache at once.
         doc()->undoStack()->undo();
@@ -160,7 +163,8 @@ private slots:
         QApplication::sendEvent(view(), &wheel);
         QVERIFY(std::abs(doc()->scene().camera.distance - distance / 1.1f) < 1e-4f);
         QTest::keyClick(view(), Qt::Key_Home);
-        QVERIFY(doc()->scene().camera == Camera{});
+        QVERIFY(doc()->scene().camera ==
+                defaultEditorCamera(Camera{}.fovYDegrees, float(view()->width()) / float(view()->height())));
     }
 };
 

@@ -99,7 +99,12 @@ void ModelLoader::onFinished()
         m_document->edit(tr("Open model %1").arg(name), [&](SceneDescription& d) {
             d.objects.modelPath = path;
             d.objects.showModel = true;
+            if (m_staging)
+                m_staging(d, *result->model);
         });
+        sync();
+        emit opened();
+        return;
     }
     sync();
 }

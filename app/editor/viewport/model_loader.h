@@ -10,11 +10,13 @@
 #include <QString>
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 
 namespace lookbench {
 struct ModelData;
+struct SceneDescription;
 }
 
 namespace lookbench::editor {
@@ -33,10 +35,14 @@ public:
     void cancel();
     bool isBusy() const { return m_watcher.isRunning(); }
     std::shared_ptr<const ModelData> current() const { return m_current; }
+    // What else the "Open model" step does to the scene (MainWindow: stage it, issue 19).
+    using Staging = std::function<void(SceneDescription&, const ModelData&)>;
+    void setStaging(Staging staging) { m_staging = std::move(staging); }
 
 signals:
     void progress(const QString& text, int percent);
     void finished(const QString& text, bool ok);
+    void opened(); // after an open() recorded its step and the model is on screen (to frame it)
 
 private:
     struct Result;
@@ -52,6 +58,7 @@ private:
     std::shared_ptr<const ModelData> m_current;
     QString m_currentPath;
     bool m_recordOnSuccess = false;
+    Staging m_staging;
 };
 
 } // namespace lookbench::editor

@@ -6,11 +6,13 @@
 #include "editor/viewport/viewport_widget.h"
 
 #include "editor/camera/camera_input.h"
+#include "editor/camera/model_staging.h"
 #include "editor/document/scene_document.h"
 #include "editor/viewport/compare_overlay.h"
 #include "editor/viewport/reference_view.h"
 #include "gltf/model_data.h"
 #include "scene/camera.h"
+#include "scene/framing.h"
 #include "scene/transform.h"
 
 #include <QKeyEvent>
@@ -42,14 +44,6 @@ BakeSettings editorBakeSettings(BakeQuality quality)
     s.prefilterSize = 128;
     s.prefilterSamples = 64;
     return s;
-}
-
-void growBounds(glm::vec3& lo, glm::vec3& hi, const glm::mat4& world, glm::vec3 localMin, glm::vec3 localMax)
-{
-    glm::vec3 a, b;
-    transformBounds(world, localMin, localMax, &a, &b);
-    lo = glm::min(lo, a);
-    hi = glm::max(hi, b);
 }
 } // namespace
 
@@ -308,27 +302,20 @@ int ViewportWidget::prefilterLevels() const
 
 void ViewportWidget::frameVisible()
 {
+    // The shown sphere and model fill kFrameFill of the view; the ground is the stage (scene/framing.h).
     const SceneDescription& s = m_document->scene();
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    // The preview sphere has radius 1 and the plane spans [-1, 1] in x and z before their transforms.
-    if (s.objects.showSphere)
-        growBounds(lo, hi, toMatrix(s.objects.sphereTransform), glm::vec3(-1.0f), glm::vec3(1.0f));
-    if (s.objects.showPlane)
-        growBounds(lo, hi, toMatrix(s.objects.planeTransform), {-1.0f, 0.0f, -1.0f}, {1.0f, 0.0f, 1.0f});
-    if (s.objects.showModel && m_model && !m_model->instances.empty())
-        growBounds(lo, hi, toMatrix(s.objects.modelTransform), m_model->boundsMin, m_model->boundsMax);
-    if (lo.x > hi.x)
+    const std::optional<Box> subject = subjectBounds(s.objects, modelWorldBox(s.objects, m_model.get()));
+    if (!subject)
         return; // nothing shown, nothing to frame
     Camera c = s.camera;
-    frameBounds(c, lo, hi, float(width()) / float(std::max(height(), 1)));
+    frameToFill(c, *subject, float(width()) / float(std::max(height(), 1)));
     m_document->setCamera(c);
 }
 
 void ViewportWidget::resetView()
 {
-    Camera c;
-    c.fovYDegrees = m_document->scene().camera.fovYDegrees;
-    m_document->setCamera(c);
+    m_document->setCamera(defaultEditorCamera(m_document->scene().camera.fovYDegrees,
+                                              float(width()) / float(std::max(height(), 1))));
 }
 
 void ViewportWidget::onDocumentChanged(SceneParts parts)
