@@ -1,5 +1,6 @@
 #include "material/material_parameters.h"
 
+#include <algorithm>
 #include <array>
 
 namespace lookbench {
@@ -18,6 +19,14 @@ constexpr MaterialParameter integer(const char* key, double min, double max, int
     MaterialParameter p{key, "", ParameterKind::Integer, min, max, min, max, 0};
     p.integer = field;
     p.gltf = gltf;
+    return p;
+}
+
+constexpr MaterialParameter integer(const char* key, const char* label, double min, double max, int Material::*field,
+                                    GltfMapping gltf)
+{
+    MaterialParameter p = integer(key, min, max, field, gltf);
+    p.label = label;
     return p;
 }
 
@@ -75,23 +84,36 @@ const std::array kParameters = {
     number("normalStrength", "Normal strength", 0.0, 8.0, 0.0, 4.0, 3, &Material::normalStrength,
            gltfCore("normalTexture.scale", 1.0)),
     number("parallaxScale", "Parallax scale", 0.0, 0.25, 0.0, 0.2, 4, &Material::parallaxScale, gltfExtras),
-    integer("parallaxMinSteps", 1, 256, &Material::parallaxMinSteps, gltfExtras),
-    integer("parallaxMaxSteps", 1, 256, &Material::parallaxMaxSteps, gltfExtras),
+    integer("parallaxMinSteps", "Parallax min steps", 1, 256, &Material::parallaxMinSteps, gltfExtras),
+    integer("parallaxMaxSteps", "Parallax max steps", 1, 256, &Material::parallaxMaxSteps, gltfExtras),
     boolean("parallaxShadows", "Self-shadowing", &Material::parallaxShadows, gltfExtras),
     colour("emissiveColor", "Emissive colour", &Material::emissiveColor, gltfCore("emissiveFactor", 0.0)),
     number("emissiveStrength", "Emissive strength", 0.0, 1000.0, 0.0, 100.0, 2, &Material::emissiveStrength,
            gltfExtension("KHR_materials_emissive_strength", "emissiveStrength", 1.0)),
     number("ior", "IOR", 1.0, 4.0, 1.0, 3.0, 3, &Material::ior,
            gltfExtension("KHR_materials_ior", "ior", 1.5, GltfConversion::ZeroIsMax)),
-    number("transmission", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
+    number("transmission", "Transmission", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
            gltfExtension("KHR_materials_transmission", "transmissionFactor", 0.0)),
-    number("specularOcclusion", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras),
+    number("specularOcclusion", "Specular occlusion", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures.
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf),
-    vec2("uvOffset", "", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf),
+    vec2("uvOffset", "Offset", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf),
 };
 
 } // namespace
+
+double parameterDefault(const MaterialParameter& p, int component)
+{
+    static const Material defaults{};
+    switch (p.kind) {
+    case ParameterKind::Number: return double(defaults.*p.number);
+    case ParameterKind::Integer: return double(defaults.*p.integer);
+    case ParameterKind::Boolean: return (defaults.*p.boolean) ? 1.0 : 0.0;
+    case ParameterKind::Colour: return double((defaults.*p.colour)[std::clamp(component, 0, 2)]);
+    case ParameterKind::Vec2: return double((defaults.*p.vec2)[std::clamp(component, 0, 1)]);
+    }
+    return 0.0;
+}
 
 std::span<const MaterialParameter> materialParameters()
 {

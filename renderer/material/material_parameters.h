@@ -58,6 +58,10 @@ struct MaterialParameter {
 // Every parameter, in the order the Material panel shows them.
 std::span<const MaterialParameter> materialParameters();
 
+// Its default (the Material field's initialiser), component `component` of a colour or vec2; a
+// boolean is 0 or 1. What a double-click on its control restores.
+double parameterDefault(const MaterialParameter& parameter, int component = 0);
+
 // The parameter with JSON key `key`, or nullptr.
 const MaterialParameter* findMaterialParameter(std::string_view key);
 

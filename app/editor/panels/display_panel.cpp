@@ -1,5 +1,7 @@
 #include "editor/panels/display_panel.h"
 
+#include "editor/widgets/display_names.h"
+
 #include "core/display_settings.h"
 #include "display/ocio_config.h"
 #include "editor/document/scene_document.h"
@@ -22,7 +24,7 @@ void selectData(QComboBox* box, const QVariant& data)
 void addTonemappers(QComboBox* box)
 {
     for (Tonemapper t : allTonemappers())
-        box->addItem(QString::fromLatin1(tonemapperName(t).data(), qsizetype(tonemapperName(t).size())), int(t));
+        box->addItem(tonemapperLabel(t), int(t)); // readable; the identifier stays in files and the CLI
 }
 
 void addViews(QComboBox* box)
@@ -112,6 +114,10 @@ DisplayPanel::DisplayPanel(SceneDocument* document, std::shared_ptr<const OcioCo
         const std::string look = m_ocioLook->itemData(i).toString().toStdString();
         m_document->edit(tr("OCIO look"), [&](SceneDescription& d) { d.display.ocioLook = look; });
     });
+    // Double-click on a slider resets it (issue 19).
+    m_exposure->setDefaultValue(double(DisplaySettings{}.exposureEV));
+    m_whitePoint->setDefaultValue(double(DisplaySettings{}.whitePoint));
+    m_gamma->setDefaultValue(double(DisplaySettings{}.gamma));
     connect(m_document, &SceneDocument::changed, this, &DisplayPanel::refresh);
     refresh(kAllSceneParts);
 }

@@ -82,8 +82,15 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
         m_document->edit(tr("Background mode"), [&](SceneDescription& d) { d.environment.background = mode; });
     });
     connect(m_backgroundColor, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
-        m_document->edit(tr("Background colour"), [&](SceneDescription& d) { d.environment.backgroundColor = c; });
+        m_document->edit(tr("Background colour"), [&](SceneDescription& d) { d.environment.backgroundColor = c; },
+                         SceneDocument::mergeKeyFor("backgroundColour"));
     });
+    connect(m_backgroundColor, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
+    const EnvironmentSettings defaults;
+    m_rotation->setDefaultValue(double(defaults.rotationDegrees));
+    m_exposure->setDefaultValue(double(defaults.exposureEV));
+    m_intensity->setDefaultValue(double(defaults.intensity));
+    m_blur->setDefaultValue(double(defaults.backgroundBlurRoughness));
     connect(m_document, &SceneDocument::changed, this, &EnvironmentPanel::refresh);
     refresh(kAllSceneParts);
 }

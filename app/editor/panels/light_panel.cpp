@@ -25,8 +25,11 @@ LightPanel::LightPanel(SceneDocument* document, QWidget* parent)
         m_document->edit(on ? tr("Light on") : tr("Light off"), [&](SceneDescription& d) { d.light.enabled = on; });
     });
     connect(m_color, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
-        m_document->edit(tr("Light colour"), [&](SceneDescription& d) { d.light.color = c; });
+        m_document->edit(tr("Light colour"), [&](SceneDescription& d) { d.light.color = c; },
+                         SceneDocument::mergeKeyFor("lightColour"));
     });
+    connect(m_color, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
+    m_intensity->setDefaultValue(double(PointLight{}.intensity));
     connect(m_intensity, &FloatControl::valueEdited, this, [this](double v) {
         m_document->edit(tr("Light intensity"), [&](SceneDescription& d) { d.light.intensity = float(v); },
                          SceneDocument::mergeKeyFor("lightIntensity"));

@@ -11,6 +11,7 @@
 #include <QGroupBox>
 #include <QLineEdit>
 #include <QSignalBlocker>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 namespace lookbench::editor {
@@ -82,9 +83,13 @@ void MaterialPanel::addRow(QFormLayout* form, const MaterialParameter& p)
         row.colour = new ColorButton(parent);
         row.colour->setObjectName(QString::fromLatin1(p.key));
         form->addRow(label, row.colour);
-        connect(row.colour, &ColorButton::colorEdited, this, [this, label, field = p.colour](const glm::vec3& c) {
-            m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; });
-        });
+        // One colour dialog session is one undo step: the live edits merge until it closes.
+        connect(row.colour, &ColorButton::colorEdited, this,
+                [this, label, field = p.colour, key = std::string(p.key)](const glm::vec3& c) {
+                    m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; },
+                                     SceneDocument::mergeKeyFor(key.c_str()));
+                });
+        connect(row.colour, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
         break;
     case ParameterKind::Boolean:
         row.check = new QCheckBox(label, parent);
@@ -95,27 +100,39 @@ void MaterialPanel::addRow(QFormLayout* form, const MaterialParameter& p)
         });
         break;
     case ParameterKind::Number:
-        row.floats[0] = addFloat(form, label, label, QString::fromLatin1(p.key), p,
+        row.floats[0] = addFloat(form, label, label, QString::fromLatin1(p.key), p, 0,
                                  [field = p.number](Material& m, float v) { m.*field = v; });
         break;
     case ParameterKind::Vec2:
         for (int c = 0; c < 2; ++c)
             row.floats[size_t(c)] =
                 addFloat(form, label + (c == 0 ? tr(" U") : tr(" V")), label,
-                         QString::fromLatin1(p.key) + (c == 0 ? "U" : "V"), p,
+                         QString::fromLatin1(p.key) + (c == 0 ? "U" : "V"), p, c,
                          [field = p.vec2, c](Material& m, float v) { (m.*field)[c] = v; });
         break;
-    case ParameterKind::Integer:
-        return; // no integer parameter has a row yet
+    case ParameterKind::Integer: {
+        row.integer = new QSpinBox(parent);
+        row.integer->setObjectName(QString::fromLatin1(p.key));
+        row.integer->setRange(int(p.uiMin), int(p.uiMax));
+        row.integer->setKeyboardTracking(false);
+        form->addRow(label, row.integer);
+        connect(row.integer, &QSpinBox::valueChanged, this, [this, label, field = p.integer, key = std::string(p.key)](int v) {
+            m_document->edit(label, [&](SceneDescription& d) { d.material.*field = v; },
+                             SceneDocument::mergeKeyFor(key.c_str()));
+        });
+        connect(row.integer, &QSpinBox::editingFinished, this, [this] { m_document->endMerge(); });
+        break;
+    }
     }
     m_rows.push_back(row);
 }
 
 FloatControl* MaterialPanel::addFloat(QFormLayout* form, const QString& label, const QString& undoText,
-                                      const QString& mergeKey, const MaterialParameter& p,
+                                      const QString& mergeKey, const MaterialParameter& p, int component,
                                       const std::function<void(Material&, float)>& set)
 {
     auto* control = new FloatControl(p.uiMin, p.uiMax, p.decimals, form->parentWidget());
+    control->setDefaultValue(parameterDefault(p, component));
     control->setObjectName(mergeKey);
     form->addRow(label, control);
     const std::string key = mergeKey.toStdString();
@@ -127,20 +144,41 @@ FloatControl* MaterialPanel::addFloat(QFormLayout* form, const QString& label, c
     return control;
 }
 
-FloatControl* MaterialPanel::floatControl(std::string_view key) const
+const MaterialPanel::Row* MaterialPanel::rowOf(std::string_view key) const
 {
     for (const Row& row : m_rows)
         if (key == row.parameter->key)
-            return row.floats[0];
+            return &row;
     return nullptr;
+}
+
+FloatControl* MaterialPanel::floatControl(std::string_view key) const
+{
+    const Row* row = rowOf(key);
+    return row ? row->floats[0] : nullptr;
+}
+
+FloatControl* MaterialPanel::vec2Control(std::string_view key, int component) const
+{
+    const Row* row = rowOf(key);
+    return row && row->parameter->kind == ParameterKind::Vec2 ? row->floats[size_t(component != 0)] : nullptr;
+}
+
+QSpinBox* MaterialPanel::integerControl(std::string_view key) const
+{
+    const Row* row = rowOf(key);
+    return row ? row->integer : nullptr;
+}
+
+ColorButton* MaterialPanel::colourControl(std::string_view key) const
+{
+    const Row* row = rowOf(key);
+    return row ? row->colour : nullptr;
 }
 
 ColorButton* MaterialPanel::baseColor() const
 {
-    for (const Row& row : m_rows)
-        if (std::string_view(row.parameter->key) == "baseColor")
-            return row.colour;
-    return nullptr;
+    return colourControl("baseColor");
 }
 
 void MaterialPanel::refresh(SceneParts parts)
@@ -159,6 +197,10 @@ void MaterialPanel::refresh(SceneParts parts)
         if (row.check) {
             const QSignalBlocker block(row.check);
             row.check->setChecked(m.*p.boolean);
+        }
+        if (row.integer) {
+            const QSignalBlocker block(row.integer);
+            row.integer->setValue(m.*p.integer);
         }
         if (p.kind == ParameterKind::Number)
             row.floats[0]->setValue(double(m.*p.number));

@@ -17,6 +17,7 @@ class QCheckBox;
 class QComboBox;
 class QFormLayout;
 class QLineEdit;
+class QSpinBox;
 
 namespace lookbench::editor {
 
@@ -37,6 +38,10 @@ public:
     ColorButton* baseColor() const;
     // The row of a number parameter (material/material_parameters.h), by JSON key; nullptr if none.
     FloatControl* floatControl(std::string_view key) const;
+    // Component `component` (0 = U, 1 = V) of a two-component parameter's row.
+    FloatControl* vec2Control(std::string_view key, int component) const;
+    QSpinBox* integerControl(std::string_view key) const;
+    ColorButton* colourControl(std::string_view key) const;
 
 signals:
     void message(const QString& text); // refusals and notes, for the status bar
@@ -45,15 +50,19 @@ private:
     void refresh(SceneParts parts);
     void addRow(QFormLayout* form, const MaterialParameter& parameter);
     FloatControl* addFloat(QFormLayout* form, const QString& label, const QString& undoText, const QString& mergeKey,
-                           const MaterialParameter& p, const std::function<void(Material&, float)>& set);
+                           const MaterialParameter& p, int component,
+                           const std::function<void(Material&, float)>& set);
 
     // One parameter's widgets: a colour button, a check box, or one float control per component.
     struct Row {
         const MaterialParameter* parameter = nullptr;
         ColorButton* colour = nullptr;
         QCheckBox* check = nullptr;
+        QSpinBox* integer = nullptr;
         std::array<FloatControl*, 2> floats{};
     };
+
+    const Row* rowOf(std::string_view key) const;
 
     SceneDocument* m_document;
     std::array<TextureSlotWidget*, kTextureSlotCount> m_slots{};

@@ -1,5 +1,7 @@
 #include "editor/viewport/compare_overlay.h"
 
+#include "editor/widgets/display_names.h"
+
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
@@ -35,8 +37,7 @@ QString comparePaneLabel(const DisplaySettings& s, int paneIndex)
 {
     const QString name = s.encoding == DisplayEncoding::Ocio
                              ? QString::fromStdString(s.ocioView.empty() ? std::string("OCIO") : s.ocioView)
-                             : QString::fromLatin1(tonemapperName(s.tonemapper).data(),
-                                                   qsizetype(tonemapperName(s.tonemapper).size()));
+                             : tonemapperLabel(s.tonemapper);
     const QString ev = QString::asprintf("%+.1f EV", double(s.exposureEV));
     return QStringLiteral("%1  %2  %3%4").arg(QChar('A' + std::clamp(paneIndex, 0, 3)), name, ev, viewSuffix(s.view));
 }

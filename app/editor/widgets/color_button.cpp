@@ -1,6 +1,10 @@
 #include "editor/widgets/color_button.h"
 
-#include <QColorDialog>
+#include "editor/widgets/color_edit_dialog.h"
+
+#include <QPainter>
+#include <QStyleOptionButton>
+#include <QStylePainter>
 
 #include <algorithm>
 #include <cmath>
@@ -20,17 +24,42 @@ float srgbDecode(float encoded)
     return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
 }
 
+QColor srgbColorOf(const glm::vec3& linear)
+{
+    const auto code = [](float v) { return int(std::lround(srgbEncode(v) * 255.0f)); };
+    return QColor(code(linear.r), code(linear.g), code(linear.b));
+}
+
+glm::vec3 linearOf(const QColor& srgb)
+{
+    return {srgbDecode(float(srgb.red()) / 255.0f), srgbDecode(float(srgb.green()) / 255.0f),
+            srgbDecode(float(srgb.blue()) / 255.0f)};
+}
+
 ColorButton::ColorButton(QWidget* parent) : QPushButton(parent)
 {
     setMinimumWidth(60);
+    setMinimumHeight(22);
     refreshSwatch();
-    connect(this, &QPushButton::clicked, this, [this] {
-        const QColor initial = QColor::fromRgbF(srgbEncode(m_color.r), srgbEncode(m_color.g), srgbEncode(m_color.b));
-        const QColor picked = QColorDialog::getColor(initial, this, tr("Colour"));
-        if (picked.isValid())
-            chooseColor({srgbDecode(float(picked.redF())), srgbDecode(float(picked.greenF())),
-                         srgbDecode(float(picked.blueF()))});
-    });
+    connect(this, &QPushButton::clicked, this, [this] { openDialog(); });
+}
+
+ColorEditDialog* ColorButton::openDialog()
+{
+    if (m_dialog)
+        return nullptr;
+    // Parented to the window, not to the swatch: it takes the application's style and palette.
+    m_dialog = new ColorEditDialog(m_color, window());
+    m_dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_dialog, &ColorEditDialog::colorChanged, this, [this](const glm::vec3& c) { chooseColor(c); });
+    connect(m_dialog, &QDialog::finished, this, [this] { emit editFinished(); });
+    m_dialog->open();
+    return m_dialog;
+}
+
+ColorEditDialog* ColorButton::dialog() const
+{
+    return m_dialog.data();
 }
 
 void ColorButton::setLinearColor(const glm::vec3& linear)
@@ -47,12 +76,34 @@ void ColorButton::chooseColor(const glm::vec3& linear)
     emit colorEdited(m_color);
 }
 
+QColor ColorButton::swatchColor() const
+{
+    return srgbColorOf(m_color);
+}
+
 void ColorButton::refreshSwatch()
 {
-    const QColor c = QColor::fromRgbF(srgbEncode(m_color.r), srgbEncode(m_color.g), srgbEncode(m_color.b));
-    setStyleSheet(QStringLiteral("background-color: %1; min-height: 18px;").arg(c.name()));
-    setToolTip(QStringLiteral("linear %1, %2, %3").arg(double(m_color.r), 0, 'f', 3).arg(double(m_color.g), 0, 'f', 3)
-                   .arg(double(m_color.b), 0, 'f', 3));
+    const QColor c = swatchColor();
+    setToolTip(QStringLiteral("%1  (linear %2, %3, %4)")
+                   .arg(c.name().toUpper())
+                   .arg(double(m_color.r), 0, 'f', 4)
+                   .arg(double(m_color.g), 0, 'f', 4)
+                   .arg(double(m_color.b), 0, 'f', 4));
+    update();
+}
+
+void ColorButton::paintEvent(QPaintEvent*)
+{
+    QStylePainter painter(this);
+    QStyleOptionButton option;
+    initStyleOption(&option);
+    option.text.clear();
+    painter.drawControl(QStyle::CE_PushButtonBevel, option);
+    // The swatch itself: one flat fill of the exact colour inside the button's frame.
+    const QRect swatch = style()->subElementRect(QStyle::SE_PushButtonContents, &option, this).adjusted(1, 1, -1, -1);
+    painter.fillRect(swatch, swatchColor());
+    painter.setPen(palette().color(QPalette::Shadow));
+    painter.drawRect(swatch.adjusted(0, 0, -1, -1));
 }
 
 } // namespace lookbench::editor
