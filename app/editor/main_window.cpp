@@ -1,7 +1,10 @@
 #include "editor/main_window.h"
 
 #include "display/ocio_config.h"
+#include "editor/camera/model_staging.h"
 #include "editor/document/scene_document.h"
+#include "editor/message_log.h"
+#include "editor/window_geometry.h"
 #include "editor/panels/display_panel.h"
 #include "editor/panels/environment_panel.h"
 #include "editor/panels/ibl_maps_panel.h"
@@ -15,6 +18,7 @@
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/reference_view.h"
 #include "editor/viewport/viewport_widget.h"
+#include "scene/framing.h"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -40,8 +44,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     // The built-in default scene: the sphere, the default material and the shipped default HDRI,
     // then whatever look-dev settings the last run left.
     SceneDescription scene;
+    scene.objects.showPlane = true; // the sphere rests on the ground (issue 19)
     restoreSceneSettings(*m_settings, scene);
+    scene.camera = defaultEditorCamera(scene.camera.fovYDegrees);
     m_document->reset(scene);
+    m_messageLog = new MessageLog; // before the docks: they may report at once
 
     m_viewport = new ViewportWidget(m_document, this);
     setCentralWidget(m_viewport);
@@ -77,6 +84,16 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     connect(m_environmentLoader, &EnvironmentLoader::environmentReady, this, &MainWindow::onEnvironmentReady);
     connect(m_environmentLoader, &EnvironmentLoader::environmentFailed, this, &MainWindow::onEnvironmentFailed);
     connect(m_objectPanel, &ObjectPanel::cancelModelRequested, m_modelLoader, &ModelLoader::cancel);
+    // Opening a model stages it (sphere aside, ground under it) in its undo step, then frames it.
+    m_modelLoader->setStaging(&stageModel);
+    connect(m_modelLoader, &ModelLoader::opened, m_viewport, &ViewportWidget::frameVisible);
+    // The first view was framed for 16:9; once the viewport has its size, frame it for that, unless
+    // the user has moved the camera already.
+    connect(m_viewport, &ViewportWidget::rendererInitialized, this, [this] {
+        const Camera first = defaultEditorCamera(m_document->scene().camera.fovYDegrees);
+        if (m_document->scene().camera == first && m_document->scene().objects.modelPath.empty())
+            m_viewport->resetView();
+    });
     connect(m_objectPanel, &ObjectPanel::openModelRequested, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("glTF (*.gltf *.glb)"));
         if (!path.isEmpty())
@@ -89,7 +106,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
             openHdri(path);
     });
 
-    resize(1280, 800);
+    placeOnFirstLaunch(this); // most of the screen, centred; restoreSettings() puts back the last geometry
     restoreSettings();
     offerRecentHdris();
     refreshTitle();
@@ -166,6 +183,9 @@ void MainWindow::buildDocks()
     connect(presets, &PresetLibraryPanel::message, this, [this](const QString& m) { showMessage(m, true); });
     connect(presets, &PresetLibraryPanel::importRequested, this, &MainWindow::importMaterialChoosing);
     material->raise();
+    // View > Messages: every status message with its time, errors kept after the status bar clears.
+    QDockWidget* messages = addDock(m_messageLog, tr("Messages"), "messagesDock", Qt::BottomDockWidgetArea);
+    messages->hide();
     if (!ocio)
         showMessage(tr("OCIO unavailable: %1").arg(QString::fromStdString(ocioError)), true);
 }
@@ -331,8 +351,10 @@ void MainWindow::refreshTitle()
 
 void MainWindow::showMessage(const QString& text, bool error)
 {
+    // An error stays until the next message or kErrorShownMs; the log keeps it (View > Messages).
+    m_messageLog->add(text, error);
     statusBar()->setStyleSheet(error ? "color: #d04040;" : QString());
-    statusBar()->showMessage(text, error ? 0 : 5000);
+    statusBar()->showMessage(text, error ? MessageLog::kErrorShownMs : MessageLog::kNoteShownMs);
 }
 
 void MainWindow::restoreSettings()

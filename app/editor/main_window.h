@@ -24,6 +24,7 @@ class EnvironmentPanel;
 class IblMapsPanel;
 class LightPanel;
 class MaterialPanel;
+class MessageLog;
 class ModelLoader;
 class ObjectPanel;
 class SceneDocument;
@@ -44,6 +45,7 @@ public:
     LightPanel* lightPanel() const { return m_lightPanel; }
     ObjectPanel* objectPanel() const { return m_objectPanel; }
     IblMapsPanel* iblMapsPanel() const { return m_iblPanel; }
+    MessageLog* messageLog() const { return m_messageLog; } // View > Messages
     EnvironmentLoader* environmentLoader() const { return m_environmentLoader; }
     ModelLoader* modelLoader() const { return m_modelLoader; }
     QList<QDockWidget*> docks() const;
@@ -114,6 +116,7 @@ private:
     LightPanel* m_lightPanel = nullptr;
     ObjectPanel* m_objectPanel = nullptr;
     IblMapsPanel* m_iblPanel = nullptr;
+    MessageLog* m_messageLog = nullptr;
     EnvironmentLoader* m_environmentLoader = nullptr;
     ModelLoader* m_modelLoader = nullptr;
     QMenu* m_recentMenu = nullptr;

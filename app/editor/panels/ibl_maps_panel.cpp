@@ -3,44 +3,51 @@
 
 #include "editor/panels/ibl_maps_panel.h"
 
+#include "editor/panels/ibl_map_window.h"
 #include "editor/viewport/viewport_widget.h"
-#include "editor/widgets/color_button.h"
 #include "editor/widgets/float_control.h"
+#include "editor/widgets/hdr_image_view.h"
 
 #include <QComboBox>
-#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
-#include <QMouseEvent>
+#include <QPushButton>
 #include <QVBoxLayout>
-
-#include <cmath>
 
 namespace lookbench::editor {
 namespace {
 constexpr int kPreviewWidth = 256; // lat-long previews are 256 x 128
+constexpr int kLargeWidth = 1024;  // the large window's, 1024 x 512
 enum Kind { kEnvironment = -1, kIrradiance = -2, kLut = -3 }; // >= 0: prefilter mip
 } // namespace
 
 IblMapsPanel::IblMapsPanel(ViewportWidget* viewport, QWidget* parent)
     : QWidget(parent), m_viewport(viewport), m_map(new QComboBox(this)), m_exposure(new FloatControl(-10, 10, 1, this)),
-      m_picture(new QLabel(this)), m_readout(new QLabel(this))
+      m_picture(new HdrImageView(this)), m_readout(new QLabel(this)), m_showLarge(new QPushButton(tr("Show large..."), this))
 {
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
     form->addRow(tr("Map"), m_map);
     form->addRow(tr("View exposure (EV)"), m_exposure);
+    m_exposure->setValue(0.0);
+    m_exposure->setDefaultValue(0.0);
     layout->addLayout(form);
     m_picture->setMinimumSize(kPreviewWidth, kPreviewWidth / 2);
-    m_picture->setAlignment(Qt::AlignCenter);
-    m_picture->setMouseTracking(true);
-    m_picture->installEventFilter(this);
+    m_picture->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     layout->addWidget(m_picture);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_readout);
+    m_showLarge->setToolTip(tr("The map in a window of its own, at %1 x %2").arg(kLargeWidth).arg(kLargeWidth / 2));
+    layout->addWidget(m_showLarge);
     layout->addStretch(1);
     connect(m_map, &QComboBox::activated, this, [this] { showSelected(); });
-    connect(m_exposure, &FloatControl::valueEdited, this, [this] { redraw(); });
+    connect(m_exposure, &FloatControl::valueEdited, this, [this](double ev) {
+        m_picture->setExposure(ev);
+        if (m_large)
+            m_large->setExposure(ev);
+    });
+    connect(m_picture, &HdrImageView::hovered, m_readout, &QLabel::setText);
+    connect(m_showLarge, &QPushButton::clicked, this, [this] { showLarge(); });
     connect(m_viewport, &ViewportWidget::environmentChanged, this, &IblMapsPanel::reload);
     reload();
 }
@@ -63,74 +70,70 @@ void IblMapsPanel::reload()
     showSelected();
 }
 
-void IblMapsPanel::showSelected()
+HdrImage IblMapsPanel::mapImage(int kind, int width) const
 {
-    const int kind = m_map->currentData().toInt();
     if (kind == kLut) {
         int size = 0;
         const std::vector<float>& table = BrdfLut::table(&size);
-        m_image = HdrImage{};
-        m_image.width = m_image.height = size;
-        m_image.pixels.resize(size_t(size) * size_t(size));
+        HdrImage image;
+        image.width = image.height = size;
+        image.pixels.resize(size_t(size) * size_t(size));
         // GPU rows run roughness 0 -> 1 upwards; shown like the files: the top row is the roughest.
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) {
                 const size_t src = (size_t(size - 1 - y) * size_t(size) + size_t(x)) * 2;
-                m_image.at(x, y) = glm::vec3(table[src], table[src + 1], 0.0f);
+                image.at(x, y) = glm::vec3(table[src], table[src + 1], 0.0f);
             }
-    } else if (kind == kEnvironment) {
-        m_image = m_viewport->iblMapImage(IblMap::Environment, 0, kPreviewWidth);
-    } else if (kind == kIrradiance) {
-        m_image = m_viewport->iblMapImage(IblMap::Irradiance, 0, kPreviewWidth);
-    } else {
-        m_image = m_viewport->iblMapImage(IblMap::Prefiltered, kind, kPreviewWidth);
+        return image;
     }
-    redraw();
+    if (kind == kEnvironment)
+        return m_viewport->iblMapImage(IblMap::Environment, 0, width);
+    if (kind == kIrradiance)
+        return m_viewport->iblMapImage(IblMap::Irradiance, 0, width);
+    return m_viewport->iblMapImage(IblMap::Prefiltered, kind, width);
 }
 
-void IblMapsPanel::redraw()
+void IblMapsPanel::showSelected()
 {
-    if (m_image.width <= 0) {
-        m_picture->setText(tr("No environment baked yet"));
-        return;
+    m_image = mapImage(m_map->currentData().toInt(), kPreviewWidth);
+    m_picture->setExposure(m_exposure->value());
+    m_picture->setImage(m_image);
+    m_readout->clear();
+    refreshLarge();
+}
+
+IblMapWindow* IblMapsPanel::showLarge()
+{
+    if (!m_large) {
+        m_large = new IblMapWindow(this);
+        m_large->setAttribute(Qt::WA_DeleteOnClose);
     }
-    const float scale = std::exp2(float(m_exposure->value()));
-    QImage image(m_image.width, m_image.height, QImage::Format_RGB32);
-    for (int y = 0; y < m_image.height; ++y)
-        for (int x = 0; x < m_image.width; ++x) {
-            const glm::vec3 v = m_image.at(x, y) * scale;
-            image.setPixel(x, y, qRgb(int(srgbEncode(v.r) * 255.0f + 0.5f), int(srgbEncode(v.g) * 255.0f + 0.5f),
-                                      int(srgbEncode(v.b) * 255.0f + 0.5f)));
-        }
-    m_picture->setPixmap(QPixmap::fromImage(image.scaled(kPreviewWidth, kPreviewWidth * m_image.height / m_image.width)));
+    refreshLarge();
+    m_large->show();
+    m_large->raise();
+    m_large->activateWindow();
+    return m_large;
+}
+
+IblMapWindow* IblMapsPanel::largeWindow() const
+{
+    return m_large.data();
+}
+
+void IblMapsPanel::refreshLarge()
+{
+    if (m_large)
+        m_large->showMap(mapImage(m_map->currentData().toInt(), kLargeWidth), m_map->currentText(), m_exposure->value());
 }
 
 QString IblMapsPanel::valueText(int x, int y) const
 {
-    if (x < 0 || y < 0 || x >= m_image.width || y >= m_image.height)
-        return {};
-    const glm::vec3 v = m_image.at(x, y);
-    return QStringLiteral("(%1, %2): %3 %4 %5").arg(x).arg(y).arg(double(v.r), 0, 'f', 4).arg(double(v.g), 0, 'f', 4)
-        .arg(double(v.b), 0, 'f', 4);
+    return m_picture->valueText(x, y);
 }
 
 QString IblMapsPanel::readout() const
 {
     return m_readout->text();
-}
-
-bool IblMapsPanel::eventFilter(QObject* watched, QEvent* event)
-{
-    if (watched == m_picture && event->type() == QEvent::MouseMove && m_image.width > 0) {
-        const QPixmap pixmap = m_picture->pixmap();
-        const QPointF p = static_cast<QMouseEvent*>(event)->position();
-        // The pixmap is centred in the label: map the cursor into image texels.
-        const QPointF origin((m_picture->width() - pixmap.width()) / 2.0, (m_picture->height() - pixmap.height()) / 2.0);
-        const int x = int(std::floor((p.x() - origin.x()) * m_image.width / std::max(pixmap.width(), 1)));
-        const int y = int(std::floor((p.y() - origin.y()) * m_image.height / std::max(pixmap.height(), 1)));
-        m_readout->setText(valueText(x, y));
-    }
-    return QWidget::eventFilter(watched, event);
 }
 
 } // namespace lookbench::editor

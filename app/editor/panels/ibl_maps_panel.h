@@ -1,18 +1,22 @@
 #pragma once
 // IBL maps dock: the baked environment cube, the irradiance map, each prefilter mip (labelled with
 // its roughness) and the BRDF LUT, shown as images with a view exposure, and the scene-linear value
-// under the cursor.
+// under the cursor. "Show large" opens the map in a resizable window of its own, at 4x the detail.
 
 #include "image/hdr_image.h"
 
+#include <QPointer>
 #include <QWidget>
 
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace lookbench::editor {
 
 class FloatControl;
+class HdrImageView;
+class IblMapWindow;
 class ViewportWidget;
 
 class IblMapsPanel : public QWidget {
@@ -28,18 +32,23 @@ public:
     // The text shown for the texel at (x, y) of shownImage(), e.g. "(12, 3): 0.512 0.498 0.431".
     QString valueText(int x, int y) const;
     QString readout() const;
-
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
+    HdrImageView* picture() const { return m_picture; }
+    QPushButton* showLargeButton() const { return m_showLarge; }
+    // What "Show large" does: the selected map in its window (made on first use), shown and raised.
+    IblMapWindow* showLarge();
+    IblMapWindow* largeWindow() const;
 
 private:
     void showSelected();
-    void redraw();
+    void refreshLarge(); // the open large window follows the selection and new bakes
+    HdrImage mapImage(int kind, int width) const;
     ViewportWidget* m_viewport;
     QComboBox* m_map;
     FloatControl* m_exposure;
-    QLabel* m_picture;
+    HdrImageView* m_picture;
     QLabel* m_readout;
+    QPushButton* m_showLarge;
+    QPointer<IblMapWindow> m_large;
     HdrImage m_image; // scene-linear; for the LUT: R = scale, G = bias, B = 0
 };
 
