@@ -80,7 +80,7 @@ void frameToFill(Camera& c, const Box& box, float aspect, float fill)
     const float halfY = std::tan(glm::radians(c.fovYDegrees) * 0.5f);
     const float halfX = halfY * std::max(aspect, 1e-4f);
     // Fit the distance, then re-centre; a close view of a deep box needs a few rounds to settle.
-    for (int pass = 0; pass < 16; ++pass) {
+    for (int pass = 0; pass < 24; ++pass) {
         // The projected size shrinks as the eye backs away: bisect on the distance.
         float lo = closest, hi = closest;
         Camera probe = c;
@@ -109,7 +109,13 @@ void frameToFill(Camera& c, const Box& box, float aspect, float fill)
         const glm::mat4 view = viewMatrix(c);
         const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
         const glm::vec3 up(view[0][1], view[1][1], view[2][1]);
-        c.target += (offset.x * halfX * c.distance) * right + (offset.y * halfY * c.distance) * up;
+        // A shift moves a point at depth z by shift / z in NDC: scaling by the nearest corner's depth
+        // never overshoots (the extremes are at least that deep) and converges over the rounds.
+        float nearest = c.distance;
+        for (const glm::vec3& p : corners(box))
+            nearest = std::min(nearest, -(view * glm::vec4(p, 1.0f)).z);
+        nearest = std::max(nearest, 1e-3f * c.distance);
+        c.target += (offset.x * halfX * nearest) * right + (offset.y * halfY * nearest) * up;
     }
     // The eye must stay out of the sphere about the box centre even after the target moved.
     const glm::vec3 centre = 0.5f * (box.min + box.max);

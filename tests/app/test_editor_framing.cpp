@@ -146,16 +146,20 @@ private slots:
         QCOMPARE(sphere.min.y, o.planeTransform.position.y); // resting on it
         const auto r = projectedBox(doc()->scene().camera, sphere, aspect());
         QVERIFY2(r && r->x > -0.9f && r->z < 0.9f && r->y > -0.9f && r->w < 0.9f, qPrintable(rectText(r)));
-        // The frame shows the sphere, then the ground in front of it: the pixel below the sphere's
-        // projected bottom is lit ground, not sky, and the one above its top is sky.
+        // The frame shows the ground in front of the sphere: below it the centre column shows the
+        // plane, not the sky.
         const int w = 160, h = int(std::lround(160 / aspect()));
         const test::HdrFrame frame = m_editor.renderHdr(w, h);
         doc()->edit("hide plane", [](SceneDescription& s) { s.objects.showPlane = false; });
         const test::HdrFrame sky = m_editor.renderHdr(w, h);
         doc()->undoStack()->undo();
-        const int belowRow = std::clamp(int((1.0f - (r->y - 0.05f)) * 0.5f * float(h)), 0, h - 1);
-        const glm::vec3 ground = frame.at(w / 2, belowRow), bare = sky.at(w / 2, belowRow);
-        QVERIFY2(glm::length(ground - bare) > 1e-3f, qPrintable(test::str(ground) + " vs " + test::str(bare)));
+        // Rows of the centre column below the sphere's centre where the ground shows.
+        int groundRows = 0;
+        for (int y = h / 2; y < h; ++y)
+            groundRows += glm::length(frame.at(w / 2, y) - sky.at(w / 2, y)) > 1e-3f;
+        qInfo("ground in %d of the %d lower rows of the centre column", groundRows, h - h / 2);
+        QVERIFY(groundRows > h / 20);
+        QVERIFY(glm::length(frame.at(w / 2, 0) - sky.at(w / 2, 0)) < 1e-4f); // sky above the sphere
     }
 
     void openingAModelFramesItAndStagesTheScene()
