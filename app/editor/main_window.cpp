@@ -107,6 +107,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     });
 
     placeOnFirstLaunch(this); // most of the screen, centred; restoreSettings() puts back the last geometry
+    narrowSideDocks(this, {findChild<QDockWidget*>("environmentDock"), findChild<QDockWidget*>("materialDock")});
     restoreSettings();
     offerRecentHdris();
     refreshTitle();

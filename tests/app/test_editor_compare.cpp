@@ -140,7 +140,7 @@ private slots:
         QLabel* b = view()->compareOverlay()->label(1);
         QVERIFY(a->isVisible() && b->isVisible() && !view()->compareOverlay()->label(2)->isVisible());
         // The full label is the tooltip; the text is elided only when a pane is too narrow for it.
-        QVERIFY2(a->toolTip() == "A  reinhard  +1.0 EV", qPrintable(a->toolTip()));
+        QVERIFY2(a->toolTip() == "A  Reinhard  +1.0 EV", qPrintable(a->toolTip()));
         QVERIFY2(b->toolTip() == "B  ACES (Narkowicz)  +1.0 EV", qPrintable(b->toolTip()));
         QVERIFY(a->text().startsWith("A") && b->text().startsWith("B"));
         QVERIFY(b->geometry().left() >= view()->width() / 2);

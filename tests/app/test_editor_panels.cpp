@@ -12,6 +12,7 @@
 #include "editor/panels/ibl_map_window.h"
 #include "editor/panels/ibl_maps_panel.h"
 #include "editor/panels/material_panel.h"
+#include "editor/viewport/viewport_widget.h"
 #include "editor/widgets/color_button.h"
 #include "editor/widgets/color_edit_dialog.h"
 #include "editor/widgets/float_control.h"
@@ -80,7 +81,7 @@ class EditorPanelsTest : public QObject {
 private slots:
     void initTestCase()
     {
-        QVERIFY(m_editor.show(QSize(1600, 1000)));
+        QVERIFY(m_editor.open(QSize(1600, 1000)));
         raiseDockOf(material());
     }
 
@@ -140,6 +141,8 @@ private slots:
         QTest::mouseClick(swatch, Qt::LeftButton);
         ColorEditDialog* dialog = swatch->dialog();
         QVERIFY(dialog && QTest::qWaitForWindowExposed(dialog));
+        dialog->activateWindow(); // typed keys need the focus: the dialog must be the active window
+        QVERIFY(QTest::qWaitForWindowActive(dialog));
         // Hex is sRGB: typed into the field and confirmed with Return, the document has it at once.
         dialog->hexField()->setFocus();
         dialog->hexField()->selectAll();
@@ -156,6 +159,12 @@ private slots:
         QCOMPARE(doc()->scene().material.baseColor.r, 0.1234f);
         QCOMPARE(QColor(swatch->grab().toImage().pixel(swatch->width() / 2, swatch->height() / 2)),
                  srgbColorOf(doc()->scene().material.baseColor));
+        // The viewport shows it while the dialog is still open: the sphere at the centre turns red.
+        dialog->setLinearColor(glm::vec3(0.8f, 0.05f, 0.05f));
+        const int frames = m_editor.viewport()->framesRendered();
+        QTRY_VERIFY(m_editor.viewport()->framesRendered() > frames);
+        const glm::vec3 shown = m_editor.lastHdrFrame().centre();
+        QVERIFY2(shown.r > 3.0f * shown.g && shown.r > 0.1f, test::str(shown).constData());
         // The picker's own fields (HSV, RGB) drive it too.
         dialog->picker()->setCurrentColor(QColor(10, 200, 30));
         QCOMPARE(doc()->scene().material.baseColor, linearOf(QColor(10, 200, 30)));

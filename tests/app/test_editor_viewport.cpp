@@ -254,7 +254,7 @@ private slots:
         window()->environmentPanel()->exposure()->spinBox()->setValue(1.0);
         window()->lightPanel()->intensity()->spinBox()->setValue(80.0);
         window()->objectPanel()->position()->component(1)->setValue(0.5);
-        window()->objectPanel()->setShown(SceneObject::Plane, true);
+        window()->objectPanel()->setShown(SceneObject::Plane, false); // the editor starts with it shown
         QCOMPARE(doc()->undoStack()->count(), 5);
         QVERIFY(window()->isWindowModified());
         QVERIFY(meanDiff(startFrame, render(), 0, 0, kW, kH) > 0.01f);
@@ -269,7 +269,7 @@ private slots:
             doc()->undoStack()->redo();
         QCOMPARE(doc()->scene().light.intensity, 80.0f);
         QCOMPARE(doc()->scene().objects.sphereTransform.position.y, 0.5f);
-        QVERIFY(doc()->scene().objects.showPlane);
+        QVERIFY(!doc()->scene().objects.showPlane);
     }
 
     void iblMapsPanelShowsLabelledMips()

@@ -63,6 +63,10 @@ ColorEditDialog::ColorEditDialog(const glm::vec3& initialLinear, QWidget* parent
         if (!m_updating && c.isValid())
             change(linearOf(c));
     });
+    // Escape or Return inside the embedded picker close the picker widget itself (it is a QDialog):
+    // they mean this dialog.
+    connect(m_picker, &QDialog::rejected, this, &ColorEditDialog::reject);
+    connect(m_picker, &QDialog::accepted, this, &QDialog::accept);
     connect(m_hex, &QLineEdit::editingFinished, this, [this] { setHex(m_hex->text()); });
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
