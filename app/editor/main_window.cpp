@@ -87,6 +87,12 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     // Opening a model stages it (sphere aside, ground under it) in its undo step, then frames it.
     m_modelLoader->setStaging(&stageModel);
     connect(m_modelLoader, &ModelLoader::opened, m_viewport, &ViewportWidget::frameVisible);
+    // The sphere comes back beside the model, most likely out of the model's frame: frame both.
+    connect(m_objectPanel, &ObjectPanel::shownToggled, this, [this](SceneObject object, bool shown) {
+        const SceneObjects& o = m_document->scene().objects;
+        if (object == SceneObject::Sphere && shown && o.showModel && !o.modelPath.empty())
+            m_viewport->frameVisible();
+    });
     // The first view was framed for 16:9; once the viewport has its size, frame it for that, unless
     // the user has moved the camera already.
     connect(m_viewport, &ViewportWidget::rendererInitialized, this, [this] {
@@ -107,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     });
 
     placeOnFirstLaunch(this); // most of the screen, centred; restoreSettings() puts back the last geometry
-    narrowSideDocks(this, {findChild<QDockWidget*>("environmentDock"), findChild<QDockWidget*>("materialDock")});
+    narrowSideDocks(this);
     restoreSettings();
     offerRecentHdris();
     refreshTitle();

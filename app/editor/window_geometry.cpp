@@ -28,20 +28,26 @@ void placeOnFirstLaunch(QWidget* window, double fraction)
     window->move(available.center() - QPoint(size.width() / 2, size.height() / 2));
 }
 
-void narrowSideDocks(QMainWindow* window, const QList<QDockWidget*>& sideDocks, int width)
+void narrowSideDocks(QMainWindow* window, int width)
 {
+    // Per side, the widest minimum of the docks tabbed there: a dock that scrolls sideways is worse.
     QList<QDockWidget*> docks;
     QList<int> widths;
-    for (QDockWidget* dock : sideDocks) {
-        if (!dock)
-            continue;
-        // Never narrower than the panel's own minimum: a dock that scrolls sideways is worse.
+    for (Qt::DockWidgetArea area : {Qt::LeftDockWidgetArea, Qt::RightDockWidgetArea}) {
+        QDockWidget* first = nullptr;
         int wanted = width;
-        if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()); scroll && scroll->widget())
-            wanted = std::max(wanted, scroll->widget()->minimumSizeHint().width() +
-                                          scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth() + 2);
-        docks << dock;
-        widths << wanted;
+        for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+            if (window->dockWidgetArea(dock) != area)
+                continue;
+            first = first ? first : dock;
+            if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()); scroll && scroll->widget())
+                wanted = std::max(wanted, scroll->widget()->minimumSizeHint().width() +
+                                              scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth() + 2);
+        }
+        if (first) {
+            docks << first;
+            widths << wanted;
+        }
     }
     window->resizeDocks(docks, widths, Qt::Horizontal);
 }

@@ -143,7 +143,7 @@ Transform groundUnder(const Box& box, const std::optional<Box>& alsoHold)
 {
     const glm::vec3 centre = 0.5f * (box.min + box.max);
     const glm::vec3 half = 0.5f * (box.max - box.min);
-    float extent = 2.5f * std::max({half.x, half.z, 0.25f * half.y, 1e-3f});
+    float extent = kGroundFootprints * std::max({half.x, half.z, 0.25f * half.y, 1e-3f});
     if (alsoHold)
         for (const glm::vec3& p : corners(*alsoHold))
             extent = std::max(extent, 1.1f * std::max(std::abs(p.x - centre.x), std::abs(p.z - centre.z)));

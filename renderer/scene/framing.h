@@ -36,7 +36,9 @@ void frameToFill(Camera& c, const Box& box, float aspect, float fill = kFrameFil
 std::optional<Box> subjectBounds(const SceneObjects& objects, const std::optional<Box>& modelWorld);
 
 // The ground plane (the unit plane spans [-1, 1] in x and z) under `box`: at its lowest y, centred
-// on its footprint, square, 2.5 times the footprint's larger half extent and holding `alsoHold`.
+// on its footprint, square, kGroundFootprints times the footprint's larger half extent (so its front
+// edge lies below the framed view, not across it) and holding `alsoHold`.
+constexpr float kGroundFootprints = 6.0f;
 Transform groundUnder(const Box& box, const std::optional<Box>& alsoHold = std::nullopt);
 // The preview sphere (radius 1 before scaling) beside `box` on +x, resting on the box's lowest y,
 // its radius a quarter of the box's largest dimension.

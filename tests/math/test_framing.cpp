@@ -108,7 +108,7 @@ private slots:
         QCOMPARE(ground.position.y, model.min.y);
         QCOMPARE(ground.position.x, 6.0f);
         QCOMPARE(ground.position.z, -0.5f);
-        QVERIFY(ground.scale.x == ground.scale.z && ground.scale.x >= 2.5f * 3.0f);
+        QVERIFY(ground.scale.x == ground.scale.z && ground.scale.x >= kGroundFootprints * 3.0f);
         // The plane spans [-1, 1] scaled: it holds the footprint and the sphere.
         QVERIFY(ground.position.x + ground.scale.x > s.max.x && ground.position.x - ground.scale.x < model.min.x);
         QVERIFY(ground.position.z + ground.scale.z > model.max.z && ground.position.z - ground.scale.z < model.min.z);

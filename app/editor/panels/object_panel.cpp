@@ -58,7 +58,10 @@ ObjectPanel::ObjectPanel(SceneDocument* document, QWidget* parent)
     form->addRow(tr("Rotation (deg)"), m_rotation);
     form->addRow(tr("Scale"), m_scale);
 
-    connect(m_sphere, &QCheckBox::toggled, this, [this](bool on) { setShown(SceneObject::Sphere, on); });
+    connect(m_sphere, &QCheckBox::toggled, this, [this](bool on) {
+        setShown(SceneObject::Sphere, on);
+        emit shownToggled(SceneObject::Sphere, on);
+    });
     connect(m_plane, &QCheckBox::toggled, this, [this](bool on) { setShown(SceneObject::Plane, on); });
     connect(m_model, &QCheckBox::toggled, this, [this](bool on) { setShown(SceneObject::Model, on); });
     connect(m_applyMaterial, &QCheckBox::toggled, this, [this](bool on) {

@@ -36,6 +36,7 @@ public:
 signals:
     void openModelRequested();
     void cancelModelRequested();
+    void shownToggled(lookbench::editor::SceneObject object, bool shown); // by the user, at a check box
 
 private:
     void refresh(SceneParts parts);
