@@ -1,5 +1,6 @@
 #include "material/material_parameters.h"
 
+#include <algorithm>
 #include <array>
 
 namespace lookbench {
@@ -22,6 +23,14 @@ constexpr MaterialParameter integer(const char* key, double min, double max, int
     p.integer = field;
     p.gltf = gltf;
     p.mtlx = mtlx;
+    return p;
+}
+
+constexpr MaterialParameter integer(const char* key, const char* label, double min, double max, int Material::*field,
+                                    GltfMapping gltf, MaterialXMapping mtlx)
+{
+    MaterialParameter p = integer(key, min, max, field, gltf, mtlx);
+    p.label = label;
     return p;
 }
 
@@ -99,8 +108,8 @@ const std::array kParameters = {
            gltfCore("normalTexture.scale", 1.0), mtlxNodeInput("normalmap", "scale")),
     number("parallaxScale", "Parallax scale", 0.0, 0.25, 0.0, 0.2, 4, &Material::parallaxScale, gltfExtras,
            mtlxAttribute),
-    integer("parallaxMinSteps", 1, 256, &Material::parallaxMinSteps, gltfExtras, mtlxAttribute),
-    integer("parallaxMaxSteps", 1, 256, &Material::parallaxMaxSteps, gltfExtras, mtlxAttribute),
+    integer("parallaxMinSteps", "Parallax min steps", 1, 256, &Material::parallaxMinSteps, gltfExtras, mtlxAttribute),
+    integer("parallaxMaxSteps", "Parallax max steps", 1, 256, &Material::parallaxMaxSteps, gltfExtras, mtlxAttribute),
     boolean("parallaxShadows", "Self-shadowing", &Material::parallaxShadows, gltfExtras, mtlxAttribute),
     colour("emissiveColor", "Emissive colour", &Material::emissiveColor, gltfCore("emissiveFactor", 0.0),
            mtlxSurface("emission_color")),
@@ -109,16 +118,30 @@ const std::array kParameters = {
            mtlxSurface("emission_luminance")),
     number("ior", "IOR", 1.0, 4.0, 1.0, 3.0, 3, &Material::ior,
            gltfExtension("KHR_materials_ior", "ior", 1.5, GltfConversion::ZeroIsMax), mtlxSurface("specular_ior")),
-    number("transmission", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
+    number("transmission", "Transmission", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
            gltfExtension("KHR_materials_transmission", "transmissionFactor", 0.0), mtlxSurface("transmission_weight")),
-    number("specularOcclusion", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras, mtlxAttribute),
+    number("specularOcclusion", "Specular occlusion", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras,
+           mtlxAttribute),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
     // MaterialX: the texcoord transform the image nodes read).
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),
-    vec2("uvOffset", "", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf, mtlxUvTransform),
+    vec2("uvOffset", "Offset", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf, mtlxUvTransform),
 };
 
 } // namespace
+
+double parameterDefault(const MaterialParameter& p, int component)
+{
+    static const Material defaults{};
+    switch (p.kind) {
+    case ParameterKind::Number: return double(defaults.*p.number);
+    case ParameterKind::Integer: return double(defaults.*p.integer);
+    case ParameterKind::Boolean: return (defaults.*p.boolean) ? 1.0 : 0.0;
+    case ParameterKind::Colour: return double((defaults.*p.colour)[std::clamp(component, 0, 2)]);
+    case ParameterKind::Vec2: return double((defaults.*p.vec2)[std::clamp(component, 0, 1)]);
+    }
+    return 0.0;
+}
 
 std::span<const MaterialParameter> materialParameters()
 {
