@@ -27,6 +27,7 @@ constexpr Command kCommands[] = {
     {"export", "export a material as glTF 2.0 (.gltf), an archive (.zip) or a folder", runExport},
     {"import", "import a material from a .gltf, .glb or archive (.zip) as material JSON with its textures", runImport},
     {"thumbnails", "render the preset library's thumbnails under the fixed reference rig to PNGs", runThumbnails},
+    {"turntable", "render PNG frames of the camera orbiting the subject once, for a presentation", runTurntable},
     {"bench", "measure bake, HDRI switch, frame times, shader compiles, GPU memory and stiff cases", runBench},
 };
 

@@ -19,14 +19,34 @@ namespace {
 
 const char* kCommand = "bench";
 
+std::string medianRange(const nlohmann::json& s)
+{
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%9.2f (%.2f-%.2f)", s["median"].get<double>(), s["min"].get<double>(),
+                  s["max"].get<double>());
+    return buf;
+}
+
+void printInteractiveLatency(const nlohmann::json& r)
+{
+    std::printf("\nInput to pixels while dragging: full frames against the interactive resolution, alternating\n"
+                "(wall ms, median (min-max)):\n  %-10s %-10s %4s %6s %28s %28s %10s\n", "scene", "size", "msaa",
+                "scale", "full frame", "interactive", "int./full");
+    for (const auto& p : r["interactiveLatency"])
+        std::printf("  %-10s %-10s %4d %6.3f %28s %28s %9.2fx\n", p["scene"].get<std::string>().c_str(),
+                    p["size"].get<std::string>().c_str(), p["msaa"].get<int>(), p["reducedScale"].get<double>(),
+                    medianRange(p["fullFrameMs"]).c_str(), medianRange(p["interactiveFrameMs"]).c_str(),
+                    p["interactiveOverFull"].get<double>());
+}
+
 void printSummary(const nlohmann::json& r)
 {
-    const auto ms = [](const nlohmann::json& s) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "%9.2f (%.2f-%.2f)", s["median"].get<double>(), s["min"].get<double>(),
-                      s["max"].get<double>());
-        return std::string(buf);
-    };
+    if (!r.contains("bake")) { // --only: the sections run
+        if (r.contains("interactiveLatency"))
+            printInteractiveLatency(r);
+        return;
+    }
+    const auto ms = [](const nlohmann::json& s) { return medianRange(s); };
     std::printf("GL: %s\n\nIBL bake (ms, median (min-max) over %d runs):\n",
                 r["machine"]["glRenderer"].get<std::string>().c_str(), r["settings"]["frames"].get<int>());
     for (const auto& p : r["bake"]["passes"])
@@ -72,6 +92,7 @@ void printSummary(const nlohmann::json& r)
     std::printf("\nShader permutations: %.1f ms compile+link in all; IBL textures %.1f MiB\n",
                 r["shaderCompile"]["totalCompileLinkMs"].get<double>(),
                 double(r["gpuMemory"]["iblTotalBytes"].get<size_t>()) / (1024.0 * 1024.0));
+    printInteractiveLatency(r);
 }
 
 } // namespace
@@ -85,6 +106,7 @@ int runBench(const QStringList& args)
                               "and forest).",
                       "FILE"});
     parser.addOption({"json", "Write every measurement to this JSON file (atomically).", "OUT"});
+    parser.addOption({"only", "Run only this section (interactiveLatency); repeatable.", "SECTION"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
                                 "cases on this machine."))
@@ -106,6 +128,8 @@ int runBench(const QStringList& args)
     if (!frames)
         return 1;
     options.frames = *frames;
+    for (const QString& section : parser.values("only"))
+        options.only.push_back(section.toStdString());
     try {
         if (parser.isSet("hdri")) {
             for (const QString& h : parser.values("hdri"))

@@ -11,6 +11,7 @@
 #include "ibl/ibl_baker.h"
 #include "render/offscreen_frame.h"
 #include "render/scene_renderer.h"
+#include "render/tiled_export.h"
 
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -67,6 +68,37 @@ std::string checkFrameLimits(int width, int height, int samples, const std::stri
     return {};
 }
 
+// The PNG path: tiles of at most render::kPreferredTileSide render pixels (fewer where the GL's limit
+// is lower), with progress on stderr when there is more than one.
+int renderPngInTiles(SceneRenderer& renderer, const RenderInputs& inputs, const QString& out,
+                     const render::ExportSettings& settings)
+{
+    render::TiledExport image(renderer, inputs.scene, settings);
+    const bool report = image.tileCount() > 1;
+    while (image.renderNextTile())
+        if (report)
+            std::fprintf(stderr, "lookbench render: tile %d of %d\n", image.tilesDone(), image.tileCount());
+    for (const auto& note : renderer.takeTextureNotes())
+        std::fprintf(stderr, "lookbench render: %s\n", note.c_str());
+    const auto problems = renderer.takeTextureErrors();
+    for (const auto& problem : problems)
+        std::fprintf(stderr, "lookbench render: %s\n", problem.c_str());
+    if (!image.error().empty())
+        return fail(kCommand, QString::fromStdString(image.error()));
+    if (const std::string error = image.writePng(out.toStdString()); !error.empty())
+        return fail(kCommand, QString::fromStdString(error));
+    std::string extras;
+    if (settings.supersample > 1)
+        extras += ", " + std::to_string(settings.supersample) + "x" + std::to_string(settings.supersample) +
+                  " supersampled";
+    if (settings.transparent)
+        extras += ", transparent";
+    std::printf("Rendered %dx%d (%s, %s%s) to %s\n", settings.width, settings.height, inputs.description.c_str(),
+                QFileInfo(QString::fromStdString(inputs.hdriPath)).fileName().toUtf8().constData(), extras.c_str(),
+                out.toUtf8().constData());
+    return 0;
+}
+
 } // namespace
 
 int runRender(const QStringList& args)
@@ -82,8 +114,14 @@ int runRender(const QStringList& args)
     parser.addOption({"geometry", "sphere (default), plane, or a .gltf / .glb file; replaces the look's objects.", "WHAT"});
     parser.addOption({"tonemapper", "Display tonemapper: " + tonemapperList() + " (default pbr-neutral).", "NAME"});
     parser.addOption({"exposure", "Camera exposure in EV (2^EV multiplier, default 0).", "EV"});
-    parser.addOption({"size", "Image size in pixels, WxH (default 800x600).", "WxH"});
+    parser.addOption({"size", "Image size in pixels, WxH (default 800x600). PNG: up to 8192x8192, drawn in tiles "
+                              "where the GPU's limit needs it; EXR: up to the GPU's framebuffer limit.",
+                      "WxH"});
     parser.addOption({"samples", "MSAA samples (1, 2, 4, 8; default 4).", "N"});
+    parser.addOption({"supersample", "PNG only: render N x N samples per pixel (1..4, default 1) and box-filter "
+                                     "them in scene-linear light before the display transform.",
+                      "N"});
+    parser.addOption({"transparent", "PNG only: no background; alpha from coverage (straight alpha, RGBA PNG)."});
     parser.addOption({"no-light", "Leave the point lights off (image-based lighting only)."});
     parser.addOption({"out", "Output: .png (exposure, tonemapper, sRGB: what the viewport shows) or .exr "
                              "(scene-linear RGB times 2^exposure, no tonemapper, as 16-bit half floats: the "
@@ -115,8 +153,16 @@ int runRender(const QStringList& args)
     }
     const auto exposure = doubleOption(parser, "exposure", 0.0, -30.0, 30.0, kCommand);
     const auto samples = intOption(parser, "samples", 4, 1, 8, kCommand);
-    if (!exposure || !samples)
+    const auto supersample = intOption(parser, "supersample", 1, 1, render::kMaxSupersample, kCommand);
+    if (!exposure || !samples || !supersample)
         return 1;
+    const bool transparent = parser.isSet("transparent");
+    if (format == "exr" && (transparent || *supersample != 1))
+        return fail(kCommand, out + ": --transparent and --supersample apply to .png output only");
+    if (format == "png" && (width > render::kMaxExportSide || height > render::kMaxExportSide))
+        return fail(kCommand, "--size " + QString::number(width) + "x" + QString::number(height) +
+                                  ": a PNG is at most " + QString::number(render::kMaxExportSide) + "x" +
+                                  QString::number(render::kMaxExportSide));
     if (*samples != 1 && *samples != 2 && *samples != 4 && *samples != 8)
         return fail(kCommand, "--samples must be 1, 2, 4 or 8, got '" + parser.value("samples") + "'");
 
@@ -151,7 +197,9 @@ int runRender(const QStringList& args)
     auto context = createContextOrReport(kCommand);
     if (!context)
         return 1;
-    if (const std::string why = checkFrameLimits(width, height, scene.options.msaaSamples, inputs->samplesSource);
+    // A PNG goes through tiles (render/tiled_export.h), so only the sample count limits it.
+    if (const std::string why = checkFrameLimits(format == "png" ? 1 : width, format == "png" ? 1 : height,
+                                                 scene.options.msaaSamples, inputs->samplesSource);
         !why.empty())
         return fail(kCommand, QString::fromStdString(why));
     try {
@@ -166,6 +214,8 @@ int runRender(const QStringList& args)
         if (inputs->model)
             renderer.setModel(std::make_shared<const ModelData>(std::move(*inputs->model)));
 
+        if (format == "png")
+            return renderPngInTiles(renderer, *inputs, out, {width, height, *supersample, transparent});
         render::OffscreenFrame frame(width, height);
         renderer.render(scene, frame.target());
         for (const auto& note : renderer.takeTextureNotes())
@@ -192,9 +242,6 @@ int runRender(const QStringList& args)
             if (!inputs->lookPath.empty())
                 attributes.emplace_back("lookbench:look", inputs->lookPath);
             error = writeExr(out.toStdString(), w, h, rgb.data(), true, attributes);
-        } else {
-            rgb = frame.readRgb();
-            error = writePng8(out.toStdString(), width, height, rgb.data());
         }
         if (!error.empty())
             return fail(kCommand, QString::fromStdString(error));

@@ -13,4 +13,5 @@ int runReport(const QStringList& args);
 int runRender(const QStringList& args);
 int runThumbnails(const QStringList& args);
 int runTonemap(const QStringList& args);
+int runTurntable(const QStringList& args);
 } // namespace lookbench::cli

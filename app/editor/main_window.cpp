@@ -12,6 +12,7 @@
 #include "editor/settings/recent_files.h"
 #include "editor/settings/scene_settings.h"
 #include "editor/viewport/environment_loader.h"
+#include "editor/viewport/export_image_dialog.h"
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/reference_view.h"
 #include "editor/viewport/viewport_widget.h"
@@ -219,12 +220,21 @@ void MainWindow::buildMenus()
     file->addAction(tr("Open &model..."), this, [this] { emit m_objectPanel->openModelRequested(); });
     file->addAction(tr("Open &HDRI..."), this, [this] { emit m_environmentPanel->openHdriRequested(); });
     file->addAction(tr("&Export image..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export image"), {},
-                                                          tr("PNG, display-encoded (*.png);;OpenEXR, scene-linear (*.exr)"));
-        if (path.isEmpty())
-            return;
         const qreal dpr = m_viewport->devicePixelRatioF();
-        exportImage(path, int(m_viewport->width() * dpr), int(m_viewport->height() * dpr));
+        ExportImageDialog dialog(int(m_viewport->width() * dpr), int(m_viewport->height() * dpr), this);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        const QString path = dialog.path();
+        if (QFileInfo(path).suffix().compare("exr", Qt::CaseInsensitive) == 0) {
+            exportImage(path, dialog.imageWidth(), dialog.imageHeight());
+            return;
+        }
+        const QString error = runTiledPngExport(this, m_viewport, path, dialog.imageWidth(), dialog.imageHeight(),
+                                                dialog.supersample(), dialog.transparent());
+        if (error.isEmpty())
+            showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(dialog.imageWidth()).arg(dialog.imageHeight()), false);
+        else
+            showMessage(error == tr("cancelled") ? tr("Export of %1 cancelled").arg(path) : error, error != tr("cancelled"));
     });
     file->addAction(tr("Export &comparison..."), this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export comparison"), {}, tr("PNG (*.png)"));
@@ -255,6 +265,7 @@ void MainWindow::buildMenus()
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("&Frame visible"), QKeySequence(Qt::Key_F), m_viewport, &ViewportWidget::frameVisible);
     view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), m_viewport, &ViewportWidget::resetView);
+    view->addAction(m_viewport->autoRotateAction());
     view->addSeparator();
     view->addAction(m_viewport->reference()->referenceAction());
     view->addAction(m_viewport->reference()->differenceAction());

@@ -90,6 +90,12 @@ nlohmann::json benchStiff(ShaderLibrary& shaders, IblBaker& baker, const std::st
 nlohmann::json benchShaderCompile(const std::vector<BenchSceneSetup>& scenes,
                                   std::shared_ptr<const EnvironmentMaps> env);
 
+// bench_latency.cpp: input to pixels at each size, full frames against the interactive resolution's.
+nlohmann::json benchInteractiveLatency(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                       const std::vector<BenchSceneSetup>& scenes,
+                                       const std::vector<BenchScene>& kinds,
+                                       const std::vector<std::pair<int, int>>& sizes, int frames);
+
 // bench_memory.cpp: bytes of the GL textures (every level; cube maps x 6), from GL's own sizes.
 size_t textureBytes(GLuint texture, GLenum target);
 nlohmann::json gpuMemory(const EnvironmentMaps& env, const std::vector<std::pair<int, int>>& sizes, int msaa,

@@ -37,6 +37,21 @@ nlohmann::json runBench(const BenchOptions& o)
         sizes.push_back(std::to_string(w) + "x" + std::to_string(h));
     report["settings"] = {{"frames", o.frames}, {"sizes", sizes}, {"hdri", o.hdris.front()}};
 
+    if (!o.only.empty()) {
+        // A section on its own (--only): what it needs and nothing else.
+        auto env = std::make_shared<EnvironmentMaps>(baker.bake(*image, BakeSettings{}));
+        const std::vector<BenchScene> kinds = allBenchScenes();
+        std::vector<BenchSceneSetup> scenes;
+        const float aspect = float(o.sizes.front().first) / float(o.sizes.front().second);
+        for (BenchScene k : kinds)
+            scenes.push_back(makeBenchScene(k, heightMap, aspect));
+        for (const std::string& section : o.only) {
+            if (section != "interactiveLatency")
+                throw std::runtime_error("--only " + section + ": not a section that runs alone (interactiveLatency)");
+            report[section] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
+        }
+        return report;
+    }
     report["bake"] = benchBake(baker, *image, runs);
     report["brdfLut"] = benchBrdfLut(baker, runs);
     report["hdriSwitch"] = benchHdriSwitch(shaders, baker, o.hdris, runs);
@@ -63,6 +78,7 @@ nlohmann::json runBench(const BenchOptions& o)
     report["features"] = benchFeatures(shaders, env, o.workDir, w0, h0, o.frames);
     report["invalidation"] = benchInvalidation(shaders, env, heightMap, w0, h0, o.frames);
     report["stiff"] = benchStiff(shaders, baker, heightMap, w0, h0, o.frames);
+    report["interactiveLatency"] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
     return report;
 }
 

@@ -5,7 +5,7 @@
 // renderer's GL_TIME_ELAPSED query (llvmpipe's query misses compute work, so bakes use fences only).
 //
 // Sections of the result (each a JSON member): machine, settings, bake, brdfLut, hdriSwitch, frames,
-// shaderCompile, gpuMemory, features, invalidation, stiff.
+// shaderCompile, gpuMemory, features, invalidation, stiff, interactiveLatency.
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +21,8 @@ struct BenchOptions {
     std::vector<std::string> hdris;   // >= 1 HDRI files: the first is baked, all are switched between
     std::string workDir;              // an existing folder for generated inputs (the height map)
     std::string glRenderer, glVersion;
+    // Non-empty: only these sections (of: interactiveLatency), with the machine and settings.
+    std::vector<std::string> only;
 };
 
 // Runs everything; throws std::runtime_error (or ShaderError) naming what failed.

@@ -9,11 +9,12 @@
 
 namespace lookbench::render {
 
-FrameUniforms makeFrameUniforms(const SceneDescription& scene, int prefilterLevels, int width, int height)
+FrameUniforms makeFrameUniforms(const SceneDescription& scene, int prefilterLevels, int width, int height,
+                                const ViewWindow& window)
 {
     FrameUniforms f;
     f.view = viewMatrix(scene.camera);
-    f.projection = projectionMatrix(scene.camera, float(width) / float(std::max(height, 1)));
+    f.projection = windowedProjection(scene.camera, window, width, height); // a tile's off-centre frustum when tiled
     f.viewProjection = f.projection * f.view;
     f.skyViewProjection = f.projection * glm::mat4(glm::mat3(f.view));
     f.skyInverseViewProjection = glm::inverse(f.skyViewProjection);

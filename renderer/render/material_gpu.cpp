@@ -35,6 +35,7 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::HasOrmMap, t[TextureSlot::Orm] != 0);
     k.set(ShaderFeature::HasNormalMap, t[TextureSlot::Normal] != 0);
     k.set(ShaderFeature::HasHeightMap, t[TextureSlot::Height] != 0);
+    k.set(ShaderFeature::HeightAsBump, t[TextureSlot::Height] != 0 && t[TextureSlot::Normal] == 0);
     k.set(ShaderFeature::HasEmissiveMap, t[TextureSlot::Emissive] != 0);
     k.set(ShaderFeature::HasOcclusionMap, t.occlusion != 0);
     k.set(ShaderFeature::HasTextureTransforms, t.perSlotUvs);

@@ -19,6 +19,20 @@ FrameLimits currentFrameLimits()
             std::min(maxHeight, maxTexture)};
 }
 
+glm::vec3 readTexel(GLuint texture, int x, int rowFromTop, int width, int height)
+{
+    if (texture == 0 || x < 0 || rowFromTop < 0 || x >= width || rowFromTop >= height)
+        return glm::vec3(0.0f);
+    float texel[4] = {};
+    glGetTextureSubImage(texture, 0, x, height - 1 - rowFromTop, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof(texel), texel);
+    return {texel[0], texel[1], texel[2]};
+}
+
+void finishGpuWork()
+{
+    glFinish();
+}
+
 OffscreenFrame::OffscreenFrame(int width, int height)
     : m_width(width), m_height(height), m_colour(gl::createTexture(GL_TEXTURE_2D)),
       m_framebuffer(gl::createFramebuffer())

@@ -6,6 +6,8 @@
 #include "gl/gl_objects.h"
 #include "render/scene_renderer.h"
 
+#include <glm/glm.hpp>
+
 #include <vector>
 
 namespace lookbench::render {
@@ -18,6 +20,15 @@ struct FrameLimits {
     int maxHeight = 0;
 };
 FrameLimits currentFrameLimits();
+
+// One texel of a 2D RGBA float/half texture (the renderer's hdrTexture()), at column x and row
+// `rowFromTop` of a texture `height` rows tall: a 1 x 1 read for the editor's pixel probe, never
+// the whole frame. Zero outside the texture.
+glm::vec3 readTexel(GLuint texture, int x, int rowFromTop, int width, int height);
+
+// Waits until the GPU has finished the work queued so far: frame timings that mean "input to
+// pixels" (the editor's interactive resolution, the bench's latency case) end here.
+void finishGpuWork();
 
 class OffscreenFrame {
 public:

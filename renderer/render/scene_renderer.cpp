@@ -18,6 +18,7 @@
 #include "render/render_targets.h"
 #include "render/sky_pass.h"
 #include "render/texture_cache.h"
+#include "render/tiled_render.h"
 
 #include <algorithm>
 #include <array>
@@ -79,6 +80,7 @@ struct SceneRenderer::Impl {
     bool directDisplayAllowed = true; // setDirectDisplay
     bool modelHasBlending = false;    // the model has a material with alpha mode BLEND
     bool coverageBounds = true;       // setCoverageBounds
+    ViewWindow viewWindow;            // setViewWindow
     // What the frame's draws can cover (buildDrawList): a multisampled frame with the sky in the
     // resolve clears and resolves its samples only inside it.
     PixelRect coverage;
@@ -86,6 +88,7 @@ struct SceneRenderer::Impl {
     // (readHdrPixels, hdrTexture) can render it then.
     bool hdrStale = false;
     SceneDescription directScene;
+    ViewWindow directWindow; // the view window directScene was drawn with
     // The resolve wrote the displayed picture from the multisampled target: the resolved HDR
     // texture is made on the first HDR read instead, with this frame's background.
     bool resolvePending = false;
@@ -187,7 +190,7 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     directTonemapper = direct ? std::optional(scene.display.tonemapper) : std::nullopt;
 
     FrameUniforms frame = makeFrameUniforms(scene, environmentValid() ? environment->prefilterLevels : 1,
-                                            targets.width(), targets.height());
+                                            targets.width(), targets.height(), viewWindow);
     frame.display = glm::vec4(tonemap::exposureScale(scene.display.exposureEV), scene.display.whitePoint, 0.0f, 0.0f);
     // A direct frame's skybox gets the exposure in its scales (exposedSceneOutput()): per sky pixel,
     // on llvmpipe, every uniform read and product costs (measured: docs/performance.md).
@@ -260,6 +263,7 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         targets.detachDirect();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
         directScene = scene;
+        directWindow = viewWindow;
     } else if (path == FramePath::DisplayResolve) {
         // The resolve ends with the display pass's fast path (sceneOutput()) into the caller's target.
         directTonemapper = scene.display.tonemapper;
@@ -312,6 +316,11 @@ void SceneRenderer::setDirectDisplay(bool allowed)
 void SceneRenderer::setCoverageBounds(bool allowed)
 {
     m_impl->coverageBounds = allowed;
+}
+
+void SceneRenderer::setViewWindow(const ViewWindow& window)
+{
+    m_impl->viewWindow = window;
 }
 
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
@@ -369,7 +378,9 @@ void SceneRenderer::Impl::ensureHdr()
         resolveWithSky(targets.resolvedFramebuffer(), pendingBackground);
         resolvePending = false;
     } else {
+        const ViewWindow current = std::exchange(viewWindow, directWindow);
         drawFrame(directScene, RenderTarget{0, targets.width(), targets.height()}, false);
+        viewWindow = current;
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(boundDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(boundRead));

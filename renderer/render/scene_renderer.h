@@ -42,6 +42,9 @@ namespace lookbench {
 struct ModelData; // renderer/gltf/model_data.h
 class DisplayPass; // renderer/display/display_pass.h
 class OcioConfig;  // renderer/display/ocio_config.h
+namespace render {
+struct ViewWindow; // renderer/render/tiled_render.h
+}
 
 // Where a frame goes: a framebuffer (the QOpenGLWidget's defaultFramebufferObject(), or an FBO of
 // the headless tools) and its size in device pixels.
@@ -102,6 +105,10 @@ public:
     // Whether frames use the coverage bounds (see the file comment; default true). Off, every sample
     // is cleared and resolved: for the tests and benchmarks that compare the two.
     void setCoverageBounds(bool allowed);
+
+    // The part of the view the next frames show (a tile of a larger image: render/tiled_export.h);
+    // the whole view by default. Frames keep it until it is set again.
+    void setViewWindow(const render::ViewWindow& window);
 
     const FrameStats& lastFrame() const { return m_stats; }
     // Texture load failures (naming the file), glTF parts that could not be represented, and display

@@ -10,6 +10,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
     ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
+    ShaderFeature::HeightAsBump,
 };
 } // namespace
 
@@ -33,6 +34,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HasOcclusionMap: return "HAS_OCCLUSION_MAP";
     case ShaderFeature::HasTextureTransforms: return "HAS_TEXTURE_TRANSFORMS";
     case ShaderFeature::HasUv1: return "HAS_UV1";
+    case ShaderFeature::HeightAsBump: return "HEIGHT_AS_BUMP";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -51,6 +53,9 @@ ShaderKey ShaderKey::normalised() const
         k.set(ShaderFeature::MaterialTransmission, false);
     if (has(ShaderFeature::AlphaBlend))
         k.set(ShaderFeature::AlphaMask, false);
+    // Bump from the height map only where there is one and no normal map says otherwise.
+    if (!has(ShaderFeature::HasHeightMap) || has(ShaderFeature::HasNormalMap))
+        k.set(ShaderFeature::HeightAsBump, false);
     // The second UV set is only read through the per-slot transforms.
     if (!has(ShaderFeature::HasTextureTransforms))
         k.set(ShaderFeature::HasUv1, false);

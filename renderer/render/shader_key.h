@@ -29,9 +29,10 @@ enum class ShaderFeature : std::uint32_t {
     HasOcclusionMap = 1u << 14,    // occlusion from its own texture (glTF), not from the ORM map's R
     HasTextureTransforms = 1u << 15, // per-slot UV matrix and UV set (glTF KHR_texture_transform, texCoord)
     HasUv1 = 1u << 16,             // some slot reads TEXCOORD_1 (needs HasTextureTransforms)
+    HeightAsBump = 1u << 23,       // a height map without a normal map: normal from its gradient (pbr/bump.glsl)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 24 bits of a program's key).
-constexpr int kShaderFeatureBits = 17;
+constexpr int kShaderFeatureBits = 24;
 
 class ShaderKey {
 public:

@@ -12,6 +12,9 @@
 #ifdef HAS_HEIGHT_MAP
 #include "pbr/parallax.glsl"
 #endif
+#ifdef HEIGHT_AS_BUMP
+#include "pbr/bump.glsl"
+#endif
 #ifdef REFERENCE_IBL
 // Last, and only here: files are included once per program, so an include inside a disabled block
 // would swallow a later file's include of the same dependency.
@@ -71,6 +74,9 @@ void main()
     nTs.y *= uParallax.w; // -1 for DirectX-convention maps (green down)
     nTs.xy *= uSurface.w;
     N = normalize(tbn * nTs);
+#endif
+#ifdef HEIGHT_AS_BUMP
+    N = normalize(tbn * bumpNormalTangentSpace(uv, uvDx, uvDy)); // no normal map: shade the height as bump
 #endif
 
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);

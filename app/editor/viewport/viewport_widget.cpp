@@ -2,17 +2,23 @@
 #include "ibl/ibl_baker.h"
 #include "editor/viewport/background_baker.h"
 #include "render/scene_renderer.h"
+#include "render/tiled_export.h"
+#include "render/offscreen_frame.h"
+#include "render/interactive_resolution.h"
 
 #include "editor/viewport/viewport_widget.h"
 
 #include "editor/camera/camera_input.h"
 #include "editor/document/scene_document.h"
 #include "editor/viewport/compare_overlay.h"
+#include "editor/viewport/false_colour_legend.h"
 #include "editor/viewport/reference_view.h"
+#include "core/atomic_file.h"
 #include "gltf/model_data.h"
 #include "scene/camera.h"
 #include "scene/transform.h"
 
+#include <QAction>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -20,6 +26,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -55,8 +62,30 @@ void growBounds(glm::vec3& lo, glm::vec3& hi, const glm::mat4& world, glm::vec3 
 
 ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
     : QOpenGLWidget(parent), m_document(document), m_compareOverlay(new CompareOverlay(this)),
-      m_reference(new ReferenceViewController(this))
+      m_reference(new ReferenceViewController(this)), m_probe(new ProbeOverlay(this)),
+      m_legend(new FalseColourLegend(this)), m_autoRotateAction(new QAction(tr("Auto-&rotate"), this)),
+      m_resolution(std::make_unique<render::InteractiveResolution>())
 {
+    m_probeTimer.setSingleShot(true);
+    m_probeTimer.setInterval(60);
+    connect(&m_probeTimer, &QTimer::timeout, this, &ViewportWidget::showProbe);
+    m_settleTimer.setSingleShot(true);
+    m_settleTimer.setInterval(render::InteractiveResolution::kSettleMs);
+    connect(&m_settleTimer, &QTimer::timeout, this, &ViewportWidget::onSettled);
+    m_autoRotateAction->setObjectName("autoRotate");
+    m_autoRotateAction->setCheckable(true);
+    m_autoRotateAction->setShortcut(QKeySequence(Qt::Key_T)); // T for turntable (R is the reference view)
+    m_autoRotateAction->setToolTip(tr("Orbit the camera around the subject (T)"));
+    m_autoRotateTimer.setInterval(33); // ~30 steps a second; stopped (no timer at all) while off
+    connect(&m_autoRotateTimer, &QTimer::timeout, this, &ViewportWidget::autoRotateStep);
+    connect(m_autoRotateAction, &QAction::toggled, this, [this](bool on) {
+        if (on) {
+            m_autoRotateClock.start();
+            m_autoRotateTimer.start();
+        } else {
+            m_autoRotateTimer.stop();
+        }
+    });
     connect(m_reference, &ReferenceViewController::modeChanged, this, [this] { update(); });
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
@@ -98,6 +127,7 @@ void ViewportWidget::initializeGL()
 void ViewportWidget::resizeGL(int, int)
 {
     m_compareOverlay->sync(m_document->scene());
+    m_legend->sync(m_document->scene().display.view == DisplayView::FalseColour);
     m_reference->syncOverlay();
 }
 
@@ -110,10 +140,28 @@ void ViewportWidget::paintGL()
     const RenderTarget target{GLuint(defaultFramebufferObject()), int(std::lround(width() * dpr)),
                               int(std::lround(height() * dpr))};
     try {
-        if (!m_reference->active())
+        const double scale = m_reference->active() ? 1.0 : m_resolution->scaleFor(interacting());
+        QElapsedTimer clock;
+        clock.start();
+        if (scale < 1.0) {
+            render::renderReducedFrame(*m_renderer, m_document->scene(), target, scale, &m_hdrWidth, &m_hdrHeight);
+        } else if (!m_reference->active()) {
             m_renderer->render(m_document->scene(), target);
-        else if (m_reference->render(m_document->scene(), target))
+            m_hdrWidth = target.width;
+            m_hdrHeight = target.height;
+        } else if (m_reference->render(m_document->scene(), target)) {
             update(); // accumulating: the next frame adds samples (none once the cap is reached)
+        }
+        if (!m_reference->active()) {
+            render::finishGpuWork(); // input to pixels: the frame's time includes the GPU's work
+            const double ms = double(clock.nsecsElapsed()) * 1e-6;
+            if (scale < 1.0)
+                m_resolution->recordReducedFrame(ms, scale);
+            else
+                m_resolution->recordFullFrame(ms);
+            m_lastFrameScale = scale;
+            ++(scale < 1.0 ? m_reducedFrames : m_fullFrames);
+        }
     } catch (const std::exception& e) {
         emit renderError(QString::fromUtf8(e.what()));
         return;
@@ -131,6 +179,55 @@ void ViewportWidget::paintGL()
             messages << QString::fromStdString(e);
         emit textureErrors(messages);
     }
+}
+
+void ViewportWidget::noteInput()
+{
+    m_settleTimer.start(); // restarts: the interaction ends kSettleMs after the last change
+}
+
+void ViewportWidget::onSettled()
+{
+    if (m_lastFrameScale < 1.0)
+        update(); // the one full-resolution frame; then nothing until the next change
+}
+
+void ViewportWidget::autoRotateStep()
+{
+    const double seconds = double(m_autoRotateClock.restart()) * 1e-3;
+    Camera c = m_document->scene().camera;
+    // Time-based, so a slow frame does not slow the turn down.
+    orbit(c, float(std::min(seconds, 0.25)) * kAutoRotateDegreesPerSecond, 0.0f);
+    m_document->setCamera(c);
+}
+
+ProbeReading ViewportWidget::probeAt(QPointF pos)
+{
+    const DisplaySettings& display = m_document->scene().display;
+    if (!m_renderer || m_hdrWidth <= 0 || width() <= 0 || height() <= 0)
+        return probeReading(glm::vec3(0.0f), display);
+    // The HDR frame may be smaller than the widget (a reduced frame): scale the position into it.
+    const int x = std::clamp(int(pos.x() * m_hdrWidth / width()), 0, m_hdrWidth - 1);
+    const int y = std::clamp(int(pos.y() * m_hdrHeight / height()), 0, m_hdrHeight - 1);
+    makeCurrent();
+    const glm::vec3 value = render::readTexel(m_renderer->hdrTexture(), x, y, m_hdrWidth, m_hdrHeight);
+    doneCurrent();
+    return probeReading(value, display);
+}
+
+void ViewportWidget::showProbe()
+{
+    if (!m_renderer)
+        return;
+    const qreal dpr = devicePixelRatioF();
+    m_probe->showReading(probeText(probeAt(m_probePos), int(m_probePos.x() * dpr), int(m_probePos.y() * dpr)));
+}
+
+void ViewportWidget::leaveEvent(QEvent* event)
+{
+    m_probeTimer.stop();
+    m_probe->hide();
+    QOpenGLWidget::leaveEvent(event);
 }
 
 void ViewportWidget::releaseRenderer()
@@ -277,6 +374,37 @@ std::vector<float> ViewportWidget::renderHdrImage(int width, int height)
     return pixels;
 }
 
+QString ViewportWidget::exportTiledPng(const QString& path, const render::ExportSettings& settings,
+                                       const std::function<bool(int done, int total)>& progress)
+{
+    if (!m_renderer)
+        return tr("%1: the viewport has no GL context yet").arg(path);
+    if (const std::string why = checkOutputFile(path.toStdString()); !why.empty())
+        return tr("%1: %2").arg(path, QString::fromStdString(why));
+    makeCurrent();
+    auto image = std::make_unique<render::TiledExport>(*m_renderer, m_document->scene(), settings);
+    doneCurrent();
+    bool cancelled = !progress(0, image->tileCount());
+    while (!cancelled && !image->finished()) {
+        makeCurrent(); // events between tiles may have drawn the viewport or used another context
+        image->renderNextTile();
+        doneCurrent();
+        cancelled = !progress(image->tilesDone(), image->tileCount());
+    }
+    QString error;
+    if (cancelled)
+        error = tr("cancelled");
+    else if (!image->error().empty())
+        error = tr("%1: %2").arg(path, QString::fromStdString(image->error()));
+    else if (const std::string e = image->writePng(path.toStdString()); !e.empty())
+        error = QString::fromStdString(e);
+    makeCurrent(); // the export's GL objects go in this context
+    image.reset();
+    doneCurrent();
+    update(); // the renderer's targets were resized for the tiles; the viewport redraws at its size
+    return error;
+}
+
 std::vector<float> ViewportWidget::lastHdrFrame(int* width, int* height)
 {
     if (!m_renderer)
@@ -333,8 +461,11 @@ void ViewportWidget::resetView()
 
 void ViewportWidget::onDocumentChanged(SceneParts parts)
 {
-    if (parts & ScenePart::Display)
+    if (parts & ScenePart::Display) {
         m_compareOverlay->sync(m_document->scene());
+        m_legend->sync(m_document->scene().display.view == DisplayView::FalseColour);
+    }
+    noteInput();
     update();
 }
 
@@ -348,6 +479,8 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event)
         m_drag = Drag::Divider;
     else if (event->button() == Qt::LeftButton)
         m_drag = ctrl ? Drag::Light : shift ? Drag::Pan : Drag::Orbit;
+    else if (event->button() == Qt::RightButton && shift)
+        m_drag = Drag::Environment;
     else if (event->button() == Qt::MiddleButton)
         m_drag = Drag::Pan;
     else if (event->button() == Qt::RightButton)
@@ -362,6 +495,21 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
             setCursor(Qt::SplitHCursor);
         else
             unsetCursor();
+        m_probePos = event->position();
+        m_probeTimer.start();
+        return;
+    }
+    if (m_drag == Drag::Environment) {
+        // Half a degree per pixel: a drag across a 720 px viewport turns the sky once; the sky
+        // follows the cursor (dragging right turns it right).
+        const float degrees = float(event->position().x() - m_lastMouse.x()) * 0.5f;
+        m_lastMouse = event->position();
+        m_document->edit(tr("Rotate environment"),
+                         [&](SceneDescription& d) {
+                             const float turned = std::fmod(d.environment.rotationDegrees + degrees + 180.0f, 360.0f);
+                             d.environment.rotationDegrees = (turned < 0.0f ? turned + 360.0f : turned) - 180.0f;
+                         },
+                         SceneDocument::mergeKeyFor("environmentDrag"));
         return;
     }
     if (m_drag == Drag::Divider) {
@@ -389,14 +537,15 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
         return;
     }
     case Drag::None:
-    case Drag::Divider: return;
+    case Drag::Divider:
+    case Drag::Environment: return;
     }
     m_document->setCamera(c);
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent*)
 {
-    if (m_drag == Drag::Light || m_drag == Drag::Divider)
+    if (m_drag == Drag::Light || m_drag == Drag::Divider || m_drag == Drag::Environment)
         m_document->endMerge();
     m_drag = Drag::None;
 }

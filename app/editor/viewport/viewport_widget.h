@@ -3,15 +3,24 @@
 // bakes, exports and map previews, inside makeCurrent/doneCurrent) and never calls GL itself;
 // update() is called only when the document changed, so an idle editor draws nothing.
 // Mouse: left drag orbits, middle (or Shift+left) drag pans, right drag or the wheel zooms,
-// Ctrl+left drag moves the point light in the view plane; in a wipe comparison a left drag near the
+// Ctrl+left drag moves the point light in the view plane, Shift+right drag rotates the environment
+// (Substance Painter's binding; one undo step per drag); in a wipe comparison a left drag near the
 // divider moves it (one undo step). Keys: arrows orbit, +/- zoom,
 // F frames the visible objects, Home resets the view.
+// Hovering shows the pixel probe (editor/viewport/pixel_probe.h); the false-colour view shows its
+// legend. While input keeps changing the scene, slow frames are drawn at a reduced resolution and one
+// full frame follows when it stops (render/interactive_resolution.h). Auto-rotate orbits
+// the camera on a timer only while it is on.
 
 #include "editor/document/scene_parts.h"
 #include "image/hdr_image.h"
 
+#include "editor/viewport/pixel_probe.h"
+
+#include <QElapsedTimer>
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QTimer>
 
 #include <functional>
 #include <memory>
@@ -28,9 +37,15 @@ struct ModelData;
 struct BakeSettings;
 } // namespace lookbench
 
+namespace lookbench::render {
+struct ExportSettings; // renderer/render/tiled_export.h
+class InteractiveResolution; // renderer/render/interactive_resolution.h
+}
+
 namespace lookbench::editor {
 
 class CompareOverlay;
+class FalseColourLegend;
 class ReferenceViewController;
 class SceneDocument;
 
@@ -67,6 +82,13 @@ public:
     // 8-bit image; EXR: scene-linear RGB floats (rows from the top). Empty on failure.
     QImage renderDisplayImage(int width, int height);
     std::vector<float> renderHdrImage(int width, int height);
+    // Exports the current scene as a PNG of any size up to 8192 x 8192, drawn in tiles with optional
+    // supersampling and transparent background (render/tiled_export.h). `progress(done, total)` runs
+    // between tiles, outside the GL context (the caller may process events there) and returns false
+    // to cancel. Returns "" or the error ("<path>: <reason>"); a cancelled export writes nothing and
+    // returns "cancelled".
+    QString exportTiledPng(const QString& path, const render::ExportSettings& settings,
+                           const std::function<bool(int done, int total)>& progress);
     // The last frame shown, scene-linear, at the widget's device-pixel size (rows from the top).
     std::vector<float> lastHdrFrame(int* width, int* height);
 
@@ -83,6 +105,23 @@ public:
     // Reference mode (issue 7): its View toggles, settings and live stats. While it is on, paintGL
     // draws the Monte Carlo reference (or the difference view) and keeps drawing until the cap.
     ReferenceViewController* reference() const { return m_reference; }
+
+    // The pixel probe at `pos` (logical pixels): one texel of the last frame's HDR image, read now.
+    ProbeReading probeAt(QPointF pos);
+    ProbeOverlay* probeOverlay() const { return m_probe; }
+    FalseColourLegend* falseColourLegend() const { return m_legend; }
+
+    // Auto-rotate (View menu): the camera orbits the target at kAutoRotateDegreesPerSecond while on.
+    static constexpr float kAutoRotateDegreesPerSecond = 20.0f;
+    QAction* autoRotateAction() const { return m_autoRotateAction; }
+
+    // Interactive resolution: frames drawn reduced and full since start, the scale of the last
+    // frame (1 = full), and the budget (tests lower it to make every frame "slow").
+    int reducedFrames() const { return m_reducedFrames; }
+    int fullFrames() const { return m_fullFrames; }
+    double lastFrameScale() const { return m_lastFrameScale; }
+    render::InteractiveResolution& interactiveResolution() { return *m_resolution; }
+    bool interacting() const { return m_settleTimer.isActive(); }
 
 signals:
     void textureErrors(const QStringList& messages);
@@ -101,9 +140,15 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, Zoom, Light, Divider };
+    enum class Drag { None, Orbit, Pan, Zoom, Light, Divider, Environment };
+    // Input changed the scene: the interaction lasts until kSettleMs pass without another change.
+    void noteInput();
+    void onSettled();
+    void showProbe();
+    void autoRotateStep();
     void releaseRenderer();
     void onDocumentChanged(SceneParts parts);
 
@@ -124,6 +169,19 @@ private:
     int m_framesRendered = 0;
     Drag m_drag = Drag::None;
     QPointF m_lastMouse;
+    ProbeOverlay* m_probe;
+    FalseColourLegend* m_legend;
+    QTimer m_probeTimer;   // the probe reads after the cursor rests, not on every move
+    QPointF m_probePos;
+    int m_hdrWidth = 0, m_hdrHeight = 0; // size of the last frame's HDR image (reduced or full)
+    QAction* m_autoRotateAction;
+    QTimer m_autoRotateTimer;
+    QElapsedTimer m_autoRotateClock;
+    std::unique_ptr<render::InteractiveResolution> m_resolution;
+    QTimer m_settleTimer;
+    int m_reducedFrames = 0;
+    int m_fullFrames = 0;
+    double m_lastFrameScale = 1.0;
 };
 
 } // namespace lookbench::editor
