@@ -21,4 +21,14 @@ namespace lookbench {
 glm::vec3 bumpNormalTangentSpace(const std::function<float(glm::vec2)>& heightAt, glm::vec2 uv, glm::vec2 texelSize,
                                  float depthScale, float strength);
 
+// The shorter of dP/du and dP/dv over the longer, from a pixel's screen-space derivatives of position
+// and UV (shaders/pbr/tangent_frame.glsl, same name): 1 for a square mapping, 0.5 on a UV sphere's
+// equator, 2 sin(theta) near its poles. A degenerate UV footprint counts as isotropic (1).
+float uvIsotropy(glm::vec3 dpdx, glm::vec3 dpdy, glm::vec2 duvdx, glm::vec2 duvdy);
+
+// The share of the height map's effect (parallax, bump) kept at `isotropy`: smoothstep(0.1, 0.35, .),
+// so that where a mapping squeezes a texture row into a point (a UV sphere's poles) its crevices do
+// not converge into a black spot.
+float heightEffectAtIsotropy(float isotropy);
+
 } // namespace lookbench

@@ -60,7 +60,10 @@ void main()
     vec3 viewTs = vec3(dot(V, tbn[0]), dot(V, tbn[1]), dot(V, tbn[2]));
     vec2 uvDx = dFdx(uv), uvDy = dFdy(uv);
     float hitDepth = 0.0;
-    uv = parallaxOcclusionUv(uv, viewTs, hitDepth);
+    // Faded out where the UV mapping collapses (a sphere's poles): tangent_frame.glsl.
+    float heightEffect = heightEffectAtIsotropy(uvIsotropy(dFdx(vWorldPosition), dFdy(vWorldPosition), uvDx, uvDy));
+    uv = mix(uv, parallaxOcclusionUv(uv, viewTs, hitDepth), heightEffect);
+    hitDepth *= heightEffect;
 #endif
 
     MaterialInfo m = getBaseMaterialInfo(uv);
@@ -76,7 +79,7 @@ void main()
     N = normalize(tbn * nTs);
 #endif
 #ifdef HEIGHT_AS_BUMP
-    N = normalize(tbn * bumpNormalTangentSpace(uv, uvDx, uvDy)); // no normal map: shade the height as bump
+    N = normalize(tbn * bumpNormalTangentSpace(uv, uvDx, uvDy, heightEffect)); // no normal map: the height as bump
 #endif
 
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);

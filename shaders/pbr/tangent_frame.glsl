@@ -32,3 +32,26 @@ mat3 tangentFrame(vec3 N, vec3 worldPosition, vec2 uv
     return mat3(T, cross(N, T) * w, N);
 #endif
 }
+
+// How far the UV mapping at this pixel is from stretching one direction to nothing: the shorter of
+// dP/du and dP/dv over the longer, from screen-space derivatives (1 for a square mapping, 0.5 on a UV
+// sphere's equator, 2 sin(theta) near its poles, where the texture's whole width meets in a point).
+// C++ twin: renderer/math/bump.h uvIsotropy(). A degenerate UV footprint counts as isotropic.
+float uvIsotropy(vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy)
+{
+    float det = duvdx.x * duvdy.y - duvdy.x * duvdx.y;
+    if (abs(det) < 1e-30)
+        return 1.0;
+    vec3 dpdu = (dpdx * duvdy.y - dpdy * duvdx.y) / det;
+    vec3 dpdv = (dpdy * duvdx.x - dpdx * duvdy.x) / det;
+    float lu = length(dpdu), lv = length(dpdv);
+    return min(lu, lv) / max(max(lu, lv), 1e-30);
+}
+
+// The share of the height map's effect (parallax and bump) kept at this isotropy: all of it down to
+// 0.35 (a UV sphere 10 degrees from its pole), none below 0.1 (3 degrees). There every texel of a row
+// is squeezed into a point, and its crevices and parallax shadows would converge into a black spot.
+float heightEffectAtIsotropy(float isotropy)
+{
+    return smoothstep(0.1, 0.35, isotropy);
+}

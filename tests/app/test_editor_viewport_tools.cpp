@@ -3,6 +3,10 @@
 // one undo step, auto-rotate orbits only while on, slow frames are reduced only during interaction
 // (then one full frame, then idle), the false-colour view shows its legend, and the tiled export
 // writes a 4096 x 4096 PNG (and a cancelled one writes nothing).
+// The renderer headers bring in libepoxy, which must precede every Qt OpenGL header.
+#include "render/interactive_resolution.h"
+#include "render/tiled_export.h"
+
 #include "editor/document/scene_document.h"
 #include "editor/editor_main.h"
 #include "editor/main_window.h"
@@ -10,8 +14,6 @@
 #include "editor/viewport/pixel_probe.h"
 #include "editor/viewport/viewport_widget.h"
 #include "image/hdr_image.h"
-#include "render/interactive_resolution.h"
-#include "render/tiled_export.h"
 #include "support/editor/editor_fixture.h"
 #include "support/test_support.h"
 
@@ -108,7 +110,7 @@ private slots:
         view()->setFocus();
         const float before = doc()->scene().environment.rotationDegrees;
         const Camera camera = doc()->scene().camera;
-        const int steps = doc()->undoStack()->count();
+        const int steps = doc()->undoStack()->index(); // earlier tests leave undone steps above it
         const QPoint c = view()->rect().center();
         QTest::mousePress(view(), Qt::RightButton, Qt::ShiftModifier, c);
         for (int i = 1; i <= 4; ++i)
@@ -118,7 +120,7 @@ private slots:
         QVERIFY2(std::abs(doc()->scene().environment.rotationDegrees - (before + 20.0f)) < 1e-3f,
                  qPrintable(QString::number(doc()->scene().environment.rotationDegrees)));
         QVERIFY(doc()->scene().camera == camera);
-        QCOMPARE(doc()->undoStack()->count(), steps + 1); // one drag, one undo step
+        QCOMPARE(doc()->undoStack()->index(), steps + 1); // one drag, one undo step
         doc()->undoStack()->undo();
         QCOMPARE(doc()->scene().environment.rotationDegrees, before);
         // A plain right drag still zooms.

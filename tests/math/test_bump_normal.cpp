@@ -1,6 +1,7 @@
 // The CPU reference of bump from height (renderer/math/bump.h): against the analytic normal of a
 // smooth height field, its sign convention (the normal leans away from rising height, toward the
-// image's top when the height falls that way), strength scaling and a flat map's unchanged normal.
+// image's top when the height falls that way), strength scaling and a flat map's unchanged normal;
+// the UV isotropy against the UV sphere's analytic one, which fades the height at the poles.
 #include "math/bump.h"
 
 #include <QTest>
@@ -48,6 +49,26 @@ private slots:
         QCOMPARE(flat, glm::vec3(0.0f, 0.0f, 1.0f));
         const glm::vec3 none = bumpNormalTangentSpace([](glm::vec2 uv) { return uv.x; }, {0.5f, 0.5f}, texel, 0.1f, 0.0f);
         QCOMPARE(none, glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+
+    void isotropyOfTheUvSphereFadesTheHeightAtThePoles()
+    {
+        // The UV sphere (geometry/primitives.h): u = phi / 2 pi, v = theta / pi, so |dP/du| = 2 pi
+        // sin(theta) and |dP/dv| = pi. A pixel's footprint of (du, dv) in any orientation.
+        for (const float thetaDegrees : {90.0f, 30.0f, 10.0f, 3.0f, 1.0f}) {
+            const float theta = glm::radians(thetaDegrees), phi = 0.7f;
+            const glm::vec3 dPdu = 6.2831853f * std::sin(theta) * glm::vec3(std::cos(phi), 0.0f, -std::sin(phi));
+            const glm::vec3 dPdv = 3.1415927f * glm::vec3(std::cos(theta) * std::sin(phi), -std::sin(theta),
+                                                          std::cos(theta) * std::cos(phi));
+            const glm::vec2 duvdx(0.003f, 0.001f), duvdy(-0.0005f, 0.002f);
+            const float iso = uvIsotropy(dPdu * duvdx.x + dPdv * duvdx.y, dPdu * duvdy.x + dPdv * duvdy.y, duvdx, duvdy);
+            const float expected = std::min(2.0f * std::sin(theta), 1.0f) / std::max(2.0f * std::sin(theta), 1.0f);
+            QVERIFY2(std::abs(iso - expected) < 1e-4f, qPrintable(QString("%1: %2 vs %3").arg(thetaDegrees).arg(iso).arg(expected)));
+        }
+        QCOMPARE(heightEffectAtIsotropy(0.5f), 1.0f);  // the equator keeps all of it
+        QCOMPARE(heightEffectAtIsotropy(0.35f), 1.0f); // 10 degrees from the pole
+        QCOMPARE(heightEffectAtIsotropy(0.05f), 0.0f); // 1.4 degrees: none
+        QCOMPARE(uvIsotropy(glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec2(0.0f), glm::vec2(0.0f)), 1.0f);
     }
 };
 

@@ -1,7 +1,7 @@
 // Height as bump (shaders/pbr/bump.glsl, CPU reference renderer/math/bump.h): a height map without
 // a normal map changes the shading (HEIGHT_AS_BUMP compiled only then), the rendered change matches
 // the CPU reference normal (the same plane with that normal as a normal map shades the same), and
-// the sphere's poles stay finite and lit with and without vertex tangents.
+// the sphere's poles stay finite and free of the dark spot with and without vertex tangents.
 #include "geometry/primitives.h"
 #include "math/bump.h"
 
@@ -154,11 +154,11 @@ private slots:
         QVERIFY(error < 0.12 * change);
     }
 
-    void polesAreFiniteAndLitWithAndWithoutVertexTangents()
+    void polesShowNoDarkSpotWithAndWithoutVertexTangents()
     {
-        // The sphere from straight above and below, its height map as bump (and parallax), with the
-        // built-in sphere's vertex tangents and with the same sphere as a model without tangents
-        // (the frame from screen-space derivatives).
+        // The sphere from straight above and below, its height map as bump and parallax with
+        // self-shadowing, with the built-in sphere's vertex tangents and with the same sphere as a
+        // model without tangents (the frame from screen-space derivatives).
         auto sphereModel = std::make_shared<ModelData>();
         ModelPrimitive p;
         p.mesh = makeUvSphere(1.0f, 64, 64);
@@ -171,37 +171,51 @@ private slots:
         sphereModel->instances.push_back(instance);
         sphereModel->boundsMin = glm::vec3(-1.0f);
         sphereModel->boundsMax = glm::vec3(1.0f);
+        // Stripes along u: at a pole every stripe meets in one point, where their crevices and
+        // parallax shadows would converge into a dark star. The sky's six colours and the light
+        // make any normal error show.
+        const std::string stripes = writeGreyPng(m_dir.file("stripes.png"), 128, 32, [](int x, int) {
+            return 0.5f + 0.5f * std::sin(6.2831853f * 16.0f * (x + 0.5f) / 128.0f);
+        });
         for (const bool vertexTangents : {true, false})
             for (const float pitch : {89.0f, -89.0f}) {
-                HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
-                SceneDescription scene = bareScene();
-                scene.options.msaaSamples = 1;
+                HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
+                SceneDescription scene = litScene();
+                scene.light.position = glm::vec3(0.0f, pitch > 0.0f ? 4.0f : -4.0f, 1.0f); // over the pole
                 scene.camera.pitchDegrees = pitch;
-                scene.material.texture(TextureSlot::Height).path = m_bumps;
                 scene.material.parallaxScale = 0.08f;
+                scene.material.parallaxShadows = true;
                 if (!vertexTangents) {
                     gpu.renderer.setModel(sphereModel);
                     scene.objects.showSphere = false;
                     scene.objects.showModel = true;
                     scene.objects.applyMaterialToModel = true;
                 }
+                const HdrFrame plain = gpu.renderHdr(scene, kSize, kSize);
+                scene.material.texture(TextureSlot::Height).path = stripes;
                 const HdrFrame f = gpu.renderHdr(scene, kSize, kSize);
+                QVERIFY(gpu.renderer.takeTextureErrors().empty());
                 QVERIFY(f.allFinite());
-                // The pole is at the image centre; a white furnace lights every visible normal, so
-                // the darkest pixel around it is still a good fraction of the mean there.
-                double sum = 0.0;
+                // The pole is the image centre: 5 x 5 pixels there are within 3.5 degrees of it (the
+                // sphere's radius is 43 px), where the height's effect has faded out.
                 float darkest = 1e9f;
-                for (int y = kSize / 2 - 6; y < kSize / 2 + 6; ++y)
-                    for (int x = kSize / 2 - 6; x < kSize / 2 + 6; ++x) {
-                        const float l = luminance(f.at(x, y));
-                        sum += l;
-                        darkest = std::min(darkest, l);
+                double meanChange = 0.0;
+                for (int y = kSize / 2 - 2; y <= kSize / 2 + 2; ++y)
+                    for (int x = kSize / 2 - 2; x <= kSize / 2 + 2; ++x) {
+                        const float l = luminance(f.at(x, y)), p0 = luminance(plain.at(x, y));
+                        darkest = std::min(darkest, l / p0);
+                        meanChange += std::abs(l - p0) / p0 / 25.0;
                     }
-                const double mean = sum / 144.0;
-                qInfo("pitch %+.0f, vertex tangents %d: pole mean %.3f, darkest %.3f", pitch, int(vertexTangents),
-                      mean, darkest);
-                QVERIFY(mean > 0.3);
-                QVERIFY2(darkest > 0.3 * mean, "no black hole at the pole");
+                // And the stripes still shade the sphere away from the pole.
+                const double elsewhere = meanAbsDifference(plain, f);
+                qInfo("pitch %+.0f, vertex tangents %d: at the pole mean relative change %.3f, darkest %.2f of "
+                      "the plain sphere; mean change over the frame %.4f",
+                      pitch, int(vertexTangents), meanChange, darkest, elsewhere);
+                // Most pole pixels are the plain sphere's exactly; the pole's ring of tiny triangles
+                // gives a pixel or two their quad's derivatives across two triangles (measured: 0.79
+                // of the plain value at worst).
+                QVERIFY2(meanChange < 0.05 && darkest > 0.7f, "no dark spot at the pole");
+                QVERIFY(elsewhere > 0.005);
             }
     }
 };
