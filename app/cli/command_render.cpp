@@ -226,23 +226,20 @@ int runRender(const QStringList& args)
         if (!problems.empty())
             return fail(kCommand, QString::fromStdString(problems.front()));
 
-        std::vector<float> rgb;
-        if (format == "exr") {
-            int w = 0, h = 0;
-            rgb = renderer.readHdrPixels(&w, &h);
-            const float scale = std::exp2(scene.display.exposureEV);
-            for (float& v : rgb)
-                v *= scale;
-            if (const long long clamped = clampToHalfRange(rgb); clamped > 0)
-                std::fprintf(stderr, "lookbench render: %s: clamped %lld channel values beyond the half-float range "
-                                     "(65504) or NaN\n", out.toUtf8().constData(), clamped);
-            std::vector<std::pair<std::string, std::string>> attributes = {
-                {"lookbench:hdri", inputs->hdriPath},
-                {"lookbench:exposureEV", std::to_string(scene.display.exposureEV)}};
-            if (!inputs->lookPath.empty())
-                attributes.emplace_back("lookbench:look", inputs->lookPath);
-            error = writeExr(out.toStdString(), w, h, rgb.data(), true, attributes);
-        }
+        // The EXR: one untiled frame, scene-linear.
+        int w = 0, h = 0;
+        std::vector<float> rgb = renderer.readHdrPixels(&w, &h);
+        const float scale = std::exp2(scene.display.exposureEV);
+        for (float& v : rgb)
+            v *= scale;
+        if (const long long clamped = clampToHalfRange(rgb); clamped > 0)
+            std::fprintf(stderr, "lookbench render: %s: clamped %lld channel values beyond the half-float range "
+                                 "(65504) or NaN\n", out.toUtf8().constData(), clamped);
+        std::vector<std::pair<std::string, std::string>> attributes = {
+            {"lookbench:hdri", inputs->hdriPath}, {"lookbench:exposureEV", std::to_string(scene.display.exposureEV)}};
+        if (!inputs->lookPath.empty())
+            attributes.emplace_back("lookbench:look", inputs->lookPath);
+        error = writeExr(out.toStdString(), w, h, rgb.data(), true, attributes);
         if (!error.empty())
             return fail(kCommand, QString::fromStdString(error));
         std::printf("Rendered %dx%d (%s, %s) to %s\n", width, height, inputs->description.c_str(),

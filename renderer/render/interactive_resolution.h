@@ -17,7 +17,8 @@ public:
     static constexpr double kDefaultBudgetMs = 33.0;
     // Below a quarter of the resolution the picture is too coarse to judge a look by.
     static constexpr double kMinScale = 0.25;
-    // How long after the last input the interaction counts as over (the full frame follows then).
+    // How long after the last input the interaction counts as over (the full frame follows then),
+    // plus the last frame's time (the editor adds it: input queues up while a slow frame draws).
     static constexpr int kSettleMs = 150;
 
     void setBudgetMs(double ms) { m_budgetMs = ms; }

@@ -42,6 +42,12 @@ const char* shaderFeatureDefine(ShaderFeature f)
 ShaderKey ShaderKey::normalised() const
 {
     ShaderKey k = *this;
+    // Bits no feature owns (the field has gaps between the helpers' ranges) select nothing: dropped,
+    // so one program never has two keys.
+    std::uint32_t known = 0;
+    for (ShaderFeature f : kAllFeatures)
+        known |= std::uint32_t(f);
+    k.m_bits &= known;
     const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);

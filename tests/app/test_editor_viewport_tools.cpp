@@ -157,14 +157,16 @@ private slots:
         const int reducedBefore = view()->reducedFrames();
         const QPoint c = view()->rect().center();
         QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, c);
-        for (int i = 1; i <= 5; ++i) {
+        for (int i = 1; i <= 6; ++i) {
             sendMove(view(), c + QPoint(8 * i, 0), Qt::LeftButton, Qt::NoModifier);
             QVERIFY(waitForFrame());
-            QVERIFY(view()->interacting());
-            QCOMPARE(view()->lastFrameScale(), render::InteractiveResolution::kMinScale);
+            // The first move starts the interaction (a lone change is drawn whole); the next ones
+            // continue it.
+            QCOMPARE(view()->interacting(), i > 1);
+            QCOMPARE(view()->lastFrameScale(), i > 1 ? render::InteractiveResolution::kMinScale : 1.0);
         }
-        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(40, 0));
-        QVERIFY(view()->reducedFrames() >= reducedBefore + 5);
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(48, 0));
+        QCOMPARE(view()->reducedFrames(), reducedBefore + 5);
         // Input stopped: one full frame follows, then nothing.
         const int fullBefore = view()->fullFrames();
         QVERIFY(QTest::qWaitFor([&] { return view()->fullFrames() > fullBefore; }, 3000));
@@ -174,12 +176,19 @@ private slots:
         QCOMPARE(view()->framesRendered(), frames);
         QCOMPARE(view()->fullFrames(), fullBefore + 1);
         QVERIFY(!view()->interacting());
-        // With the default budget a small viewport's frame fits: no reduced frames at all.
-        view()->interactiveResolution().setBudgetMs(1e9);
+        // A lone edit is drawn whole even when frames are slow.
         const int reduced = view()->reducedFrames();
-        sendMove(view(), c, Qt::NoButton, Qt::NoModifier);
         doc()->edit("test", [](SceneDescription& s) { s.material.roughness = 0.61f; });
         QVERIFY(waitForFrame());
+        QCOMPARE(view()->reducedFrames(), reduced);
+        // With a budget every frame fits, a drag draws no reduced frame at all.
+        view()->interactiveResolution().setBudgetMs(1e9);
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, c);
+        for (int i = 1; i <= 3; ++i) {
+            sendMove(view(), c + QPoint(8 * i, 0), Qt::LeftButton, Qt::NoModifier);
+            QVERIFY(waitForFrame());
+        }
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(24, 0));
         QCOMPARE(view()->reducedFrames(), reduced);
     }
 

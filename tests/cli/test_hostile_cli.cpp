@@ -37,7 +37,8 @@ std::vector<std::string> namesIn(const std::string& folder)
     return names;
 }
 
-const QString kCommandList = "Commands: bake, report, gl-info, render, tonemap, export, import, thumbnails, bench. See 'lookbench --help'.\n";
+const QString kCommandList =
+    "Commands: bake, report, gl-info, render, tonemap, export, import, thumbnails, turntable, bench. See 'lookbench --help'.\n";
 
 } // namespace
 

@@ -155,6 +155,7 @@ void ViewportWidget::paintGL()
         if (!m_reference->active()) {
             render::finishGpuWork(); // input to pixels: the frame's time includes the GPU's work
             const double ms = double(clock.nsecsElapsed()) * 1e-6;
+            m_lastFrameMs = ms;
             if (scale < 1.0)
                 m_resolution->recordReducedFrame(ms, scale);
             else
@@ -183,11 +184,16 @@ void ViewportWidget::paintGL()
 
 void ViewportWidget::noteInput()
 {
-    m_settleTimer.start(); // restarts: the interaction ends kSettleMs after the last change
+    // A change while the last one's window is still open continues an interaction; a lone edit is
+    // not one and is drawn whole. Input queues up while a slow frame draws, so the window is the
+    // settle time plus the last frame's time.
+    m_interacting = m_settleTimer.isActive();
+    m_settleTimer.start(render::InteractiveResolution::kSettleMs + int(std::ceil(m_lastFrameMs)));
 }
 
 void ViewportWidget::onSettled()
 {
+    m_interacting = false;
     if (m_lastFrameScale < 1.0)
         update(); // the one full-resolution frame; then nothing until the next change
 }
@@ -410,6 +416,13 @@ std::vector<float> ViewportWidget::lastHdrFrame(int* width, int* height)
     if (!m_renderer)
         return {};
     makeCurrent();
+    if (m_lastFrameScale < 1.0) {
+        // A reduced interactive frame: the frame at the widget's size is the one it stands for.
+        const qreal dpr = devicePixelRatioF();
+        m_hdrWidth = int(std::lround(this->width() * dpr));
+        m_hdrHeight = int(std::lround(this->height() * dpr));
+        m_renderer->renderHdrOnly(m_document->scene(), m_hdrWidth, m_hdrHeight, false);
+    }
     std::vector<float> pixels = m_renderer->readHdrPixels(width, height);
     doneCurrent();
     return pixels;

@@ -121,7 +121,7 @@ public:
     int fullFrames() const { return m_fullFrames; }
     double lastFrameScale() const { return m_lastFrameScale; }
     render::InteractiveResolution& interactiveResolution() { return *m_resolution; }
-    bool interacting() const { return m_settleTimer.isActive(); }
+    bool interacting() const { return m_interacting; }
 
 signals:
     void textureErrors(const QStringList& messages);
@@ -179,6 +179,8 @@ private:
     QElapsedTimer m_autoRotateClock;
     std::unique_ptr<render::InteractiveResolution> m_resolution;
     QTimer m_settleTimer;
+    bool m_interacting = false; // input continues (noteInput)
+    double m_lastFrameMs = 0.0; // the last frame's time, input to pixels
     int m_reducedFrames = 0;
     int m_fullFrames = 0;
     double m_lastFrameScale = 1.0;
