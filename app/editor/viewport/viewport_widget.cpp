@@ -182,60 +182,6 @@ void ViewportWidget::paintGL()
     }
 }
 
-void ViewportWidget::noteInput()
-{
-    // A change while the last one's window is still open continues an interaction; a lone edit is
-    // not one and is drawn whole. Input queues up while a slow frame draws, so the window is the
-    // settle time plus the last frame's time.
-    m_interacting = m_settleTimer.isActive();
-    m_settleTimer.start(render::InteractiveResolution::kSettleMs + int(std::ceil(m_lastFrameMs)));
-}
-
-void ViewportWidget::onSettled()
-{
-    m_interacting = false;
-    if (m_lastFrameScale < 1.0)
-        update(); // the one full-resolution frame; then nothing until the next change
-}
-
-void ViewportWidget::autoRotateStep()
-{
-    const double seconds = double(m_autoRotateClock.restart()) * 1e-3;
-    Camera c = m_document->scene().camera;
-    // Time-based, so a slow frame does not slow the turn down.
-    orbit(c, float(std::min(seconds, 0.25)) * kAutoRotateDegreesPerSecond, 0.0f);
-    m_document->setCamera(c);
-}
-
-ProbeReading ViewportWidget::probeAt(QPointF pos)
-{
-    const DisplaySettings& display = m_document->scene().display;
-    if (!m_renderer || m_hdrWidth <= 0 || width() <= 0 || height() <= 0)
-        return probeReading(glm::vec3(0.0f), display);
-    // The HDR frame may be smaller than the widget (a reduced frame): scale the position into it.
-    const int x = std::clamp(int(pos.x() * m_hdrWidth / width()), 0, m_hdrWidth - 1);
-    const int y = std::clamp(int(pos.y() * m_hdrHeight / height()), 0, m_hdrHeight - 1);
-    makeCurrent();
-    const glm::vec3 value = render::readTexel(m_renderer->hdrTexture(), x, y, m_hdrWidth, m_hdrHeight);
-    doneCurrent();
-    return probeReading(value, display);
-}
-
-void ViewportWidget::showProbe()
-{
-    if (!m_renderer)
-        return;
-    const qreal dpr = devicePixelRatioF();
-    m_probe->showReading(probeText(probeAt(m_probePos), int(m_probePos.x() * dpr), int(m_probePos.y() * dpr)));
-}
-
-void ViewportWidget::leaveEvent(QEvent* event)
-{
-    m_probeTimer.stop();
-    m_probe->hide();
-    QOpenGLWidget::leaveEvent(event);
-}
-
 void ViewportWidget::releaseRenderer()
 {
     // First: it waits for a running bake and frees its objects in its own context.
