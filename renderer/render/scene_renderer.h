@@ -42,9 +42,7 @@ namespace lookbench {
 struct ModelData; // renderer/gltf/model_data.h
 class DisplayPass; // renderer/display/display_pass.h
 class OcioConfig;  // renderer/display/ocio_config.h
-namespace render {
 struct ViewWindow; // renderer/render/tiled_render.h
-}
 
 // Where a frame goes: a framebuffer (the QOpenGLWidget's defaultFramebufferObject(), or an FBO of
 // the headless tools) and its size in device pixels.
@@ -108,7 +106,7 @@ public:
 
     // The part of the view the next frames show (a tile of a larger image: render/tiled_export.h);
     // the whole view by default. Frames keep it until it is set again.
-    void setViewWindow(const render::ViewWindow& window);
+    void setViewWindow(const ViewWindow& window);
 
     const FrameStats& lastFrame() const { return m_stats; }
     // Texture load failures (naming the file), glTF parts that could not be represented, and display

@@ -13,17 +13,23 @@
 
 #include <vector>
 
-namespace lookbench::render {
+namespace lookbench {
 
 // The part of the camera's view a frame shows: the whole view by default, or one tile of a larger
 // image, as that tile's NDC rectangle in the full image and the full image's aspect. Set on the
 // renderer for one frame at a time (SceneRenderer::setViewWindow), never saved with a look.
+// In namespace lookbench (not render) so that scene_renderer.h can name it without bringing a
+// `render` namespace into the code that includes it.
 struct ViewWindow {
     glm::vec2 ndcMin{-1.0f};
     glm::vec2 ndcMax{1.0f};
     float fullAspect = 0.0f; // width / height of the full image; 0: the frame's own (no tiling)
     bool operator==(const ViewWindow&) const = default;
 };
+
+} // namespace lookbench
+
+namespace lookbench::render {
 
 // A rectangle of the output image in pixels, origin top-left (as image files store rows).
 struct TileRect {

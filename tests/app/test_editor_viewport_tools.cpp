@@ -140,7 +140,12 @@ private slots:
         // 20 degrees a second for ~0.4 s.
         QVERIFY2(std::abs(turned - yaw) > 2.0f, qPrintable(QString::number(turned - yaw)));
         view()->autoRotateAction()->setChecked(false);
-        QTest::qWait(300); // a frame still queued and a settle frame may come
+        // The interaction the ticks made ends; its one full frame follows if the last was reduced.
+        const int full = view()->fullFrames();
+        QVERIFY(QTest::qWaitFor([&] { return !view()->interacting(); }, 10000));
+        if (view()->lastFrameScale() < 1.0)
+            QVERIFY(QTest::qWaitFor([&] { return view()->fullFrames() > full; }, 10000));
+        QTest::qWait(100);
         const float stopped = doc()->scene().camera.yawDegrees;
         const int frames = view()->framesRendered();
         QTest::qWait(400);
