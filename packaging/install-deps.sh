@@ -17,5 +17,5 @@ else
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# The Node tools the exchange tests run (glTF Validator, MaterialX): tools/node, see that script.
+# The Node tools the exchange tests run (glTF Validator, MaterialX): tests/node, see that script.
 bash "$here/install-npm-tools.sh"

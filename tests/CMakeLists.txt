@@ -58,10 +58,10 @@ add_test(NAME shader_conventions COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURC
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_shader_conventions.cmake)
 set_tests_properties(shader_conventions PROPERTIES LABELS math)
 lookbench_add_tests(cli)
-# The exchange validators run node tools from tools/node (packaging/install-npm-tools.sh installs them);
+# The exchange validators run node tools from tests/node (packaging/install-npm-tools.sh installs them);
 # without node or the packages the test exits 77, which ctest reports as skipped, with the reason.
 target_compile_definitions(cli_test_exchange_validators PRIVATE
-  LOOKBENCH_NODE_MODULES="${CMAKE_SOURCE_DIR}/tools/node/node_modules"
+  LOOKBENCH_NODE_MODULES="${CMAKE_CURRENT_SOURCE_DIR}/node/node_modules"
   LOOKBENCH_NODE_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/node")
 set_tests_properties(cli_test_exchange_validators PROPERTIES SKIP_RETURN_CODE 77)
 lookbench_add_tests(app lookbench_editor_test_support)

@@ -1,7 +1,7 @@
 // Every built-in preset, exported by `lookbench export` as .gltf, .glb and .mtlx, passes the other side's
 // own checks: the Khronos glTF Validator (0 errors, 0 warnings; infos and hints are printed) and
 // MaterialX's document validate() plus GLSL shader generation with its standard libraries. Both run in
-// node from tools/node (packaging/install-npm-tools.sh installs them); without node or the packages the
+// node from tests/node (packaging/install-npm-tools.sh installs them); without node or the packages the
 // test exits 77, which ctest reports as skipped, with the reason on stderr.
 #include "material/preset_library.h"
 #include "support/test_support.h"
