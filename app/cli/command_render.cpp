@@ -4,6 +4,7 @@
 // look's values as a farm script expects (cli/render_inputs.h).
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "cli/render_checks.h"
 #include "cli/render_inputs.h"
 
 #include "core/file_names.h"
@@ -90,6 +91,7 @@ int runRender(const QStringList& args)
                              "scene target's precision; values beyond 65504 are clamped and counted). Written "
                              "atomically.",
                       "OUT"});
+    addRenderCheckOptions(parser); // issue 22: --ground, --light-position, --reference, --spp, --aov
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Render the preview scene (sphere, plane or glTF model), or a saved look, headless "
                                 "to an image."))
@@ -134,6 +136,9 @@ int runRender(const QStringList& args)
         request.samples = *samples;
     request.noLight = parser.isSet("no-light");
     request.aspect = float(width) / float(height);
+    RenderChecks checks;
+    if (const auto exit = readRenderCheckOptions(parser, format, request, checks))
+        return *exit;
     if (parser.isSet("tonemapper")) {
         request.tonemapper = tonemapperFromName(parser.value("tonemapper").toStdString());
         if (!request.tonemapper)
@@ -147,6 +152,8 @@ int runRender(const QStringList& args)
     for (const auto& note : inputs->notes)
         std::fprintf(stderr, "lookbench render: %s\n", note.c_str());
     const SceneDescription& scene = inputs->scene;
+    if (checks.aov)
+        return writeAovImage(*inputs, *checks.aov, width, height, out); // ray cast on the CPU: no GL
 
     auto context = createContextOrReport(kCommand);
     if (!context)
@@ -167,6 +174,8 @@ int runRender(const QStringList& args)
             renderer.setModel(std::make_shared<const ModelData>(std::move(*inputs->model)));
 
         render::OffscreenFrame frame(width, height);
+        if (checks.reference)
+            return renderReferenceStill(shaders, renderer, *inputs, checks, frame, format, out);
         renderer.render(scene, frame.target());
         for (const auto& note : renderer.takeTextureNotes())
             std::fprintf(stderr, "lookbench render: %s\n", note.c_str());

@@ -10,7 +10,10 @@
 #include "scene/look_file.h"
 #include "scene/transform.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 namespace lookbench::cli {
 namespace {
@@ -62,6 +65,51 @@ std::string applyGeometry(const std::string& geometry, bool materialGiven, Scene
 }
 
 } // namespace
+
+std::optional<glm::vec3> parseVector3(const std::string& text)
+{
+    glm::vec3 v(0.0f);
+    std::size_t at = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t end = i < 2 ? text.find(',', at) : text.size();
+        if (end == std::string::npos)
+            return std::nullopt;
+        const std::string part = text.substr(at, end - at);
+        std::istringstream in(part);
+        in.imbue(std::locale::classic());
+        double x = 0.0;
+        if (part.empty() || !(in >> x) || !(in >> std::ws).eof() || !std::isfinite(x) || std::abs(x) > 1e6)
+            return std::nullopt;
+        v[i] = float(x);
+        at = end + 1;
+    }
+    return v;
+}
+
+void placeGroundPlane(SceneObjects& objects, const ModelData* model)
+{
+    glm::vec3 lo(-1.0f), hi(1.0f);
+    bool any = false;
+    const auto grow = [&](const glm::vec3& a, const glm::vec3& b) {
+        lo = any ? glm::min(lo, a) : a;
+        hi = any ? glm::max(hi, b) : b;
+        any = true;
+    };
+    glm::vec3 a, b;
+    if (objects.showSphere) {
+        transformBounds(toMatrix(objects.sphereTransform), glm::vec3(-1.0f), glm::vec3(1.0f), &a, &b);
+        grow(a, b);
+    }
+    if (model && objects.showModel) {
+        transformBounds(toMatrix(objects.modelTransform), model->boundsMin, model->boundsMax, &a, &b);
+        grow(a, b);
+    }
+    const float size = 8.0f * std::max({hi.x - lo.x, hi.z - lo.z, 1.0f});
+    objects.showPlane = true;
+    objects.planeTransform = Transform{};
+    objects.planeTransform.position = glm::vec3(0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z));
+    objects.planeTransform.scale = glm::vec3(size, 1.0f, size);
+}
 
 std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std::string* error)
 {
@@ -126,9 +174,19 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
             return refuse(prefix("objects.modelPath", request.geometry.has_value()) + *error);
         in.notes.insert(in.notes.end(), in.model->warnings.begin(), in.model->warnings.end());
     }
-    // A look's camera is used as saved; framing is for scenes made from the options alone.
+    // A look's camera is used as saved; framing is for scenes made from the options alone (the
+    // ground, placed afterwards, is seen from a little higher so it shows around the object).
     if (!fromLook)
         frameScene(scene, in.model ? &*in.model : nullptr, request.aspect);
+    if (request.ground) {
+        placeGroundPlane(scene.objects, in.model ? &*in.model : nullptr);
+        if (!fromLook)
+            scene.camera.pitchDegrees = std::max(scene.camera.pitchDegrees, 25.0f);
+    }
+    if (request.lightPosition) {
+        scene.light.position = *request.lightPosition;
+        scene.light.enabled = true;
+    }
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

@@ -25,6 +25,9 @@ struct RenderRequest {
     std::optional<int> samples;
     std::optional<Tonemapper> tonemapper;
     bool noLight = false;
+    // Issue 22: the ground plane under the object (--ground) and the first light's position.
+    bool ground = false;
+    std::optional<glm::vec3> lightPosition;
     float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
 };
 
@@ -39,6 +42,14 @@ struct RenderInputs {
     std::string description;    // "sphere", "plane", the model file, "look studio.lookbench"
     std::vector<std::string> notes; // what loading changed or warned about, each a line for stderr
 };
+
+// "X,Y,Z" as three finite numbers; nullopt when it is not that.
+std::optional<glm::vec3> parseVector3(const std::string& text);
+
+// The ground plane for --ground: under the lowest point of what the scene shows (the sphere's
+// bottom, the model's world bounds), centred under it and 8 times its horizontal size (at least
+// 8 x 8), so the contact shadow and the occluded sky around it fall on the plane.
+void placeGroundPlane(SceneObjects& objects, const ModelData* model);
 
 // The scene, model, HDRI and OCIO config to render, or nullopt with *error naming the file at fault
 // ("look.lookbench: environment.hdriPath: /x/sky.exr: file not found").

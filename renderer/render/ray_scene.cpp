@@ -1,0 +1,200 @@
+#include "render/ray_scene.h"
+
+#include "scene/transform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace lookbench::render {
+namespace {
+// |o|^2 - 1 below this in the sphere's unit space: the origin is on the sphere (see the header).
+constexpr float kOnSphere = 3e-3f;
+
+glm::vec3 point(const glm::mat4& m, const glm::vec3& p)
+{
+    return glm::vec3(m * glm::vec4(p, 1.0f));
+}
+glm::vec3 vector(const glm::mat4& m, const glm::vec3& v)
+{
+    return glm::mat3(m) * v;
+}
+} // namespace
+
+RayScene::RayScene(const SceneDescription& scene, const ModelData* model)
+{
+    glm::vec3 lo(0.0f), hi(0.0f);
+    bool any = false;
+    const auto grow = [&](const glm::vec3& a, const glm::vec3& b) {
+        lo = any ? glm::min(lo, a) : a;
+        hi = any ? glm::max(hi, b) : b;
+        any = true;
+    };
+    m_sphere = scene.objects.showSphere;
+    m_sphereToWorld = toMatrix(scene.objects.sphereTransform);
+    m_sphereFromWorld = glm::inverse(m_sphereToWorld);
+    m_sphereColor = scene.material.baseColor;
+    if (m_sphere) {
+        glm::vec3 a, b;
+        transformBounds(m_sphereToWorld, glm::vec3(-1.0f), glm::vec3(1.0f), &a, &b);
+        grow(a, b);
+    }
+    m_plane = scene.objects.showPlane;
+    m_planeToWorld = toMatrix(scene.objects.planeTransform);
+    m_planeFromWorld = glm::inverse(m_planeToWorld);
+    if (m_plane) {
+        glm::vec3 a, b;
+        transformBounds(m_planeToWorld, glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 0.0f, 0.5f), &a, &b);
+        grow(a, b);
+    }
+    if (model && scene.objects.showModel) {
+        const glm::mat4 modelMatrix = toMatrix(scene.objects.modelTransform);
+        std::vector<BvhTriangle> triangles;
+        for (const ModelInstance& inst : model->instances) {
+            if (inst.primitive < 0 || std::size_t(inst.primitive) >= model->primitives.size())
+                continue;
+            const ModelPrimitive& prim = model->primitives[std::size_t(inst.primitive)];
+            if (prim.mesh.mode != PrimitiveMode::Triangles)
+                continue;
+            const glm::mat4 world = modelMatrix * inst.world;
+            const glm::mat3 normals = normalMatrix(world);
+            glm::vec3 color = scene.material.baseColor;
+            if (!scene.objects.applyMaterialToModel)
+                color = prim.material >= 0 && std::size_t(prim.material) < model->materials.size()
+                            ? glm::vec3(model->materials[std::size_t(prim.material)].baseColorFactor)
+                            : glm::vec3(1.0f); // glTF's default material
+            const auto& v = prim.mesh.vertices;
+            const auto& idx = prim.mesh.indices;
+            for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+                if (idx[i] >= v.size() || idx[i + 1] >= v.size() || idx[i + 2] >= v.size())
+                    continue;
+                BvhTriangle t{point(world, v[idx[i]].position), point(world, v[idx[i + 1]].position),
+                              point(world, v[idx[i + 2]].position)};
+                grow(glm::min(t.a, glm::min(t.b, t.c)), glm::max(t.a, glm::max(t.b, t.c)));
+                triangles.push_back(t);
+                for (int k = 0; k < 3; ++k)
+                    m_normals.push_back(normals * v[idx[i + std::size_t(k)]].normal);
+                m_baseColors.push_back(color);
+            }
+        }
+        m_bvh = TriangleBvh(triangles);
+    }
+    // Offsets for secondary rays, relative to the scene's size: float positions carry ~1e-7 of it.
+    const float extent = any ? std::max(glm::length(hi - lo), 1e-3f) : 1.0f;
+    m_originOffset = 1e-4f * extent;
+    m_tMin = 1e-5f * extent;
+}
+
+std::optional<float> RayScene::sphereHit(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
+{
+    if (!m_sphere)
+        return std::nullopt;
+    const glm::vec3 o = point(m_sphereFromWorld, origin), d = vector(m_sphereFromWorld, direction);
+    const float a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - 1.0f;
+    if (c < kOnSphere || a <= 0.0f)
+        return std::nullopt; // on or inside the sphere: it does not occlude (header)
+    const float disc = b * b - a * c;
+    if (disc < 0.0f)
+        return std::nullopt;
+    const float t = (-b - std::sqrt(disc)) / a;
+    if (!(t > m_tMin && t < tMax))
+        return std::nullopt;
+    return t;
+}
+
+std::optional<float> RayScene::planeHit(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
+{
+    if (!m_plane)
+        return std::nullopt;
+    const glm::vec3 o = point(m_planeFromWorld, origin), d = vector(m_planeFromWorld, direction);
+    if (std::abs(d.y) < 1e-30f)
+        return std::nullopt;
+    const float t = -o.y / d.y;
+    if (!(t > m_tMin && t < tMax))
+        return std::nullopt;
+    const glm::vec3 p = o + t * d;
+    if (std::abs(p.x) > 0.5f || std::abs(p.z) > 0.5f)
+        return std::nullopt;
+    return t;
+}
+
+std::optional<RaySceneHit> RayScene::closestHit(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
+{
+    std::optional<RaySceneHit> best;
+    if (auto t = sphereHit(origin, direction, tMax)) {
+        RaySceneHit h;
+        h.t = *t;
+        h.object = RayObject::Sphere;
+        h.position = origin + *t * direction;
+        h.normal = glm::normalize(normalMatrix(m_sphereToWorld) * point(m_sphereFromWorld, h.position));
+        h.baseColor = m_sphereColor;
+        best = h;
+    }
+    if (auto t = planeHit(origin, direction, best ? best->t : tMax)) {
+        RaySceneHit h;
+        h.t = *t;
+        h.object = RayObject::Plane;
+        h.position = origin + *t * direction;
+        h.normal = glm::normalize(normalMatrix(m_planeToWorld) * glm::vec3(0.0f, 1.0f, 0.0f));
+        h.baseColor = m_sphereColor; // the plane shows the edited material too
+        best = h;
+    }
+    if (auto tri = m_bvh.closestHit(origin, direction, m_tMin, best ? best->t : tMax)) {
+        RaySceneHit h;
+        h.t = tri->t;
+        h.object = RayObject::Model;
+        h.position = origin + tri->t * direction;
+        const std::size_t n = std::size_t(tri->triangle) * 3;
+        const glm::vec3 normal =
+            (1.0f - tri->u - tri->v) * m_normals[n] + tri->u * m_normals[n + 1] + tri->v * m_normals[n + 2];
+        h.normal = glm::dot(normal, normal) > 0.0f ? glm::normalize(normal) : glm::vec3(0.0f, 1.0f, 0.0f);
+        h.baseColor = m_baseColors[tri->triangle];
+        best = h;
+    }
+    return best;
+}
+
+bool RayScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
+{
+    return sphereHit(origin, direction, tMax) || planeHit(origin, direction, tMax) ||
+           m_bvh.anyHit(origin, direction, m_tMin, tMax);
+}
+
+RaySceneUniforms RayScene::uniforms() const
+{
+    RaySceneUniforms u;
+    u.sphereFromWorld = m_sphereFromWorld;
+    u.planeFromWorld = m_planeFromWorld;
+    u.shapes = glm::uvec4(m_sphere ? 1u : 0u, m_plane ? 1u : 0u, std::uint32_t(m_bvh.nodes().size()), 0u);
+    u.ray = glm::vec4(m_originOffset, m_tMin, 0.0f, 0.0f);
+    return u;
+}
+
+std::vector<glm::vec4> RayScene::packedNodes() const
+{
+    std::vector<glm::vec4> out;
+    out.reserve(m_bvh.nodes().size() * 2);
+    for (const BvhNode& n : m_bvh.nodes()) {
+        // The indices travel as float bit patterns (floatBitsToUint in the shader).
+        float right, count;
+        std::memcpy(&right, &n.rightOrFirst, sizeof(float));
+        std::memcpy(&count, &n.count, sizeof(float));
+        out.emplace_back(n.boundsMin, right);
+        out.emplace_back(n.boundsMax, count);
+    }
+    return out;
+}
+
+std::vector<glm::vec4> RayScene::packedTriangles() const
+{
+    std::vector<glm::vec4> out;
+    out.reserve(m_bvh.triangles().size() * 3);
+    for (const BvhTriangle& t : m_bvh.triangles()) {
+        out.emplace_back(t.a, 0.0f);
+        out.emplace_back(t.b, 0.0f);
+        out.emplace_back(t.c, 0.0f);
+    }
+    return out;
+}
+
+} // namespace lookbench::render
