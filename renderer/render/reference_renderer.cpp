@@ -4,6 +4,7 @@
 #include "gl/full_screen_pass.h"
 #include "ibl/environment_maps.h"
 #include "math/reference_environment_sampling.h"
+#include "render/ray_scene.h"
 
 #include <glm/glm.hpp>
 
@@ -20,6 +21,9 @@ constexpr int kAccumulateGroup = 8;            // accumulate.comp.glsl local siz
 constexpr int kRmsGroup = 16;                  // difference_rms.comp.glsl local size
 constexpr GLuint kEnvironmentCdfBinding = 1;   // environment_estimator.glsl
 constexpr GLuint kUnitEnvironmentDensity = 9;
+constexpr GLuint kRaySceneBinding = 4;          // scene_rays.glsl: ReferenceScene UBO
+constexpr GLuint kBvhNodesBinding = 2;          // scene_rays.glsl: SSBOs
+constexpr GLuint kBvhTrianglesBinding = 3;
 constexpr GLint kAccumulateWeight = 0;         // uWeight's layout(location) in accumulate.comp.glsl
 constexpr GLint kDifferenceView = 0;           // uView's layout(location) in difference.frag.glsl
 
@@ -67,6 +71,35 @@ ReferenceRenderer::ReferenceRenderer(ShaderLibrary& shaders, SceneRenderer& rend
 {
     m_frameSeed = g_seedRanges.fetch_add(1) << 20;
     glNamedBufferData(m_uniforms.id(), sizeof(ReferenceUniforms), nullptr, GL_DYNAMIC_DRAW);
+}
+
+void ReferenceRenderer::uploadRayScene(const SceneDescription& scene)
+{
+    if (m_rayObjects && *m_rayObjects == scene.objects && m_rayGeneration == m_renderer.resourceGeneration())
+        return;
+    const auto model = m_renderer.model();
+    const render::RayScene rays(scene, model.get());
+    const render::RaySceneUniforms u = rays.uniforms();
+    m_sceneUniforms = gl::createBuffer();
+    glNamedBufferStorage(m_sceneUniforms.id(), sizeof(u), &u, 0);
+    // An empty SSBO cannot be bound: one zero vec4 stands in (uSceneShapes.z = 0 never reads it).
+    const auto upload = [](gl::Buffer& buffer, std::vector<glm::vec4> data) {
+        if (data.empty())
+            data.assign(1, glm::vec4(0.0f));
+        buffer = gl::createBuffer();
+        glNamedBufferStorage(buffer.id(), GLsizeiptr(data.size() * sizeof(glm::vec4)), data.data(), 0);
+    };
+    upload(m_bvhNodes, rays.packedNodes());
+    upload(m_bvhTriangles, rays.packedTriangles());
+    m_rayObjects = scene.objects;
+    m_rayGeneration = m_renderer.resourceGeneration();
+}
+
+void ReferenceRenderer::bindRayScene() const
+{
+    glBindBufferBase(GL_UNIFORM_BUFFER, kRaySceneBinding, m_sceneUniforms.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBvhNodesBinding, m_bvhNodes.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBvhTrianglesBinding, m_bvhTriangles.id());
 }
 
 void ReferenceRenderer::buildEnvironmentSampling()
@@ -133,6 +166,7 @@ void ReferenceRenderer::restart(const SceneDescription& scene, int width, int he
     m_scene.reset(); // set again only once the restart went through (a throw leaves it restarting)
     if (m_generation != m_renderer.resourceGeneration() || !m_environmentCdf)
         buildEnvironmentSampling();
+    uploadRayScene(scene);
     if (width != m_width || height != m_height || !m_mean) {
         m_width = width;
         m_height = height;
@@ -166,6 +200,7 @@ void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int sampl
     glBindBufferBase(GL_UNIFORM_BUFFER, kReferenceUniformBinding, m_uniforms.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEnvironmentCdfBinding, m_environmentCdf.id());
     glBindTextureUnit(kUnitEnvironmentDensity, m_environmentDensity.id());
+    bindRayScene();
     m_renderer.renderHdrOnly(scene, m_width, m_height, true);
 
     const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");

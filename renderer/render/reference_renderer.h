@@ -10,6 +10,10 @@
 // environment / model / OCIO config (SceneRenderer::resourceGeneration) or the size. The real-time
 // frame it is compared with is rendered once per restart.
 //
+// Every environment and light sample is traced against the scene (issue 22): the sphere and the
+// plane as exact shapes, the model's triangles under a BVH (render/ray_scene.h, uploaded here, traced
+// by shaders/reference/scene_rays.glsl). Occlusion only: light between objects is not followed.
+//
 // Needs a current GL 4.5 context, like the SceneRenderer it draws with.
 
 #include "gl/gl_objects.h"
@@ -82,6 +86,10 @@ private:
     void drawDifference(const RenderTarget& target);
     // The environment's importance-sampling distribution (math/reference_environment_sampling.h).
     void buildEnvironmentSampling();
+    // The RayScene of `scene`'s objects and the renderer's model, uploaded (rebuilt only when the
+    // objects or the model changed: a material edit keeps the BVH).
+    void uploadRayScene(const SceneDescription& scene);
+    void bindRayScene() const;
 
     ShaderLibrary& m_shaders;
     SceneRenderer& m_renderer;
@@ -97,6 +105,11 @@ private:
     gl::Texture m_environmentDensity;    // R32F cube, texture unit 9
     int m_environmentFace = 0;
     gl::Buffer m_uniforms;
+    gl::Buffer m_sceneUniforms;   // UBO binding 4 (RaySceneUniforms)
+    gl::Buffer m_bvhNodes;        // SSBO binding 2
+    gl::Buffer m_bvhTriangles;    // SSBO binding 3
+    std::optional<SceneObjects> m_rayObjects; // what the uploaded RayScene was built from
+    std::uint64_t m_rayGeneration = 0;
     gl::Buffer m_partialSums;
     gl::VertexArray m_emptyVao;
 };

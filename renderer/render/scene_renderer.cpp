@@ -304,6 +304,11 @@ std::shared_ptr<const EnvironmentMaps> SceneRenderer::environment() const
     return m_impl->environment;
 }
 
+std::shared_ptr<const ModelData> SceneRenderer::model() const
+{
+    return m_impl->model;
+}
+
 void SceneRenderer::setDirectDisplay(bool allowed)
 {
     m_impl->directDisplayAllowed = allowed;

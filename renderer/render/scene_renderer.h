@@ -75,6 +75,8 @@ public:
     std::shared_ptr<const EnvironmentMaps> environment() const;
     // A loaded glTF model (issue 6); nullptr removes it.
     void setModel(std::shared_ptr<const ModelData> model);
+    // The model set last (nullptr: none); the reference traces its triangles (issue 22).
+    std::shared_ptr<const ModelData> model() const;
 
     // Renders `scene` into `target`. Textures named by the material are loaded (and cached by path
     // and colour space) on first use; a texture that fails to load is reported by textureErrors()

@@ -78,7 +78,7 @@ void main()
     vec3 color = vec3(0.0);
 
 #if defined(USE_IBL) && defined(REFERENCE_IBL)
-    color += referenceEnvironmentLighting(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
+    color += referenceEnvironmentLighting(m, vWorldPosition, N, V, NdotV, directEnergyCompensation(m.f0, lut));
 #elif defined(USE_IBL)
     SplitSumWeights w = splitSumWeights(m.f0, m.perceptualRoughness, NdotV, lut);
     vec3 irradiance = iblIrradiance(N);
@@ -111,6 +111,11 @@ void main()
     vec3 lightTs = vec3(dot(L, tbn[0]), dot(L, tbn[1]), dot(L, tbn[2]));
     shadow = parallaxShadow(uv, hitDepth, lightTs, uvDx, uvDy);
 #endif
+#ifdef REFERENCE_IBL
+    // The reference traces the light's segment against the scene (reference/scene_rays.glsl).
+    vec3 lightRayOrigin = sceneRayOrigin(vWorldPosition, N);
+    shadow *= sceneLightVisibility(lightRayOrigin, uLightPosition.xyz);
+#endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
     // Extra lights cast no parallax shadows (the benchmark grid's lights; the editor has one light).
@@ -119,6 +124,9 @@ void main()
 #if EXTRA_POINT_LIGHTS > 0
     for (int i = 0; i < EXTRA_POINT_LIGHTS; ++i) {
         radiance = extraPointLightRadiance(i, vWorldPosition, L);
+#ifdef REFERENCE_IBL
+        radiance *= sceneLightVisibility(lightRayOrigin, uExtraLightPosition[i].xyz);
+#endif
         color += punctualBrdfCosine(m, surface, L) * radiance;
     }
 #endif

@@ -12,12 +12,15 @@
 // environment's luminance
 // (renderer/math/reference_environment_sampling.h), so small bright lights converge as fast as broad sky.
 // renderer/math/reference_sampling.h is the C++ twin of the BRDF and the BRDF samplers.
+// Every direction is traced against the scene (reference/scene_rays.glsl, issue 22): one the sphere,
+// the plane or the model blocks contributes nothing (occlusion only, no interreflection).
 #include "common/brdf.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
 #include "reference/random.glsl"
 #include "reference/reference_uniforms.glsl"
+#include "reference/scene_rays.glsl"
 #include "scene/frame_uniforms.glsl"
 
 layout(binding = 8) uniform samplerCube uEnvironmentMap;
@@ -85,11 +88,11 @@ float environmentPdf(vec3 worldDirection)
 // 1.5 % per-pixel noise at 64 spp on a r = 0.03 metal, against 0.1 % with the power heuristic).
 // Each lobe's share alone is an unbiased estimate of that lobe's integral (MIS weights sum to 1 per
 // direction whatever the integrand), so AO and specular occlusion apply per lobe as in real time.
-void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 L, float k,
-                     float g1, inout vec3 specularSum, inout vec3 diffuseSum)
+void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 origin, vec3 N, vec3 V, float NdotV, vec3 L,
+                     float k, float g1, inout vec3 specularSum, inout vec3 diffuseSum)
 {
     float NdotL = dot(N, L);
-    if (NdotL <= 0.0)
+    if (NdotL <= 0.0 || sceneOccluded(origin, L, 1e30))
         return;
     vec3 H = normalize(L + V);
     float NdotH = clamp(dot(N, H), 0.0, 1.0);
@@ -107,8 +110,10 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 N, vec3
 
 // The whole environment contribution (diffuse * ao + specular * specular AO, as the split-sum
 // path adds it). specularCompensation: directEnergyCompensation() of multiscatter.glsl.
-vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 specularCompensation)
+vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, vec3 V, float NdotV,
+                                  vec3 specularCompensation)
 {
+    vec3 origin = sceneRayOrigin(worldPosition, N);
     vec3 t, b;
     orthonormalBasis(N, t, b);
     vec3 ve = vec3(dot(V, t), dot(V, b), NdotV);
@@ -136,11 +141,11 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
         vec2 point = hammersley(i, count);
         vec2 xi = fract(point + rotation);
         vec3 hTs = sampleGgxVisibleNormal(ve, alpha, xi);
-        referenceSample(0, useCosine, m, N, V, NdotV, reflect(-V, hTs.x * t + hTs.y * b + hTs.z * N), k, g1, specular, diffuse);
+        referenceSample(0, useCosine, m, origin, N, V, NdotV, reflect(-V, hTs.x * t + hTs.y * b + hTs.z * N), k, g1, specular, diffuse);
         vec3 lTs = cosineSampleHemisphere(xi);
         if (useCosine)
-            referenceSample(1, true, m, N, V, NdotV, lTs.x * t + lTs.y * b + lTs.z * N, k, g1, specular, diffuse);
-        referenceSample(2, useCosine, m, N, V, NdotV, sampleEnvironmentDirection(fract(point + lightRotation)), k, g1, specular,
+            referenceSample(1, true, m, origin, N, V, NdotV, lTs.x * t + lTs.y * b + lTs.z * N, k, g1, specular, diffuse);
+        referenceSample(2, useCosine, m, origin, N, V, NdotV, sampleEnvironmentDirection(fract(point + lightRotation)), k, g1, specular,
                         diffuse);
 #ifdef MATERIAL_TRANSMISSION
         // The real-time path's refracted lobe is the prefilter around T (Karis: N = V = T, NdotL

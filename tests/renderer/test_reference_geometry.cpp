@@ -1,0 +1,236 @@
+// The reference sees geometry (issue 22), checked against analytic results, not against our own
+// output:
+//  (a) white furnace (environment radiance 1, no light), a sphere of radius R with its centre h above
+//      the ground: at ground distance d from the centre the sphere hides the cosine-weighted fraction
+//      R^2 h / d^3 of the sky, so the ground's reference radiance is G0 (1 - R^2 h / d^3), G0 the same
+//      ground without the sphere (the albedo, up to the f0 = 0 Fresnel tail of the BRDF). Once with
+//      the analytic sphere, once with the sphere as a model's triangles (the GPU BVH traversal).
+//  (b) one point light, black environment: ground pixels whose segment to the light crosses the
+//      sphere are black, the others are what the punctual BRDF (renderer/math/brdf.h) gives for
+//      I cos / r^2.
+// Pixel positions come from RayScene (render/ray_scene.h) through the pixel centres (1 sample).
+#include "geometry/primitives.h"
+#include "math/brdf.h"
+#include "render/aov_image.h"
+#include "render/ray_scene.h"
+#include "render/reference_renderer.h"
+#include "scene/camera.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
+#include "support/test_support.h"
+
+#include <QTest>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+using namespace lookbench;
+using namespace lookbench::test;
+
+namespace {
+constexpr int kSize = 64;
+constexpr float kRadius = 0.5f, kHeight = 0.8f; // sphere radius R and centre height h
+constexpr float kAlbedo = 0.5f;
+
+SceneDescription groundScene()
+{
+    SceneDescription s = bareScene();
+    s.options.msaaSamples = 1; // pixel centres, as the RayScene positions
+    s.options.multiScatter = false;
+    s.material.baseColor = glm::vec3(kAlbedo);
+    s.material.metallic = 0.0f;
+    s.material.roughness = 1.0f;
+    s.material.ior = 1.0f; // f0 = 0: the ground is as close to Lambertian as the BRDF gets
+    s.objects.showSphere = true;
+    s.objects.sphereTransform.position = glm::vec3(0.0f, kHeight, 0.0f);
+    s.objects.sphereTransform.scale = glm::vec3(kRadius);
+    s.objects.showPlane = true;
+    s.objects.planeTransform = Transform{};
+    s.objects.planeTransform.scale = glm::vec3(12.0f, 1.0f, 12.0f);
+    s.camera.target = glm::vec3(0.0f);
+    s.camera.pitchDegrees = 55.0f;
+    s.camera.distance = 4.0f;
+    return s;
+}
+
+// The sphere of groundScene() as a model of triangles (64 x 32 facets).
+std::shared_ptr<ModelData> sphereModel()
+{
+    auto m = std::make_shared<ModelData>();
+    ModelPrimitive p;
+    p.mesh = makeUvSphere(kRadius, 64, 32);
+    p.material = -1;
+    m->primitives.push_back(p);
+    ModelInstance inst;
+    inst.primitive = 0;
+    inst.world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, kHeight, 0.0f));
+    m->instances.push_back(inst);
+    m->boundsMin = glm::vec3(-kRadius, kHeight - kRadius, -kRadius);
+    m->boundsMax = glm::vec3(kRadius, kHeight + kRadius, kRadius);
+    return m;
+}
+
+std::vector<float> reference(HeadlessRenderer& h, const SceneDescription& scene, int spp)
+{
+    ReferenceRenderer ref(h.shaders, h.renderer);
+    ReferenceSettings settings;
+    settings.maxSamplesPerPixel = spp;
+    ref.setSettings(settings);
+    while (ref.wantsMoreFrames(scene, kSize, kSize))
+        ref.render(scene, RenderTarget{0, kSize, kSize});
+    int w = 0, hh = 0;
+    auto px = ref.readReferencePixels(&w, &hh);
+    return px;
+}
+
+// World positions of the pixel centres (RGBA, rows from the top, alpha = coverage) of what `scene`
+// shows with the sphere always analytic (the ground is exact in both cases).
+std::vector<float> positions(const SceneDescription& scene)
+{
+    SceneDescription s = scene;
+    s.objects.showSphere = true;
+    return render::renderAov(s, render::RayScene(s, nullptr), render::AovKind::Position, kSize, kSize);
+}
+
+glm::vec3 at(const std::vector<float>& rgb, int i)
+{
+    return glm::vec3(rgb[size_t(i) * 3], rgb[size_t(i) * 3 + 1], rgb[size_t(i) * 3 + 2]);
+}
+
+// (a): binned by d, the mean ratio with / without the sphere against 1 - R^2 h / d^3.
+void checkFurnace(const std::vector<float>& withSphere, const std::vector<float>& without,
+                  const std::vector<float>& pos, double tolerance, double* worstBin)
+{
+    const glm::vec3 c(0.0f, kHeight, 0.0f);
+    constexpr int kBins = 8;
+    double sum[kBins] = {}, predicted[kBins] = {}, absolute[kBins] = {};
+    int count[kBins] = {};
+    double sq = 0.0;
+    int pixels = 0;
+    for (int i = 0; i < kSize * kSize; ++i) {
+        if (pos[size_t(i) * 4 + 3] == 0.0f)
+            continue;
+        const glm::vec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+        if (std::abs(p.y) > 1e-4f)
+            continue; // a sphere pixel
+        const double d = glm::length(p - c);
+        const int bin = int((d - kHeight) / 0.25);
+        if (bin < 0 || bin >= kBins)
+            continue;
+        const double g0 = at(without, i).g, g = at(withSphere, i).g;
+        const double f = 1.0 - double(kRadius) * kRadius * kHeight / (d * d * d);
+        sum[bin] += g / g0;
+        absolute[bin] += g / kAlbedo;
+        predicted[bin] += f;
+        ++count[bin];
+        sq += (g / g0 - f) * (g / g0 - f);
+        ++pixels;
+    }
+    QVERIFY(pixels > 500);
+    *worstBin = 0.0;
+    for (int b = 0; b < kBins; ++b) {
+        if (count[b] < 20)
+            continue;
+        const double measured = sum[b] / count[b], expected = predicted[b] / count[b];
+        qInfo("  d in [%.2f, %.2f): %4d px, reference / unoccluded %.4f, 1 - R^2 h / d^3 %.4f, reference / albedo %.4f",
+              kHeight + 0.25 * b, kHeight + 0.25 * (b + 1), count[b], measured, expected, absolute[b] / count[b]);
+        *worstBin = std::max(*worstBin, std::abs(measured - expected));
+    }
+    qInfo("  per-pixel RMS of the ratio's error %.4f over %d ground pixels; worst bin %.4f (allowed %.3f)",
+          std::sqrt(sq / pixels), pixels, *worstBin, tolerance);
+    QVERIFY(*worstBin < tolerance);
+}
+
+} // namespace
+
+class ReferenceGeometryTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<HeadlessContext> m_context;
+
+private slots:
+    void initTestCase() { m_context = requireContext(); }
+
+    // (a) with the analytic sphere. At 256 spp the per-pixel error of the ratio is 0.016 RMS
+    // (measured), so a bin of >= 20 pixels has a standard error <= 0.0036: the tolerance 0.015 is 4 of
+    // those (measured worst bin: 0.0015 analytic, 0.0030 triangles).
+    void furnaceGroundUnderTheSphere()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        const SceneDescription scene = groundScene();
+        SceneDescription bare = scene;
+        bare.objects.showSphere = false;
+        const auto with = reference(h, scene, 256), without = reference(h, bare, 256);
+        double worst = 0.0;
+        checkFurnace(with, without, positions(scene), 0.015, &worst);
+    }
+
+    // (a) with the sphere as a model: the triangles go through the GPU BVH. The 64 x 32 tessellation
+    // hides 0.3 % less sky than the exact sphere (well inside the tolerance).
+    void furnaceGroundUnderAModel()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        h.renderer.setModel(sphereModel());
+        SceneDescription scene = groundScene();
+        scene.objects.showSphere = false;
+        scene.objects.showModel = true;
+        scene.objects.applyMaterialToModel = true;
+        SceneDescription bare = scene;
+        bare.objects.showModel = false;
+        const auto with = reference(h, scene, 256), without = reference(h, bare, 256);
+        double worst = 0.0;
+        checkFurnace(with, without, positions(scene), 0.015, &worst);
+    }
+
+    // (b) The light's segment: no Monte Carlo in it, so one sample decides. Lit pixels within 0.5 %
+    // of the CPU BRDF (the half-float frame rounds to 0.05 %); shadowed pixels black.
+    void pointLightShadowOnTheGround()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(0.0f)));
+        SceneDescription scene = groundScene();
+        scene.light.enabled = true;
+        scene.light.position = glm::vec3(0.7f, 2.5f, 0.4f);
+        scene.light.intensity = 10.0f;
+        const auto ref = reference(h, scene, 1);
+        const auto pos = positions(scene);
+        const glm::vec3 c(0.0f, kHeight, 0.0f), light = scene.light.position;
+        const glm::vec3 eye = cameraPosition(scene.camera);
+        int shadowed = 0, lit = 0;
+        double worstLit = 0.0, worstDark = 0.0;
+        for (int i = 0; i < kSize * kSize; ++i) {
+            const glm::vec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+            if (pos[size_t(i) * 4 + 3] == 0.0f || std::abs(p.y) > 1e-4f)
+                continue;
+            // Closest approach of the segment p -> light to the sphere's centre.
+            const glm::vec3 seg = light - p;
+            const float s = std::clamp(glm::dot(c - p, seg) / glm::dot(seg, seg), 0.0f, 1.0f);
+            const float miss = glm::length(p + s * seg - c) - kRadius;
+            if (std::abs(miss) < 0.01f)
+                continue; // at the shadow's edge the fragment's interpolated position decides
+            const double value = at(ref, i).g;
+            if (miss < 0.0f) {
+                ++shadowed;
+                worstDark = std::max(worstDark, value);
+                continue;
+            }
+            const glm::dvec3 N(0, 1, 0), L = glm::normalize(glm::dvec3(seg)), V = glm::normalize(glm::dvec3(eye - p));
+            const glm::dvec3 H = glm::normalize(L + V);
+            const double NdotL = L.y, NdotV = V.y, r2 = glm::dot(glm::dvec3(seg), glm::dvec3(seg));
+            const double F = brdf::fresnelSchlick(glm::dot(V, H), glm::dvec3(0.0)).x;
+            const double spec = brdf::distributionGgx(glm::dot(N, H), 1.0) *
+                                brdf::geometrySmith(NdotV, NdotL, brdf::smithKDirect(1.0)) / (4.0 * NdotV * NdotL);
+            const double expected = ((1.0 - F) * kAlbedo / M_PI + F * spec) * NdotL * scene.light.intensity / r2;
+            worstLit = std::max(worstLit, std::abs(value / expected - 1.0));
+            ++lit;
+        }
+        qInfo("point light: %d lit ground pixels, worst relative error %.5f; %d shadowed, brightest %.6f", lit,
+              worstLit, shadowed, worstDark);
+        QVERIFY(lit > 500 && shadowed > 50);
+        QVERIFY(worstLit < 5e-3);
+        QVERIFY(worstDark < 1e-6);
+    }
+};
+
+QTEST_MAIN(ReferenceGeometryTest)
+#include "test_reference_geometry.moc"
