@@ -25,6 +25,9 @@ void addRenderCheckOptions(QCommandLineParser& parser)
 {
     parser.addOption({"ground", "Show the ground plane under the object (8 times its width, at its lowest point)."});
     parser.addOption({"light-position", "World position of the point light, e.g. 2,3,2 (turns the light on).", "X,Y,Z"});
+    parser.addOption({"shadows", "Real-time shadows of the point light (a shadow map with PCSS soft edges)."});
+    parser.addOption({"light-size", "Radius of the point light for soft shadow edges, world units (default 0.05).", "R"});
+    parser.addOption({"contact-occlusion", "The sphere darkens the environment lighting around it (the sky it hides)."});
     parser.addOption({"reference", "Render the Monte Carlo reference (environment and lights traced against the "
                                    "sphere, plane and model) instead of the real-time frame; prints samples, time "
                                    "and the RMS difference from the real-time frame."});
@@ -46,6 +49,16 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
             return fail(kCommand, "--light-position must be three numbers X,Y,Z (each within +-1e6), got '" +
                                       parser.value("light-position") + "'");
     }
+    request.shadows = parser.isSet("shadows");
+    request.contactOcclusion = parser.isSet("contact-occlusion");
+    if (parser.isSet("light-size")) {
+        const auto size = doubleOption(parser, "light-size", 0.05, 0.0, 100.0, kCommand);
+        if (!size)
+            return 1;
+        request.lightSize = float(*size);
+    }
+    if ((request.shadows || request.lightSize) && request.noLight)
+        return fail(kCommand, "--shadows and --light-size need the point light: drop --no-light");
     checks.reference = parser.isSet("reference");
     if (parser.isSet("spp") && !checks.reference)
         return fail(kCommand, "--spp needs --reference");

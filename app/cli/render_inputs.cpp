@@ -187,6 +187,12 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
         scene.light.position = *request.lightPosition;
         scene.light.enabled = true;
     }
+    if (request.shadows)
+        scene.light.castsShadows = true;
+    if (request.lightSize)
+        scene.light.size = *request.lightSize;
+    if (request.contactOcclusion)
+        scene.options.contactOcclusion = true;
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

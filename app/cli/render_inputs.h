@@ -28,6 +28,9 @@ struct RenderRequest {
     // Issue 22: the ground plane under the object (--ground) and the first light's position.
     bool ground = false;
     std::optional<glm::vec3> lightPosition;
+    bool shadows = false;             // --shadows: the first light's real-time shadow map
+    std::optional<float> lightSize;   // --light-size: its radius for the soft edges
+    bool contactOcclusion = false;    // --contact-occlusion
     float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
 };
 

@@ -216,6 +216,19 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
         // show the same key; 1e-3 is the cheapest "present" value.
         {"transmission", BenchScene::Sphere, [](SceneDescription& s) { s.material.transmission = 0.0f; },
          [](SceneDescription& s) { s.material.transmission = 1e-3f; }},
+        // Issue 22: the point light's shadow map (one depth pass + PCSS per pixel) over the sphere
+        // on the ground plane; "present" is shadows on at the default light size.
+        {"point_shadows", BenchScene::Sphere,
+         [](SceneDescription& s) {
+             s.objects.showPlane = true;
+             s.light.enabled = true;
+             s.light.castsShadows = false;
+         },
+         [](SceneDescription& s) {
+             s.objects.showPlane = true;
+             s.light.enabled = true;
+             s.light.castsShadows = true;
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

@@ -31,6 +31,8 @@ ShaderKey sceneFeatures(const SceneDescription& scene, bool environmentValid)
     k.set(ShaderFeature::UsePunctualLight,
           scene.light.enabled || std::any_of(scene.extraLights.begin(), scene.extraLights.end(), lightOn));
     k.set(ShaderFeature::UseMultiScatter, scene.options.multiScatter);
+    k.set(ShaderFeature::UsePointShadows, scene.light.enabled && scene.light.castsShadows);
+    k.set(ShaderFeature::UseContactOcclusion, scene.options.contactOcclusion && scene.objects.showSphere);
     return k;
 }
 

@@ -1,5 +1,7 @@
 #include "render/draw_submission.h"
 
+#include "render/shadow_casters.h"
+
 #include <algorithm>
 
 namespace lookbench::render {
@@ -41,6 +43,7 @@ void DrawSubmission::build(const DrawList& list, const Meshes& meshes, const Edi
         }
         d.cullBackFaces = item.cullBackFaces;
         d.frontFaceClockwise = item.frontFaceClockwise;
+        d.castsShadow = castsShadow(item);
         return d;
     };
     m_opaque.clear();
@@ -64,6 +67,19 @@ int DrawSubmission::drawGizmo(GLuint program) const
     glEnable(GL_CULL_FACE);
     m_gizmoMesh->draw();
     return 1;
+}
+
+int DrawSubmission::drawShadowCasters() const
+{
+    int calls = 0;
+    for (const GpuDraw& d : m_opaque) {
+        if (!d.castsShadow)
+            continue;
+        m_objects.bind(kObjectUniformBinding, d.objectSlot);
+        d.mesh->draw();
+        ++calls;
+    }
+    return calls;
 }
 
 int DrawSubmission::drawAll(const std::vector<GpuDraw>& draws) const

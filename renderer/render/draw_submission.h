@@ -40,6 +40,9 @@ public:
     bool hasBlended() const { return !m_blended.empty(); }
     // The light's marker with `program`, when the list has one.
     int drawGizmo(GLuint program) const;
+    // Shadow pass hook (render/shadow_pass.h): the opaque draws that cast shadows, object slots
+    // bound, with the caller's program and state.
+    int drawShadowCasters() const;
 
 private:
     struct GpuDraw {
@@ -50,6 +53,7 @@ private:
         const MaterialTextures* textures = nullptr;
         bool cullBackFaces = true;
         bool frontFaceClockwise = false;
+        bool castsShadow = true;
     };
     int drawAll(const std::vector<GpuDraw>& draws) const;
 

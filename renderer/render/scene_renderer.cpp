@@ -16,6 +16,8 @@
 #include "render/model_gpu.h"
 #include "render/program_cache.h"
 #include "render/render_targets.h"
+#include "render/shadow_casters.h"
+#include "render/shadow_pass.h"
 #include "render/sky_pass.h"
 #include "render/texture_cache.h"
 
@@ -60,6 +62,8 @@ struct SceneRenderer::Impl {
     gl::Buffer frameUbo = gl::createBuffer();
     DrawList drawList; // this frame's, refilled in place
     DrawSubmission draws;
+    std::unique_ptr<ShadowPass> shadows; // issue 22: made by the first frame with USE_POINT_SHADOWS
+    gl::Buffer contactOcclusion;         // issue 22: the occluding sphere (UBO binding 6), made on first use
     GpuTimerRing timers;
     MaterialTextures editedTextures;
     std::array<TextureRef, kTextureSlotCount> editedTextureRefs;
@@ -196,6 +200,26 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     glNamedBufferSubData(frameUbo.id(), 0, sizeof(FrameUniforms), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frameUbo.id());
     prepareDraws(scene, frame);
+    if (!referenceIbl && sceneFeatures(scene, environmentValid()).has(ShaderFeature::UseContactOcclusion)) {
+        if (!contactOcclusion) {
+            contactOcclusion = gl::createBuffer();
+            glNamedBufferData(contactOcclusion.id(), sizeof(glm::vec4), nullptr, GL_DYNAMIC_DRAW);
+        }
+        const glm::vec4 sphere = contactOccluderSphere(scene.objects.sphereTransform);
+        glNamedBufferSubData(contactOcclusion.id(), 0, sizeof(sphere), &sphere);
+        glBindBufferBase(GL_UNIFORM_BUFFER, kContactOcclusionBinding, contactOcclusion.id());
+    }
+    // The reference traces its shadows (reference/scene_rays.glsl): only real-time frames need the map.
+    const bool shadowMap = !referenceIbl && sceneFeatures(scene, environmentValid()).has(ShaderFeature::UsePointShadows);
+    if (shadowMap) {
+        if (!shadows)
+            shadows = std::make_unique<ShadowPass>(shaders);
+        const CasterBounds casters = shadowCasterBounds(drawList, sources);
+        const ShadowFrustum frustum = casters.any ? pointShadowFrustum(scene.light.position, casters.centre, casters.radius)
+                                                  : ShadowFrustum{};
+        drawCalls += shadows->render(frustum, scene.light.size, [this] { return draws.drawShadowCasters(); });
+        shadows->bind();
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, targets.width(), targets.height());
@@ -246,6 +270,10 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
             targets.resolve();
     }
     glBindSampler(kUnitHeight, 0); // unit 3 may be an OCIO LUT unit of the display pass
+    if (shadowMap) {
+        glBindSampler(kUnitShadowCompare, 0);
+        glBindSampler(kUnitShadowDepth, 0);
+    }
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
     glDisable(GL_DEPTH_TEST);

@@ -10,6 +10,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
     ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
+    ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
 };
 } // namespace
 
@@ -33,6 +34,8 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HasOcclusionMap: return "HAS_OCCLUSION_MAP";
     case ShaderFeature::HasTextureTransforms: return "HAS_TEXTURE_TRANSFORMS";
     case ShaderFeature::HasUv1: return "HAS_UV1";
+    case ShaderFeature::UsePointShadows: return "USE_POINT_SHADOWS";
+    case ShaderFeature::UseContactOcclusion: return "USE_CONTACT_OCCLUSION";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -54,6 +57,12 @@ ShaderKey ShaderKey::normalised() const
     // The second UV set is only read through the per-slot transforms.
     if (!has(ShaderFeature::HasTextureTransforms))
         k.set(ShaderFeature::HasUv1, false);
+    // The shadow map is the point light's.
+    if (!has(ShaderFeature::UsePunctualLight))
+        k.set(ShaderFeature::UsePointShadows, false);
+    // The sphere occludes the environment; without one there is nothing to occlude.
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::UseContactOcclusion, false);
     return k;
 }
 

@@ -29,9 +29,11 @@ enum class ShaderFeature : std::uint32_t {
     HasOcclusionMap = 1u << 14,    // occlusion from its own texture (glTF), not from the ORM map's R
     HasTextureTransforms = 1u << 15, // per-slot UV matrix and UV set (glTF KHR_texture_transform, texCoord)
     HasUv1 = 1u << 16,             // some slot reads TEXCOORD_1 (needs HasTextureTransforms)
+    UsePointShadows = 1u << 24,    // the first point light's shadow map (render/shadow_pass.h; needs UsePunctualLight)
+    UseContactOcclusion = 1u << 25, // the preview sphere occludes the sky of the rest (math/sphere_occlusion.h; needs UseIbl)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 24 bits of a program's key).
-constexpr int kShaderFeatureBits = 17;
+constexpr int kShaderFeatureBits = 26;
 
 class ShaderKey {
 public:

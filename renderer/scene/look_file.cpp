@@ -184,6 +184,8 @@ void readLight(ObjectReader& r, PointLight& l)
     r.vector<3>("position", l.position, -kMaxCoordinate, kMaxCoordinate);
     r.vector<3>("color", l.color, 0.0, kMaxColour);
     r.number("intensity", l.intensity, 0.0, kMaxLightIntensity);
+    r.boolean("castsShadows", l.castsShadows); // issue 22
+    r.number("size", l.size, 0.0, 100.0);
 }
 
 void readEnvironment(ObjectReader& r, EnvironmentSettings& e, const fs::path& folder)
@@ -252,6 +254,7 @@ void readOptions(ObjectReader& r, RenderOptions& o)
     if (o.msaaSamples != 1 && o.msaaSamples != 2 && o.msaaSamples != 4 && o.msaaSamples != 8)
         throw FieldError{r.field("msaaSamples"), "must be 1, 2, 4 or 8, got " + std::to_string(o.msaaSamples)};
     r.boolean("multiScatter", o.multiScatter);
+    r.boolean("contactOcclusion", o.contactOcclusion); // issue 22
 }
 
 void readHeader(const json& root, json& rest)
@@ -357,6 +360,8 @@ void writeLight(json& out, const PointLight& l)
     out["position"] = vec3(l.position);
     out["color"] = vec3(l.color);
     out["intensity"] = number(l.intensity);
+    out["castsShadows"] = l.castsShadows; // issue 22
+    out["size"] = number(l.size);
 }
 
 void writeDisplay(json& out, const DisplaySettings& d)
@@ -466,6 +471,7 @@ std::string lookToJson(const LookDocument& document, const fs::path& folder)
     json& options = objectIn(out, "options");
     options["msaaSamples"] = s.options.msaaSamples;
     options["multiScatter"] = s.options.multiScatter;
+    options["contactOcclusion"] = s.options.contactOcclusion; // issue 22
     return out.dump(2) + "\n";
 }
 

@@ -33,6 +33,10 @@ struct PointLight {
     glm::vec3 position{2.0f, 3.0f, 2.0f};
     glm::vec3 color{1.0f};
     float intensity = 20.0f;       // radiant intensity scale: radiance = color * intensity / d^2
+    // Real-time shadows of the first light (issue 22, render/shadow_frustum.h): a shadow map with
+    // PCSS soft edges as wide as a light disc of this radius (world units) casts.
+    bool castsShadows = false;
+    float size = 0.05f;
     bool operator==(const PointLight&) const = default;
 };
 
@@ -69,6 +73,9 @@ struct Camera {
 struct RenderOptions {
     int msaaSamples = 4;
     bool multiScatter = true;       // energy compensation (Fdez-Aguera); off shows single-scatter darkening
+    // Issue 22: the preview sphere occludes the environment of what is around it (the ground), by the
+    // exact cosine-weighted fraction of the sky it hides (render/contact_occlusion.h).
+    bool contactOcclusion = false;
     bool operator==(const RenderOptions&) const = default;
 };
 

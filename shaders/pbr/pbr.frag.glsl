@@ -17,6 +17,12 @@
 // would swallow a later file's include of the same dependency.
 #include "reference/environment_estimator.glsl"
 #endif
+#if defined(USE_POINT_SHADOWS) && !defined(REFERENCE_IBL)
+#include "pbr/shadows.glsl"
+#endif
+#if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
+#include "pbr/contact_occlusion.glsl"
+#endif
 #include "display/direct_display.glsl"
 #if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL))
 #error "pbr.frag.glsl: blending and the reference estimate need the HDR target, not DIRECT_DISPLAY"
@@ -103,6 +109,10 @@ void main()
 #endif
 #endif
 
+#if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
+    // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
+    color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+#endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;
     vec3 radiance = pointLightRadiance(vWorldPosition, L);
@@ -115,6 +125,9 @@ void main()
     // The reference traces the light's segment against the scene (reference/scene_rays.glsl).
     vec3 lightRayOrigin = sceneRayOrigin(vWorldPosition, N);
     shadow *= sceneLightVisibility(lightRayOrigin, uLightPosition.xyz);
+#endif
+#if defined(USE_POINT_SHADOWS) && !defined(REFERENCE_IBL)
+    shadow *= pointShadow(vWorldPosition, shadowGeometricNormal(vWorldPosition, N), L);
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;

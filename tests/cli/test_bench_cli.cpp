@@ -178,8 +178,13 @@ private slots:
                 QVERIFY(absent.find("USE_PUNCTUAL_LIGHT") == std::string::npos);
                 QVERIFY(zero.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
             }
+            if (name == "point_shadows") { // issue 22
+                QVERIFY(absent.find("USE_POINT_SHADOWS") == std::string::npos);
+                QVERIFY(zero.find("USE_POINT_SHADOWS") != std::string::npos);
+            }
         }
-        QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission"}));
+        QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
+                                                  "point_shadows"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));

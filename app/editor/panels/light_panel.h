@@ -7,6 +7,7 @@
 #include <QWidget>
 
 class QCheckBox;
+class QFormLayout;
 
 namespace lookbench::editor {
 
@@ -23,6 +24,9 @@ public:
     ColorButton* color() const { return m_color; }
     FloatControl* intensity() const { return m_intensity; }
     Vec3Control* position() const { return m_position; }
+    QCheckBox* shadowsBox() const { return m_shadows; }
+    FloatControl* lightSize() const { return m_size; }
+    QCheckBox* contactOcclusionBox() const { return m_contact; }
 
 private:
     void refresh(SceneParts parts);
@@ -31,6 +35,11 @@ private:
     ColorButton* m_color;
     FloatControl* m_intensity;
     Vec3Control* m_position;
+    // Issue 22: real-time shadows and the light's radius (their soft edges).
+    QCheckBox* m_shadows;
+    FloatControl* m_size;
+    QCheckBox* m_contact; // the sphere occludes the environment around it (RenderOptions::contactOcclusion)
+    void addShadowControls(QFormLayout* form);
 };
 
 } // namespace lookbench::editor

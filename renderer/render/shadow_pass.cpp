@@ -1,0 +1,72 @@
+#include "render/shadow_pass.h"
+
+namespace lookbench::render {
+namespace {
+// Slope-scaled depth bias of the caster pass (glPolygonOffset): the factor grows with the depth
+// slope (grazing light), the units cover the 24-bit rounding. With the receiver's normal offset
+// (shadows.glsl) this keeps a grazing light free of acne (tests/renderer/test_point_shadows.cpp).
+constexpr float kSlopeBias = 2.0f;
+constexpr float kConstantBias = 4.0f;
+} // namespace
+
+ShadowPass::ShadowPass(ShaderLibrary& shaders)
+    : m_shaders(shaders), m_depth(gl::createTexture(GL_TEXTURE_2D)), m_framebuffer(gl::createFramebuffer()),
+      m_compare(gl::createSampler()), m_raw(gl::createSampler()), m_uniforms(gl::createBuffer())
+{
+    glTextureStorage2D(m_depth.id(), 1, GL_DEPTH_COMPONENT24, kMapSize, kMapSize);
+    glNamedFramebufferTexture(m_framebuffer.id(), GL_DEPTH_ATTACHMENT, m_depth.id(), 0);
+    glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
+    // Outside the map is lit: the border is the far depth.
+    const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    for (GLuint s : {m_compare.id(), m_raw.id()}) {
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
+    }
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glNamedBufferData(m_uniforms.id(), sizeof(ShadowUniforms), nullptr, GL_DYNAMIC_DRAW);
+}
+
+int ShadowPass::render(const ShadowFrustum& frustum, float lightRadius, const std::function<int()>& drawCasters)
+{
+    const ShadowUniforms u = shadowUniforms(frustum, lightRadius, kMapSize);
+    glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
+    if (!frustum.valid)
+        return 0;
+    const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "scene/shadow_depth.vert.glsl"},
+                                              {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}});
+    glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
+    glViewport(0, 0, kMapSize, kMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(m_framebuffer.id(), GL_DEPTH, 0, &clearDepth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // open meshes (a quad, a leaf) cast from both faces
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kSlopeBias, kConstantBias);
+    glUseProgram(program);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kShadowUniformBinding, m_uniforms.id());
+    const int calls = drawCasters();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_CULL_FACE);
+    return calls;
+}
+
+void ShadowPass::bind() const
+{
+    glBindBufferBase(GL_UNIFORM_BUFFER, kShadowUniformBinding, m_uniforms.id());
+    glBindTextureUnit(kUnitShadowCompare, m_depth.id());
+    glBindTextureUnit(kUnitShadowDepth, m_depth.id());
+    glBindSampler(kUnitShadowCompare, m_compare.id());
+    glBindSampler(kUnitShadowDepth, m_raw.id());
+}
+
+} // namespace lookbench::render

@@ -1,0 +1,4 @@
+// Depth only: the shadow map has no colour attachment.
+void main()
+{
+}

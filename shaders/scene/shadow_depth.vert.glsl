@@ -1,0 +1,10 @@
+// Depth of the shadow casters from the point light (render/shadow_pass.h).
+#include "scene/frame_uniforms.glsl"
+#include "pbr/shadow_uniforms.glsl"
+
+layout(location = 0) in vec3 aPosition;
+
+void main()
+{
+    gl_Position = uShadowViewProjection * (uModel * vec4(aPosition, 1.0));
+}
