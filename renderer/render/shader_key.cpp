@@ -42,7 +42,12 @@ const char* shaderFeatureDefine(ShaderFeature f)
 
 ShaderKey ShaderKey::normalised() const
 {
-    ShaderKey k = *this;
+    // Bits no feature is named for (a gap in the bit ranges) define nothing: dropped, so they never
+    // make a second key for one program.
+    std::uint32_t known = 0;
+    for (ShaderFeature f : kAllFeatures)
+        known |= std::uint32_t(f);
+    ShaderKey k = ShaderKey::fromBits(m_bits & known);
     const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);

@@ -51,9 +51,9 @@ LookDocument fullLook(const fs::path& folder)
     doc.ocioConfigPath = (folder / "ocio/config.ocio").string();
     s.environment = {(folder / "hdri/sky.exr").string(), -45.0f, 1.5f, 2.5f, BackgroundMode::SolidColor, 0.25f,
                      glm::vec3(0.1f, 0.2f, 0.3f)};
-    s.light = {false, glm::vec3(-1.0f, 4.0f, 0.5f), glm::vec3(1.0f, 0.9f, 0.8f), 42.0f};
-    s.extraLights = {PointLight{true, glm::vec3(3.0f, 1.0f, -2.0f), glm::vec3(0.2f, 0.4f, 1.0f), 5.0f},
-                     PointLight{false, glm::vec3(0.0f, -3.0f, 0.0f), glm::vec3(2.0f, 1.0f, 0.0f), 0.5f}};
+    s.light = {false, glm::vec3(-1.0f, 4.0f, 0.5f), glm::vec3(1.0f, 0.9f, 0.8f), 42.0f, true, 0.25f};
+    s.extraLights = {PointLight{true, glm::vec3(3.0f, 1.0f, -2.0f), glm::vec3(0.2f, 0.4f, 1.0f), 5.0f, true, 0.5f},
+                     PointLight{false, glm::vec3(0.0f, -3.0f, 0.0f), glm::vec3(2.0f, 1.0f, 0.0f), 0.5f, true, 1.0f}};
     s.objects.showSphere = false;
     s.objects.showPlane = true;
     s.objects.showModel = false;
@@ -70,7 +70,7 @@ LookDocument fullLook(const fs::path& folder)
     s.compare.otherPanes = {paneSettings(-1.0f, Tonemapper::Linear, DisplayView::Clipping),
                             paneSettings(2.0f, Tonemapper::Hable, DisplayView::FalseColour),
                             paneSettings(0.5f, Tonemapper::AcesHill, DisplayView::Clipping)};
-    s.options = {2, false};
+    s.options = {2, false, true};
     return doc;
 }
 
