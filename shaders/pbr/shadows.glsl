@@ -51,6 +51,10 @@ float pointShadow(vec3 worldPosition, vec3 Ng, vec3 L)
         return 1.0; // behind the light: the casters are all in front of it
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
+    // Outside the map no caster lies toward the light (the frustum holds them all): lit, no taps.
+    // Most ground pixels of a frame are here.
+    if (any(lessThan(uv, vec2(-0.1))) || any(greaterThan(uv, vec2(1.1))))
+        return 1.0;
     // Beyond the far plane is behind every caster: compare at the far depth.
     float zRef = min(ndc.z * 0.5 + 0.5, 1.0);
     float dR = clip.w;
