@@ -4,13 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace lookbench::render {
 
 CasterBounds shadowCasterBounds(const DrawList& list, const DrawSources& sources)
 {
+    // Each caster's world bounding sphere; the result is centred on their extents' box and reaches
+    // the farthest of them (exact for one sphere, never looser than the box's half diagonal).
+    std::vector<glm::vec4> spheres;
     glm::vec3 lo(0.0f), hi(0.0f);
-    CasterBounds b;
     for (const DrawItem& item : list.opaque) {
         if (!castsShadow(item))
             continue;
@@ -18,15 +21,18 @@ CasterBounds shadowCasterBounds(const DrawList& list, const DrawSources& sources
         const glm::mat4& m = item.object.model;
         const glm::vec3 c(m * glm::vec4(mesh.sphereCentre, 1.0f));
         const float scale = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-        const glm::vec3 r(mesh.sphereRadius * scale);
-        lo = b.any ? glm::min(lo, c - r) : c - r;
-        hi = b.any ? glm::max(hi, c + r) : c + r;
-        b.any = true;
+        const float r = mesh.sphereRadius * scale;
+        lo = spheres.empty() ? c - glm::vec3(r) : glm::min(lo, c - glm::vec3(r));
+        hi = spheres.empty() ? c + glm::vec3(r) : glm::max(hi, c + glm::vec3(r));
+        spheres.emplace_back(c, r);
     }
-    if (b.any) {
-        b.centre = 0.5f * (lo + hi);
-        b.radius = 0.5f * glm::length(hi - lo);
-    }
+    CasterBounds b;
+    if (spheres.empty())
+        return b;
+    b.any = true;
+    b.centre = 0.5f * (lo + hi);
+    for (const glm::vec4& s : spheres)
+        b.radius = std::max(b.radius, glm::length(glm::vec3(s) - b.centre) + s.w);
     return b;
 }
 

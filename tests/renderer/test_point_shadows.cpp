@@ -5,7 +5,9 @@
 //  - a grazing light (5 degrees) over the plane: lit ground pixels keep their value (no acne: the
 //    variance of their ratio stays under a bound), the sphere's lit side has no self-shadow acne,
 //    and the shadow starts at the contact point (no peter-panning);
+//  - a model shadows itself (a roof over a floor, both its triangles);
 //  - a larger light widens the penumbra (PCSS); shadows off leave the key without the feature.
+#include "geometry/primitives.h"
 #include "render/aov_image.h"
 #include "render/ray_scene.h"
 #include "support/headless_renderer.h"
@@ -14,6 +16,8 @@
 #include "support/test_support.h"
 
 #include <QTest>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 
@@ -180,6 +184,73 @@ private slots:
         QVERIFY(variance < 1e-4);
         QVERIFY(worstDark < 0.1f);
         QVERIFY(worstSphere > 0.98f);
+    }
+
+    // Self-shadowing on a model: two quads of one model (a 3 x 3 floor and a 0.6 x 0.6 roof 0.5 above
+    // it), no preview sphere or plane. Floor pixels whose segment to the light crosses the roof are
+    // dark, the others lit (outside a 0.03 band around the roof's shadow edge).
+    void modelShadowsItself()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(0.0f)));
+        auto model = std::make_shared<ModelData>();
+        ModelPrimitive prim;
+        prim.mesh = makeGroundPlane(4, 1.0f);
+        model->primitives.push_back(prim);
+        ModelInstance floor, roof;
+        floor.primitive = roof.primitive = 0;
+        floor.world = glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 1.0f, 3.0f));
+        roof.world = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.6f, 1.0f, 0.6f));
+        model->instances = {floor, roof};
+        model->boundsMin = glm::vec3(-1.5f, 0.0f, -1.5f);
+        model->boundsMax = glm::vec3(1.5f, 0.5f, 1.5f);
+        h.renderer.setModel(model);
+        // The light stays outside the casters' bounding sphere (the floor reaches 2.1 from the centre).
+        SceneDescription scene = shadowScene(0.8f, glm::vec3(0.4f, 4.0f, 0.2f), 0.01f);
+        scene.objects.showSphere = false;
+        scene.objects.showPlane = false;
+        scene.objects.showModel = true;
+        scene.objects.applyMaterialToModel = true;
+        SceneDescription off = scene;
+        off.light.castsShadows = false;
+        const HdrFrame with = h.renderHdr(scene, kSize, kSize), without = h.renderHdr(off, kSize, kSize);
+        const auto pos = render::renderAov(scene, render::RayScene(scene, model.get()), render::AovKind::Position, kSize, kSize);
+        const glm::vec3 light = scene.light.position;
+        int dark = 0, lit = 0;
+        float worstDark = 0.0f, worstLit = 1.0f;
+        glm::vec3 worstAt(0.0f);
+        int litBelow = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                const size_t i = (size_t(y) * kSize + size_t(x)) * 4;
+                const glm::vec3 p(pos[i], pos[i + 1], pos[i + 2]);
+                if (pos[i + 3] == 0.0f || std::abs(p.y) > 1e-4f)
+                    continue; // the roof, or nothing
+                const float off0 = luminance(without.at(x, y));
+                if (off0 <= 1e-5f)
+                    continue;
+                const float ratio = luminance(with.at(x, y)) / off0;
+                // Where the segment to the light crosses the roof's plane y = 0.5.
+                const glm::vec3 q = p + (0.5f - p.y) / (light.y - p.y) * (light - p);
+                const float inside = 0.3f - std::max(std::abs(q.x), std::abs(q.z)); // > 0: under the roof
+                if (std::abs(inside) < 0.03f)
+                    continue;
+                if (inside > 0.0f) {
+                    ++dark;
+                    worstDark = std::max(worstDark, ratio);
+                } else {
+                    ++lit;
+                    if (ratio < worstLit)
+                        worstAt = p;
+                    worstLit = std::min(worstLit, ratio);
+                    litBelow += ratio < 0.99f;
+                }
+            }
+        qInfo("model: darkest lit pixel at %s, %d lit pixels below 0.99", str(worstAt).constData(), litBelow);
+        qInfo("model: %d floor pixels under the roof's shadow (brightest ratio %.4f), %d lit (darkest %.4f)", dark,
+              worstDark, lit, worstLit);
+        QVERIFY(dark > 100 && lit > 1000);
+        QVERIFY(worstDark < 0.05f);
+        QVERIFY(worstLit > 0.99f);
     }
 
     // PCSS: pixels in the penumbra (ratio 0.1 .. 0.9) grow with the light's size.
