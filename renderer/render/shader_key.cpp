@@ -10,7 +10,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
     ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
-    ShaderFeature::HeightAsBump,
+    ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
 };
 } // namespace
 
@@ -35,19 +35,20 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HasTextureTransforms: return "HAS_TEXTURE_TRANSFORMS";
     case ShaderFeature::HasUv1: return "HAS_UV1";
     case ShaderFeature::HeightAsBump: return "HEIGHT_AS_BUMP";
+    case ShaderFeature::UsePointShadows: return "USE_POINT_SHADOWS";
+    case ShaderFeature::UseContactOcclusion: return "USE_CONTACT_OCCLUSION";
     }
     return "UNKNOWN_FEATURE";
 }
 
 ShaderKey ShaderKey::normalised() const
 {
-    ShaderKey k = *this;
-    // Bits no feature owns (the field has gaps between the helpers' ranges) select nothing: dropped,
-    // so one program never has two keys.
+    // Bits no feature is named for (a gap in the bit ranges) define nothing: dropped, so they never
+    // make a second key for one program.
     std::uint32_t known = 0;
     for (ShaderFeature f : kAllFeatures)
         known |= std::uint32_t(f);
-    k.m_bits &= known;
+    ShaderKey k = ShaderKey::fromBits(m_bits & known);
     const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);
@@ -65,6 +66,12 @@ ShaderKey ShaderKey::normalised() const
     // The second UV set is only read through the per-slot transforms.
     if (!has(ShaderFeature::HasTextureTransforms))
         k.set(ShaderFeature::HasUv1, false);
+    // The shadow map is the point light's.
+    if (!has(ShaderFeature::UsePunctualLight))
+        k.set(ShaderFeature::UsePointShadows, false);
+    // The sphere occludes the environment; without one there is nothing to occlude.
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::UseContactOcclusion, false);
     return k;
 }
 

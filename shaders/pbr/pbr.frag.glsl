@@ -20,6 +20,12 @@
 // would swallow a later file's include of the same dependency.
 #include "reference/environment_estimator.glsl"
 #endif
+#if defined(USE_POINT_SHADOWS) && !defined(REFERENCE_IBL)
+#include "pbr/shadows.glsl"
+#endif
+#if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
+#include "pbr/contact_occlusion.glsl"
+#endif
 #include "display/direct_display.glsl"
 #if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL))
 #error "pbr.frag.glsl: blending and the reference estimate need the HDR target, not DIRECT_DISPLAY"
@@ -87,7 +93,7 @@ void main()
     vec3 color = vec3(0.0);
 
 #if defined(USE_IBL) && defined(REFERENCE_IBL)
-    color += referenceEnvironmentLighting(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
+    color += referenceEnvironmentLighting(m, vWorldPosition, N, V, NdotV, directEnergyCompensation(m.f0, lut));
 #elif defined(USE_IBL)
     SplitSumWeights w = splitSumWeights(m.f0, m.perceptualRoughness, NdotV, lut);
     vec3 irradiance = iblIrradiance(N);
@@ -112,6 +118,10 @@ void main()
 #endif
 #endif
 
+#if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
+    // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
+    color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+#endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;
     vec3 radiance = pointLightRadiance(vWorldPosition, L);
@@ -119,6 +129,14 @@ void main()
 #ifdef PARALLAX_SHADOWS
     vec3 lightTs = vec3(dot(L, tbn[0]), dot(L, tbn[1]), dot(L, tbn[2]));
     shadow = parallaxShadow(uv, hitDepth, lightTs, uvDx, uvDy);
+#endif
+#ifdef REFERENCE_IBL
+    // The reference traces the light's segment against the scene (reference/scene_rays.glsl).
+    vec3 lightRayOrigin = sceneRayOrigin(vWorldPosition, N);
+    shadow *= sceneLightVisibility(lightRayOrigin, uLightPosition.xyz);
+#endif
+#if defined(USE_POINT_SHADOWS) && !defined(REFERENCE_IBL)
+    shadow *= pointShadow(vWorldPosition, shadowGeometricNormal(vWorldPosition, N), L);
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
@@ -128,6 +146,9 @@ void main()
 #if EXTRA_POINT_LIGHTS > 0
     for (int i = 0; i < EXTRA_POINT_LIGHTS; ++i) {
         radiance = extraPointLightRadiance(i, vWorldPosition, L);
+#ifdef REFERENCE_IBL
+        radiance *= sceneLightVisibility(lightRayOrigin, uExtraLightPosition[i].xyz);
+#endif
         color += punctualBrdfCosine(m, surface, L) * radiance;
     }
 #endif
