@@ -243,6 +243,19 @@ std::string exportMaterialGltf(const MaterialDocument& document, const fs::path&
         mat.emissiveTexture.index = t;
         mat.emissiveTexture.extensions = uvTransform;
     }
+    if (int t = slotTexture(TextureSlot::ClearcoatNormal); t >= 0) {
+        // The coat's own normal map lives in its extension's object (KHR_materials_clearcoat).
+        tinygltf::Value::Object coat;
+        if (const auto it = mat.extensions.find("KHR_materials_clearcoat"); it != mat.extensions.end())
+            coat = it->second.Get<tinygltf::Value::Object>();
+        else
+            used.push_back("KHR_materials_clearcoat");
+        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
+        if (transformed)
+            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
+        coat["clearcoatNormalTexture"] = tinygltf::Value(std::move(info));
+        mat.extensions["KHR_materials_clearcoat"] = tinygltf::Value(std::move(coat));
+    }
     if (transformed)
         used.push_back("KHR_texture_transform");
     model.extensionsUsed = used;

@@ -3,7 +3,8 @@
 // Export: a UV sphere carrying the material, as <name>.gltf + <name>.bin with the textures copied
 // beside it. The core glTF material gets base colour, metallic/roughness + occlusion (our ORM map is
 // glTF's channel layout, so one image serves both), normal (scale = normalStrength), emissive
-// (+ KHR_materials_emissive_strength), KHR_materials_ior, KHR_materials_transmission and
+// (+ KHR_materials_emissive_strength), KHR_materials_ior, KHR_materials_transmission,
+// KHR_materials_clearcoat (with clearcoatNormalTexture), _sheen, _specular and
 // KHR_texture_transform for UV tiling/offset. What glTF has no slot for (the height map, parallax
 // settings) goes into material.extras.lookbench, which importGltfMaterial() reads back. A DirectX
 // normal map is exported with its green channel flipped, since glTF normal maps are OpenGL convention.

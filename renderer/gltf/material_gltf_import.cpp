@@ -248,6 +248,12 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     m.texture(TextureSlot::Emissive).path = importer.textureFile(g.emissiveTexture.index, "emissive", &failure);
     m.texture(TextureSlot::Normal).path = importer.textureFile(g.normalTexture.index, "normal", &failure);
 
+    if (const json coat = extension(g.extensions, "KHR_materials_clearcoat");
+        coat.contains("clearcoatNormalTexture") && coat["clearcoatNormalTexture"].is_object() &&
+        coat["clearcoatNormalTexture"].value("index", json()).is_number_integer())
+        m.texture(TextureSlot::ClearcoatNormal).path = importer.textureFile(
+            coat["clearcoatNormalTexture"]["index"].get<int>(), "clearcoatNormal", &failure);
+
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
     const bool sameImage = g.occlusionTexture.index >= 0 && g.occlusionTexture.index == pbr.metallicRoughnessTexture.index;

@@ -9,7 +9,8 @@
 
 namespace lookbench {
 
-enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, Count };
+// ClearcoatNormal (schema 2): the coat's own tangent-space normal map (glTF clearcoatNormalTexture).
+enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Count };
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
 
 // How a slot's pixels are interpreted. Colour maps default to sRGB, data maps to Raw (never converted).
@@ -40,12 +41,19 @@ struct Material {
     float ior = 1.5f;                           // F0 = ((ior - 1) / (ior + 1))^2 for dielectrics
     float transmission = 0.0f;                  // [0, 1], refraction through the environment
     float specularOcclusion = 1.0f;
+    // Layered lobes (schema 2; docs/lobe-*.md). Each takes glTF's default, where the lobe is off.
+    float clearcoat = 0.0f;                     // [0, 1] KHR_materials_clearcoat clearcoatFactor
+    float clearcoatRoughness = 0.0f;            // perceptual, [0, 1]
+    glm::vec3 sheenColor{0.0f};                 // linear; black = no sheen (KHR_materials_sheen)
+    float sheenRoughness = 0.0f;                // perceptual, [0, 1]
+    float specular = 1.0f;                      // [0, 1] dielectric specular weight (KHR_materials_specular)
+    glm::vec3 specularColor{1.0f};              // linear, tints the dielectric F0
     glm::vec2 uvTiling{1.0f, 1.0f};
     glm::vec2 uvOffset{0.0f, 0.0f};
     NormalConvention normalConvention = NormalConvention::OpenGL;
     std::array<TextureRef, kTextureSlotCount> textures{
         TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}, TextureRef{},
-        TextureRef{{}, TextureColorSpace::Srgb, {}}};
+        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }

@@ -16,7 +16,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive"};
+constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive",
+                                                          "clearcoatNormal"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)

@@ -16,8 +16,10 @@
 
 namespace lookbench {
 
-// The newest "schemaVersion" this build reads and the one it writes.
-constexpr int kMaterialSchemaVersion = 1;
+// The newest "schemaVersion" this build reads and the one it writes. Version 2 added the layered
+// lobes (clearcoat, sheen, specular) and the clearcoatNormal slot; a version 1 file is read the same
+// way (its missing keys take the defaults, where every lobe is off) and saved as 2.
+constexpr int kMaterialSchemaVersion = 2;
 
 struct MissingTexture {
     TextureSlot slot = TextureSlot::BaseColor;
@@ -42,7 +44,7 @@ struct MaterialDocument {
     }
 };
 
-// The JSON name of a slot ("baseColor", "orm", "normal", "height", "emissive").
+// The JSON name of a slot ("baseColor", "orm", "normal", "height", "emissive", "clearcoatNormal").
 const char* textureSlotName(TextureSlot slot);
 std::optional<TextureSlot> textureSlotFromName(const std::string& name);
 const char* colorSpaceName(TextureColorSpace space); // "srgb", "linear", "raw", "ocio"

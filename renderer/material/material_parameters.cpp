@@ -58,6 +58,13 @@ constexpr GltfMapping gltfExtension(const char* name, const char* key, double ab
     return {GltfPlace::Extension, name, key, absent, conversion};
 }
 
+// A row of a layered lobe's section rather than the base factors.
+constexpr MaterialParameter inLobe(MaterialLobe lobe, MaterialParameter p)
+{
+    p.lobe = lobe;
+    return p;
+}
+
 constexpr GltfMapping gltfExtras{GltfPlace::Extras};
 constexpr GltfMapping noGltf{GltfPlace::None};
 
@@ -86,6 +93,22 @@ const std::array kParameters = {
     number("transmission", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::transmission,
            gltfExtension("KHR_materials_transmission", "transmissionFactor", 0.0)),
     number("specularOcclusion", "", 0.0, 1.0, 0.0, 1.0, 3, &Material::specularOcclusion, gltfExtras),
+    // Layered lobes (schema 2), glTF's names and defaults: a lobe at its default is off and costs nothing.
+    inLobe(MaterialLobe::Clearcoat,
+           number("clearcoat", "Coat", 0.0, 1.0, 0.0, 1.0, 3, &Material::clearcoat,
+                  gltfExtension("KHR_materials_clearcoat", "clearcoatFactor", 0.0))),
+    inLobe(MaterialLobe::Clearcoat,
+           number("clearcoatRoughness", "Coat roughness", 0.0, 1.0, 0.0, 1.0, 3, &Material::clearcoatRoughness,
+                  gltfExtension("KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0))),
+    inLobe(MaterialLobe::Sheen, colour("sheenColor", "Sheen colour", &Material::sheenColor,
+                                       gltfExtension("KHR_materials_sheen", "sheenColorFactor", 0.0))),
+    inLobe(MaterialLobe::Sheen,
+           number("sheenRoughness", "Sheen roughness", 0.0, 1.0, 0.0, 1.0, 3, &Material::sheenRoughness,
+                  gltfExtension("KHR_materials_sheen", "sheenRoughnessFactor", 0.0))),
+    inLobe(MaterialLobe::Specular, number("specular", "Specular", 0.0, 1.0, 0.0, 1.0, 3, &Material::specular,
+                                          gltfExtension("KHR_materials_specular", "specularFactor", 1.0))),
+    inLobe(MaterialLobe::Specular, colour("specularColor", "Specular colour", &Material::specularColor,
+                                          gltfExtension("KHR_materials_specular", "specularColorFactor", 1.0))),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures.
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf),
     vec2("uvOffset", "", -1000.0, 1000.0, -1.0, 1.0, 3, &Material::uvOffset, noGltf),

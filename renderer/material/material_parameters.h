@@ -39,6 +39,10 @@ struct GltfMapping {
     GltfConversion conversion = GltfConversion::None;
 };
 
+// The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
+// in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular };
+
 struct MaterialParameter {
     const char* key;   // JSON key
     const char* label; // what the Material panel calls it ("" when the panel shows no row for it)
@@ -53,6 +57,7 @@ struct MaterialParameter {
     glm::vec3 Material::*colour = nullptr;
     glm::vec2 Material::*vec2 = nullptr;
     GltfMapping gltf{}; // where glTF keeps it
+    MaterialLobe lobe = MaterialLobe::Base;
 };
 
 // Every parameter, in the order the Material panel shows them.

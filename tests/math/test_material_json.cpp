@@ -207,9 +207,49 @@ private slots:
     void newerSchemaVersionIsRefusedClearly()
     {
         std::string error;
-        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "name": "future"})", "f.json", &error));
-        QVERIFY2(error.find("f.json: schemaVersion: version 2 is newer") == 0, error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 3, "name": "future"})", "f.json", &error));
+        QVERIFY2(error.find("f.json: schemaVersion: version 3 is newer") == 0, error.c_str());
+        QVERIFY2(error.find("(up to 2)") != std::string::npos, error.c_str());
         QVERIFY2(error.find("update Lookbench") != std::string::npos, error.c_str());
+    }
+
+    // Schema 2 (the layered lobes): a version 1 file opens unchanged, every lobe off at glTF's
+    // defaults, and is saved as version 2; a version 2 file's lobe keys and coat normal slot are read.
+    void versionOneOpensAndSavesAsTwo()
+    {
+        std::string error;
+        const auto v1 = parseMaterial(R"({"schemaVersion": 1, "name": "old", "metallic": 0.5})", "/tmp/x/o.json", &error);
+        QVERIFY2(v1, error.c_str());
+        Material expected;
+        expected.name = "old";
+        expected.metallic = 0.5f;
+        QVERIFY(v1->material == expected);
+        QCOMPARE(v1->material.clearcoat, 0.0f);
+        QCOMPARE(v1->material.sheenColor, glm::vec3(0.0f));
+        QCOMPARE(v1->material.specular, 1.0f);
+        QCOMPARE(v1->material.specularColor, glm::vec3(1.0f));
+        const json saved = json::parse(materialToJson(*v1, "/tmp/x"));
+        QCOMPARE(saved["schemaVersion"].get<int>(), 2);
+        QCOMPARE(saved["clearcoat"].get<double>(), 0.0);
+
+        const auto v2 = parseMaterial(R"({"schemaVersion": 2, "clearcoat": 0.75, "clearcoatRoughness": 0.125,
+            "sheenColor": [0.5, 0.25, 1], "sheenRoughness": 0.5, "specular": 0.25, "specularColor": [1, 0.5, 0],
+            "textures": {"clearcoatNormal": {"path": "coat.png"}}})",
+                                      "/tmp/x/n.json", &error);
+        QVERIFY2(v2, error.c_str());
+        QCOMPARE(v2->material.clearcoat, 0.75f);
+        QCOMPARE(v2->material.clearcoatRoughness, 0.125f);
+        QCOMPARE(v2->material.sheenColor, glm::vec3(0.5f, 0.25f, 1.0f));
+        QCOMPARE(v2->material.sheenRoughness, 0.5f);
+        QCOMPARE(v2->material.specular, 0.25f);
+        QCOMPARE(v2->material.specularColor, glm::vec3(1.0f, 0.5f, 0.0f));
+        QCOMPARE(v2->material.texture(TextureSlot::ClearcoatNormal).path, std::string("/tmp/x/coat.png"));
+        QVERIFY(v2->unknownFields.empty());
+        // Out of range is refused with the field named, as for every parameter.
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "clearcoat": 1.5})", "c.json", &error));
+        QVERIFY2(error.find("c.json: clearcoat") == 0, error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "sheenColor": [0, -1, 0]})", "s.json", &error));
+        QVERIFY2(error.find("s.json: sheenColor[1]") == 0, error.c_str());
     }
 
     void missingSchemaVersionIsRefused()

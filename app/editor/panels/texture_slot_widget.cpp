@@ -33,6 +33,7 @@ QString TextureSlotWidget::slotLabel(TextureSlot slot)
     case TextureSlot::Normal: return tr("Normal");
     case TextureSlot::Height: return tr("Height");
     case TextureSlot::Emissive: return tr("Emissive");
+    case TextureSlot::ClearcoatNormal: return tr("Coat normal");
     case TextureSlot::Count: break;
     }
     return {};

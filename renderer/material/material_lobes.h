@@ -1,0 +1,19 @@
+#pragma once
+// When a layered lobe of the material matters: the one test the shader permutation (its
+// MATERIAL_* bit), the Material panel's sections (collapsed when off) and the bench agree on. A
+// lobe at glTF's default contributes exactly nothing, so its bit stays off and it costs nothing.
+
+#include "material/material.h"
+
+#include <algorithm>
+
+namespace lookbench {
+
+// clearcoatFactor > 0 (glTF multiplies any coat texture by the factor, so 0 is no coat at all).
+inline bool clearcoatOn(const Material& m) { return m.clearcoat > 0.0f; }
+// A sheen colour that is not black (glTF: sheenColorFactor 0 = no sheen).
+inline bool sheenOn(const Material& m) { return std::max({m.sheenColor.r, m.sheenColor.g, m.sheenColor.b}) > 0.0f; }
+// specularFactor or specularColorFactor away from 1 changes the dielectric's Fresnel.
+inline bool specularOn(const Material& m) { return m.specular != 1.0f || m.specularColor != glm::vec3(1.0f); }
+
+} // namespace lookbench
