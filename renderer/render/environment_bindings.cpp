@@ -20,6 +20,7 @@ void EnvironmentBindings::bind(const EnvironmentMaps* environment) const
     glBindTextureUnit(kUnitPrefiltered, ibl ? environment->prefiltered.id() : m_blackCube.id());
     glBindTextureUnit(kUnitEnvironment, ibl ? environment->environment.id() : m_blackCube.id());
     glBindTextureUnit(kUnitBrdfLut, m_brdfLut.texture());
+    glBindTextureUnit(kUnitSheenLut, m_sheenLut.texture());
 }
 
 } // namespace lookbench::render

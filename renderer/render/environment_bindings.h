@@ -6,6 +6,7 @@
 #include "gl/gl_objects.h"
 #include "ibl/brdf_lut.h"
 #include "ibl/environment_maps.h"
+#include "ibl/sheen_lut.h"
 
 namespace lookbench::render {
 
@@ -16,6 +17,7 @@ public:
 
 private:
     BrdfLut m_brdfLut;
+    SheenLut m_sheenLut; // the sheen lobe's albedo table (MATERIAL_SHEEN)
     gl::Texture m_blackCube;
 };
 

@@ -4,6 +4,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
+
 namespace lookbench::render {
 
 constexpr unsigned kFrameUniformBinding = 0;
@@ -22,7 +24,15 @@ enum TextureUnit : unsigned {
     kUnitBrdfLut = 7,
     kUnitEnvironment = 8,
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
+    kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
+    kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
 };
+
+// The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).
+constexpr unsigned textureSlotUnit(size_t slot)
+{
+    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : unsigned(kUnitClearcoatNormal);
+}
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
 // the GLSL twins are UV_* in shaders/pbr/material_info.glsl.
@@ -75,10 +85,14 @@ struct MaterialUniforms {
     glm::vec4 uvSlots[2 * kUvSlotCount]{
         {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0},
         {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+    // Layered lobes (read only under their permutation bits, docs/lobe-*.md):
+    glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness (shading-clamped), z coat normal strength
+    glm::vec4 sheen{0.0f};     // rgb colour, a perceptual roughness (clamped to kMinSheenRoughness)
+    glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f}; // rgb dielectric F0 (IOR, colour and weight), a dielectric F90
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 3 * 16);
 
 } // namespace lookbench::render

@@ -1,5 +1,9 @@
 #include "render/material_gpu.h"
 
+#include "material/material_lobes.h"
+#include "math/constants.h"
+#include "math/layered_brdf.h"
+
 #include <algorithm>
 
 namespace lookbench::render {
@@ -18,6 +22,13 @@ MaterialUniforms materialUniforms(const Material& m)
     const float n = std::max(m.ior, 1.0f), r0 = (n - 1.0f) / (n + 1.0f);
     u.optics = glm::vec4(m.ior, m.transmission, m.specularOcclusion, r0 * r0);
     u.uvTransform = glm::vec4(m.uvTiling, m.uvOffset);
+    u.clearcoat = glm::vec4(std::clamp(m.clearcoat, 0.0f, 1.0f),
+                            std::clamp(m.clearcoatRoughness, kMinShadingRoughness, 1.0f), m.normalStrength, 0.0f);
+    u.sheen = glm::vec4(m.sheenColor, std::clamp(m.sheenRoughness, float(brdf::kMinSheenRoughness), 1.0f));
+    // KHR_materials_specular: the dielectric's F0 tinted and both F0 and F90 weighted, once per material.
+    const brdf::DielectricSpecular d =
+        brdf::dielectricSpecular(m.ior, std::clamp(m.specular, 0.0f, 1.0f), glm::dvec3(m.specularColor));
+    u.specular = glm::vec4(glm::vec3(d.f0), float(d.f90));
     return u;
 }
 
@@ -41,6 +52,10 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::HasUv1, t.perSlotUvs && t.uv1);
     k.set(ShaderFeature::MaterialTransmission, m.transmission > 0.0f);
     k.set(ShaderFeature::ParallaxShadows, m.parallaxShadows);
+    k.set(ShaderFeature::MaterialClearcoat, clearcoatOn(m));
+    k.set(ShaderFeature::MaterialSheen, sheenOn(m));
+    k.set(ShaderFeature::MaterialSpecular, specularOn(m));
+    k.set(ShaderFeature::HasClearcoatNormalMap, t[TextureSlot::ClearcoatNormal] != 0);
     return k;
 }
 
@@ -48,7 +63,7 @@ void bindMaterialTextures(const MaterialTextures& t)
 {
     for (size_t i = 0; i < kTextureSlotCount; ++i)
         if (t.ids[i])
-            glBindTextureUnit(GLuint(kUnitBaseColor + i), t.ids[i]);
+            glBindTextureUnit(GLuint(textureSlotUnit(i)), t.ids[i]);
     if (t.occlusion)
         glBindTextureUnit(kUnitOcclusion, t.occlusion);
 }

@@ -10,6 +10,8 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::MaterialTransmission, ShaderFeature::ParallaxShadows, ShaderFeature::AlphaMask,
     ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
+    ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
+    ShaderFeature::HasClearcoatNormalMap,
 };
 } // namespace
 
@@ -33,6 +35,10 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HasOcclusionMap: return "HAS_OCCLUSION_MAP";
     case ShaderFeature::HasTextureTransforms: return "HAS_TEXTURE_TRANSFORMS";
     case ShaderFeature::HasUv1: return "HAS_UV1";
+    case ShaderFeature::MaterialClearcoat: return "MATERIAL_CLEARCOAT";
+    case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
+    case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
+    case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -40,7 +46,11 @@ const char* shaderFeatureDefine(ShaderFeature f)
 ShaderKey ShaderKey::normalised() const
 {
     ShaderKey k = *this;
-    const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
+    // The coat's normal map means nothing without a coat.
+    if (!has(ShaderFeature::MaterialClearcoat))
+        k.set(ShaderFeature::HasClearcoatNormalMap, false);
+    const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap) ||
+                            k.has(ShaderFeature::HasClearcoatNormalMap);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);
     // Self-shadowing marches toward the point light through the height field: needs both.

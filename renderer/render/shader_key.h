@@ -29,9 +29,15 @@ enum class ShaderFeature : std::uint32_t {
     HasOcclusionMap = 1u << 14,    // occlusion from its own texture (glTF), not from the ORM map's R
     HasTextureTransforms = 1u << 15, // per-slot UV matrix and UV set (glTF KHR_texture_transform, texCoord)
     HasUv1 = 1u << 16,             // some slot reads TEXCOORD_1 (needs HasTextureTransforms)
+    // Layered lobes (docs/lobe-*.md), each set only when the material's factor makes it matter.
+    MaterialClearcoat = 1u << 17,  // clearcoat > 0: a GGX coat over the base (KHR_materials_clearcoat)
+    MaterialSheen = 1u << 18,      // sheen colour not black: Charlie sheen (KHR_materials_sheen)
+    MaterialSpecular = 1u << 19,   // specular or its colour not 1: dielectric F0/F90 (KHR_materials_specular)
+    // Bits 20 and 21 are kept for anisotropy and volume.
+    HasClearcoatNormalMap = 1u << 22, // the coat's own normal map (needs MaterialClearcoat)
 };
-// Bits the features occupy (render/program_variant.h gives them the low 24 bits of a program's key).
-constexpr int kShaderFeatureBits = 17;
+// Bits the features occupy (render/program_variant.h gives them the low bits of a program's key).
+constexpr int kShaderFeatureBits = 23;
 
 class ShaderKey {
 public:

@@ -70,6 +70,7 @@ struct MaterialInfo {
     float perceptualRoughness; // clamped to MIN_SHADING_ROUGHNESS
     float alphaRoughness;      // perceptualRoughness^2, the GGX alpha
     vec3 f0;
+    vec3 f90;                  // 1, or the dielectric specular weight (MATERIAL_SPECULAR)
     vec3 diffuseColor;         // baseColor * (1 - metallic)
     float ao;
     float specularOcclusion;
@@ -107,6 +108,12 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     m.alphaRoughness = m.perceptualRoughness * m.perceptualRoughness;
     m.ior = max(uOptics.x, 1.0);
     m.f0 = mix(vec3(uOptics.w), m.baseColor, m.metallic); // uOptics.w = ((IOR - 1) / (IOR + 1))^2
+    m.f90 = vec3(1.0);
+#ifdef MATERIAL_SPECULAR
+    // KHR_materials_specular (docs/lobe-specular.md): the dielectric's F0 tinted and weighted, F90 weighted.
+    m.f0 = mix(uSpecular.rgb, m.baseColor, m.metallic);
+    m.f90 = mix(vec3(uSpecular.a), vec3(1.0), m.metallic);
+#endif
     m.diffuseColor = m.baseColor * (1.0 - m.metallic);
     m.specularOcclusion = uOptics.z;
     m.transmission = clamp(uOptics.y, 0.0, 1.0) * (1.0 - m.metallic);

@@ -8,6 +8,9 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount, w dielectric f0 from the IOR
     vec4 uUvTransform;     // xy tiling, zw offset (the vertex stage; not under HAS_TEXTURE_TRANSFORMS)
     vec4 uUvSlots[10];     // per UV_* slot two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
+    vec4 uClearcoat;       // x factor, y perceptual roughness, z coat normal-map strength (MATERIAL_CLEARCOAT)
+    vec4 uSheen;           // rgb colour, a perceptual roughness (MATERIAL_SHEEN)
+    vec4 uSpecular;        // rgb dielectric F0, a dielectric F90 (MATERIAL_SPECULAR)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
@@ -16,3 +19,4 @@ layout(binding = 2) uniform sampler2D uNormalMap;    // tangent space, raw
 layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; raw
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
 layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)
+layout(binding = 12) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw

@@ -10,19 +10,20 @@ struct SplitSumWeights {
     vec3 multiScatter; // extra specular from multiple bounces, multiplies the irradiance
 };
 
-SplitSumWeights splitSumWeights(vec3 f0, float perceptualRoughness, float NdotV, vec2 lut)
+// f90: Schlick's grazing reflectance, 1 but under KHR_materials_specular (its B term is F90's weight).
+SplitSumWeights splitSumWeights(vec3 f0, vec3 f90, float perceptualRoughness, float NdotV, vec2 lut)
 {
     // Roughness-aware Fresnel (Fdez-Aguera 2019, eq. after Karis): rough surfaces reflect less at grazing.
-    vec3 Fr = max(vec3(1.0 - perceptualRoughness), f0) - f0;
+    vec3 Fr = max(f90 * (1.0 - perceptualRoughness), f0) - f0;
     float x = 1.0 - NdotV, x2 = x * x;
     vec3 kS = f0 + Fr * (x2 * x2 * x); // pow(x, 5) multiplied out: a software GPU's pow is exp2(log2)
-    vec3 FssEss = kS * lut.x + lut.y;
+    vec3 FssEss = kS * lut.x + f90 * lut.y;
     SplitSumWeights w;
     w.specular = FssEss;
 #ifdef USE_MULTISCATTER
     float Ess = lut.x + lut.y;
     float Ems = 1.0 - Ess;
-    vec3 Favg = f0 + (1.0 - f0) / 21.0;
+    vec3 Favg = f0 + (f90 - f0) / 21.0;
     vec3 FmsEms = Ems * FssEss * Favg / (1.0 - Favg * Ems);
     // Dielectric diffuse takes what single and multiple specular scattering left (energy conserving).
     w.multiScatter = FmsEms;

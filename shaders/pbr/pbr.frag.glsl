@@ -6,7 +6,12 @@
 #include "pbr/ibl.glsl"
 #include "pbr/multiscatter.glsl"
 #include "pbr/punctual.glsl"
-#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP)
+// Plain functions, here and not with the lobes: the reference estimator needs fresnelSchlick90 too.
+#include "common/layered_brdf.glsl"
+#if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
+#include "pbr/layers.glsl"
+#endif
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
 #include "pbr/tangent_frame.glsl"
 #endif
 #ifdef HAS_HEIGHT_MAP
@@ -16,6 +21,10 @@
 // Last, and only here: files are included once per program, so an include inside a disabled block
 // would swallow a later file's include of the same dependency.
 #include "reference/environment_estimator.glsl"
+#endif
+#if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
+// After the estimator, whose includes are all it needs (none of its own to swallow).
+#include "reference/layered_bsdf.glsl"
 #endif
 #include "display/direct_display.glsl"
 #if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL))
@@ -45,7 +54,7 @@ void main()
     vec3 V = normalize(uCameraPosition.xyz - vWorldPosition);
     vec2 uv = vUv;
 
-#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP)
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
 #ifdef HAS_VERTEX_TANGENTS
     mat3 tbn = normalMapFrame(tangentFrame(N, vWorldPosition, uv, vTangent));
 #else
@@ -66,6 +75,17 @@ void main()
         discard;
 #endif
 
+#ifdef MATERIAL_CLEARCOAT
+    // The coat follows the geometric normal, not the base's normal map (KHR_materials_clearcoat),
+    // unless it has a map of its own.
+    vec3 Nc = N;
+#ifdef HAS_CLEARCOAT_NORMAL_MAP
+    vec3 ncTs = texture(uClearcoatNormalMap, slotUv(UV_NORMAL, uv)).xyz * 2.0 - 1.0;
+    ncTs.y *= uParallax.w;
+    ncTs.xy *= uClearcoat.z;
+    Nc = normalize(tbn * ncTs);
+#endif
+#endif
 #ifdef HAS_NORMAL_MAP
     vec3 nTs = texture(uNormalMap, slotUv(UV_NORMAL, uv)).xyz * 2.0 - 1.0;
     nTs.y *= uParallax.w; // -1 for DirectX-convention maps (green down)
@@ -76,11 +96,21 @@ void main()
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);
     vec2 lut = brdfLut(NdotV, m.perceptualRoughness);
     vec3 color = vec3(0.0);
+#if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
+#ifndef MATERIAL_CLEARCOAT
+    vec3 Nc = N;
+#endif
+    LayerInfo layers = layerInfo(N, Nc, V, NdotV);
+    vec3 sheenLight = vec3(0.0), coatLight = vec3(0.0); // each lobe's own light, before composeLayers
+#endif
 
 #if defined(USE_IBL) && defined(REFERENCE_IBL)
     color += referenceEnvironmentLighting(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
+#if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
+    referenceLayerLighting(m, layers, N, V, sheenLight, coatLight);
+#endif
 #elif defined(USE_IBL)
-    SplitSumWeights w = splitSumWeights(m.f0, m.perceptualRoughness, NdotV, lut);
+    SplitSumWeights w = splitSumWeights(m.f0, m.f90, m.perceptualRoughness, NdotV, lut);
     vec3 irradiance = iblIrradiance(N);
     vec3 R = reflect(-V, N);
     vec3 specular = iblPrefiltered(R, m.perceptualRoughness) * w.specular + irradiance * w.multiScatter;
@@ -101,6 +131,12 @@ void main()
     // (pow(NdotV + 1, e) >= 1 clamps to 1): its pow would cost every pixel for nothing.
     color += diffuse + specular;
 #endif
+#ifdef MATERIAL_SHEEN
+    sheenLight += sheenIbl(layers, irradiance) * m.ao;
+#endif
+#ifdef MATERIAL_CLEARCOAT
+    coatLight += clearcoatIbl(layers, V) * m.ao;
+#endif
 #endif
 
 #ifdef USE_PUNCTUAL_LIGHT
@@ -113,6 +149,12 @@ void main()
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
+#ifdef MATERIAL_SHEEN
+    sheenLight += sheenPunctual(layers, N, V, L) * radiance * shadow;
+#endif
+#ifdef MATERIAL_CLEARCOAT
+    coatLight += clearcoatPunctual(layers, V, L) * radiance * shadow;
+#endif
     // Extra lights cast no parallax shadows (the benchmark grid's lights; the editor has one light).
     // Their number is a permutation (EXTRA_POINT_LIGHTS, set by the scene renderer): a run-time loop
     // count cost llvmpipe one masked-off light per pixel even with no extra light.
@@ -120,11 +162,22 @@ void main()
     for (int i = 0; i < EXTRA_POINT_LIGHTS; ++i) {
         radiance = extraPointLightRadiance(i, vWorldPosition, L);
         color += punctualBrdfCosine(m, surface, L) * radiance;
+#ifdef MATERIAL_SHEEN
+        sheenLight += sheenPunctual(layers, N, V, L) * radiance;
+#endif
+#ifdef MATERIAL_CLEARCOAT
+        coatLight += clearcoatPunctual(layers, V, L) * radiance;
+#endif
     }
 #endif
 #endif
 
+#if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
+    color = composeLayers(layers, color, sheenLight, coatLight);
+    color += m.emissive * (1.0 - layers.clearcoat * layers.coatAlbedo); // the coat dims emission too
+#else
     color += m.emissive;
+#endif
 #ifdef ALPHA_BLEND
     outColor = vec4(color * m.opacity, m.opacity); // premultiplied: blended with ONE, ONE_MINUS_SRC_ALPHA
 #elif defined(REFERENCE_IBL)

@@ -36,7 +36,7 @@ struct PunctualSurface {
     float alphaSquaredMinusOne; // GGX denominator's (a^2 - 1), as (a - 1)(a + 1)
     float specularScale; // alpha^2 / (4 pi (NdotV (1 - k) + k)): D's numerator and G's view half over 4 NdotV
     vec3 specularCompensation;
-    vec3 oneMinusF0;
+    vec3 f90MinusF0;     // Schlick's (F90 - F0); F90 = 1 but under KHR_materials_specular
     vec3 diffuse;        // diffuseColor / pi
 };
 
@@ -52,7 +52,7 @@ PunctualSurface punctualSurface(MaterialInfo m, vec3 N, vec3 V, vec3 specularCom
     s.alphaSquaredMinusOne = (a - 1.0) * (a + 1.0);
     s.specularScale = a * a / (4.0 * PI * (max(s.NdotV, 1e-4) * s.oneMinusK + s.k));
     s.specularCompensation = specularCompensation;
-    s.oneMinusF0 = vec3(1.0) - m.f0;
+    s.f90MinusF0 = m.f90 - m.f0;
     s.diffuse = m.diffuseColor * INV_PI;
     return s;
 }
@@ -73,7 +73,7 @@ vec3 punctualBrdfCosine(MaterialInfo m, PunctualSurface s, vec3 L)
     float NdotH = clamp((NdotL + s.NdotV) * invLengthLV, 0.0, 1.0);
     float x = 1.0 - clamp((1.0 + LdotV) * invLengthLV, 0.0, 1.0);
     float x2 = x * x;
-    vec3 F = m.f0 + s.oneMinusF0 * (x2 * x2 * x); // Schlick 1994
+    vec3 F = m.f0 + s.f90MinusF0 * (x2 * x2 * x); // Schlick 1994
     float d = NdotH * NdotH * s.alphaSquaredMinusOne + 1.0; // GGX denominator, as distributionGgx
     float cosL = max(NdotL, 0.0);
     float specular = s.specularScale * cosL / (d * d * (cosL * s.oneMinusK + s.k));

@@ -13,6 +13,7 @@
 // (renderer/math/reference_environment_sampling.h), so small bright lights converge as fast as broad sky.
 // renderer/math/reference_sampling.h is the C++ twin of the BRDF and the BRDF samplers.
 #include "common/brdf.glsl"
+#include "common/layered_brdf.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
@@ -95,7 +96,7 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 N, vec3
     float NdotH = clamp(dot(N, H), 0.0, 1.0);
     float VdotH = clamp(dot(V, H), 0.0, 1.0);
     float D = distributionGgx(NdotH, m.alphaRoughness);
-    vec3 F = fresnelSchlick(VdotH, m.f0);
+    vec3 F = fresnelSchlick90(VdotH, m.f0, m.f90);
     // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
     // the reflection Jacobian 1 / (4 VdotH)).
     vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));
@@ -161,7 +162,7 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 N, vec3 V, float NdotV, v
     diffuse *= m.diffuseColor / float(count);
 #ifdef MATERIAL_TRANSMISSION
     if (refracts && transmittedWeight > 0.0) {
-        vec3 throughput = vec3(1.0) - fresnelSchlick(NdotV, m.f0);
+        vec3 throughput = vec3(1.0) - fresnelSchlick90(NdotV, m.f0, m.f90);
         diffuse = mix(diffuse, transmitted / transmittedWeight * m.baseColor * throughput, m.transmission);
     }
 #endif

@@ -1,0 +1,28 @@
+#pragma once
+// The sheen albedo table E(NdotV, sheen roughness) of the Charlie sheen (docs/lobe-sheen.md): how
+// much a white sheen reflects in a white furnace, which the base below it loses (glTF's albedo
+// scaling) and which the image-based sheen is weighted by. Independent of the scene, so it is
+// computed once per process by the CPU reference (math/layered_brdf.h computeSheenLut: a 48^2
+// midpoint quadrature per texel, 2.4M lobe evaluations, ~0.1 s) and
+// uploaded as GL_R32F, s = NdotV, t = roughness, linear, clamped, as the BRDF LUT. Values are the
+// raw E, above 1 at grazing for low roughness; the shaders use min(E, 1) and 1 / max(E, 1).
+
+#include "gl/gl_objects.h"
+
+#include <vector>
+
+namespace lookbench {
+
+class SheenLut {
+public:
+    SheenLut();
+    GLuint texture() const { return m_texture.id(); }
+    // The table (kSheenLutSize^2 values, row t = roughness index), computed on first use.
+    static const std::vector<float>& table(int* size);
+
+private:
+    gl::Texture m_texture;
+    int m_size = 0;
+};
+
+} // namespace lookbench
