@@ -216,6 +216,20 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
         // show the same key; 1e-3 is the cheapest "present" value.
         {"transmission", BenchScene::Sphere, [](SceneDescription& s) { s.material.transmission = 0.0f; },
          [](SceneDescription& s) { s.material.transmission = 1e-3f; }},
+        // The layered lobes (docs/lobe-*.md): off at glTF's default (the key is the plain one, so
+        // "absent" is also what a material with the lobe at 0 costs), and on at a typical value.
+        {"clearcoat", BenchScene::Sphere, [](SceneDescription& s) { s.material.clearcoat = 0.0f; },
+         [](SceneDescription& s) {
+             s.material.clearcoat = 1.0f;
+             s.material.clearcoatRoughness = 0.05f;
+         }},
+        {"sheen", BenchScene::Sphere, [](SceneDescription& s) { s.material.sheenColor = glm::vec3(0.0f); },
+         [](SceneDescription& s) {
+             s.material.sheenColor = glm::vec3(1.0f);
+             s.material.sheenRoughness = 0.4f;
+         }},
+        {"specular", BenchScene::Sphere, [](SceneDescription& s) { s.material.specular = 1.0f; },
+         [](SceneDescription& s) { s.material.specular = 0.5f; }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

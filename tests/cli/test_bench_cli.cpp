@@ -178,8 +178,16 @@ private slots:
                 QVERIFY(absent.find("USE_PUNCTUAL_LIGHT") == std::string::npos);
                 QVERIFY(zero.find("USE_PUNCTUAL_LIGHT") != std::string::npos);
             }
+            // The layered lobes: off leaves the key as it was, on adds exactly the lobe's bit.
+            for (const auto& [lobe, define] : {std::pair<std::string, std::string>{"clearcoat", "MATERIAL_CLEARCOAT"},
+                                               {"sheen", "MATERIAL_SHEEN"}, {"specular", "MATERIAL_SPECULAR"}})
+                if (name == lobe) {
+                    QVERIFY(absent.find("MATERIAL_") == std::string::npos);
+                    QCOMPARE(zero.find(define) != std::string::npos, true);
+                }
         }
-        QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission"}));
+        QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission", "clearcoat",
+                                                  "sheen", "specular"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
