@@ -1,6 +1,7 @@
 #include "editor/panels/material_panel.h"
 
 #include "editor/document/scene_document.h"
+#include "editor/panels/material_lobe_sections.h"
 #include "editor/panels/texture_slot_widget.h"
 #include "editor/widgets/color_button.h"
 #include "editor/widgets/float_control.h"
@@ -21,6 +22,8 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
     auto* maps = new QGroupBox(tr("Maps"), this);
     auto* mapsLayout = new QVBoxLayout(maps);
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        if (MaterialLobeSections::isLobeSlot(TextureSlot(i)))
+            continue; // in its lobe's section
         auto* slotWidget = new TextureSlotWidget(TextureSlot(i), maps);
         m_slots[i] = slotWidget;
         mapsLayout->addWidget(slotWidget);
@@ -49,8 +52,8 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
         m_document->edit(tr("Rename material"), [&](SceneDescription& d) { d.material.name = name; });
     });
     for (const MaterialParameter& p : materialParameters()) {
-        if (*p.label == '\0')
-            continue; // no row in the panel (yet)
+        if (*p.label == '\0' || p.lobe != MaterialLobe::Base)
+            continue; // no row in the panel (yet), or in a lobe's section
         addRow(form, p);
         if (std::string_view(p.key) == "normalStrength") {
             m_normalConvention = new QComboBox(factors);
@@ -65,6 +68,12 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
         }
     }
     layout->addWidget(factors);
+    m_lobes = new MaterialLobeSections(m_document, this);
+    layout->addWidget(m_lobes);
+    for (size_t i = 0; i < kTextureSlotCount; ++i)
+        if (MaterialLobeSections::isLobeSlot(TextureSlot(i)))
+            m_slots[i] = m_lobes->slotWidget(TextureSlot(i));
+    connect(m_lobes, &MaterialLobeSections::message, this, &MaterialPanel::message);
     layout->addStretch(1);
 
     connect(m_document, &SceneDocument::changed, this, &MaterialPanel::refresh);

@@ -22,6 +22,7 @@ namespace lookbench::editor {
 
 class ColorButton;
 class FloatControl;
+class MaterialLobeSections;
 class SceneDocument;
 class TextureSlotWidget;
 
@@ -37,6 +38,8 @@ public:
     ColorButton* baseColor() const;
     // The row of a number parameter (material/material_parameters.h), by JSON key; nullptr if none.
     FloatControl* floatControl(std::string_view key) const;
+    // The layered lobes' sections (clearcoat, sheen, specular), below the factors.
+    MaterialLobeSections* lobeSections() const { return m_lobes; }
 
 signals:
     void message(const QString& text); // refusals and notes, for the status bar
@@ -60,6 +63,7 @@ private:
     QLineEdit* m_name = nullptr;
     QComboBox* m_normalConvention = nullptr;
     std::vector<Row> m_rows;
+    MaterialLobeSections* m_lobes = nullptr;
 };
 
 } // namespace lookbench::editor
