@@ -10,6 +10,7 @@
 #include "support/test_scenes.h"
 #include "support/test_support.h"
 
+#include <OpenImageIO/typedesc.h>
 #include <QTest>
 
 #include <algorithm>
@@ -166,6 +167,52 @@ private slots:
         QVERIFY2(coat > plain + 0.02f, "the coat reflects on top of the base");
         QVERIFY2(sheen > plain + 0.02f, "the sheen adds its albedo");
         QVERIFY2(noSpecular < plain - 0.02f, "specular 0 takes the dielectric's reflection away");
+    }
+
+    // The coat's own normal map: a flat one (the tangent-space +Z, 8-bit 128/128/255) leaves the
+    // coat as it was without a map (to the 8-bit encoding's tilt, < 0.4 degrees); a tilted one moves
+    // the coat's reflection and nothing else: the base's normal map slot stays empty all along.
+    void coatNormalMapTiltsTheCoatOnly()
+    {
+        TempDir dir;
+        const auto writeNormal = [&](const std::string& name, glm::vec3 n) {
+            std::vector<float> px;
+            for (int i = 0; i < 4 * 4; ++i)
+                px.insert(px.end(), {n.x * 0.5f + 0.5f, n.y * 0.5f + 0.5f, n.z * 0.5f + 0.5f});
+            QVERIFY(writeImageFile(dir.file(name), 4, 4, 3, OIIO::TypeDesc::UINT8, px));
+        };
+        writeNormal("flat.png", glm::vec3(0.0f, 0.0f, 1.0f));
+        writeNormal("tilted.png", glm::normalize(glm::vec3(0.6f, 0.0f, 0.8f)));
+        // A point light and no environment: the coat's highlight moves smoothly with its normal.
+        HeadlessRenderer gpu;
+        SceneDescription scene = bareScene();
+        scene.options.msaaSamples = 1;
+        scene.light.enabled = true;
+        scene.light.position = glm::vec3(2.0f, 1.5f, 2.5f);
+        scene.light.intensity = 8.0f;
+        scene.material.baseColor = glm::vec3(0.05f);
+        scene.material.clearcoat = 1.0f;
+        scene.material.clearcoatRoughness = 0.3f;
+        const HdrFrame none = gpu.renderHdr(scene, kSize, kSize);
+        scene.material.texture(TextureSlot::ClearcoatNormal) = TextureRef{dir.file("flat.png"), TextureColorSpace::Raw, {}};
+        const HdrFrame flat = gpu.renderHdr(scene, kSize, kSize);
+        const std::string key = gpu.renderer.lastFrame().shaderKey;
+        scene.material.texture(TextureSlot::ClearcoatNormal) = TextureRef{dir.file("tilted.png"), TextureColorSpace::Raw, {}};
+        const HdrFrame tilted = gpu.renderHdr(scene, kSize, kSize);
+        QVERIFY2(key.find("HAS_CLEARCOAT_NORMAL_MAP") != std::string::npos, key.c_str());
+        QVERIFY(key.find("HAS_NORMAL_MAP") == std::string::npos);
+        double flatDiff = 0.0, tiltDiff = 0.0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    flatDiff = std::max(flatDiff, double(std::abs(flat.at(x, y)[c] - none.at(x, y)[c])));
+                    tiltDiff = std::max(tiltDiff, double(std::abs(tilted.at(x, y)[c] - none.at(x, y)[c])));
+                }
+        qInfo("coat normal map: flat map vs none, worst %.5f; tilted vs none, worst %.4f", flatDiff, tiltDiff);
+        // The flat map's 8-bit tilt (1 / 255 of the tangent XY) and the derivative tangent frame move
+        // the highlight by a fraction of a pixel; the 37-degree tilt moves it across the sphere.
+        QVERIFY2(flatDiff < 0.1 * tiltDiff, qPrintable(QString("%1 vs %2").arg(flatDiff).arg(tiltDiff)));
+        QVERIFY2(tiltDiff > 0.05, qPrintable(QString::number(tiltDiff)));
     }
 };
 

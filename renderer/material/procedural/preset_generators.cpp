@@ -257,6 +257,7 @@ const std::vector<std::pair<std::string, std::function<void(TextureSet&)>>>& gen
         {"gold", gold},                  {"hammered_copper", hammeredCopper},
         {"rough_plastic", roughPlastic}, {"rubber", rubberMat},      {"ceramic_tiles", ceramicTiles},
         {"rusty_metal", rustyMetal},
+        {"varnished_wood", woodPlanks}, // the same boards under a clear coat (resources/presets)
     };
     return table;
 }
