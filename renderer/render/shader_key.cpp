@@ -46,6 +46,11 @@ const char* shaderFeatureDefine(ShaderFeature f)
 ShaderKey ShaderKey::normalised() const
 {
     ShaderKey k = *this;
+    // Bits no feature uses (20 and 21 are reserved for anisotropy and volume) define nothing: drop them.
+    std::uint32_t known = 0;
+    for (ShaderFeature f : kAllFeatures)
+        known |= std::uint32_t(f);
+    k.m_bits &= known;
     // The coat's normal map means nothing without a coat.
     if (!has(ShaderFeature::MaterialClearcoat))
         k.set(ShaderFeature::HasClearcoatNormalMap, false);

@@ -205,13 +205,13 @@ private slots:
     {
         test::TempDir dir;
         Builder b = withMaterial({{"alphaMode", "BLEND"},
-                                  {"extensions", {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.0}}}}}});
-        b.doc["extensionsUsed"] = {"KHR_materials_clearcoat"};
+                                  {"extensions", {{"KHR_materials_iridescence", {{"iridescenceFactor", 1.0}}}}}});
+        b.doc["extensionsUsed"] = {"KHR_materials_iridescence"};
         const ModelData m = loadOk(b.write(dir.path(), "cc"));
         QCOMPARE(m.materials[0].alphaMode, AlphaMode::Blend);
         QCOMPARE(m.warnings, (std::vector<std::string>{
-                                 "unsupported extensions, ignored: KHR_materials_clearcoat",
-                                 "material 0 uses the unsupported extension KHR_materials_clearcoat; ignored"}));
+                                 "unsupported extensions, ignored: KHR_materials_iridescence",
+                                 "material 0 uses the unsupported extension KHR_materials_iridescence; ignored"}));
     }
 
     void embeddedAndBufferViewImages()

@@ -129,6 +129,22 @@ private slots:
         QCOMPARE(model->materials[0].material.specularColor, glm::vec3(1.0f, 0.5f, 0.5f));
     }
 
+    // A lobe texture on a model is not bound yet: the loader says so (and uses the factor).
+    void lobeTexturesOnModelsAreReported()
+    {
+        TempDir dir;
+        const std::string path = writeQuad(dir, "textured_coat", "KHR_materials_clearcoat",
+                                           {{"clearcoatFactor", 1.0}, {"clearcoatTexture", {{"index", 0}}}}, true);
+        std::string error;
+        const auto model = loadGltf(path, GltfLoadOptions{}, &error);
+        QVERIFY2(model, error.c_str());
+        bool reported = false;
+        for (const std::string& w : model->warnings)
+            reported = reported || w.find("clearcoatTexture is not supported on models yet") != std::string::npos;
+        QVERIFY(reported);
+        QCOMPARE(model->materials[0].material.clearcoat, 1.0f);
+    }
+
     // The coat's own normal map goes out as clearcoatNormalTexture and comes back into its slot.
     void clearcoatNormalTextureRoundTrips()
     {
