@@ -124,7 +124,7 @@ private slots:
         QCOMPARE(materialError(m, "{\"schemaVersion\": 1, \"parallaxMinSteps\": 18446744073709551615}"),
                  m + ": parallaxMinSteps: must be in [1, 256], got 18446744073709551615");
         QCOMPARE(materialError(m, "{\"schemaVersion\": 18446744073709551615}"),
-                 m + ": schemaVersion: version 18446744073709551615 is newer than this Lookbench reads (up to 1); "
+                 m + ": schemaVersion: version 18446744073709551615 is newer than this Lookbench reads (up to 2); "
                      "update Lookbench");
     }
 
