@@ -54,6 +54,10 @@ struct MaterialXMapping {
     const char* node = "";  // NodeInput: the node's category ("normalmap")
 };
 
+// The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
+// in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular };
+
 struct MaterialParameter {
     const char* key;   // JSON key
     const char* label; // what the Material panel calls it ("" when the panel shows no row for it)
@@ -69,6 +73,7 @@ struct MaterialParameter {
     glm::vec2 Material::*vec2 = nullptr;
     GltfMapping gltf{}; // where glTF keeps it
     MaterialXMapping mtlx{}; // where MaterialX keeps it
+    MaterialLobe lobe = MaterialLobe::Base;
 };
 
 // Every parameter, in the order the Material panel shows them.

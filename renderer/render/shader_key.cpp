@@ -11,6 +11,8 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::AlphaBlend,       ShaderFeature::DoubleSided,      ShaderFeature::HasOcclusionMap,
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
+    ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
+    ShaderFeature::HasClearcoatNormalMap,
 };
 } // namespace
 
@@ -37,19 +39,27 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HeightAsBump: return "HEIGHT_AS_BUMP";
     case ShaderFeature::UsePointShadows: return "USE_POINT_SHADOWS";
     case ShaderFeature::UseContactOcclusion: return "USE_CONTACT_OCCLUSION";
+    case ShaderFeature::MaterialClearcoat: return "MATERIAL_CLEARCOAT";
+    case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
+    case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
+    case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
     }
     return "UNKNOWN_FEATURE";
 }
 
 ShaderKey ShaderKey::normalised() const
 {
-    // Bits no feature is named for (a gap in the bit ranges) define nothing: dropped, so they never
-    // make a second key for one program.
+    // Bits no feature is named for (20 and 21 are kept for anisotropy and volume) define nothing:
+    // dropped, so they never make a second key for one program.
     std::uint32_t known = 0;
     for (ShaderFeature f : kAllFeatures)
         known |= std::uint32_t(f);
     ShaderKey k = ShaderKey::fromBits(m_bits & known);
-    const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap);
+    // The coat's normal map means nothing without a coat.
+    if (!has(ShaderFeature::MaterialClearcoat))
+        k.set(ShaderFeature::HasClearcoatNormalMap, false);
+    const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap) ||
+                            k.has(ShaderFeature::HasClearcoatNormalMap);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);
     // Self-shadowing marches toward the point light through the height field: needs both.

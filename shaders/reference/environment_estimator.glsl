@@ -15,6 +15,7 @@
 // Every direction is traced against the scene (reference/scene_rays.glsl, issue 22): one the sphere,
 // the plane or the model blocks contributes nothing (occlusion only, no interreflection).
 #include "common/brdf.glsl"
+#include "common/layered_brdf.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
@@ -98,7 +99,7 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 origin,
     float NdotH = clamp(dot(N, H), 0.0, 1.0);
     float VdotH = clamp(dot(V, H), 0.0, 1.0);
     float D = distributionGgx(NdotH, m.alphaRoughness);
-    vec3 F = fresnelSchlick(VdotH, m.f0);
+    vec3 F = fresnelSchlick90(VdotH, m.f0, m.f90);
     // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
     // the reflection Jacobian 1 / (4 VdotH)).
     vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));
@@ -166,7 +167,7 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
     diffuse *= m.diffuseColor / float(count);
 #ifdef MATERIAL_TRANSMISSION
     if (refracts && transmittedWeight > 0.0) {
-        vec3 throughput = vec3(1.0) - fresnelSchlick(NdotV, m.f0);
+        vec3 throughput = vec3(1.0) - fresnelSchlick90(NdotV, m.f0, m.f90);
         diffuse = mix(diffuse, transmitted / transmittedWeight * m.baseColor * throughput, m.transmission);
     }
 #endif

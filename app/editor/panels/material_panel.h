@@ -23,6 +23,7 @@ namespace lookbench::editor {
 
 class ColorButton;
 class FloatControl;
+class MaterialLobeSections;
 class SceneDocument;
 class TextureSlotWidget;
 
@@ -42,6 +43,8 @@ public:
     FloatControl* vec2Control(std::string_view key, int component) const;
     QSpinBox* integerControl(std::string_view key) const;
     ColorButton* colourControl(std::string_view key) const;
+    // The layered lobes' sections (clearcoat, sheen, specular), below the factors.
+    MaterialLobeSections* lobeSections() const { return m_lobes; }
 
 signals:
     void message(const QString& text); // refusals and notes, for the status bar
@@ -69,6 +72,7 @@ private:
     QLineEdit* m_name = nullptr;
     QComboBox* m_normalConvention = nullptr;
     std::vector<Row> m_rows;
+    MaterialLobeSections* m_lobes = nullptr;
 };
 
 } // namespace lookbench::editor
