@@ -88,19 +88,19 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     connect(m_objectPanel, &ObjectPanel::cancelModelRequested, m_modelLoader, &ModelLoader::cancel);
     // Opening a model stages it (sphere aside, ground under it) in its undo step, then frames it.
     m_modelLoader->setStaging(&stageModel);
-    connect(m_modelLoader, &ModelLoader::opened, m_viewport, &ViewportWidget::frameVisible);
+    connect(m_modelLoader, &ModelLoader::opened, m_viewport, &ViewportWidget::frameAfterEdit);
     // The sphere comes back beside the model, most likely out of the model's frame: frame both.
     connect(m_objectPanel, &ObjectPanel::shownToggled, this, [this](SceneObject object, bool shown) {
         const SceneObjects& o = m_document->scene().objects;
         if (object == SceneObject::Sphere && shown && o.showModel && !o.modelPath.empty())
-            m_viewport->frameVisible();
+            m_viewport->frameAfterEdit();
     });
     // The first view was framed for 16:9; once the viewport has its size, frame it for that, unless
     // the user has moved the camera already.
     connect(m_viewport, &ViewportWidget::rendererInitialized, this, [this] {
         const Camera first = defaultEditorCamera(m_document->scene().camera.fovYDegrees);
         if (m_document->scene().camera == first && m_document->scene().objects.modelPath.empty())
-            m_viewport->resetView();
+            m_viewport->showDefaultView();
     });
     connect(m_objectPanel, &ObjectPanel::openModelRequested, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), {}, tr("glTF (*.gltf *.glb)"));
@@ -333,24 +333,35 @@ void MainWindow::buildMenus()
 
 void MainWindow::refreshRecentMenu()
 {
+    // Files gone since they were opened are not offered: removed from the list, with a note.
+    QStringList gone;
+    const auto present = [&gone](RecentFiles& list) {
+        QStringList kept;
+        for (const QString& path : list.files()) {
+            if (QFileInfo(path).isFile()) {
+                kept << path;
+            } else {
+                list.remove(path);
+                gone << QFileInfo(path).fileName();
+            }
+        }
+        return kept;
+    };
     m_recentMenu->clear();
-    const QStringList files = recentMaterials();
-    for (const QString& path : files)
+    RecentFiles materials(*m_settings, "materials");
+    for (const QString& path : present(materials))
         m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
             if (maybeSave(SaveScope::Material))
                 openMaterial(path);
         })->setToolTip(path);
-    m_recentMenu->setEnabled(!files.isEmpty());
+    m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
     m_recentModelMenu->clear();
     RecentFiles models(*m_settings, "models");
-    for (const QString& path : models.files()) {
-        if (!QFileInfo(path).isFile()) {
-            models.remove(path); // gone since: not offered
-            continue;
-        }
+    for (const QString& path : present(models))
         m_recentModelMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openModel(path); })->setToolTip(path);
-    }
     m_recentModelMenu->setEnabled(!m_recentModelMenu->isEmpty());
+    if (!gone.isEmpty())
+        showMessage(tr("Recent files no longer found, removed from the list: %1").arg(gone.join(", ")), false);
 }
 
 QStringList MainWindow::recentMaterials() const

@@ -215,6 +215,7 @@ private slots:
         // Undo takes it all back: the sphere hidden again, then the model gone and the stage as it was.
         doc()->undoStack()->undo();
         QVERIFY(!doc()->scene().objects.showSphere);
+        doc()->undoStack()->undo(); // F: a camera entry of its own
         doc()->undoStack()->undo();
         QVERIFY(doc()->scene().objects.modelPath.empty());
         QVERIFY(doc()->scene().objects.showSphere);

@@ -11,6 +11,7 @@
 #include "editor/panels/display_panel.h"
 #include "editor/panels/ibl_map_window.h"
 #include "editor/panels/ibl_maps_panel.h"
+#include "editor/panels/material_lobe_sections.h"
 #include "editor/panels/material_panel.h"
 #include "editor/viewport/viewport_widget.h"
 #include "editor/widgets/color_button.h"
@@ -231,6 +232,13 @@ private slots:
         for (const MaterialParameter& p : materialParameters()) {
             const std::string_view key = p.key;
             QWidget* control = nullptr;
+            if (p.lobe != MaterialLobe::Base) { // in its lobe's section (material_lobe_sections.h)
+                MaterialLobeSections* lobes = material()->lobeSections();
+                control = p.kind == ParameterKind::Colour ? static_cast<QWidget*>(lobes->colourButton(p.key))
+                                                          : static_cast<QWidget*>(lobes->floatControl(p.key));
+                QVERIFY2(control, p.key);
+                continue;
+            }
             switch (p.kind) {
             case ParameterKind::Number: control = material()->floatControl(key); break;
             case ParameterKind::Vec2: control = material()->vec2Control(key, 1); break;

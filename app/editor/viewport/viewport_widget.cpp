@@ -400,22 +400,43 @@ int ViewportWidget::prefilterLevels() const
     return m_environment ? m_environment->prefilterLevels : 0;
 }
 
-void ViewportWidget::frameVisible()
+std::optional<Camera> ViewportWidget::framedCamera() const
 {
     // The shown sphere and model fill kFrameFill of the view; the ground is the stage (scene/framing.h).
     const SceneDescription& s = m_document->scene();
     const std::optional<Box> subject = subjectBounds(s.objects, modelWorldBox(s.objects, m_model.get()));
     if (!subject)
-        return; // nothing shown, nothing to frame
+        return std::nullopt; // nothing shown, nothing to frame
     Camera c = s.camera;
     frameToFill(c, *subject, float(width()) / float(std::max(height(), 1)));
-    m_document->moveCamera(tr("Frame visible"), c);
+    return c;
+}
+
+void ViewportWidget::frameVisible()
+{
+    if (const std::optional<Camera> c = framedCamera())
+        m_document->moveCamera(tr("Frame visible"), *c);
+}
+
+void ViewportWidget::frameAfterEdit()
+{
+    if (const std::optional<Camera> c = framedCamera())
+        m_document->setCamera(*c);
+}
+
+Camera ViewportWidget::defaultView() const
+{
+    return defaultEditorCamera(m_document->scene().camera.fovYDegrees, float(width()) / float(std::max(height(), 1)));
 }
 
 void ViewportWidget::resetView()
 {
-    m_document->moveCamera(tr("Reset view"), defaultEditorCamera(m_document->scene().camera.fovYDegrees,
-                                                                 float(width()) / float(std::max(height(), 1))));
+    m_document->moveCamera(tr("Reset view"), defaultView());
+}
+
+void ViewportWidget::showDefaultView()
+{
+    m_document->setCamera(defaultView());
 }
 
 void ViewportWidget::onDocumentChanged(SceneParts parts)

@@ -23,6 +23,7 @@
 #include <QTimer>
 
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,9 +100,14 @@ public:
     HdrImage iblMapImage(IblMap map, int lod, int width);
     int prefilterLevels() const;
 
-    // Frames the bounds of the visible objects (F).
+    // Frames the bounds of the visible objects (F): one camera entry in the undo history.
     void frameVisible();
-    void resetView();
+    // The same framing that follows an edit (a model opened, the sphere brought back): no entry of its
+    // own, so Ctrl+Z undoes the edit itself.
+    void frameAfterEdit();
+    void resetView();       // Home: one camera entry
+    void showDefaultView(); // the first view, once the viewport has its size: no entry
+
 
     // Pane labels and the wipe divider of a comparison (child widgets over the GL image).
     CompareOverlay* compareOverlay() const { return m_compareOverlay; }
@@ -146,6 +152,8 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    std::optional<Camera> framedCamera() const;
+    Camera defaultView() const;
     enum class Drag { None, Orbit, Pan, Zoom, Light, Divider, Environment };
     // Input changed the scene: the interaction lasts until kSettleMs pass without another change.
     void noteInput();
