@@ -328,6 +328,20 @@ void IblBaker::recycle(EnvironmentMaps&& maps)
     maps = EnvironmentMaps{};
 }
 
+namespace {
+// A finished RGBA32F 2D target read back as RGB.
+HdrImage readRgbImage(GLuint texture, int width, int height)
+{
+    HdrImage image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(size_t(width) * height);
+    glGetTextureImage(texture, 0, GL_RGB, GL_FLOAT, GLsizei(image.pixels.size() * sizeof(glm::vec3)),
+                      image.pixels.data());
+    return image;
+}
+} // namespace
+
 HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
 {
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -341,13 +355,7 @@ HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
     glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glDispatchCompute(groupsFor(width), groupsFor(height), 1);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
-    HdrImage image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(size_t(width) * height);
-    glGetTextureImage(target.id(), 0, GL_RGB, GL_FLOAT, GLsizei(image.pixels.size() * sizeof(glm::vec3)),
-                      image.pixels.data());
-    return image;
+    return readRgbImage(target.id(), width, height);
 }
 
 HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSettings& s, int mip, int width,
@@ -369,13 +377,7 @@ HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSet
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
     glDispatchCompute(groupsFor(width), groupsFor(height), 1);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
-    HdrImage image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(size_t(width) * height);
-    glGetTextureImage(target.id(), 0, GL_RGB, GL_FLOAT, GLsizei(image.pixels.size() * sizeof(glm::vec3)),
-                      image.pixels.data());
-    return image;
+    return readRgbImage(target.id(), width, height);
 }
 
 std::vector<float> IblBaker::computeBrdfLutOnGpu(int size, unsigned samples, double* gpuMs)

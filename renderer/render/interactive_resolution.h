@@ -13,7 +13,7 @@ namespace lookbench::render {
 
 class InteractiveResolution {
 public:
-    // 33 ms: 30 frames a second, the rate below which a drag stops feeling attached to the cursor.
+    // Below 30 frames a second a drag stops feeling attached to the cursor.
     static constexpr double kDefaultBudgetMs = 33.0;
     // Below a quarter of the resolution the picture is too coarse to judge a look by.
     static constexpr double kMinScale = 0.25;
