@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
 
 #include <cstdio>
 
@@ -86,6 +87,33 @@ std::optional<double> doubleOption(const QCommandLineParser& parser, const QStri
         return std::nullopt;
     }
     return value;
+}
+
+std::optional<QSize> sizeOption(const QCommandLineParser& parser, QSize fallback, const QString& command)
+{
+    if (!parser.isSet("size"))
+        return fallback;
+    const auto m = QRegularExpression(R"(^(\d{1,5})[xX](\d{1,5})$)").match(parser.value("size"));
+    if (!m.hasMatch()) {
+        fail(command, "--size must be WxH, e.g. 800x600, got '" + parser.value("size") + "'");
+        return std::nullopt;
+    }
+    const QSize size(m.captured(1).toInt(), m.captured(2).toInt());
+    if (size.width() < 1 || size.height() < 1 || size.width() > 16384 || size.height() > 16384) {
+        fail(command, "--size must be between 1x1 and 16384x16384, got '" + parser.value("size") + "'");
+        return std::nullopt;
+    }
+    return size;
+}
+
+std::optional<int> msaaSamplesOption(const QCommandLineParser& parser, int fallback, const QString& command)
+{
+    const auto samples = intOption(parser, "samples", fallback, 1, 8, command);
+    if (samples && *samples != 1 && *samples != 2 && *samples != 4 && *samples != 8) {
+        fail(command, "--samples must be 1, 2, 4 or 8, got '" + parser.value("samples") + "'");
+        return std::nullopt;
+    }
+    return samples;
 }
 
 } // namespace lookbench::cli

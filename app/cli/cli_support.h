@@ -4,6 +4,7 @@
 #include "gl/headless_context.h"
 
 #include <QCommandLineParser>
+#include <QSize>
 #include <QString>
 
 #include <memory>
@@ -33,5 +34,9 @@ std::optional<int> intOption(const QCommandLineParser& parser, const QString& na
                              const QString& command);
 std::optional<double> doubleOption(const QCommandLineParser& parser, const QString& name, double fallback,
                                    double min, double max, const QString& command);
+// Reads --size WxH (each side 1..16384), printing a usage error otherwise.
+std::optional<QSize> sizeOption(const QCommandLineParser& parser, QSize fallback, const QString& command);
+// Reads --samples: an MSAA count of 1, 2, 4 or 8.
+std::optional<int> msaaSamplesOption(const QCommandLineParser& parser, int fallback, const QString& command);
 
 } // namespace lookbench::cli

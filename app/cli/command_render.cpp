@@ -15,7 +15,6 @@
 #include "render/tiled_export.h"
 
 #include <QFileInfo>
-#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
@@ -143,18 +142,12 @@ int runRender(const QStringList& args)
     if (!checkOutputOrReport(kCommand, out))
         return 1;
 
-    int width = 800, height = 600;
-    if (parser.isSet("size")) {
-        const auto m = QRegularExpression(R"(^(\d{1,5})[xX](\d{1,5})$)").match(parser.value("size"));
-        if (!m.hasMatch())
-            return fail(kCommand, "--size must be WxH, e.g. 800x600, got '" + parser.value("size") + "'");
-        width = m.captured(1).toInt();
-        height = m.captured(2).toInt();
-        if (width < 1 || height < 1 || width > 16384 || height > 16384)
-            return fail(kCommand, "--size must be between 1x1 and 16384x16384");
-    }
+    const auto size = sizeOption(parser, {800, 600}, kCommand);
+    if (!size)
+        return 1;
+    const int width = size->width(), height = size->height();
     const auto exposure = doubleOption(parser, "exposure", 0.0, -30.0, 30.0, kCommand);
-    const auto samples = intOption(parser, "samples", 4, 1, 8, kCommand);
+    const auto samples = msaaSamplesOption(parser, 4, kCommand);
     const auto supersample = intOption(parser, "supersample", 1, 1, render::kMaxSupersample, kCommand);
     if (!exposure || !samples || !supersample)
         return 1;
@@ -165,8 +158,6 @@ int runRender(const QStringList& args)
         return fail(kCommand, "--size " + QString::number(width) + "x" + QString::number(height) +
                                   ": a PNG is at most " + QString::number(render::kMaxExportSide) + "x" +
                                   QString::number(render::kMaxExportSide));
-    if (*samples != 1 && *samples != 2 && *samples != 4 && *samples != 8)
-        return fail(kCommand, "--samples must be 1, 2, 4 or 8, got '" + parser.value("samples") + "'");
 
     RenderRequest request;
     auto given = [&](const char* name) {

@@ -12,7 +12,6 @@
 
 #include <QDir>
 #include <QFileInfo>
-#include <QRegularExpression>
 
 #include <cmath>
 #include <cstdio>
@@ -52,19 +51,11 @@ int runTurntable(const QStringList& args)
     if (!parser.isSet("out"))
         return fail(kCommand, "--out DIR is required (see 'lookbench turntable --help')");
     const auto frames = intOption(parser, "frames", 36, 1, kMaxFrames, kCommand);
-    const auto samples = intOption(parser, "samples", 4, 1, 8, kCommand);
-    if (!frames || !samples)
+    const auto samples = msaaSamplesOption(parser, 4, kCommand);
+    const auto size = sizeOption(parser, {800, 600}, kCommand);
+    if (!frames || !samples || !size)
         return 1;
-    if (*samples != 1 && *samples != 2 && *samples != 4 && *samples != 8)
-        return fail(kCommand, "--samples must be 1, 2, 4 or 8, got '" + parser.value("samples") + "'");
-    int width = 800, height = 600;
-    if (parser.isSet("size")) {
-        const auto m = QRegularExpression(R"(^(\d{1,5})[xX](\d{1,5})$)").match(parser.value("size"));
-        if (!m.hasMatch())
-            return fail(kCommand, "--size must be WxH, e.g. 800x600, got '" + parser.value("size") + "'");
-        width = m.captured(1).toInt();
-        height = m.captured(2).toInt();
-    }
+    const int width = size->width(), height = size->height();
     if (const std::string why = render::checkExportSettings({width, height}); !why.empty())
         return fail(kCommand, "--size: " + QString::fromStdString(why));
 
