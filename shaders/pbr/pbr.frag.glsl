@@ -122,7 +122,7 @@ void main()
 #if defined(USE_IBL) && defined(REFERENCE_IBL)
     color += referenceEnvironmentLighting(m, vWorldPosition, N, V, NdotV, directEnergyCompensation(m.f0, lut));
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
-    referenceLayerLighting(m, layers, N, V, sheenLight, coatLight);
+    referenceLayerLighting(m, layers, vWorldPosition, N, V, sheenLight, coatLight);
 #endif
 #elif defined(USE_IBL)
     SplitSumWeights w = splitSumWeights(m.f0, m.f90, m.perceptualRoughness, NdotV, lut);
@@ -155,8 +155,14 @@ void main()
 #endif
 
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
-    // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
-    color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+    // Only the environment terms are in `color` and the lobes' light here: the sphere hides part of
+    // the sky (issue 22) for every lobe alike.
+    float skyVisibility = 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+    color *= skyVisibility;
+#if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
+    sheenLight *= skyVisibility;
+    coatLight *= skyVisibility;
+#endif
 #endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;

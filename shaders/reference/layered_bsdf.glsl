@@ -5,6 +5,7 @@
 // stack the lobes with the same composeLayers() (pbr/layers.glsl). Two techniques per lobe, combined
 // by the power heuristic as the base's estimator does: the lobe's own sampling (GGX visible normals
 // for the coat, cosine for the sheen) and the environment's luminance.
+// Every direction is traced against the scene as the base's are (occlusion only, no interreflection).
 // C++ twins: clearcoatBrdfCosine() and sheenBrdfCosine() in renderer/math/layered_brdf.h.
 #include "reference/environment_estimator.glsl"
 #include "pbr/layers.glsl"
@@ -16,8 +17,10 @@ float visibleNormalPdf(vec3 n, vec3 V, vec3 L, float NdotV, float alpha, float g
     return dot(n, L) > 0.0 ? g1 * distributionGgx(NdotH, alpha) / (4.0 * NdotV) : 0.0;
 }
 
-void referenceLayerLighting(MaterialInfo m, LayerInfo l, vec3 N, vec3 V, inout vec3 sheenLight, inout vec3 coatLight)
+void referenceLayerLighting(MaterialInfo m, LayerInfo l, vec3 worldPosition, vec3 N, vec3 V, inout vec3 sheenLight,
+                            inout vec3 coatLight)
 {
+    vec3 origin = sceneRayOrigin(worldPosition, N);
     uint count = max(uReference.y, 1u);
     // Rotations of their own, so the lobes' samples are not in lockstep with the base's.
     vec2 rotation = cranleyPattersonRotation(uvec2(gl_FragCoord.xy), uReference.x ^ 0x27d4eb2fu);
@@ -40,13 +43,13 @@ void referenceLayerLighting(MaterialInfo m, LayerInfo l, vec3 N, vec3 V, inout v
         vec2 xi = fract(point + rotation);
         vec3 Le = sampleEnvironmentDirection(fract(point + lightRotation));
         float envPdf = environmentPdf(Le);
-        vec3 envRadiance = referenceEnvironmentRadiance(Le);
+        vec3 envRadiance = sceneOccluded(origin, Le, 1e30) ? vec3(0.0) : referenceEnvironmentRadiance(Le);
 #ifdef MATERIAL_CLEARCOAT
         vec3 h = sampleGgxVisibleNormal(vc, coatAlpha, xi);
         vec3 Lc = reflect(-V, h.x * tc + h.y * bc + h.z * l.Nc);
         float pc = visibleNormalPdf(l.Nc, V, Lc, l.NcdotV, coatAlpha, coatG1);
         float pce = environmentPdf(Lc);
-        if (pc > 0.0)
+        if (pc > 0.0 && !sceneOccluded(origin, Lc, 1e30))
             coat += clearcoatBrdfCosine(l.clearcoatRoughness, coatK, l.Nc, V, Lc) * referenceEnvironmentRadiance(Lc) *
                     (pc / (pc * pc + pce * pce));
         float pec = visibleNormalPdf(l.Nc, V, Le, l.NcdotV, coatAlpha, coatG1);
@@ -58,7 +61,7 @@ void referenceLayerLighting(MaterialInfo m, LayerInfo l, vec3 N, vec3 V, inout v
         vec3 Ls = s.x * ts + s.y * bs + s.z * N;
         float ps = max(dot(N, Ls), 0.0) * INV_PI;
         float pse = environmentPdf(Ls);
-        if (ps > 0.0)
+        if (ps > 0.0 && !sceneOccluded(origin, Ls, 1e30))
             sheen += sheenBrdfCosine(l.sheenRoughness, N, V, Ls) * referenceEnvironmentRadiance(Ls) *
                      (ps / (ps * ps + pse * pse));
         float pes = max(dot(N, Le), 0.0) * INV_PI;

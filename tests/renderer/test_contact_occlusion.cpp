@@ -159,6 +159,34 @@ private slots:
         QVERIFY(without > 2.0 * with);
     }
 
+    // The coat and the sheen lose the same share of the sky as the base: with the base black (F0 =
+    // F90 = 0), a coated, sheened ground's on / off ratio is still 1 - R^2 h / d^3.
+    void layeredLobesAreOccludedAlike()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        SceneDescription on = groundScene(true);
+        on.material.baseColor = glm::vec3(0.0f);
+        on.material.specular = 0.0f;
+        on.material.clearcoat = 1.0f;
+        on.material.clearcoatRoughness = 0.5f;
+        on.material.sheenColor = glm::vec3(1.0f);
+        on.material.sheenRoughness = 0.5f;
+        SceneDescription off = on;
+        off.options.contactOcclusion = false;
+        const HdrFrame a = h.renderHdr(on, kSize, kSize), b = h.renderHdr(off, kSize, kSize);
+        const auto ground = groundPixels(on, 3.0);
+        QVERIFY(ground.size() > 1000);
+        double worst = 0.0;
+        for (const GroundPixel& g : ground) {
+            const double lit = b.rgb[size_t(g.index) * 3 + 1];
+            QVERIFY(lit > 1e-3);
+            const double ratio = double(a.rgb[size_t(g.index) * 3 + 1]) / lit;
+            worst = std::max(worst, std::abs(ratio - (1.0 - 0.25 * 0.8 / (g.d * g.d * g.d))));
+        }
+        qInfo("coat and sheen: on / off against 1 - R^2 h / d^3: worst %.5f", worst);
+        QVERIFY(worst < 2e-3);
+    }
+
     // sunset.exr: the term assumes a uniform sky; its error against the reference near the sphere
     // (d < 1.6) is measured: under 8 % RMS, and well below no occlusion's.
     void sunsetGroundAgainstTheReference()

@@ -230,6 +230,72 @@ private slots:
         QVERIFY(worstLit < 5e-3);
         QVERIFY(worstDark < 1e-6);
     }
+
+    // The layered lobes see the scene as the base does: with the base black (specular 0, so F0 = F90
+    // = 0), a coat-only or sheen-only sphere in the furnace loses the ground's solid angle on its
+    // lower half once the plane is under it, and its upper cap keeps nearly all of its light. Before
+    // the lobes traced their rays, both halves kept the same light (ratio 1). The sheen's lobe is
+    // wide and grazing, so even the cap sees some of the ground.
+    void layeredLobesAreOccluded_data()
+    {
+        QTest::addColumn<bool>("coat");
+        QTest::newRow("clearcoat") << true;
+        QTest::newRow("sheen") << false;
+    }
+    void layeredLobesAreOccluded()
+    {
+        QFETCH(bool, coat);
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        SceneDescription scene = groundScene();
+        scene.camera.pitchDegrees = 5.0f; // from the side: the sphere's lower half is in view
+        scene.material.baseColor = glm::vec3(0.0f);
+        scene.material.specular = 0.0f;
+        if (coat) {
+            scene.material.clearcoat = 1.0f;
+            scene.material.clearcoatRoughness = 0.5f;
+        } else {
+            scene.material.sheenColor = glm::vec3(1.0f);
+            scene.material.sheenRoughness = 0.5f;
+        }
+        SceneDescription floating = scene;
+        floating.objects.showPlane = false;
+        SceneDescription bare = scene;
+        bare.material.clearcoat = 0.0f;
+        bare.material.sheenColor = glm::vec3(0.0f);
+        const auto with = reference(h, scene, 64), without = reference(h, floating, 64);
+        const auto baseOnly = reference(h, bare, 16);
+        const auto pos = positions(scene);
+        const glm::vec3 c(0.0f, kHeight, 0.0f);
+        double lower[2] = {}, upper[2] = {}, base = 0.0;
+        int lowerCount = 0, upperCount = 0;
+        for (int i = 0; i < kSize * kSize; ++i) {
+            const glm::vec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+            if (pos[size_t(i) * 4 + 3] == 0.0f || std::abs(glm::length(p - c) - kRadius) > 1e-3f)
+                continue; // not a sphere pixel
+            const float ny = (p.y - kHeight) / kRadius;
+            base = std::max(base, double(at(baseOnly, i).g));
+            if (ny < -0.3f) {
+                lower[0] += at(with, i).g;
+                lower[1] += at(without, i).g;
+                ++lowerCount;
+            } else if (ny > 0.6f) {
+                upper[0] += at(with, i).g;
+                upper[1] += at(without, i).g;
+                ++upperCount;
+            }
+        }
+        const double lowerRatio = lower[0] / lower[1], upperRatio = upper[0] / upper[1];
+        qInfo("%s alone: lower half keeps %.3f of its light over the ground (%d px), upper cap %.3f (%d px); "
+              "black base at most %.2e",
+              coat ? "clearcoat" : "sheen", lowerRatio, lowerCount, upperRatio, upperCount, base);
+        QVERIFY(lowerCount > 30 && upperCount > 30);
+        QVERIFY(base < 1e-4);
+        QVERIFY(lower[1] > 0.0 && upper[1] > 0.0);
+        QVERIFY(lowerRatio < 0.8);
+        QVERIFY(upperRatio > lowerRatio + 0.2);
+        if (coat)
+            QVERIFY(upperRatio > 0.95);
+    }
 };
 
 QTEST_MAIN(ReferenceGeometryTest)
