@@ -13,6 +13,8 @@ constexpr unsigned kObjectUniformBinding = 1;
 constexpr unsigned kMaterialUniformBinding = 2;
 
 // Texture units, fixed by layout(binding = N) in the shaders: no uniform is ever looked up by name.
+// Every unit the PBR program reads is listed here, once (renderer_test_shader_library checks that no
+// two active samplers share one).
 enum TextureUnit : unsigned {
     kUnitBaseColor = 0,
     kUnitOrm = 1,
@@ -24,8 +26,11 @@ enum TextureUnit : unsigned {
     kUnitBrdfLut = 7,
     kUnitEnvironment = 8,
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
-    kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
+    kUnitClearcoatNormal = 10, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
+    kUnitShadowCompare = 11,   // the point light's shadow map, compare sampler (render/shadow_pass.h)
+    kUnitShadowDepth = 12,     // the same map, raw depth for the PCSS blocker search
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
+    kUnitEnvironmentDensity = 14, // the reference mode's environment sampling density (REFERENCE_IBL)
 };
 
 // The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).

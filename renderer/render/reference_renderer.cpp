@@ -4,6 +4,7 @@
 #include "gl/full_screen_pass.h"
 #include "ibl/environment_maps.h"
 #include "math/reference_environment_sampling.h"
+#include "render/gpu_uniforms.h"
 #include "render/ray_scene.h"
 
 #include <glm/glm.hpp>
@@ -20,7 +21,6 @@ constexpr GLuint kReferenceUniformBinding = 3; // shaders/reference/reference_un
 constexpr int kAccumulateGroup = 8;            // accumulate.comp.glsl local size
 constexpr int kRmsGroup = 16;                  // difference_rms.comp.glsl local size
 constexpr GLuint kEnvironmentCdfBinding = 1;   // environment_estimator.glsl
-constexpr GLuint kUnitEnvironmentDensity = 9;
 constexpr GLuint kRaySceneBinding = 4;          // scene_rays.glsl: ReferenceScene UBO
 constexpr GLuint kBvhNodesBinding = 2;          // scene_rays.glsl: SSBOs
 constexpr GLuint kBvhTrianglesBinding = 3;
@@ -199,7 +199,7 @@ void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int sampl
     glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
     glBindBufferBase(GL_UNIFORM_BUFFER, kReferenceUniformBinding, m_uniforms.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEnvironmentCdfBinding, m_environmentCdf.id());
-    glBindTextureUnit(kUnitEnvironmentDensity, m_environmentDensity.id());
+    glBindTextureUnit(render::kUnitEnvironmentDensity, m_environmentDensity.id());
     bindRayScene();
     m_renderer.renderHdrOnly(scene, m_width, m_height, true);
 

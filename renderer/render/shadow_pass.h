@@ -2,11 +2,12 @@
 // The point light's shadow map (issue 22): the casters' depth from the light (render/shadow_frustum.h
 // decides the frustum), with slope-scaled polygon offset, and its bindings for the PBR programs that
 // read it (USE_POINT_SHADOWS, shaders/pbr/shadows.glsl): the PointShadow UBO at binding 5, the map
-// on texture units 11 (compare sampler, bilinear PCF) and 12 (raw depth, PCSS blocker search).
+// on kUnitShadowCompare (bilinear PCF) and kUnitShadowDepth (raw depth, PCSS blocker search).
 // Only frames whose key has USE_POINT_SHADOWS run it: shadows off cost nothing.
 
 #include "gl/gl_objects.h"
 #include "gl/shader_library.h"
+#include "render/gpu_uniforms.h"
 #include "render/shadow_frustum.h"
 
 #include <functional>
@@ -14,8 +15,6 @@
 namespace lookbench::render {
 
 constexpr unsigned kShadowUniformBinding = 5;
-constexpr unsigned kUnitShadowCompare = 11;
-constexpr unsigned kUnitShadowDepth = 12;
 
 class ShadowPass {
 public:

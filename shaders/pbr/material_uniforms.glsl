@@ -19,4 +19,4 @@ layout(binding = 2) uniform sampler2D uNormalMap;    // tangent space, raw
 layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; raw
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
 layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)
-layout(binding = 12) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw
+layout(binding = 10) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw

@@ -30,7 +30,7 @@ layout(binding = 8) uniform samplerCube uEnvironmentMap;
 layout(std430, binding = 1) readonly buffer ReferenceEnvironmentCdf {
     float uEnvironmentCdf[];
 };
-layout(binding = 9) uniform samplerCube uEnvironmentAreaDensity;
+layout(binding = 14) uniform samplerCube uEnvironmentAreaDensity;
 
 vec3 referenceEnvironmentRadiance(vec3 worldDirection)
 {

@@ -3,10 +3,12 @@
 #include "support/test_support.h"
 
 #include "gl/shader_library.h"
+#include "render/program_variant.h"
 
 #include <QTest>
 
 #include <map>
+#include <set>
 
 using namespace lookbench;
 
@@ -103,6 +105,53 @@ private slots:
         QVERIFY(embeddedShader("ibl/prefilter.comp.glsl").has_value());
         QVERIFY(embeddedShader("common/brdf.glsl")->find("distributionGgx") != std::string::npos);
         QVERIFY(!embeddedShader("ibl/none.glsl").has_value());
+    }
+
+    // Every sampler of the material program has a texture unit of its own: with every feature on,
+    // real time and reference, no two active samplers share a unit (two features that did would read
+    // each other's texture), and every unit is one the GL has.
+    void pbrSamplersHaveUnitsOfTheirOwn_data()
+    {
+        QTest::addColumn<bool>("reference");
+        QTest::newRow("real time") << false;
+        QTest::newRow("reference") << true;
+    }
+    void pbrSamplersHaveUnitsOfTheirOwn()
+    {
+        QFETCH(bool, reference);
+        ShaderLibrary library;
+        render::ProgramVariant v;
+        v.features = ShaderKey::fromBits(std::uint32_t((std::uint64_t(1) << kShaderFeatureBits) - 1u) &
+                                         ~std::uint32_t(ShaderFeature::AlphaBlend));
+        v.extraPointLights = 1;
+        v.referenceIbl = reference;
+        const GLuint program = library.program(v.stages(), v.defines());
+        GLint units = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+        GLint count = 0;
+        glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+        std::map<GLint, std::string> byUnit;
+        int samplers = 0;
+        for (GLint i = 0; i < count; ++i) {
+            const GLenum props[] = {GL_TYPE, GL_LOCATION, GL_BLOCK_INDEX};
+            GLint values[3] = {};
+            glGetProgramResourceiv(program, GL_UNIFORM, GLuint(i), 3, props, 3, nullptr, values);
+            char name[128] = {};
+            glGetProgramResourceName(program, GL_UNIFORM, GLuint(i), sizeof name, nullptr, name);
+            const bool sampler = (values[0] >= GL_SAMPLER_1D && values[0] <= GL_SAMPLER_2D_SHADOW) ||
+                                 (values[0] >= GL_SAMPLER_1D_ARRAY && values[0] <= GL_SAMPLER_CUBE_SHADOW) ||
+                                 (values[0] >= GL_INT_SAMPLER_1D && values[0] <= GL_UNSIGNED_INT_SAMPLER_2D_ARRAY);
+            if (!sampler || values[1] < 0 || values[2] != -1)
+                continue;
+            GLint unit = -1;
+            glGetUniformiv(program, values[1], &unit);
+            ++samplers;
+            QVERIFY2(unit >= 0 && unit < units, name);
+            const auto [at, fresh] = byUnit.emplace(unit, name);
+            QVERIFY2(fresh, qPrintable(QString("%1 and %2 share texture unit %3").arg(at->second.c_str(), name).arg(unit)));
+        }
+        qInfo("%d active samplers on %zu units (the GL has %d)", samplers, byUnit.size(), units);
+        QVERIFY(samplers >= 10);
     }
 };
 
