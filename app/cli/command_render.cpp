@@ -191,12 +191,15 @@ int runRender(const QStringList& args)
     const SceneDescription& scene = inputs->scene;
     if (checks.aov)
         return writeAovImage(*inputs, *checks.aov, width, height, out); // ray cast on the CPU: no GL
+    if (checks.reference && (transparent || *supersample != 1))
+        return fail(kCommand, "--reference renders one frame: --transparent and --supersample do not apply");
+    const bool tiled = format == "png" && !checks.reference;
 
     auto context = createContextOrReport(kCommand);
     if (!context)
         return 1;
     // A PNG goes through tiles (render/tiled_export.h), so only the sample count limits it.
-    if (const std::string why = checkFrameLimits(format == "png" ? 1 : width, format == "png" ? 1 : height,
+    if (const std::string why = checkFrameLimits(tiled ? 1 : width, tiled ? 1 : height,
                                                  scene.options.msaaSamples, inputs->samplesSource);
         !why.empty())
         return fail(kCommand, QString::fromStdString(why));
@@ -212,11 +215,13 @@ int runRender(const QStringList& args)
         if (inputs->model)
             renderer.setModel(std::make_shared<const ModelData>(std::move(*inputs->model)));
 
-        if (format == "png")
+        if (checks.reference) {
+            render::OffscreenFrame frame(width, height);
+            return renderReferenceStill(shaders, renderer, *inputs, checks, frame, format, out);
+        }
+        if (tiled)
             return renderPngInTiles(renderer, *inputs, out, {width, height, *supersample, transparent});
         render::OffscreenFrame frame(width, height);
-        if (checks.reference)
-            return renderReferenceStill(shaders, renderer, *inputs, checks, frame, format, out);
         renderer.render(scene, frame.target());
         for (const auto& note : renderer.takeTextureNotes())
             std::fprintf(stderr, "lookbench render: %s\n", note.c_str());

@@ -14,11 +14,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
 
 namespace lookbench::cli {
 namespace {
 const char* kCommand = "render";
 constexpr int kMaxSpp = 1 << 20;
+// The AOVs are ray cast on one CPU thread; 4096 x 4096 is 16M rays and 256 MB of floats.
+constexpr int kMaxAovSide = 4096;
 } // namespace
 
 void addRenderCheckOptions(QCommandLineParser& parser)
@@ -74,6 +77,10 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
             return fail(kCommand, "--aov and --reference are different outputs: give one");
         if (format != "exr")
             return fail(kCommand, "--aov writes float EXR: the output must end in .exr");
+        if (const auto size = sizeOption(parser, {800, 600}, kCommand);
+            size && (size->width() > kMaxAovSide || size->height() > kMaxAovSide))
+            return fail(kCommand, "--aov is ray cast on one CPU thread: at most " + QString::number(kMaxAovSide) + "x" +
+                                      QString::number(kMaxAovSide) + ", got --size " + parser.value("size"));
     }
     return std::nullopt;
 }
@@ -81,7 +88,13 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
 int writeAovImage(const RenderInputs& inputs, render::AovKind kind, int width, int height, const QString& out)
 {
     const render::RayScene rays(inputs.scene, inputs.model ? &*inputs.model : nullptr);
-    const std::vector<float> rgba = render::renderAov(inputs.scene, rays, kind, width, height);
+    std::vector<float> rgba;
+    try {
+        rgba = render::renderAov(inputs.scene, rays, kind, width, height);
+    } catch (const std::bad_alloc&) {
+        return fail(kCommand, "--aov " + QString::number(width) + "x" + QString::number(height) +
+                                  ": not enough memory for the image");
+    }
     if (kind == render::AovKind::Albedo && !inputs.scene.material.textures[0].empty())
         std::fprintf(stderr, "lookbench render: --aov albedo: the base colour map is not sampled; the factor is written\n");
     const std::string error = render::writeRgbaFloatExr(out.toStdString(), width, height, rgba,

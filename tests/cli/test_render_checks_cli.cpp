@@ -108,6 +108,22 @@ private slots:
         QVERIFY(img.at(12, 12, 1) > 0.01f); // the sphere's centre is lit
     }
 
+    // A PNG reference is the reference too, not the real-time frame under the reference's name.
+    void referencePngIsTheReference()
+    {
+        TempDir dir;
+        const QString ref = QString::fromStdString(dir.file("ref.png")), rt = QString::fromStdString(dir.file("rt.png"));
+        const QStringList scene = {"render", "--size", "24x24", "--samples", "1", "--ground"};
+        const auto r = runLookbench(scene + QStringList{"--reference", "--spp", "16", "--out", ref});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("Reference 16 spp"), qPrintable(r.out));
+        QVERIFY(runLookbench(scene + QStringList{"--out", rt}).exitCode == 0);
+        const auto a = readImageBytes(ref.toStdString()), b = readImageBytes(rt.toStdString());
+        QCOMPARE(a.width, 24);
+        QCOMPARE(a.px.size(), b.px.size());
+        QVERIFY(a.px != b.px);
+    }
+
     void badValuesAreRefused()
     {
         TempDir dir;
@@ -124,6 +140,9 @@ private slots:
             {{"--light-position", "1,2", "--out", exr}, "three numbers"},
             {{"--light-position", "1,2,nan", "--out", exr}, "three numbers"},
             {{"--light-position", "1,2,3", "--no-light", "--out", exr}, "contradict"},
+            {{"--reference", "--transparent", "--out", png}, "do not apply"},
+            {{"--reference", "--supersample", "2", "--out", png}, "do not apply"},
+            {{"--aov", "depth", "--size", "5000x64", "--out", exr}, "at most 4096x4096"},
         };
         for (const auto& c : cases) {
             const auto r = runLookbench(QStringList{"render", "--size", "8x8"} + c.args);
