@@ -49,6 +49,7 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
     list.opaque.clear();
     list.blended.clear();
     list.culled.clear();
+    list.shadowCasters.clear();
     list.gizmo.reset();
     ScreenCoverage cover(frame.view, frame.projection, width, height);
     const ShaderKey editedKey = ShaderKey::fromBits(sceneKey.bits() | editedFeatures.bits());
@@ -56,6 +57,11 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
     // Returns the draw's key, also for a draw that culling dropped.
     const auto add = [&](DrawItem item, const MeshBounds& mesh, const glm::mat4& world, bool blend) {
         item.key.set(ShaderFeature::HasVertexTangents, mesh.hasTangents);
+        item.object.model = world;
+        item.object.normalMatrix = glm::mat4(normalMatrix(world));
+        item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
+        if (!blend && castsShadow(item))
+            list.shadowCasters.push_back(item);
         const glm::mat4 clipFromLocal = frame.viewProjection * world;
         if (boxOutsideFrustum(clipFromLocal, mesh.boxMin, mesh.boxMax) ||
             sphereOutsideFrustum(clipFromLocal, mesh.sphereCentre, mesh.sphereRadius)) {
@@ -63,9 +69,6 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
             return item.key;
         }
         cover.add(world, mesh.boxMin, mesh.boxMax, mesh.sphereCentre, mesh.sphereRadius);
-        item.object.model = world;
-        item.object.normalMatrix = glm::mat4(normalMatrix(world));
-        item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
         (blend ? list.blended : list.opaque).push_back(item);
         return item.key;
     };

@@ -48,9 +48,18 @@ struct DrawItem {
     bool frontFaceClockwise = false; // a mirroring transform turns counter-clockwise triangles clockwise
 };
 
+// What casts the point light's shadow: everything opaque but the ground plane.
+inline bool castsShadow(const DrawItem& item)
+{
+    return item.mesh != DrawMesh::Plane;
+}
+
 struct DrawList {
     std::vector<DrawItem> opaque;
     std::vector<DrawItem> blended;          // back to front
+    // The opaque casters whether or not the view culled them: a shadow in view may come from an
+    // object outside it, and every tile of an export must see the same casters.
+    std::vector<DrawItem> shadowCasters;
     std::vector<ShaderKey> culled;          // keys of draws outside the frustum: their programs are made anyway
     std::optional<ObjectUniforms> gizmo;    // the light's marker, when the light is on
     PixelRect coverage;                     // what the draws can touch (the whole viewport when bounds are off)

@@ -1,6 +1,5 @@
 #include "render/draw_submission.h"
 
-#include "render/shadow_casters.h"
 
 #include <algorithm>
 
@@ -43,15 +42,17 @@ void DrawSubmission::build(const DrawList& list, const Meshes& meshes, const Edi
         }
         d.cullBackFaces = item.cullBackFaces;
         d.frontFaceClockwise = item.frontFaceClockwise;
-        d.castsShadow = castsShadow(item);
         return d;
     };
     m_opaque.clear();
     m_blended.clear();
+    m_shadowCasters.clear();
     for (const DrawItem& item : list.opaque)
         m_opaque.push_back(toGpu(item));
     for (const DrawItem& item : list.blended)
         m_blended.push_back(toGpu(item));
+    for (const DrawItem& item : list.shadowCasters)
+        m_shadowCasters.push_back(toGpu(item));
     m_gizmoMesh = meshes.gizmo;
     m_gizmoSlot = list.gizmo ? m_objects.add(&*list.gizmo) : -1;
     m_objects.upload();
@@ -72,9 +73,7 @@ int DrawSubmission::drawGizmo(GLuint program) const
 int DrawSubmission::drawShadowCasters() const
 {
     int calls = 0;
-    for (const GpuDraw& d : m_opaque) {
-        if (!d.castsShadow)
-            continue;
+    for (const GpuDraw& d : m_shadowCasters) {
         m_objects.bind(kObjectUniformBinding, d.objectSlot);
         d.mesh->draw();
         ++calls;

@@ -40,8 +40,8 @@ public:
     bool hasBlended() const { return !m_blended.empty(); }
     // The light's marker with `program`, when the list has one.
     int drawGizmo(GLuint program) const;
-    // Shadow pass hook (render/shadow_pass.h): the opaque draws that cast shadows, object slots
-    // bound, with the caller's program and state.
+    // Shadow pass hook (render/shadow_pass.h): the list's shadow casters (in view or not), object
+    // slots bound, with the caller's program and state.
     int drawShadowCasters() const;
 
 private:
@@ -53,14 +53,13 @@ private:
         const MaterialTextures* textures = nullptr;
         bool cullBackFaces = true;
         bool frontFaceClockwise = false;
-        bool castsShadow = true;
     };
     int drawAll(const std::vector<GpuDraw>& draws) const;
 
     SlotBuffer m_objects{sizeof(ObjectUniforms)};
     SlotBuffer m_materials{sizeof(MaterialUniforms)};
     std::vector<int> m_modelMaterialSlots; // per model material, glTF's default last (-1: none yet)
-    std::vector<GpuDraw> m_opaque, m_blended;
+    std::vector<GpuDraw> m_opaque, m_blended, m_shadowCasters;
     const GpuMesh* m_gizmoMesh = nullptr;
     int m_gizmoSlot = -1;
 };

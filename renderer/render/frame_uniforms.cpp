@@ -39,6 +39,11 @@ FrameUniforms makeFrameUniforms(const SceneDescription& scene, int prefilterLeve
         ++extra;
     }
     f.extraLightCount = glm::vec4(float(extra), 0.0f, 0.0f, 0.0f);
+    // The window's NDC rectangle spans width x height pixels, so NDC -1 lies that far before it.
+    const glm::vec2 span = window.ndcMax - window.ndcMin;
+    if (span.x > 0.0f && span.y > 0.0f)
+        f.pixelOrigin = glm::vec4(std::round((window.ndcMin.x + 1.0f) / span.x * float(width)),
+                                  std::round((window.ndcMin.y + 1.0f) / span.y * float(height)), 0.0f, 0.0f);
     return f;
 }
 

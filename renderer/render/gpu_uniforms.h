@@ -69,6 +69,9 @@ struct FrameUniforms {
     // The skybox's radiance scales, x for the environment (environment.x) and y for the solid
     // colour (1), both times display.x in a direct-display frame: the exposure folded in once.
     glm::vec4 sky{1.0f, 1.0f, 0.0f, 0.0f};
+    // xy: this frame's first pixel in the whole image (a tile's offset, in render pixels, y up; 0
+    // untiled), so per-pixel noise patterns stay put across tiles.
+    glm::vec4 pixelOrigin{0.0f};
 };
 
 struct ObjectUniforms {
@@ -96,7 +99,7 @@ struct MaterialUniforms {
     glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f}; // rgb dielectric F0 (IOR, colour and weight), a dielectric F90
 };
 
-static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);
+static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 9 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
 static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 3 * 16);
 

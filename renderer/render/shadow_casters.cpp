@@ -14,9 +14,7 @@ CasterBounds shadowCasterBounds(const DrawList& list, const DrawSources& sources
     // the farthest of them (exact for one sphere, never looser than the box's half diagonal).
     std::vector<glm::vec4> spheres;
     glm::vec3 lo(0.0f), hi(0.0f);
-    for (const DrawItem& item : list.opaque) {
-        if (!castsShadow(item))
-            continue;
+    for (const DrawItem& item : list.shadowCasters) {
         const MeshBounds& mesh = item.mesh == DrawMesh::Sphere ? sources.sphere : sources.primitives[size_t(item.primitive)];
         const glm::mat4& m = item.object.model;
         const glm::vec3 c(m * glm::vec4(mesh.sphereCentre, 1.0f));

@@ -46,7 +46,7 @@ float pointShadow(vec3 worldPosition, vec3 Ng, vec3 L)
     vec4 centre = uShadowViewProjection * vec4(worldPosition, 1.0);
     float texelWorld = 2.0 * uShadowMap.y * max(centre.w, 0.0) * uShadowMap.x;
     // A floor of a third of it at normal incidence: there the slope bias is nil and the float depth
-    // of receiver and caster differ by rounding (measured: 35 acne pixels on a model's floor without).
+    // of receiver and caster differ by rounding (acne on a flat floor lit head on without it).
     vec3 offsetPosition = worldPosition + Ng * (texelWorld * uShadowMap.z * (0.33 + sqrt(1.0 - NdotL * NdotL)));
     vec4 clip = uShadowViewProjection * vec4(offsetPosition, 1.0);
     if (clip.w <= 0.0)
@@ -64,7 +64,7 @@ float pointShadow(vec3 worldPosition, vec3 Ng, vec3 L)
     float uvPerWorld = 1.0 / (2.0 * uShadowMap.y * dR); // at the receiver's depth
     // Per-pixel rotation of the disc (interleaved gradient noise, Jimenez 2014): banding becomes grain
     // inside penumbrae; fully lit and fully shadowed pixels get the same value from every tap.
-    float angle = 6.2831853 * fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+    float angle = 6.2831853 * fract(52.9829189 * fract(dot(gl_FragCoord.xy + uPixelOrigin.xy, vec2(0.06711056, 0.00583715))));
     mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
 
     // Blocker search over the region of the map the light disc can see the receiver through.

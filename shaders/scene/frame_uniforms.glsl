@@ -17,6 +17,7 @@ layout(std140, binding = 0) uniform FrameUniforms {
     vec4 uExtraLightCount;   // x: how many of the extra lights are in use
     vec4 uDisplay;           // direct display only: x exposure scale 2^EV, y white point
     vec4 uSky;               // skybox scales: x environment, y solid colour (times uDisplay.x in direct display)
+    vec4 uPixelOrigin;       // xy: the frame's first pixel in the whole image (a tile's offset; 0 untiled)
 };
 
 // Per-draw data (UBO binding 1).

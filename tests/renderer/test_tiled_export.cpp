@@ -94,6 +94,38 @@ private slots:
         }
     }
 
+    // The point light's shadow falls on tiles that do not show the sphere: those tiles still draw it,
+    // with the same shadow map as the whole frame (the casters are not culled by the tile's view).
+    void tiledShadowsEqualUntiled()
+    {
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.2f)));
+        SceneDescription scene = bareScene();
+        scene.objects.sphereTransform.position = glm::vec3(-1.2f, 0.0f, 0.0f);
+        scene.objects.sphereTransform.scale = glm::vec3(0.6f);
+        scene.objects.showPlane = true;
+        scene.objects.planeTransform.position = glm::vec3(0.0f, -0.6f, 0.0f);
+        scene.objects.planeTransform.scale = glm::vec3(8.0f, 1.0f, 8.0f);
+        scene.camera.pitchDegrees = 35.0f;
+        scene.light.enabled = true;
+        scene.light.castsShadows = true;
+        scene.light.position = glm::vec3(-3.0f, 1.6f, 0.0f); // low on the left: the shadow falls right
+        scene.light.intensity = 20.0f;
+        ExportSettings whole{256, 128, 1, false, 1024};
+        ExportSettings tiled = whole;
+        tiled.tileSide = 64;
+        const auto a = exportPixels(gpu.renderer, scene, whole);
+        const auto b = exportPixels(gpu.renderer, scene, tiled);
+        SceneDescription unshadowed = scene;
+        unshadowed.light.castsShadows = false;
+        const auto c = exportPixels(gpu.renderer, unshadowed, whole);
+        const Difference d = compare(a, b), shadow = compare(a, c);
+        qInfo("shadows: tiled vs whole %zu of %zu values differ (largest %d); the shadow itself changes %zu",
+              d.differing, a.size(), d.largest, shadow.differing);
+        QVERIFY(shadow.differing > a.size() / 50); // the shadow is there to be cut
+        QVERIFY(d.differing <= a.size() / 1000);
+        QVERIFY(d.meanAbs < 0.05);
+    }
+
     void transparentAlphaIsTheCoverage()
     {
         HeadlessRenderer gpu(makeFaceEnvironment(sixColours()));
