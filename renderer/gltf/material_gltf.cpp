@@ -182,7 +182,9 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         if (t.empty())
             continue;
         const TextureSlot slot = TextureSlot(i);
-        const bool flip = slot == TextureSlot::Normal && m.normalConvention == NormalConvention::DirectX;
+        // glTF normal maps are OpenGL-convention (green up); the convention applies to both of ours.
+        const bool flip = (slot == TextureSlot::Normal || slot == TextureSlot::ClearcoatNormal) &&
+                          m.normalConvention == NormalConvention::DirectX;
         const std::string base = stem + "_" + textureSlotName(slot);
         tinygltf::Image image;
         image.name = textureSlotName(slot);
@@ -268,6 +270,8 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         else
             used.push_back("KHR_materials_clearcoat");
         tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
+        if (m.normalStrength != 1.0f) // our one normal strength scales both maps
+            info["scale"] = tinygltf::Value(shortestDouble(m.normalStrength));
         if (transformed)
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
         coat["clearcoatNormalTexture"] = tinygltf::Value(std::move(info));

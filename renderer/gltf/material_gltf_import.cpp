@@ -13,7 +13,9 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -180,13 +182,17 @@ private:
     fs::path m_extract;
 };
 
-float number(const json& o, const char* key, float fallback)
+// A finite number as a double (any JSON number converts to float or int only after its clamp).
+double number(const json& o, const char* key, double fallback)
 {
-    return o.is_object() && o.contains(key) && o[key].is_number() ? o[key].get<float>() : fallback;
+    if (!o.is_object() || !o.contains(key) || !o[key].is_number())
+        return fallback;
+    const double v = o[key].get<double>();
+    return std::isfinite(v) ? v : fallback;
 }
 
-// The table's extras rows from our own export's extras.lookbench. Numbers are clamped to their range,
-// integers taken as written (as before); the step counts keep max >= min, as a material must.
+// The table's extras rows from our own export's extras.lookbench. Numbers and integers are clamped to
+// their range; the step counts keep max >= min, as a material must.
 void readLookbenchExtras(const json& lb, Material& m)
 {
     for (const MaterialParameter& p : materialParameters()) {
@@ -194,9 +200,11 @@ void readLookbenchExtras(const json& lb, Material& m)
             continue;
         switch (p.kind) {
         case ParameterKind::Number:
-            m.*p.number = glm::clamp(number(lb, p.key, m.*p.number), float(p.min), float(p.max));
+            m.*p.number = float(std::clamp(number(lb, p.key, m.*p.number), p.min, p.max));
             break;
-        case ParameterKind::Integer: m.*p.integer = int(number(lb, p.key, float(m.*p.integer))); break;
+        case ParameterKind::Integer:
+            m.*p.integer = int(std::lround(std::clamp(number(lb, p.key, m.*p.integer), p.min, p.max)));
+            break;
         case ParameterKind::Boolean:
             if (lb.contains(p.key) && lb[p.key].is_boolean())
                 m.*p.boolean = lb[p.key].get<bool>();
@@ -255,9 +263,14 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
 
     if (const json coat = extension(g.extensions, "KHR_materials_clearcoat");
         coat.contains("clearcoatNormalTexture") && coat["clearcoatNormalTexture"].is_object() &&
-        coat["clearcoatNormalTexture"].value("index", json()).is_number_integer())
+        coat["clearcoatNormalTexture"].value("index", json()).is_number_integer()) {
         m.texture(TextureSlot::ClearcoatNormal).path = importer.textureFile(
             coat["clearcoatNormalTexture"]["index"].get<int>(), "clearcoatNormal", &failure);
+        // One normal strength scales both maps: the coat's scale counts only without a base normal map.
+        const json scale = coat["clearcoatNormalTexture"].value("scale", json());
+        if (g.normalTexture.index < 0 && scale.is_number() && std::isfinite(scale.get<double>()))
+            m.normalStrength = float(std::clamp(scale.get<double>(), 0.0, 8.0));
+    }
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);

@@ -45,9 +45,9 @@ constexpr MaterialParameter boolean(const char* key, const char* label, bool Mat
 }
 
 constexpr MaterialParameter colour(const char* key, const char* label, glm::vec3 Material::*field, GltfMapping gltf,
-                                   MaterialXMapping mtlx)
+                                   MaterialXMapping mtlx, double max = 1.0)
 {
-    MaterialParameter p{key, label, ParameterKind::Colour, 0, 1, 0, 1, 3};
+    MaterialParameter p{key, label, ParameterKind::Colour, 0, max, 0, 1, 3};
     p.colour = field;
     p.gltf = gltf;
     p.mtlx = mtlx;
@@ -144,7 +144,9 @@ const std::array kParameters = {
     inLobe(MaterialLobe::Specular, number("specular", "Specular", 0.0, 1.0, 0.0, 1.0, 3, &Material::specular,
                                           gltfExtension("KHR_materials_specular", "specularFactor", 1.0), mtlxSurface("specular_weight"))),
     inLobe(MaterialLobe::Specular, colour("specularColor", "Specular colour", &Material::specularColor,
-                                          gltfExtension("KHR_materials_specular", "specularColorFactor", 1.0), mtlxSurface("specular_color"))),
+                                          gltfExtension("KHR_materials_specular", "specularColorFactor", 1.0), mtlxSurface("specular_color"),
+                                          // KHR_materials_specular allows factors above 1: F0 = min(F0 * colour, 1).
+                                          100.0)),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
     // MaterialX: the texcoord transform the image nodes read).
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),

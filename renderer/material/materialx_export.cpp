@@ -162,7 +162,9 @@ class GraphWriter {
         addUvTransform();
         addBaseColour();
         addOrm();
-        addNormal();
+        addNormal(TextureSlot::Normal, "N_normal", "geometry_normal");
+        if (m_material.clearcoat > 0.0f)
+            addNormal(TextureSlot::ClearcoatNormal, "N_coat_normal", "geometry_coat_normal");
         addEmission();
         addSurfaceAndMaterial();
         return text();
@@ -268,32 +270,34 @@ class GraphWriter {
         note("textures.orm: its red channel (ambient occlusion) has no OpenPBR input and is not wired");
     }
 
-    void addNormal()
+    // A tangent-space normal map (the base's or the coat's) into `surfaceInput`; both follow the
+    // material's one convention and strength.
+    void addNormal(TextureSlot slot, const std::string& prefix, const std::string& surfaceInput)
     {
-        if (file(TextureSlot::Normal).empty())
+        if (file(slot).empty())
             return;
-        std::string tangentNormal = addImage(TextureSlot::Normal, "vector3");
+        std::string tangentNormal = addImage(slot, "vector3");
         if (m_material.normalConvention == NormalConvention::DirectX) {
             // g' = 1 - g: MaterialX's normalmap reads the OpenGL convention.
             add({"multiply",
-                 "N_normal_green_flipped",
+                 prefix + "_green_flipped",
                  "vector3",
                  {linkInput("in1", "vector3", tangentNormal), valueInput("in2", "vector3", "1, -1, 1")},
                  {}});
             tangentNormal =
                 add({"add",
-                     "N_normal_opengl",
+                     prefix + "_opengl",
                      "vector3",
-                     {linkInput("in1", "vector3", "N_normal_green_flipped"), valueInput("in2", "vector3", "0, 1, 0")},
+                     {linkInput("in1", "vector3", prefix + "_green_flipped"), valueInput("in2", "vector3", "0, 1, 0")},
                      {}});
         }
-        MxNode map{"normalmap", "N_normal_map", "vector3", {linkInput("in", "vector3", tangentNormal)}, {}};
+        MxNode map{"normalmap", prefix + "_map", "vector3", {linkInput("in", "vector3", tangentNormal)}, {}};
         for (const MaterialParameter& p : materialParameters())
             if (p.mtlx.place == MaterialXPlace::NodeInput && std::string_view(p.mtlx.node) == "normalmap") {
                 const auto [value, type] = parameterValue(m_material, p);
                 map.inputs.push_back(valueInput(p.mtlx.input, type, value));
             }
-        m_connections["geometry_normal"] = add(std::move(map));
+        m_connections[surfaceInput] = add(std::move(map));
     }
 
     void addEmission()
@@ -330,8 +334,12 @@ class GraphWriter {
                 break; // written with their nodes (or not at all: the table's test)
             }
         }
-        if (const auto it = m_connections.find("geometry_normal"); it != m_connections.end())
-            surface.inputs.push_back(linkInput("geometry_normal", "vector3", it->second));
+        for (const char* normal : {"geometry_normal", "geometry_coat_normal"})
+            if (const auto it = m_connections.find(normal); it != m_connections.end())
+                surface.inputs.push_back(linkInput(normal, "vector3", it->second));
+        // glTF's coat, and ours, is fixed at IOR 1.5; OpenPBR's default is 1.6.
+        if (m.clearcoat > 0.0f)
+            surface.inputs.push_back(valueInput("coat_ior", "float", "1.5"));
         // Light through the material takes its base colour, as the renderer's transmission does.
         if (m.transmission > 0.0f) {
             const auto base = m_connections.find("base_color");

@@ -133,19 +133,29 @@ private slots:
         QVERIFY(back->missingTextures.empty());
     }
 
+    // Both normal maps, the base's and the coat's: glTF's are OpenGL-convention, and the coat's
+    // carries the normal strength as its scale.
     void directXNormalIsFlippedForGltf()
     {
         test::TempDir dir;
         MaterialDocument doc;
         doc.material.normalConvention = NormalConvention::DirectX;
+        doc.material.normalStrength = 0.5f;
+        doc.material.clearcoat = 1.0f;
         doc.material.texture(TextureSlot::Normal).path = dir.file("n.png");
+        doc.material.texture(TextureSlot::ClearcoatNormal).path = dir.file("n.png");
         writePng(dir.file("n.png"), glm::vec3(0.6f, 0.2f, 1.0f));
         QCOMPARE(exportMaterialGltf(doc, dir.file("dx.gltf")), std::string());
-        const glm::vec3 exported = firstPixel(dir.file("dx_normal.png"));
-        // 1/255: one 8-bit step of rounding.
-        QVERIFY(std::abs(exported.r - 0.6f) < 1.0f / 255.0f);
-        QVERIFY(std::abs(exported.g - 0.8f) < 1.0f / 255.0f);
-        QVERIFY(std::abs(exported.b - 1.0f) < 1.0f / 255.0f);
+        for (const char* file : {"dx_normal.png", "dx_clearcoatNormal.png"}) {
+            const glm::vec3 exported = firstPixel(dir.file(file));
+            // 1/255: one 8-bit step of rounding.
+            QVERIFY2(std::abs(exported.r - 0.6f) < 1.0f / 255.0f, file);
+            QVERIFY2(std::abs(exported.g - 0.8f) < 1.0f / 255.0f, file);
+            QVERIFY2(std::abs(exported.b - 1.0f) < 1.0f / 255.0f, file);
+        }
+        const json gltf = json::parse(test::readFileBytes(dir.file("dx.gltf")));
+        const json& coat = gltf["materials"][0]["extensions"]["KHR_materials_clearcoat"]["clearcoatNormalTexture"];
+        QCOMPARE(coat.value("scale", 1.0), 0.5);
     }
 
     void separateOcclusionIsMergedIntoOrm()

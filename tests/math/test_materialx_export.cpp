@@ -188,6 +188,28 @@ class MaterialXExportTest : public QObject {
         QVERIFY(!contains(doc, "texcoord"));
         // An OpenGL normal map goes straight into normalmap; no green flip.
         QVERIFY(!contains(doc, "N_normal_opengl"));
+        QVERIFY(!contains(doc, "coat_ior")); // no coat
+    }
+
+    // The coat's own normal map goes into geometry_coat_normal (flipped like the base's for DirectX),
+    // and the coat keeps glTF's IOR 1.5 rather than OpenPBR's default 1.6.
+    void coatNormalAndIorAreWired()
+    {
+        Material m;
+        m.clearcoat = 0.8f;
+        m.normalConvention = NormalConvention::DirectX;
+        m.texture(TextureSlot::ClearcoatNormal).path = "/t/coat.png";
+        std::array<std::string, kTextureSlotCount> files{};
+        files[size_t(TextureSlot::ClearcoatNormal)] = "coat.png";
+        std::vector<std::string> notes;
+        const std::string doc = documentOf(m, &notes, files);
+        for (const char* piece : {R"(value="coat.png" colorspace="raw")", R"(<normalmap name="N_coat_normal_map")",
+                                  R"(<input name="geometry_coat_normal" type="vector3" nodename="N_coat_normal_map" />)",
+                                  R"(<input name="coat_ior" type="float" value="1.5" />)", "N_coat_normal_opengl"})
+            QVERIFY2(contains(doc, piece), piece);
+        QVERIFY(!contains(doc, R"(name="geometry_normal")"));
+        m.clearcoat = 0.0f; // without a coat its map is not wired
+        QVERIFY(!contains(documentOf(m, &notes, files), "geometry_coat_normal"));
     }
 
     void namesAndTextAreValidXml()
