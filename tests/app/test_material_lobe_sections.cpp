@@ -54,8 +54,15 @@ private slots:
         QCOMPARE(doc.scene().material.clearcoatRoughness, 0.0f);
         QVERIFY(!coat->isChecked());
 
+        // A live colour session (three previews, then the editor closes) is one undo step.
+        const int beforeColour = doc.undoStack()->index(); // the undone entries above go at the next push
+        emit lobes->colourButton("sheenColor")->colorEdited(glm::vec3(0.9f, 0.1f, 0.1f));
+        emit lobes->colourButton("sheenColor")->colorEdited(glm::vec3(0.7f, 0.3f, 0.2f));
         emit lobes->colourButton("sheenColor")->colorEdited(glm::vec3(0.5f, 0.4f, 0.3f));
+        emit lobes->colourButton("sheenColor")->editFinished();
         QCOMPARE(doc.scene().material.sheenColor, glm::vec3(0.5f, 0.4f, 0.3f));
+        QCOMPARE(doc.undoStack()->index(), beforeColour + 1);
+        QCOMPARE(doc.undoStack()->count(), beforeColour + 1);
         QVERIFY(sheen->isChecked());
         doc.undoStack()->undo();
         QCOMPARE(doc.scene().material.sheenColor, glm::vec3(0.0f));

@@ -73,9 +73,13 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
             row.colour = new ColorButton(section.body);
             row.colour->setObjectName(QString::fromLatin1(p.key));
             form->addRow(label, row.colour);
-            connect(row.colour, &ColorButton::colorEdited, this, [this, label, field = p.colour](const glm::vec3& c) {
-                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; });
+            // The colour editor previews live: its whole session is one undo step, as in the base's rows.
+            const char* key = p.key;
+            connect(row.colour, &ColorButton::colorEdited, this, [this, label, key, field = p.colour](const glm::vec3& c) {
+                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; },
+                                 SceneDocument::mergeKeyFor(key));
             });
+            connect(row.colour, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
         } else if (p.kind == ParameterKind::Number) {
             row.number = new FloatControl(p.uiMin, p.uiMax, p.decimals, section.body);
             row.number->setObjectName(QString::fromLatin1(p.key));
