@@ -6,6 +6,7 @@
 #include "cli/cli_support.h"
 #include "cli/commands.h"
 
+#include "core/data_paths.h"
 #include "core/file_names.h"
 #include "gltf/material_gltf.h"
 #include "material/material_archive.h"
@@ -38,6 +39,9 @@ int runExport(const QStringList& args)
         return fail(kCommand, "--material M.json and --to OUT are both required (see 'lookbench export --help')");
     const std::string input = parser.value("material").toStdString();
     const std::filesystem::path out = parser.value("to").toStdString();
+    if (isInDataFolders(out))
+        return fail(kCommand, QString::fromStdString(out.string() + ": inside Lookbench's own data folder, whose "
+                                                                    "presets are read-only; export elsewhere"));
 
     std::string error;
     std::vector<std::string> notes;

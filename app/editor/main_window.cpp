@@ -254,7 +254,12 @@ void MainWindow::buildMenus()
         ExportImageDialog dialog(int(m_viewport->width() * dpr), int(m_viewport->height() * dpr), this);
         if (dialog.exec() != QDialog::Accepted)
             return;
-        const QString path = dialog.path();
+        QString path = dialog.path();
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (suffix.isEmpty())
+            path += ".png";
+        else if (suffix != "png" && suffix != "exr")
+            return showMessage(tr("%1: Export image writes .png or .exr, not .%2").arg(path, suffix), true);
         if (QFileInfo(path).suffix().compare("exr", Qt::CaseInsensitive) == 0) {
             exportImage(path, dialog.imageWidth(), dialog.imageHeight());
             return;

@@ -2,6 +2,7 @@
 // glTF or an archive into the user's data folder, opened as an unsaved material (Save asks where it goes).
 #include "editor/main_window.h"
 
+#include "core/data_paths.h"
 #include "editor/document/scene_document.h"
 #include "editor/error_out.h"
 #include "gltf/material_gltf.h"
@@ -18,6 +19,11 @@
 namespace lookbench::editor {
 bool MainWindow::exportMaterialTo(const QString& path, QString* error)
 {
+    if (isInDataFolders(path.toStdString())) {
+        const QString message = tr("%1: the built-in presets are read-only; export the material elsewhere").arg(path);
+        showMessage(message, true);
+        return failWith(error, message);
+    }
     MaterialDocument file = m_materialFile;
     file.material = m_document->scene().material;
     const QString suffix = QFileInfo(path).suffix().toLower();

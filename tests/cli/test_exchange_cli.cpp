@@ -261,6 +261,17 @@ private slots:
         const ProcessResult broken = runLookbench({"import", q(dir.file("broken.gltf")), "--out", q(dir.file("o"))});
         QCOMPARE(broken.exitCode, 1);
         QVERIFY2(broken.err.contains("broken.gltf"), qPrintable(broken.err));
+
+        // Shipped presets are never written, by an export either.
+        const fs::path goldFolder = fs::path(gold).parent_path();
+        const auto before = fs::last_write_time(gold);
+        for (const char* name : {"material.json", "again.gltf", "sub"}) {
+            const ProcessResult intoData = runLookbench({"export", "--material", q(gold), "--to", q((goldFolder / name).string())});
+            QCOMPARE(intoData.exitCode, 1);
+            QVERIFY2(intoData.err.contains("read-only"), qPrintable(intoData.err));
+        }
+        QVERIFY(!fs::exists(goldFolder / "again.gltf") && !fs::exists(goldFolder / "sub"));
+        QVERIFY(fs::last_write_time(gold) == before);
     }
 };
 
