@@ -135,7 +135,7 @@ std::optional<Box> subjectBounds(const SceneObjects& objects, const std::optiona
     if (objects.showModel && modelWorld)
         grow(out, *modelWorld);
     if (!out && objects.showPlane)
-        out = transformed(toMatrix(objects.planeTransform), Box{{-1.0f, 0.0f, -1.0f}, {1.0f, 0.0f, 1.0f}});
+        out = transformed(toMatrix(objects.planeTransform), Box{{-0.5f, 0.0f, -0.5f}, {0.5f, 0.0f, 0.5f}}); // the 1 x 1 mesh
     return out;
 }
 
@@ -146,7 +146,7 @@ Transform groundUnder(const Box& box, const std::optional<Box>& alsoHold)
     float extent = kGroundFootprints * std::max({half.x, half.z, 0.25f * half.y, 1e-3f});
     if (alsoHold)
         for (const glm::vec3& p : corners(*alsoHold))
-            extent = std::max(extent, 1.1f * std::max(std::abs(p.x - centre.x), std::abs(p.z - centre.z)));
+            extent = std::max(extent, 2.2f * std::max(std::abs(p.x - centre.x), std::abs(p.z - centre.z))); // scale = side
     Transform t;
     t.position = {centre.x, box.min.y, centre.z};
     t.scale = {extent, 1.0f, extent};

@@ -35,9 +35,10 @@ void frameToFill(Camera& c, const Box& box, float aspect, float fill = kFrameFil
 // all there is. nullopt when nothing is shown.
 std::optional<Box> subjectBounds(const SceneObjects& objects, const std::optional<Box>& modelWorld);
 
-// The ground plane (the unit plane spans [-1, 1] in x and z) under `box`: at its lowest y, centred
-// on its footprint, square, kGroundFootprints times the footprint's larger half extent (so its front
-// edge lies below the framed view, not across it) and holding `alsoHold`.
+// The ground plane (its mesh spans [-0.5, 0.5] in x and z, so its scale is its side) under `box`: at
+// its lowest y, centred on its footprint, square, its side kGroundFootprints times the footprint's
+// larger half extent (so its front edge lies below the framed view, not across it) and holding
+// `alsoHold`.
 constexpr float kGroundFootprints = 6.0f;
 Transform groundUnder(const Box& box, const std::optional<Box>& alsoHold = std::nullopt);
 // The preview sphere (radius 1 before scaling) beside `box` on +x, resting on the box's lowest y,

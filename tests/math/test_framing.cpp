@@ -90,7 +90,7 @@ private slots:
         o.showSphere = false;
         o.showModel = false;
         b = subjectBounds(o, model); // only the ground is left: it is the subject then
-        QVERIFY(b && std::abs(b->max.x - 3.0f) < 1e-5f && std::abs(b->min.y + 1.0f) < 1e-5f);
+        QVERIFY(b && std::abs(b->max.x - 1.5f) < 1e-5f && std::abs(b->min.y + 1.0f) < 1e-5f); // the 1 x 1 mesh scaled by 3
         o.showPlane = false;
         QVERIFY(!subjectBounds(o, model));
     }
@@ -109,9 +109,14 @@ private slots:
         QCOMPARE(ground.position.x, 6.0f);
         QCOMPARE(ground.position.z, -0.5f);
         QVERIFY(ground.scale.x == ground.scale.z && ground.scale.x >= kGroundFootprints * 3.0f);
-        // The plane spans [-1, 1] scaled: it holds the footprint and the sphere.
-        QVERIFY(ground.position.x + ground.scale.x > s.max.x && ground.position.x - ground.scale.x < model.min.x);
-        QVERIFY(ground.position.z + ground.scale.z > model.max.z && ground.position.z - ground.scale.z < model.min.z);
+        // The plane mesh spans [-0.5, 0.5] scaled: it holds the footprint and the sphere.
+        const glm::vec3 half = 0.5f * ground.scale;
+        QVERIFY(ground.position.x + half.x > s.max.x && ground.position.x - half.x < model.min.x);
+        QVERIFY(ground.position.z + half.z > model.max.z && ground.position.z - half.z < model.min.z);
+        // A sphere far to one side widens the plane to hold it.
+        const Box far{{40.0f, 0.0f, 0.0f}, {42.0f, 2.0f, 2.0f}};
+        const Transform wide = groundUnder(model, far);
+        QVERIFY(wide.position.x + 0.5f * wide.scale.x > far.max.x);
     }
 
     void defaultViewShowsTheSphereOnTheGroundWithRoom()
