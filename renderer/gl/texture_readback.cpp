@@ -1,7 +1,8 @@
 #include "gl/texture_readback.h"
 
+#include <algorithm>
+#include <climits>
 #include <cstddef>
-#include <cstring>
 
 namespace lookbench::gl {
 
@@ -9,14 +10,20 @@ std::vector<float> readRgbRowsFromTop(GLuint texture, int width, int height)
 {
     if (width <= 0 || height <= 0 || !texture)
         return {};
-    std::vector<float> bottomUp(std::size_t(width) * std::size_t(height) * 3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(texture, 0, GL_RGB, GL_FLOAT, GLsizei(bottomUp.size() * sizeof(float)), bottomUp.data());
-    std::vector<float> out(bottomUp.size());
     const std::size_t row = std::size_t(width) * 3;
-    for (int y = 0; y < height; ++y)
-        std::memcpy(out.data() + std::size_t(y) * row, bottomUp.data() + std::size_t(height - 1 - y) * row,
-                    row * sizeof(float));
+    std::vector<float> out(row * std::size_t(height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    // In bands of rows whose byte count fits the GLsizei the call takes (a 16384^2 RGB float image
+    // does not), each band's rows then flipped into place, top row first.
+    const int bandRows = int(std::clamp<std::size_t>(std::size_t(INT_MAX) / (row * sizeof(float)), 1, std::size_t(height)));
+    std::vector<float> band(row * std::size_t(bandRows));
+    for (int y0 = 0; y0 < height; y0 += bandRows) {
+        const int rows = std::min(bandRows, height - y0);
+        glGetTextureSubImage(texture, 0, 0, y0, 0, width, rows, 1, GL_RGB, GL_FLOAT,
+                             GLsizei(std::size_t(rows) * row * sizeof(float)), band.data());
+        for (int r = 0; r < rows; ++r)
+            std::copy_n(band.data() + std::size_t(r) * row, row, out.data() + std::size_t(height - 1 - (y0 + r)) * row);
+    }
     return out;
 }
 
