@@ -33,8 +33,8 @@ struct BakeSettings {
     // (Colbert & Krivanek use +1: one level blurrier than the sample footprint, against fireflies).
     float prefilterLodBias = 0.0f;
     // Coarsest environment mip a sample may read, as a face edge: reading bilinearly between the
-    // centres of coarse box-filtered texels shrinks a gradient (measured on a linear environment with
-    // b = 0.9 a: 4.8 % off with an 8x8 floor, 1.5 % with 16x16), so rough lobes read no coarser.
+    // centres of coarse box-filtered texels shrinks a gradient (docs/ibl.md), so rough lobes read no
+    // coarser.
     int prefilterMinSourceFace = 16;
     int irradianceSize = 32;     // irradiance cube face edge
     IrradianceMethod irradianceMethod = IrradianceMethod::SphericalHarmonics;

@@ -3,7 +3,7 @@
 // much a white sheen reflects in a white furnace, which the base below it loses (glTF's albedo
 // scaling) and which the image-based sheen is weighted by. Independent of the scene, so it is
 // computed once per process by the CPU reference (math/layered_brdf.h computeSheenLut: a 48^2
-// midpoint quadrature per texel, 2.4M lobe evaluations, ~0.1 s) and
+// midpoint quadrature per texel) and
 // uploaded as GL_R32F, s = NdotV, t = roughness, linear, clamped, as the BRDF LUT. Values are the
 // raw E, above 1 at grazing for low roughness; the shaders use min(E, 1) and 1 / max(E, 1).
 

@@ -8,8 +8,9 @@
 // E_coat its directional albedo (F0 A + B of the BRDF LUT: for a smooth coat this is glTF's
 // F_coat(NdotV); for a rough one it is what the coat really reflects, OpenPBR's albedo scaling, so a
 // white furnace stays 1 instead of losing up to 40 % at grazing), f_sheen = sheenColor D_charlie
-// V_neubelt / max(E_sheen, 1) (the Charlie lobe with the Neubelt visibility reflects up to 3.7 at
-// grazing for roughness 0.07, measured: where its albedo passes 1 it is scaled back to 1).
+// V_neubelt / max(E_sheen, 1) (the Charlie lobe with the Neubelt visibility reflects more than it
+// receives at grazing for low roughness: where its albedo passes 1 it is scaled back to 1;
+// docs/lobe-sheen.md has the figures).
 // Energy: each layer passes on at most what it does not reflect, so the sum never exceeds 1 in a
 // white furnace (tests/math/test_layered_brdf.cpp checks it).
 
@@ -49,9 +50,8 @@ double visibilityNeubelt(double NdotL, double NdotV);
 double sheenBrdfCosine(double r, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L);
 // Directional albedo E(NdotV, r) = integral of sheenBrdfCosine over the hemisphere, by the midpoint
 // rule on a steps x steps grid of (theta_L, phi_L in [0, pi], mirrored). Not Monte Carlo: at low
-// roughness the lobe is a thin ridge near the horizon, where cosine samples are rare (1024 of them
-// erred by 0.16, measured); the grid converges as 1 / steps^2 (48 steps: within 8.8e-3 of a 512^2
-// grid on min(E, 1), the part the shading uses).
+// roughness the lobe is a thin ridge near the horizon, where cosine samples are rare; the grid
+// converges as 1 / steps^2 (docs/lobe-sheen.md gives its error at the 48 steps the table uses).
 double integrateSheenAlbedo(double NdotV, double r, int steps);
 // The sheen lobe's scale 1 / max(E, 1): a lobe whose albedo passes 1 is brought back to 1.
 inline double sheenNormalisation(double sheenAlbedo) { return 1.0 / std::max(sheenAlbedo, 1.0); }

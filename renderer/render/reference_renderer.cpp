@@ -5,6 +5,7 @@
 #include "ibl/environment_maps.h"
 #include "math/reference_environment_sampling.h"
 #include "render/gpu_uniforms.h"
+#include "render/offscreen_frame.h"
 #include "render/ray_scene.h"
 
 #include <glm/glm.hpp>
@@ -299,6 +300,11 @@ std::vector<float> ReferenceRenderer::readReferencePixels(int* width, int* heigh
     if (height)
         *height = m_mean ? m_height : 0;
     return readRgbRowsFromTop(m_mean.id(), m_width, m_height);
+}
+
+glm::vec3 ReferenceRenderer::readReferenceTexel(int x, int rowFromTop) const
+{
+    return render::readTexel(m_mean.id(), x, rowFromTop, m_width, m_height);
 }
 
 std::vector<float> ReferenceRenderer::readRealtimePixels(int* width, int* height) const

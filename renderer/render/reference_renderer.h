@@ -21,6 +21,8 @@
 #include "render/scene_renderer.h"
 #include "scene/scene_description.h"
 
+#include <glm/glm.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -77,6 +79,11 @@ public:
     // the TOP (empty before the first render()).
     std::vector<float> readReferencePixels(int* width, int* height) const;
     std::vector<float> readRealtimePixels(int* width, int* height) const;
+    // One texel of the reference mean (x from the left, y from the top): what the pixel probe reads
+    // while the reference shows. Black outside the frame or before the first render().
+    glm::vec3 readReferenceTexel(int x, int rowFromTop) const;
+    int width() const { return m_width; }
+    int height() const { return m_height; }
 
 private:
     bool sameFrameContent(const SceneDescription& scene, int width, int height) const;
@@ -102,7 +109,7 @@ private:
     gl::Texture m_mean;     // RGBA32F running mean; alpha - 1 = object coverage
     gl::Texture m_realtime; // RGBA16F copy of the real-time frame
     gl::Buffer m_environmentCdf;         // SSBO binding 1
-    gl::Texture m_environmentDensity;    // R32F cube, texture unit 9
+    gl::Texture m_environmentDensity;    // R32F cube, on kUnitEnvironmentDensity
     int m_environmentFace = 0;
     gl::Buffer m_uniforms;
     gl::Buffer m_sceneUniforms;   // UBO binding 4 (RaySceneUniforms)

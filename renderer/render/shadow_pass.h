@@ -18,7 +18,7 @@ constexpr unsigned kShadowUniformBinding = 5;
 
 class ShadowPass {
 public:
-    // Texels per side: 1024 keeps a 1 m sphere's shadow edge at ~2 mm per texel at 3 m.
+    // Texels per side: fine enough for a sharp edge under a small light at the preview's scale.
     static constexpr int kMapSize = 1024;
 
     explicit ShadowPass(ShaderLibrary& shaders);

@@ -79,6 +79,11 @@ void ReferenceViewController::release()
     m_renderer.reset();
 }
 
+glm::vec3 ReferenceViewController::readTexel(int x, int rowFromTop) const
+{
+    return m_renderer ? m_renderer->readReferenceTexel(x, rowFromTop) : glm::vec3(0.0f);
+}
+
 bool ReferenceViewController::render(const SceneDescription& scene, const RenderTarget& target)
 {
     if (!m_renderer)

@@ -45,6 +45,8 @@ public:
     void release();
     // Draws the reference (or the difference) frame; true while more frames should follow.
     bool render(const SceneDescription& scene, const RenderTarget& target);
+    // The reference mean at a pixel of the last render() (x from the left, y from the top).
+    glm::vec3 readTexel(int x, int rowFromTop) const;
     // Re-places the overlay (after a resize).
     void syncOverlay();
 

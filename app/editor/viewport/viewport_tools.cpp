@@ -6,6 +6,7 @@
 #include "render/interactive_resolution.h"
 #include "render/scene_renderer.h"
 
+#include "editor/viewport/reference_view.h"
 #include "editor/viewport/viewport_widget.h"
 
 #include "editor/document/scene_document.h"
@@ -50,7 +51,9 @@ ProbeReading ViewportWidget::probeAt(QPointF pos)
     const int x = std::clamp(int(pos.x() * m_hdrWidth / width()), 0, m_hdrWidth - 1);
     const int y = std::clamp(int(pos.y() * m_hdrHeight / height()), 0, m_hdrHeight - 1);
     makeCurrent();
-    const glm::vec3 value = render::readTexel(m_renderer->hdrTexture(), x, y, m_hdrWidth, m_hdrHeight);
+    // In the reference mode the shown image is the running mean, not the last frame's estimate.
+    const glm::vec3 value = m_reference->active() ? m_reference->readTexel(x, y)
+                                                  : render::readTexel(m_renderer->hdrTexture(), x, y, m_hdrWidth, m_hdrHeight);
     doneCurrent();
     return probeReading(value, display);
 }

@@ -145,8 +145,11 @@ void ViewportWidget::paintGL()
             m_renderer->render(m_document->scene(), target);
             m_hdrWidth = target.width;
             m_hdrHeight = target.height;
-        } else if (m_reference->render(m_document->scene(), target)) {
-            update(); // accumulating: the next frame adds samples (none once the cap is reached)
+        } else {
+            m_hdrWidth = target.width; // the probe reads the reference mean at the target's size
+            m_hdrHeight = target.height;
+            if (m_reference->render(m_document->scene(), target))
+                update(); // accumulating: the next frame adds samples (none once the cap is reached)
         }
         if (!m_reference->active()) {
             render::finishGpuWork(); // input to pixels: the frame's time includes the GPU's work
