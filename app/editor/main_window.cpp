@@ -187,6 +187,7 @@ void MainWindow::buildDocks()
                                            96, UserPresetLibrary::defaultFolder());
     connectPresetLibrary(presets);
     tabifyDockWidget(object, addDock(presets, tr("Presets"), "presetDock", Qt::RightDockWidgetArea));
+    buildHdriBrowser(m_docks.back());
     connect(presets, &PresetLibraryPanel::presetApplied, this, [this](const QString& path) {
         if (maybeSave(SaveScope::Material))
             openMaterial(path);

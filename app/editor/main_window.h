@@ -22,6 +22,7 @@ namespace lookbench::editor {
 class DisplayPanel;
 class EnvironmentLoader;
 class EnvironmentPanel;
+class HdriBrowserPanel;
 class IblMapsPanel;
 class LightPanel;
 class MaterialPanel;
@@ -52,6 +53,8 @@ public:
     ModelLoader* modelLoader() const { return m_modelLoader; }
     QList<QDockWidget*> docks() const;
     PresetLibraryPanel* presetLibraryPanel() const { return m_presetPanel; }
+    HdriBrowserPanel* hdriBrowser() const { return m_hdriBrowser; } // View > HDRIs
+    QDockWidget* hdriBrowserDock() const { return m_hdriBrowserDock; }
 
     // File operations; each returns false and sets *error ("<file>: <reason>") on failure, which is
     // also shown in the status bar.
@@ -119,6 +122,8 @@ private:
     void connectOcioConfig();
     void chooseAndSaveAsPreset();
     void keepOpenMaterialAsCopy(const QString& jsonPath); // the open user preset is being deleted
+    // The HDRI browser dock, tabbed with `besides` (main_window_hdri.cpp).
+    void buildHdriBrowser(QDockWidget* besides);
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area);
 
     std::shared_ptr<QSettings> m_settings;
@@ -134,6 +139,8 @@ private:
     EnvironmentLoader* m_environmentLoader = nullptr;
     ModelLoader* m_modelLoader = nullptr;
     PresetLibraryPanel* m_presetPanel = nullptr;
+    HdriBrowserPanel* m_hdriBrowser = nullptr;
+    QDockWidget* m_hdriBrowserDock = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_recentModelMenu = nullptr;
     QString m_pendingModel; // a model being opened, recent once it loads

@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -47,8 +48,14 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     for (const QString& path : builtInHdris())
         m_hdri->addItem(QFileInfo(path).completeBaseName(), path);
     auto* open = new QPushButton(tr("Open..."), this);
+    auto* browse = new QPushButton(tr("Browse..."), this);
+    browse->setObjectName("browseHdris");
+    browse->setToolTip(tr("The HDRI browser: thumbnails of the built-in, recent and a folder's HDRIs"));
+    auto* hdriButtons = new QHBoxLayout;
+    hdriButtons->addWidget(open);
+    hdriButtons->addWidget(browse);
     form->addRow(tr("HDRI"), m_hdri);
-    form->addRow(QString(), open);
+    form->addRow(QString(), hdriButtons);
     form->addRow(tr("Rotation (deg)"), m_rotation);
     form->addRow(tr("Exposure (EV)"), m_exposure);
     form->addRow(tr("Intensity"), m_intensity);
@@ -66,6 +73,7 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
 
     connect(m_hdri, &QComboBox::activated, this, [this](int index) { chooseHdri(m_hdri->itemData(index).toString()); });
     connect(open, &QPushButton::clicked, this, &EnvironmentPanel::openHdriRequested);
+    connect(browse, &QPushButton::clicked, this, &EnvironmentPanel::browseHdrisRequested);
     auto bindFloat = [this](FloatControl* control, const QString& text, const char* key, float EnvironmentSettings::*field) {
         connect(control, &FloatControl::valueEdited, this, [=, this](double v) {
             m_document->edit(text, [&](SceneDescription& d) { d.environment.*field = float(v); },

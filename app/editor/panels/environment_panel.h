@@ -46,6 +46,7 @@ public:
 
 signals:
     void openHdriRequested(); // the main window owns file dialogs and recent files
+    void browseHdrisRequested(); // "Browse...": show the HDRI browser dock
 
 private:
     void refresh(SceneParts parts);
