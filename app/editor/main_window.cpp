@@ -14,6 +14,7 @@
 #include "editor/panels/preset_library_panel.h"
 #include "editor/settings/recent_files.h"
 #include "editor/settings/scene_settings.h"
+#include "editor/viewport/ab_snapshot.h"
 #include "editor/viewport/environment_loader.h"
 #include "editor/viewport/export_image_dialog.h"
 #include "editor/viewport/model_loader.h"
@@ -301,6 +302,12 @@ void MainWindow::buildMenus()
     view->addAction(m_viewport->reference()->referenceAction());
     view->addAction(m_viewport->reference()->differenceAction());
     view->addSeparator();
+    // A/B comparison of two materials and two HDRIs (editor/viewport/ab_snapshot.h).
+    QMenu* ab = view->addMenu(tr("Compare &A/B"));
+    const AbSnapshot* snapshot = m_viewport->abSnapshot();
+    for (QAction* action : {snapshot->snapshotAction(), snapshot->swapAction(), snapshot->clearAction()})
+        ab->addAction(action);
+    view->addSeparator();
     for (QDockWidget* dock : m_docks)
         view->addAction(dock->toggleViewAction());
 
@@ -325,6 +332,10 @@ void MainWindow::buildMenus()
             fov->setValue(double(m_document->scene().camera.fovYDegrees));
         }
     });
+    QToolBar* abBar = addToolBar(tr("Compare A/B"));
+    abBar->setObjectName("abToolBar");
+    for (QAction* action : {snapshot->snapshotAction(), snapshot->swapAction(), snapshot->clearAction()})
+        abBar->addAction(action);
     QToolBar* reference = addToolBar(tr("Reference"));
     reference->setObjectName("referenceToolBar");
     reference->addAction(m_viewport->reference()->referenceAction());

@@ -104,8 +104,18 @@ CompareOverlay::CompareOverlay(QWidget* viewport)
     m_divider->hide();
 }
 
-void CompareOverlay::sync(const SceneDescription& scene)
+void CompareOverlay::setAb(bool on, const QString& a, const QString& b)
 {
+    m_ab = on;
+    m_abText = {a, b};
+}
+
+void CompareOverlay::sync(const SceneDescription& shown)
+{
+    // A/B: the two sides of the divider, as a wipe's panes lie.
+    SceneDescription scene = shown;
+    if (m_ab)
+        scene.compare.mode = CompareView::Mode::Wipe;
     const std::vector<QRect> panes = comparePaneRects(scene, m_viewport->width(), m_viewport->height());
     for (size_t i = 0; i < m_labels.size(); ++i) {
         QLabel* label = m_labels[i];
@@ -114,7 +124,7 @@ void CompareOverlay::sync(const SceneDescription& scene)
             continue;
         }
         // A narrow pane gets an elided label rather than one that runs into its neighbour.
-        const QString text = comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+        const QString text = m_ab ? m_abText[std::min<size_t>(i, 1)] : comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
         label->setText(label->fontMetrics().elidedText(text, Qt::ElideRight, std::max(panes[i].width() - 24, 20)));
         label->setToolTip(text);
         label->adjustSize();
@@ -133,7 +143,7 @@ void CompareOverlay::sync(const SceneDescription& scene)
 
 bool CompareOverlay::nearDivider(const SceneDescription& scene, QPointF pos) const
 {
-    if (scene.compare.mode != CompareView::Mode::Wipe)
+    if (scene.compare.mode != CompareView::Mode::Wipe && !m_ab)
         return false;
     const double x = double(std::clamp(scene.compare.divider, 0.0f, 1.0f)) * m_viewport->width();
     return std::abs(pos.x() - x) <= kDividerGrabPixels;

@@ -40,7 +40,11 @@ public:
 
     // Shows, hides and places the labels and the divider for `scene` at the viewport's current size.
     void sync(const SceneDescription& scene);
-    // Whether a press at `pos` (viewport logical pixels) grabs the wipe divider.
+    // A/B comparison (editor/viewport/ab_snapshot.h): while on, the two sides' labels (`a` left, `b`
+    // right) and the divider at the wipe's position replace the panes' labels.
+    void setAb(bool on, const QString& a = {}, const QString& b = {});
+    bool abShown() const { return m_ab; }
+    // Whether a press at `pos` (viewport logical pixels) grabs the wipe divider (or the A/B one).
     bool nearDivider(const SceneDescription& scene, QPointF pos) const;
 
     QLabel* label(int paneIndex) const { return m_labels[size_t(paneIndex)]; }
@@ -50,6 +54,8 @@ private:
     QWidget* m_viewport;
     std::array<QLabel*, 4> m_labels{};
     QWidget* m_divider;
+    bool m_ab = false;
+    std::array<QString, 2> m_abText;
 };
 
 } // namespace lookbench::editor

@@ -2,6 +2,7 @@
 // auto-rotate and the pixel probe (viewport_widget.h describes them). Split from viewport_widget.cpp to
 // keep each file to one job.
 // The renderer headers bring in libepoxy, which must precede every Qt OpenGL header.
+#include "render/ab_comparison.h"
 #include "render/offscreen_frame.h"
 #include "render/interactive_resolution.h"
 #include "render/scene_renderer.h"
@@ -50,7 +51,10 @@ ProbeReading ViewportWidget::probeAt(QPointF pos)
     const int x = std::clamp(int(pos.x() * m_hdrWidth / width()), 0, m_hdrWidth - 1);
     const int y = std::clamp(int(pos.y() * m_hdrHeight / height()), 0, m_hdrHeight - 1);
     makeCurrent();
-    const glm::vec3 value = render::readTexel(m_renderer->hdrTexture(), x, y, m_hdrWidth, m_hdrHeight);
+    // A/B: left of the divider the pixel is A's frame's.
+    const bool sideA = m_abRenderer && abActive() && pos.x() < m_document->scene().compare.divider * width();
+    const GLuint frame = sideA ? m_abRenderer->rendererA().hdrTexture() : m_renderer->hdrTexture();
+    const glm::vec3 value = render::readTexel(frame, x, y, m_hdrWidth, m_hdrHeight);
     doneCurrent();
     return probeReading(value, display);
 }

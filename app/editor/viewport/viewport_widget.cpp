@@ -5,12 +5,14 @@
 #include "render/tiled_export.h"
 #include "render/offscreen_frame.h"
 #include "render/interactive_resolution.h"
+#include "render/ab_comparison.h"
 
 #include "editor/viewport/viewport_widget.h"
 
 #include "editor/camera/camera_input.h"
 #include "editor/camera/model_staging.h"
 #include "editor/document/scene_document.h"
+#include "editor/viewport/ab_snapshot.h"
 #include "editor/viewport/compare_overlay.h"
 #include "editor/viewport/false_colour_legend.h"
 #include "editor/viewport/reference_view.h"
@@ -56,6 +58,7 @@ BakeSettings editorBakeSettings(BakeQuality quality)
 
 ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
     : QOpenGLWidget(parent), m_document(document), m_compareOverlay(new CompareOverlay(this)),
+      m_ab(new AbSnapshot(document, [this] { return m_environment; }, this)),
       m_reference(new ReferenceViewController(this)), m_probe(new ProbeOverlay(this)),
       m_legend(new FalseColourLegend(this)), m_autoRotateAction(new QAction(tr("Auto-&rotate"), this)),
       m_resolution(std::make_unique<render::InteractiveResolution>())
@@ -85,6 +88,10 @@ ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true); // the cursor changes over the wipe divider
     connect(m_document, &SceneDocument::changed, this, &ViewportWidget::onDocumentChanged);
+    connect(m_ab, &AbSnapshot::changed, this, [this] {
+        refreshAbOverlay();
+        update();
+    });
 }
 
 ViewportWidget::~ViewportWidget()
@@ -136,13 +143,14 @@ void ViewportWidget::paintGL()
     const RenderTarget target{GLuint(defaultFramebufferObject()), int(std::lround(width() * dpr)),
                               int(std::lround(height() * dpr))};
     try {
-        const double scale = m_reference->active() ? 1.0 : m_resolution->scaleFor(interacting());
+        // An A/B frame is two scenes at full size (A's mostly cached), never a reduced one.
+        const double scale = m_reference->active() || abActive() ? 1.0 : m_resolution->scaleFor(interacting());
         QElapsedTimer clock;
         clock.start();
         if (scale < 1.0) {
             render::renderReducedFrame(*m_renderer, m_document->scene(), target, scale, &m_hdrWidth, &m_hdrHeight);
         } else if (!m_reference->active()) {
-            m_renderer->render(m_document->scene(), target);
+            renderScene(target);
             m_hdrWidth = target.width;
             m_hdrHeight = target.height;
         } else if (m_reference->render(m_document->scene(), target)) {
@@ -193,6 +201,7 @@ void ViewportWidget::releaseRenderer()
         r->setModel(nullptr);
     }
     m_reference->release();
+    m_abRenderer.reset();
     m_renderer.reset();
     m_baker.reset();
     m_environment.reset();
@@ -280,6 +289,8 @@ void ViewportWidget::setOcioConfig(std::shared_ptr<const OcioConfig> config)
     if (m_renderer) {
         makeCurrent(); // the display pass releases the old config's LUT textures
         m_renderer->setOcioConfig(m_ocio);
+        if (m_abRenderer)
+            m_abRenderer->setOcioConfig(m_ocio);
         doneCurrent();
     }
     update();
@@ -305,7 +316,7 @@ QImage ViewportWidget::renderDisplayImage(int width, int height)
     {
         // Qt's own FBO wrapper: the app never issues GL calls itself.
         QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
-        m_renderer->render(m_document->scene(), RenderTarget{fbo.handle(), width, height});
+        renderScene(RenderTarget{fbo.handle(), width, height});
         // The renderer binds framebuffers behind Qt's back, so Qt's idea of the bound one is stale:
         // bind ours through Qt before reading it back.
         fbo.bind();
@@ -441,6 +452,8 @@ void ViewportWidget::showDefaultView()
 
 void ViewportWidget::onDocumentChanged(SceneParts parts)
 {
+    if (abActive())
+        refreshAbOverlay(); // B's label names the document's material and HDRI
     if (parts & ScenePart::Display) {
         m_compareOverlay->sync(m_document->scene());
         m_legend->sync(m_document->scene().display.view == DisplayView::FalseColour);

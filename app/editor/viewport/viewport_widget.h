@@ -29,6 +29,8 @@
 #include <vector>
 
 namespace lookbench {
+class AbComparison;
+struct RenderTarget;
 class SceneRenderer;
 class ShaderLibrary;
 class IblBaker;
@@ -46,6 +48,7 @@ class InteractiveResolution; // renderer/render/interactive_resolution.h
 
 namespace lookbench::editor {
 
+class AbSnapshot;
 class CompareOverlay;
 class FalseColourLegend;
 class ReferenceViewController;
@@ -109,6 +112,12 @@ public:
     void showDefaultView(); // the first view, once the viewport has its size: no entry
 
 
+    // A/B comparison (View > Compare A/B): A, a snapshot of the material and the environment on
+    // screen, left of the divider; B, the document, right of it (editor/viewport/ab_snapshot.h).
+    AbSnapshot* abSnapshot() const { return m_ab; }
+    // How often A's scene was drawn (moving the divider or editing B draws none).
+    int abFramesOfA() const;
+
     // Pane labels and the wipe divider of a comparison (child widgets over the GL image).
     CompareOverlay* compareOverlay() const { return m_compareOverlay; }
     // Reference mode (issue 7): its View toggles, settings and live stats. While it is on, paintGL
@@ -161,6 +170,11 @@ private:
     void showProbe();
     void autoRotateStep();
     void releaseRenderer();
+    bool abActive() const;
+    // The document's scene into `target`: the A/B split while a snapshot is taken, else the plain frame
+    // (viewport_ab.cpp).
+    void renderScene(const RenderTarget& target);
+    void refreshAbOverlay();
     void onDocumentChanged(SceneParts parts);
 
     // Puts `maps` on screen; returns the maps it replaced when nothing else holds them (for a baker
@@ -169,6 +183,8 @@ private:
 
     SceneDocument* m_document;
     CompareOverlay* m_compareOverlay;
+    AbSnapshot* m_ab;
+    std::unique_ptr<AbComparison> m_abRenderer; // made with the first A/B frame
     ReferenceViewController* m_reference;
     std::unique_ptr<ShaderLibrary> m_shaders;
     std::unique_ptr<SceneRenderer> m_renderer;
