@@ -116,7 +116,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     });
 
     placeOnFirstLaunch(this); // most of the screen, centred; restoreSettings() puts back the last geometry
+    compactDockPanels(this);
     narrowSideDocks(this);
+    if (!m_settings->contains("window/state"))
+        narrowSideDocksWhenShown(this); // a first launch: no layout of the user's to keep
     restoreSettings();
     offerRecentHdris();
     refreshTitle();

@@ -127,7 +127,8 @@ private slots:
         QVERIFY(window()->width() >= 0.8 * available.width());
         QVERIFY(window()->height() >= 0.8 * available.height());
         QVERIFY(available.contains(window()->geometry()));
-        // The viewport gets the room the docks leave at their narrowest (810 of 1632 px measured).
+        // The viewport gets the room the docks leave at their narrowest (988 of 1632 px measured once the
+        // window is shown; test_editor_layout checks the 60 % after the first show).
         QVERIFY2(view()->width() >= 0.45 * window()->width(), qPrintable(QString::number(view()->width())));
         // A later launch restores the geometry the last one closed with.
         window()->resize(1100, 700);

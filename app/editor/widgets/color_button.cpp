@@ -46,14 +46,21 @@ ColorButton::ColorButton(QWidget* parent) : QPushButton(parent)
 
 ColorEditDialog* ColorButton::openDialog()
 {
-    if (m_dialog)
+    if (m_dialog) { // one editor per swatch: a second click brings it forward
+        m_dialog->raise();
+        m_dialog->activateWindow();
         return nullptr;
+    }
     // Parented to the window, not to the swatch: it takes the application's style and palette.
     m_dialog = new ColorEditDialog(m_color, window());
     m_dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(m_dialog, &ColorEditDialog::colorChanged, this, [this](const glm::vec3& c) { chooseColor(c); });
     connect(m_dialog, &QDialog::finished, this, [this] { emit editFinished(); });
-    m_dialog->open();
+    // A non-modal tool window (issue 19): the viewport keeps orbiting while the colour is picked, and
+    // the window stays above the editor without a taskbar entry of its own.
+    m_dialog->setWindowFlag(Qt::Tool);
+    m_dialog->setModal(false);
+    m_dialog->show();
     return m_dialog;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // A swatch button for a linear RGB colour. The swatch is painted flat in the exact sRGB encoding of
 // the value (no style sheet, no gradient, so #B03020 shows as #B03020); clicking opens a
-// ColorEditDialog (window-modal, live): every change previews through colorEdited, and
+// ColorEditDialog (a non-modal tool window, live): every change previews through colorEdited, and
 // editFinished marks the end of the session so the document can make it one undo step.
 
 #include <glm/glm.hpp>
