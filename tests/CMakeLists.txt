@@ -75,3 +75,8 @@ foreach(src IN LISTS LOOKBENCH_BENCHMARKS)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE lookbench_test_support lookbench_bench benchmark::benchmark)
 endforeach()
+
+# The editor screenshots of the README and docs/ (docs/tools/take-screenshots.sh runs it under Xvfb).
+add_executable(editor_screenshots ${CMAKE_CURRENT_SOURCE_DIR}/tools/editor_screenshots.cpp)
+target_link_libraries(editor_screenshots PRIVATE lookbench_editor_test_support)
+add_dependencies(editor_screenshots lookbench_preset_textures)
