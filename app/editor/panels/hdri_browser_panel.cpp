@@ -169,6 +169,7 @@ void HdriBrowserPanel::rebuild()
 
     const QSignalBlocker block(m_list);
     m_list->clear();
+    m_highlighted.clear();
     for (const Entry& entry : m_entries) {
         const QImage shown = m_thumbnails.value(entry.path, m_pendingImage);
         auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(shown)), QFileInfo(entry.path).completeBaseName());
@@ -236,6 +237,11 @@ void HdriBrowserPanel::highlightCurrent()
 {
     const std::string& hdri = m_document->scene().environment.hdriPath;
     const QString current = absolute(hdri.empty() ? defaultHdriPath() : QString::fromStdString(hdri));
+    // A rotation or exposure drag changes the environment on every step: nothing to do unless the
+    // HDRI itself changed (or the list was rebuilt, which resets m_highlighted).
+    if (current == m_highlighted)
+        return;
+    m_highlighted = current;
     const QSignalBlocker block(m_list);
     QListWidgetItem* found = nullptr;
     for (int row = 0; row < m_list->count(); ++row) {

@@ -95,6 +95,7 @@ private:
     QLabel* m_folderLabel;
     QListWidget* m_list;
     QString m_folder;
+    QString m_highlighted; // the HDRI whose tile is highlighted
     QList<Entry> m_entries;
     QHash<QString, QImage> m_thumbnails; // made (or broken) ones, by absolute path
     QHash<QString, QString> m_errors;     // why a broken one is broken

@@ -41,6 +41,8 @@ public:
     void take();  // Snapshot A: the document's material and environment become A
     void swap();  // A and B change places
     void clear(); // Clear A
+    // The viewport's GL context is going: A's maps go with it (A then shows no environment).
+    void releaseMaps() { m_maps.reset(); }
     // "A  Gold  ·  studio" / "B  Gold (copy)  ·  sunset": the side, the material and the HDRI.
     QString labelA() const;
     QString labelB() const;

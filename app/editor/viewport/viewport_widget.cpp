@@ -190,7 +190,7 @@ void ViewportWidget::releaseRenderer()
 {
     // First: it waits for a running bake and frees its objects in its own context.
     m_backgroundBaker.reset();
-    if (!m_renderer && !m_environment && !m_baker)
+    if (!m_renderer && !m_environment && !m_baker && !m_ab->maps())
         return;
     // GL objects die with the renderer and the maps: their context must be current.
     const bool current = context() && context()->isValid();
@@ -201,6 +201,7 @@ void ViewportWidget::releaseRenderer()
         r->setModel(nullptr);
     }
     m_reference->release();
+    m_ab->releaseMaps();
     m_abRenderer.reset();
     m_renderer.reset();
     m_baker.reset();
