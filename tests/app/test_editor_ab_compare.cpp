@@ -2,6 +2,9 @@
 // document goes on as B, and the viewport shows A left of the divider and B right of it. The frames
 // are read back and each side is checked against a plain frame of its own look; moving the divider or
 // editing B draws A's scene no more; two HDRIs give each side its own sky.
+// The renderer headers bring in libepoxy, which must precede every Qt OpenGL header.
+#include "ibl/environment_maps.h"
+
 #include "editor/document/scene_document.h"
 #include "editor/editor_main.h"
 #include "editor/main_window.h"
@@ -156,6 +159,23 @@ private slots:
         QVERIFY(qRed(right) > qBlue(right) + 40);
         doc()->undoStack()->undo();
         QCOMPARE(doc()->scene().material.baseColor, kBlue);
+    }
+
+    void aSnapshotTakenWhileItsHdriBakesGetsThatHdriOnceBaked()
+    {
+        QString sunset;
+        for (const QString& path : builtInHdris())
+            if (path.endsWith("sunset.exr"))
+                sunset = path;
+        window()->openHdri(sunset);
+        ab()->snapshotAction()->trigger(); // sunset is still loading: studio's maps are on screen
+        QVERIFY(ab()->maps() && ab()->maps()->sourceName == "studio.exr");
+        QVERIFY(m_editor.waitForEnvironment());
+        QTRY_VERIFY(ab()->maps() && ab()->maps()->sourceName == "sunset.exr");
+        // B goes back to studio: A keeps sunset.
+        doc()->undoStack()->undo();
+        QVERIFY(m_editor.waitForEnvironment());
+        QCOMPARE(ab()->maps()->sourceName, std::string("sunset.exr"));
     }
 
     void twoHdrisGiveEachSideItsOwnSky()

@@ -2,6 +2,7 @@
 
 #include "editor/document/scene_document.h"
 #include "editor/panels/environment_panel.h"
+#include "ibl/environment_maps.h"
 
 #include <QAction>
 #include <QFileInfo>
@@ -66,6 +67,20 @@ void AbSnapshot::swap()
         d.material = material;
         d.environment = environment;
     });
+}
+
+void AbSnapshot::offer(const std::shared_ptr<EnvironmentMaps>& onScreen)
+{
+    if (!m_material || !onScreen || onScreen == m_maps)
+        return;
+    const QString hdri = m_environment.hdriPath.empty() ? defaultHdriPath() : QString::fromStdString(m_environment.hdriPath);
+    const std::string wanted = QFileInfo(hdri).fileName().toStdString(); // maps are named by file name
+    if (onScreen->sourceName != wanted)
+        return;
+    if (m_maps && m_maps->sourceName == wanted && m_maps->environmentSize >= onScreen->environmentSize)
+        return;
+    m_maps = onScreen;
+    emit changed();
 }
 
 void AbSnapshot::clear()

@@ -41,6 +41,9 @@ public:
     void take();  // Snapshot A: the document's material and environment become A
     void swap();  // A and B change places
     void clear(); // Clear A
+    // New maps on screen: A takes them when they are of A's own HDRI and A has none of it yet, or only
+    // a coarser bake (a snapshot taken while its HDRI was still baking, or showing the preview bake).
+    void offer(const std::shared_ptr<EnvironmentMaps>& onScreen);
     // The viewport's GL context is going: A's maps go with it (A then shows no environment).
     void releaseMaps() { m_maps.reset(); }
     // "A  Gold  ·  studio" / "B  Gold (copy)  ·  sunset": the side, the material and the HDRI.

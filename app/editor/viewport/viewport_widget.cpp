@@ -88,6 +88,7 @@ ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true); // the cursor changes over the wipe divider
     connect(m_document, &SceneDocument::changed, this, &ViewportWidget::onDocumentChanged);
+    connect(this, &ViewportWidget::environmentChanged, m_ab, [this] { m_ab->offer(m_environment); });
     connect(m_ab, &AbSnapshot::changed, this, [this] {
         refreshAbOverlay();
         update();
