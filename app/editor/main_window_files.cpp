@@ -7,6 +7,7 @@
 #include "editor/panels/material_panel.h"
 #include "editor/panels/texture_slot_widget.h"
 #include "editor/settings/recent_files.h"
+#include "editor/viewport/ab_snapshot.h"
 #include "editor/viewport/compare_overlay.h"
 #include "editor/viewport/model_loader.h"
 #include "editor/viewport/viewport_widget.h"
@@ -182,8 +183,9 @@ bool MainWindow::exportImage(const QString& path, int width, int height, QString
 bool MainWindow::exportComparison(const QString& path, int width, int height, QString* error)
 {
     QString message;
-    if (m_document->scene().compare.mode == CompareView::Mode::Off)
-        message = tr("%1: no comparison to export (choose Wipe or Quad under Display > Compare)").arg(path);
+    const AbSnapshot* ab = m_viewport->abSnapshot(); // an A/B comparison is exported as the viewport shows it
+    if (m_document->scene().compare.mode == CompareView::Mode::Off && !ab->active())
+        message = tr("%1: no comparison to export (choose Wipe or Quad under Display > Compare, or View > Compare A/B)").arg(path);
     else if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         message = tr("%1: the size %2 x %3 is outside 1..16384").arg(path).arg(width).arg(height);
     else if (QFileInfo(path).suffix().toLower() != "png")
@@ -195,7 +197,10 @@ bool MainWindow::exportComparison(const QString& path, int width, int height, QS
             message = tr("%1: the viewport could not render").arg(path);
     }
     if (message.isEmpty()) {
-        paintCompareLabels(image, m_document->scene());
+        if (ab->active())
+            paintAbLabels(image, m_document->scene(), ab->labelA(), ab->labelB());
+        else
+            paintCompareLabels(image, m_document->scene());
         QSaveFile file(path);
         if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit())
             message = tr("%1: could not write the file (%2)").arg(path, file.errorString());

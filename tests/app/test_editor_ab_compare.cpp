@@ -14,6 +14,7 @@
 #include "editor/viewport/viewport_widget.h"
 #include "scene/camera.h"
 #include "support/editor/editor_fixture.h"
+#include "support/test_support.h"
 
 #include <QAction>
 #include <QLabel>
@@ -159,6 +160,30 @@ private slots:
         QVERIFY(qRed(right) > qBlue(right) + 40);
         doc()->undoStack()->undo();
         QCOMPARE(doc()->scene().material.baseColor, kBlue);
+    }
+
+    void exportComparisonWritesTheSplitWithTheSidesLabels()
+    {
+        setBase(doc(), kRed);
+        ab()->snapshotAction()->trigger();
+        setBase(doc(), kBlue);
+        QCOMPARE(doc()->scene().compare.mode, CompareView::Mode::Off); // A/B alone is enough to export
+        const QImage shown = render();
+        const QString path = m_editor.filePath("ab.png");
+        QString error;
+        QVERIFY2(window()->exportComparison(path, kW, kH, &error), qPrintable(error));
+        const test::ImageFile<std::uint8_t> file = test::readImageBytes(path.toStdString());
+        QCOMPARE(file.width, kW);
+        QCOMPARE(file.height, kH);
+        const int l = kW / 2 - 10, r = kW / 2 + 10, y = kH / 2;
+        QVERIFY(file.at(l, y, 0) > file.at(l, y, 2) + 40); // A red on the left
+        QVERIFY(file.at(r, y, 2) > file.at(r, y, 0) + 40); // B blue on the right
+        // A label box darkens each side's top-left corner.
+        for (const int x : {6, split(0.5f) + 6}) {
+            const QRgb plain = shown.pixel(x, 6);
+            QVERIFY2(file.at(x, 6, 0) + file.at(x, 6, 1) + file.at(x, 6, 2) + 30 < qRed(plain) + qGreen(plain) + qBlue(plain),
+                     qPrintable(QString::number(x)));
+        }
     }
 
     void aSnapshotTakenWhileItsHdriBakesGetsThatHdriOnceBaked()

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -56,10 +57,11 @@ std::vector<QRect> comparePaneRects(const SceneDescription& scene, int width, in
     return rects;
 }
 
-std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene)
+namespace {
+// Each pane's label (white text on a dark box at its top-left corner); the boxes, in pane order.
+std::vector<QRect> paintPaneLabels(QImage& image, const std::vector<QRect>& panes, const QStringList& texts)
 {
     std::vector<QRect> boxes;
-    const std::vector<QRect> panes = comparePaneRects(scene, image.width(), image.height());
     if (panes.empty())
         return boxes;
     QPainter painter(&image);
@@ -75,7 +77,7 @@ std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& sce
             boxes.emplace_back();
             continue;
         }
-        const QString text = comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+        const QString& text = texts[qsizetype(i)];
         QRect box(pane.topLeft() + QPoint(margin, margin),
                   QSize(metrics.horizontalAdvance(text) + 2 * margin, metrics.height() + margin));
         box = box.intersected(pane);
@@ -87,6 +89,23 @@ std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& sce
         boxes.push_back(box);
     }
     return boxes;
+}
+} // namespace
+
+std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene)
+{
+    const std::vector<QRect> panes = comparePaneRects(scene, image.width(), image.height());
+    QStringList texts;
+    for (size_t i = 0; i < panes.size(); ++i)
+        texts << comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+    return paintPaneLabels(image, panes, texts);
+}
+
+std::vector<QRect> paintAbLabels(QImage& image, const SceneDescription& scene, const QString& a, const QString& b)
+{
+    SceneDescription wipe = scene;
+    wipe.compare.mode = CompareView::Mode::Wipe; // the A/B sides lie as a wipe's panes
+    return paintPaneLabels(image, comparePaneRects(wipe, image.width(), image.height()), {a, b});
 }
 
 CompareOverlay::CompareOverlay(QWidget* viewport)

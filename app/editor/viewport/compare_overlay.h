@@ -28,6 +28,8 @@ std::vector<QRect> comparePaneRects(const SceneDescription& scene, int width, in
 // Paints each pane's label (white text on a dark box at the pane's top-left corner) onto `image`;
 // returns the boxes painted, in pane order. Nothing is painted when the comparison is off.
 std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene);
+// The same for an A/B comparison: `a` over the left of the divider, `b` over the right.
+std::vector<QRect> paintAbLabels(QImage& image, const SceneDescription& scene, const QString& a, const QString& b);
 
 // Pixels either side of the divider that grab it for dragging (logical pixels).
 constexpr int kDividerGrabPixels = 6;
