@@ -14,6 +14,7 @@
 #include "editor/panels/preset_library_panel.h"
 #include "editor/settings/recent_files.h"
 #include "editor/settings/scene_settings.h"
+#include "editor/viewport/ab_snapshot.h"
 #include "editor/viewport/environment_loader.h"
 #include "editor/viewport/export_image_dialog.h"
 #include "editor/viewport/model_loader.h"
@@ -115,7 +116,10 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     });
 
     placeOnFirstLaunch(this); // most of the screen, centred; restoreSettings() puts back the last geometry
+    compactDockPanels(this);
     narrowSideDocks(this);
+    if (!m_settings->contains("window/state"))
+        narrowSideDocksWhenShown(this); // a first launch: no layout of the user's to keep
     restoreSettings();
     offerRecentHdris();
     refreshTitle();
@@ -187,6 +191,7 @@ void MainWindow::buildDocks()
                                            96, UserPresetLibrary::defaultFolder());
     connectPresetLibrary(presets);
     tabifyDockWidget(object, addDock(presets, tr("Presets"), "presetDock", Qt::RightDockWidgetArea));
+    buildHdriBrowser(m_docks.back());
     connect(presets, &PresetLibraryPanel::presetApplied, this, [this](const QString& path) {
         if (maybeSave(SaveScope::Material))
             openMaterial(path);
@@ -305,6 +310,12 @@ void MainWindow::buildMenus()
     view->addAction(m_viewport->reference()->referenceAction());
     view->addAction(m_viewport->reference()->differenceAction());
     view->addSeparator();
+    // A/B comparison of two materials and two HDRIs (editor/viewport/ab_snapshot.h).
+    QMenu* ab = view->addMenu(tr("Compare &A/B"));
+    const AbSnapshot* snapshot = m_viewport->abSnapshot();
+    for (QAction* action : {snapshot->snapshotAction(), snapshot->swapAction(), snapshot->clearAction()})
+        ab->addAction(action);
+    view->addSeparator();
     for (QDockWidget* dock : m_docks)
         view->addAction(dock->toggleViewAction());
 
@@ -329,6 +340,10 @@ void MainWindow::buildMenus()
             fov->setValue(double(m_document->scene().camera.fovYDegrees));
         }
     });
+    QToolBar* abBar = addToolBar(tr("Compare A/B"));
+    abBar->setObjectName("abToolBar");
+    for (QAction* action : {snapshot->snapshotAction(), snapshot->swapAction(), snapshot->clearAction()})
+        abBar->addAction(action);
     QToolBar* reference = addToolBar(tr("Reference"));
     reference->setObjectName("referenceToolBar");
     reference->addAction(m_viewport->reference()->referenceAction());

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -56,10 +57,11 @@ std::vector<QRect> comparePaneRects(const SceneDescription& scene, int width, in
     return rects;
 }
 
-std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene)
+namespace {
+// Each pane's label (white text on a dark box at its top-left corner); the boxes, in pane order.
+std::vector<QRect> paintPaneLabels(QImage& image, const std::vector<QRect>& panes, const QStringList& texts)
 {
     std::vector<QRect> boxes;
-    const std::vector<QRect> panes = comparePaneRects(scene, image.width(), image.height());
     if (panes.empty())
         return boxes;
     QPainter painter(&image);
@@ -75,7 +77,7 @@ std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& sce
             boxes.emplace_back();
             continue;
         }
-        const QString text = comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+        const QString& text = texts[qsizetype(i)];
         QRect box(pane.topLeft() + QPoint(margin, margin),
                   QSize(metrics.horizontalAdvance(text) + 2 * margin, metrics.height() + margin));
         box = box.intersected(pane);
@@ -87,6 +89,23 @@ std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& sce
         boxes.push_back(box);
     }
     return boxes;
+}
+} // namespace
+
+std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene)
+{
+    const std::vector<QRect> panes = comparePaneRects(scene, image.width(), image.height());
+    QStringList texts;
+    for (size_t i = 0; i < panes.size(); ++i)
+        texts << comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+    return paintPaneLabels(image, panes, texts);
+}
+
+std::vector<QRect> paintAbLabels(QImage& image, const SceneDescription& scene, const QString& a, const QString& b)
+{
+    SceneDescription wipe = scene;
+    wipe.compare.mode = CompareView::Mode::Wipe; // the A/B sides lie as a wipe's panes
+    return paintPaneLabels(image, comparePaneRects(wipe, image.width(), image.height()), {a, b});
 }
 
 CompareOverlay::CompareOverlay(QWidget* viewport)
@@ -104,8 +123,18 @@ CompareOverlay::CompareOverlay(QWidget* viewport)
     m_divider->hide();
 }
 
-void CompareOverlay::sync(const SceneDescription& scene)
+void CompareOverlay::setAb(bool on, const QString& a, const QString& b)
 {
+    m_ab = on;
+    m_abText = {a, b};
+}
+
+void CompareOverlay::sync(const SceneDescription& shown)
+{
+    // A/B: the two sides of the divider, as a wipe's panes lie.
+    SceneDescription scene = shown;
+    if (m_ab)
+        scene.compare.mode = CompareView::Mode::Wipe;
     const std::vector<QRect> panes = comparePaneRects(scene, m_viewport->width(), m_viewport->height());
     for (size_t i = 0; i < m_labels.size(); ++i) {
         QLabel* label = m_labels[i];
@@ -114,7 +143,7 @@ void CompareOverlay::sync(const SceneDescription& scene)
             continue;
         }
         // A narrow pane gets an elided label rather than one that runs into its neighbour.
-        const QString text = comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
+        const QString text = m_ab ? m_abText[std::min<size_t>(i, 1)] : comparePaneLabel(comparePaneSettings(scene, int(i)), int(i));
         label->setText(label->fontMetrics().elidedText(text, Qt::ElideRight, std::max(panes[i].width() - 24, 20)));
         label->setToolTip(text);
         label->adjustSize();
@@ -133,7 +162,7 @@ void CompareOverlay::sync(const SceneDescription& scene)
 
 bool CompareOverlay::nearDivider(const SceneDescription& scene, QPointF pos) const
 {
-    if (scene.compare.mode != CompareView::Mode::Wipe)
+    if (scene.compare.mode != CompareView::Mode::Wipe && !m_ab)
         return false;
     const double x = double(std::clamp(scene.compare.divider, 0.0f, 1.0f)) * m_viewport->width();
     return std::abs(pos.x() - x) <= kDividerGrabPixels;

@@ -28,6 +28,8 @@ std::vector<QRect> comparePaneRects(const SceneDescription& scene, int width, in
 // Paints each pane's label (white text on a dark box at the pane's top-left corner) onto `image`;
 // returns the boxes painted, in pane order. Nothing is painted when the comparison is off.
 std::vector<QRect> paintCompareLabels(QImage& image, const SceneDescription& scene);
+// The same for an A/B comparison: `a` over the left of the divider, `b` over the right.
+std::vector<QRect> paintAbLabels(QImage& image, const SceneDescription& scene, const QString& a, const QString& b);
 
 // Pixels either side of the divider that grab it for dragging (logical pixels).
 constexpr int kDividerGrabPixels = 6;
@@ -40,7 +42,11 @@ public:
 
     // Shows, hides and places the labels and the divider for `scene` at the viewport's current size.
     void sync(const SceneDescription& scene);
-    // Whether a press at `pos` (viewport logical pixels) grabs the wipe divider.
+    // A/B comparison (editor/viewport/ab_snapshot.h): while on, the two sides' labels (`a` left, `b`
+    // right) and the divider at the wipe's position replace the panes' labels.
+    void setAb(bool on, const QString& a = {}, const QString& b = {});
+    bool abShown() const { return m_ab; }
+    // Whether a press at `pos` (viewport logical pixels) grabs the wipe divider (or the A/B one).
     bool nearDivider(const SceneDescription& scene, QPointF pos) const;
 
     QLabel* label(int paneIndex) const { return m_labels[size_t(paneIndex)]; }
@@ -50,6 +56,8 @@ private:
     QWidget* m_viewport;
     std::array<QLabel*, 4> m_labels{};
     QWidget* m_divider;
+    bool m_ab = false;
+    std::array<QString, 2> m_abText;
 };
 
 } // namespace lookbench::editor
