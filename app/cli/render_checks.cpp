@@ -28,6 +28,8 @@ void addRenderCheckOptions(QCommandLineParser& parser)
     parser.addOption({"shadows", "Real-time shadows of the point light (a shadow map with PCSS soft edges)."});
     parser.addOption({"light-size", "Radius of the point light for soft shadow edges, world units (default 0.05).", "R"});
     parser.addOption({"contact-occlusion", "The sphere darkens the environment lighting around it (the sky it hides)."});
+    parser.addOption({"shadow-catcher", "The ground plane shows only the shadows over the background; with "
+                                        "--transparent a PNG keeps only their alpha (needs the ground: --ground)."});
     parser.addOption({"reference", "Render the Monte Carlo reference (environment and lights traced against the "
                                    "sphere, plane and model) instead of the real-time frame; prints samples, time "
                                    "and the RMS difference from the real-time frame."});
@@ -60,6 +62,10 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
     if ((request.shadows || request.lightSize) && request.noLight)
         return fail(kCommand, "--shadows and --light-size need the point light: drop --no-light");
     checks.reference = parser.isSet("reference");
+    request.shadowCatcher = parser.isSet("shadow-catcher");
+    if (request.shadowCatcher && checks.reference)
+        return fail(kCommand, "--shadow-catcher applies to the real-time frame: the reference draws the ground "
+                              "itself; drop one of --shadow-catcher and --reference");
     if (parser.isSet("spp") && !checks.reference)
         return fail(kCommand, "--spp needs --reference");
     const auto spp = intOption(parser, "spp", 256, 1, kMaxSpp, kCommand);

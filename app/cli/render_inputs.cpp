@@ -193,6 +193,11 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
         scene.light.size = *request.lightSize;
     if (request.contactOcclusion)
         scene.options.contactOcclusion = true;
+    if (request.shadowCatcher) {
+        if (!scene.objects.showPlane)
+            return refuse("--shadow-catcher: the scene has no ground plane to catch shadows on (add --ground)");
+        scene.objects.shadowCatcher = true;
+    }
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

@@ -31,6 +31,7 @@ struct RenderRequest {
     bool shadows = false;             // --shadows: the first light's real-time shadow map
     std::optional<float> lightSize;   // --light-size: its radius for the soft edges
     bool contactOcclusion = false;    // --contact-occlusion
+    bool shadowCatcher = false;       // --shadow-catcher: the ground shows only its shadows
     float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
 };
 

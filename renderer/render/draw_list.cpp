@@ -1,5 +1,6 @@
 #include "render/draw_list.h"
 
+#include "render/shadow_catcher.h"
 #include "scene/frustum.h"
 #include "scene/transform.h"
 
@@ -81,7 +82,11 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
     if (scene.objects.showSphere)
         list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, toMatrix(scene.objects.sphereTransform), false);
     if (scene.objects.showPlane) {
-        const ShaderKey k = add(edited(DrawMesh::Plane, -1), sources.plane, toMatrix(scene.objects.planeTransform), false);
+        // A shadow catcher blends over the sky, first of the blended draws (the ground is behind them).
+        const bool catcher = drawsShadowCatcher(scene);
+        DrawItem plane = edited(DrawMesh::Plane, -1);
+        plane.key.set(ShaderFeature::UseShadowCatcher, catcher);
+        const ShaderKey k = add(plane, sources.plane, toMatrix(scene.objects.planeTransform), catcher);
         if (!scene.objects.showSphere)
             list.shownKey = k;
     }

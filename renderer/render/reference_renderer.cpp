@@ -45,6 +45,7 @@ SceneDescription frameContent(const SceneDescription& scene)
     SceneDescription s = scene;
     s.display = DisplaySettings{};
     s.compare = CompareView{};
+    s.objects.shadowCatcher = false; // drawn as the ground (render()), so it restarts nothing
     return s;
 }
 
@@ -241,8 +242,12 @@ void ReferenceRenderer::measureDifference()
     m_stats.rmsRelativeDifference = coverage > 0.0 ? std::sqrt(rel / coverage) : 0.0;
 }
 
-void ReferenceRenderer::render(const SceneDescription& scene, const RenderTarget& target)
+void ReferenceRenderer::render(const SceneDescription& asShown, const RenderTarget& target)
 {
+    // The reference draws the ground itself (render/shadow_catcher.h), and so does the real-time
+    // frame it is compared with.
+    SceneDescription scene = asShown;
+    scene.objects.shadowCatcher = false;
     const int width = std::max(target.width, 1), height = std::max(target.height, 1);
     const auto start = std::chrono::steady_clock::now();
     bool added = false;

@@ -17,6 +17,7 @@
 #include "render/program_cache.h"
 #include "render/render_targets.h"
 #include "render/shadow_casters.h"
+#include "render/shadow_catcher.h"
 #include "render/shadow_pass.h"
 #include "render/sky_pass.h"
 #include "render/texture_cache.h"
@@ -185,7 +186,7 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     in.displayFastPath = DisplayPass::isFastPath(scene.display);
     in.referenceIbl = referenceIbl;
     in.samples = targets.samples();
-    in.blending = modelHasBlending;
+    in.blending = modelHasBlending || drawsShadowCatcher(scene); // the catcher blends over the sky
     const std::optional<DisplayAttachment> colour =
         wantsDirectDisplay(in) ? plainDisplayAttachment(target.framebuffer, target.width, target.height) : std::nullopt;
     const FramePath path = chooseFramePath(in, colour.has_value());

@@ -13,6 +13,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
     ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
     ShaderFeature::HasClearcoatNormalMap,
+    ShaderFeature::UseShadowCatcher,
 };
 } // namespace
 
@@ -43,6 +44,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
     case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
     case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
+    case ShaderFeature::UseShadowCatcher: return "USE_SHADOW_CATCHER";
     }
     return "UNKNOWN_FEATURE";
 }

@@ -209,6 +209,7 @@ void readObjects(ObjectReader& r, SceneObjects& o, const fs::path& folder)
     section(r, "modelTransform", [&](ObjectReader& t) { readTransform(t, o.modelTransform); });
     readPath(r, "modelPath", o.modelPath, folder);
     r.boolean("applyMaterialToModel", o.applyMaterialToModel);
+    r.boolean("shadowCatcher", o.shadowCatcher); // issue 22
 }
 
 void readCamera(ObjectReader& r, Camera& c)
@@ -457,6 +458,7 @@ std::string lookToJson(const LookDocument& document, const fs::path& folder)
     writeTransform(objectIn(objects, "modelTransform"), s.objects.modelTransform);
     objects["modelPath"] = filePath(s.objects.modelPath);
     objects["applyMaterialToModel"] = s.objects.applyMaterialToModel;
+    objects["shadowCatcher"] = s.objects.shadowCatcher; // issue 22
 
     json& display = objectIn(out, "display");
     writeDisplay(display, s.display);

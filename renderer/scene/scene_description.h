@@ -56,6 +56,8 @@ struct SceneObjects {
     Transform modelTransform{};
     std::string modelPath;          // glTF / glb, empty for none
     bool applyMaterialToModel = false; // false: the model's own materials
+    // Issue 22: the plane shows only the shadows over the background (math/shadow_catcher.h).
+    bool shadowCatcher = false;
     bool operator==(const SceneObjects&) const = default;
 };
 

@@ -31,12 +31,15 @@
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
 #include "pbr/contact_occlusion.glsl"
 #endif
+#ifdef USE_SHADOW_CATCHER
+#include "pbr/shadow_catcher.glsl"
+#endif
 #if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
 // After the estimator, whose includes are all it needs (none of its own to swallow).
 #include "reference/layered_bsdf.glsl"
 #endif
 #include "display/direct_display.glsl"
-#if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL))
+#if defined(DIRECT_DISPLAY) && (defined(ALPHA_BLEND) || defined(REFERENCE_IBL) || defined(USE_SHADOW_CATCHER))
 #error "pbr.frag.glsl: blending and the reference estimate need the HDR target, not DIRECT_DISPLAY"
 #endif
 
@@ -154,6 +157,9 @@ void main()
 #endif
 #endif
 
+#ifdef USE_SHADOW_CATCHER
+    vec3 catcherUnshadowed = color; // the environment terms before any object occludes them
+#endif
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
     // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
     color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
@@ -176,6 +182,9 @@ void main()
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
+#ifdef USE_SHADOW_CATCHER
+    catcherUnshadowed += punctualBrdfCosine(m, surface, L) * radiance; // the light without any shadow
+#endif
 #ifdef MATERIAL_SHEEN
     sheenLight += sheenPunctual(layers, N, V, L) * radiance * shadow;
 #endif
@@ -192,6 +201,9 @@ void main()
         radiance *= sceneLightVisibility(lightRayOrigin, uExtraLightPosition[i].xyz);
 #endif
         color += punctualBrdfCosine(m, surface, L) * radiance;
+#ifdef USE_SHADOW_CATCHER
+        catcherUnshadowed += punctualBrdfCosine(m, surface, L) * radiance;
+#endif
 #ifdef MATERIAL_SHEEN
         sheenLight += sheenPunctual(layers, N, V, L) * radiance;
 #endif
@@ -202,6 +214,11 @@ void main()
 #endif
 #endif
 
+#ifdef USE_SHADOW_CATCHER
+    // Only the shadow: premultiplied black at its opacity, blended over the background.
+    outColor = vec4(0.0, 0.0, 0.0, shadowCatcherOpacity(color, catcherUnshadowed));
+    return;
+#endif
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
     color = composeLayers(layers, color, sheenLight, coatLight);
     color += m.emissive * (1.0 - layers.clearcoat * layers.coatAlbedo); // the coat dims emission too

@@ -30,22 +30,10 @@ constexpr float kRadius = 0.5f, kHeight = 0.8f;
 
 SceneDescription groundScene(bool contact)
 {
-    SceneDescription s = bareScene();
-    s.options.msaaSamples = 1;
+    SceneDescription s = sphereOnGround(kRadius, kHeight);
     s.options.multiScatter = false;
     s.options.contactOcclusion = contact;
-    s.material.baseColor = glm::vec3(0.5f);
-    s.material.roughness = 1.0f;
     s.material.ior = 1.0f;
-    s.objects.showSphere = true;
-    s.objects.sphereTransform.position = glm::vec3(0.0f, kHeight, 0.0f);
-    s.objects.sphereTransform.scale = glm::vec3(kRadius);
-    s.objects.showPlane = true;
-    s.objects.planeTransform = Transform{};
-    s.objects.planeTransform.scale = glm::vec3(12.0f, 1.0f, 12.0f);
-    s.camera.target = glm::vec3(0.0f);
-    s.camera.pitchDegrees = 55.0f;
-    s.camera.distance = 4.0f;
     return s;
 }
 

@@ -30,19 +30,7 @@ constexpr float kRadius = 0.5f;
 
 SceneDescription shadowScene(float height, const glm::vec3& light, float lightSize)
 {
-    SceneDescription s = bareScene();
-    s.options.msaaSamples = 1;
-    s.material.baseColor = glm::vec3(0.5f);
-    s.material.roughness = 1.0f;
-    s.objects.showSphere = true;
-    s.objects.sphereTransform.position = glm::vec3(0.0f, height, 0.0f);
-    s.objects.sphereTransform.scale = glm::vec3(kRadius);
-    s.objects.showPlane = true;
-    s.objects.planeTransform = Transform{};
-    s.objects.planeTransform.scale = glm::vec3(12.0f, 1.0f, 12.0f);
-    s.camera.target = glm::vec3(0.0f);
-    s.camera.pitchDegrees = 55.0f;
-    s.camera.distance = 4.0f;
+    SceneDescription s = sphereOnGround(kRadius, height);
     s.light.enabled = true;
     s.light.position = light;
     s.light.intensity = 10.0f;

@@ -36,40 +36,18 @@ constexpr float kAlbedo = 0.5f;
 
 SceneDescription groundScene()
 {
-    SceneDescription s = bareScene();
-    s.options.msaaSamples = 1; // pixel centres, as the RayScene positions
+    SceneDescription s = sphereOnGround(kRadius, kHeight); // pixel centres, as the RayScene positions
     s.options.multiScatter = false;
     s.material.baseColor = glm::vec3(kAlbedo);
     s.material.metallic = 0.0f;
-    s.material.roughness = 1.0f;
     s.material.ior = 1.0f; // f0 = 0: the ground is as close to Lambertian as the BRDF gets
-    s.objects.showSphere = true;
-    s.objects.sphereTransform.position = glm::vec3(0.0f, kHeight, 0.0f);
-    s.objects.sphereTransform.scale = glm::vec3(kRadius);
-    s.objects.showPlane = true;
-    s.objects.planeTransform = Transform{};
-    s.objects.planeTransform.scale = glm::vec3(12.0f, 1.0f, 12.0f);
-    s.camera.target = glm::vec3(0.0f);
-    s.camera.pitchDegrees = 55.0f;
-    s.camera.distance = 4.0f;
     return s;
 }
 
 // The sphere of groundScene() as a model of triangles (64 x 32 facets).
 std::shared_ptr<ModelData> sphereModel()
 {
-    auto m = std::make_shared<ModelData>();
-    ModelPrimitive p;
-    p.mesh = makeUvSphere(kRadius, 64, 32);
-    p.material = -1;
-    m->primitives.push_back(p);
-    ModelInstance inst;
-    inst.primitive = 0;
-    inst.world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, kHeight, 0.0f));
-    m->instances.push_back(inst);
-    m->boundsMin = glm::vec3(-kRadius, kHeight - kRadius, -kRadius);
-    m->boundsMax = glm::vec3(kRadius, kHeight + kRadius, kRadius);
-    return m;
+    return sphereMeshModel(kRadius, glm::vec3(0.0f, kHeight, 0.0f));
 }
 
 std::vector<float> reference(HeadlessRenderer& h, const SceneDescription& scene, int spp)

@@ -28,7 +28,8 @@ Transform& transformOf(SceneObjects& o, SceneObject which)
 
 ObjectPanel::ObjectPanel(SceneDocument* document, QWidget* parent)
     : QWidget(parent), m_document(document), m_sphere(new QCheckBox(tr("Sphere"), this)),
-      m_plane(new QCheckBox(tr("Ground plane"), this)), m_model(new QCheckBox(tr("Model"), this)),
+      m_plane(new QCheckBox(tr("Ground plane"), this)), m_shadowCatcher(new QCheckBox(tr("Shadow catcher"), this)),
+      m_model(new QCheckBox(tr("Model"), this)),
       m_applyMaterial(new QCheckBox(tr("Use the edited material on the model"), this)), m_modelName(new QLabel(this)),
       m_selected(new QComboBox(this)), m_position(new Vec3Control(-1000, 1000, 0.1, this)),
       m_rotation(new Vec3Control(-360, 360, 5, this)), m_scale(new Vec3Control(0.001, 1000, 0.1, this)),
@@ -38,6 +39,7 @@ ObjectPanel::ObjectPanel(SceneDocument* document, QWidget* parent)
     auto* shown = new QHBoxLayout;
     shown->addWidget(m_sphere);
     shown->addWidget(m_plane);
+    shown->addWidget(m_shadowCatcher);
     shown->addWidget(m_model);
     form->addRow(tr("Show"), shown);
     auto* open = new QPushButton(tr("Open model..."), this);
@@ -63,6 +65,12 @@ ObjectPanel::ObjectPanel(SceneDocument* document, QWidget* parent)
         emit shownToggled(SceneObject::Sphere, on);
     });
     connect(m_plane, &QCheckBox::toggled, this, [this](bool on) { setShown(SceneObject::Plane, on); });
+    m_shadowCatcher->setToolTip(tr("The ground shows only the shadows over the background (and in transparent "
+                                   "exports only their alpha)"));
+    connect(m_shadowCatcher, &QCheckBox::toggled, this, [this](bool on) {
+        m_document->edit(on ? tr("Shadow catcher on") : tr("Shadow catcher off"),
+                         [&](SceneDescription& d) { d.objects.shadowCatcher = on; });
+    });
     connect(m_model, &QCheckBox::toggled, this, [this](bool on) { setShown(SceneObject::Model, on); });
     connect(m_applyMaterial, &QCheckBox::toggled, this, [this](bool on) {
         m_document->edit(tr("Material on model"), [&](SceneDescription& d) { d.objects.applyMaterialToModel = on; });
@@ -133,10 +141,12 @@ void ObjectPanel::refresh(SceneParts parts)
         return;
     SceneObjects objects = m_document->scene().objects;
     for (auto [box, on] : {std::pair{m_sphere, objects.showSphere}, std::pair{m_plane, objects.showPlane},
+                           std::pair{m_shadowCatcher, objects.shadowCatcher},
                            std::pair{m_model, objects.showModel}, std::pair{m_applyMaterial, objects.applyMaterialToModel}}) {
         const QSignalBlocker block(box);
         box->setChecked(on);
     }
+    m_shadowCatcher->setEnabled(objects.showPlane); // it is the plane's
     const bool hasModel = !objects.modelPath.empty();
     m_model->setEnabled(hasModel);
     m_applyMaterial->setEnabled(hasModel);

@@ -29,6 +29,7 @@ public:
     SceneObject selectedObject() const;
     void showModelProgress(const QString& text, int percent); // percent < 0: finished
     QCheckBox* shownBox(SceneObject object) const;
+    QCheckBox* shadowCatcherBox() const { return m_shadowCatcher; }
     Vec3Control* position() const { return m_position; }
     Vec3Control* rotation() const { return m_rotation; }
     Vec3Control* scale() const { return m_scale; }
@@ -44,6 +45,7 @@ private:
     SceneDocument* m_document;
     QCheckBox* m_sphere;
     QCheckBox* m_plane;
+    QCheckBox* m_shadowCatcher; // the plane shows only shadows (SceneObjects::shadowCatcher)
     QCheckBox* m_model;
     QCheckBox* m_applyMaterial;
     QLabel* m_modelName;
