@@ -86,6 +86,9 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         const bool catcher = drawsShadowCatcher(scene);
         DrawItem plane = edited(DrawMesh::Plane, -1);
         plane.key.set(ShaderFeature::UseShadowCatcher, catcher);
+        // Contact occlusion from a model: the ground reads its baked map (render/ground_occlusion.h).
+        plane.key.set(ShaderFeature::UseModelOcclusion,
+                      scene.options.contactOcclusion && scene.objects.showModel && sources.model != nullptr);
         const ShaderKey k = add(plane, sources.plane, toMatrix(scene.objects.planeTransform), catcher);
         if (!scene.objects.showSphere)
             list.shownKey = k;

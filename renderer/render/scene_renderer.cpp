@@ -12,6 +12,7 @@
 #include "render/gpu_mesh.h"
 #include "render/gpu_timer_ring.h"
 #include "render/gpu_uniforms.h"
+#include "render/ground_occlusion_texture.h"
 #include "render/material_gpu.h"
 #include "render/model_gpu.h"
 #include "render/program_cache.h"
@@ -66,6 +67,7 @@ struct SceneRenderer::Impl {
     DrawSubmission draws;
     std::unique_ptr<ShadowPass> shadows; // issue 22: made by the first frame with USE_POINT_SHADOWS
     gl::Buffer contactOcclusion;         // issue 22: the occluding sphere (UBO binding 6), made on first use
+    std::unique_ptr<GroundOcclusionTexture> groundOcclusion; // issue 22: the model's, made on first use
     GpuTimerRing timers;
     MaterialTextures editedTextures;
     std::array<TextureRef, kTextureSlotCount> editedTextureRefs;
@@ -213,6 +215,12 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         glNamedBufferSubData(contactOcclusion.id(), 0, sizeof(sphere), &sphere);
         glBindBufferBase(GL_UNIFORM_BUFFER, kContactOcclusionBinding, contactOcclusion.id());
     }
+    if (!referenceIbl && drawsModelOcclusion(drawList)) {
+        if (!groundOcclusion)
+            groundOcclusion = std::make_unique<GroundOcclusionTexture>();
+        groundOcclusion->update({model.get(), scene.objects.modelTransform, scene.objects.planeTransform, {}});
+        groundOcclusion->bind();
+    }
     // The reference traces its shadows (reference/scene_rays.glsl): only real-time frames need the map.
     const bool shadowMap = !referenceIbl && sceneFeatures(scene, environmentValid()).has(ShaderFeature::UsePointShadows);
     if (shadowMap) {
@@ -278,6 +286,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         glBindSampler(kUnitShadowCompare, 0);
         glBindSampler(kUnitShadowDepth, 0);
     }
+    if (groundOcclusion)
+        glBindSampler(kUnitGroundOcclusion, 0);
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
     glDisable(GL_DEPTH_TEST);
@@ -380,6 +390,8 @@ void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
                 d.modelHasBlending = true;
     }
     d.draws.setModelMaterialCount(d.model ? d.model->materials.size() : 0);
+    if (d.groundOcclusion)
+        d.groundOcclusion->invalidate(); // a new model may sit at the old one's address
     ++m_resourceGeneration;
 }
 

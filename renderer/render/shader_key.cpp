@@ -13,7 +13,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
     ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
     ShaderFeature::HasClearcoatNormalMap,
-    ShaderFeature::UseShadowCatcher,
+    ShaderFeature::UseShadowCatcher, ShaderFeature::UseModelOcclusion,
 };
 } // namespace
 
@@ -45,6 +45,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
     case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
     case ShaderFeature::UseShadowCatcher: return "USE_SHADOW_CATCHER";
+    case ShaderFeature::UseModelOcclusion: return "USE_MODEL_OCCLUSION";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -84,6 +85,8 @@ ShaderKey ShaderKey::normalised() const
     // The sphere occludes the environment; without one there is nothing to occlude.
     if (!has(ShaderFeature::UseIbl))
         k.set(ShaderFeature::UseContactOcclusion, false);
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::UseModelOcclusion, false);
     return k;
 }
 

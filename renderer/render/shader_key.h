@@ -39,9 +39,10 @@ enum class ShaderFeature : std::uint32_t {
     UsePointShadows = 1u << 24,    // the first point light's shadow map (render/shadow_pass.h; needs UsePunctualLight)
     UseContactOcclusion = 1u << 25, // the preview sphere occludes the sky of the rest (math/sphere_occlusion.h; needs UseIbl)
     UseShadowCatcher = 1u << 26,   // the ground shows only its shadows over the background (math/shadow_catcher.h)
+    UseModelOcclusion = 1u << 30,  // the model occludes the ground's sky (render/ground_occlusion.h; needs UseIbl)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 32 bits of a program's key).
-constexpr int kShaderFeatureBits = 27;
+constexpr int kShaderFeatureBits = 31;
 
 class ShaderKey {
 public:

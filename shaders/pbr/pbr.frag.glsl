@@ -34,6 +34,9 @@
 #ifdef USE_SHADOW_CATCHER
 #include "pbr/shadow_catcher.glsl"
 #endif
+#if defined(USE_MODEL_OCCLUSION) && !defined(REFERENCE_IBL)
+#include "pbr/model_occlusion.glsl"
+#endif
 #if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
 // After the estimator, whose includes are all it needs (none of its own to swallow).
 #include "reference/layered_bsdf.glsl"
@@ -163,6 +166,9 @@ void main()
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
     // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
     color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+#endif
+#if defined(USE_MODEL_OCCLUSION) && !defined(REFERENCE_IBL)
+    color *= 1.0 - sampleGroundOcclusion(vWorldPosition); // the model hides part of the ground's sky
 #endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;
