@@ -39,9 +39,24 @@ void printInteractiveLatency(const nlohmann::json& r)
                     p["interactiveOverFull"].get<double>());
 }
 
+void printFeatures(const nlohmann::json& r)
+{
+    std::printf("\nFeatures (absent vs present at zero strength, wall ms; paired: off and on frame for frame):\n");
+    for (const auto& f : r["features"]) {
+        std::printf("  %-17s %s  vs %s  (x%.2f%s)", f["feature"].get<std::string>().c_str(),
+                    medianRange(f["absent"]["wallMs"]).c_str(), medianRange(f["presentZeroStrength"]["wallMs"]).c_str(),
+                    f["ratio"].get<double>(), f.value("paired", false) ? ", paired" : "");
+        if (f.contains("bakeMs"))
+            std::printf("  map bake %.1f ms", f["bakeMs"].get<double>());
+        std::printf("\n");
+    }
+}
+
 void printSummary(const nlohmann::json& r)
 {
     if (!r.contains("bake")) { // --only: the sections run
+        if (r.contains("features"))
+            printFeatures(r);
         if (r.contains("interactiveLatency"))
             printInteractiveLatency(r);
         return;
@@ -79,11 +94,7 @@ void printSummary(const nlohmann::json& r)
                     p["size"].get<std::string>().c_str(), p["msaa"].get<int>(), p["shortcut"].get<std::string>().c_str(),
                     ms(p["hdrPathWallMs"]).c_str(), ms(p["shortcutWallMs"]).c_str(),
                     p["shortcutOverHdrPath"].get<double>());
-    std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
-    for (const auto& f : r["features"])
-        std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),
-                    ms(f["absent"]["wallMs"]).c_str(), ms(f["presentZeroStrength"]["wallMs"]).c_str(),
-                    f["ratio"].get<double>());
+    printFeatures(r);
     std::printf("\nStiff cases (1e5 sun bake %s ms, finite: %s):\n", ms(r["stiff"]["bakeMs"]).c_str(),
                 r["stiff"]["bakeFinite"].get<bool>() ? "yes" : "NO");
     for (const auto& c : r["stiff"]["cases"])
@@ -106,7 +117,7 @@ int runBench(const QStringList& args)
                               "and forest).",
                       "FILE"});
     parser.addOption({"json", "Write every measurement to this JSON file (atomically).", "OUT"});
-    parser.addOption({"only", "Run only this section (interactiveLatency); repeatable.", "SECTION"});
+    parser.addOption({"only", "Run only this section (interactiveLatency or features); repeatable.", "SECTION"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
                                 "cases on this machine."))

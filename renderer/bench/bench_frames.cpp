@@ -216,19 +216,7 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
         // show the same key; 1e-3 is the cheapest "present" value.
         {"transmission", BenchScene::Sphere, [](SceneDescription& s) { s.material.transmission = 0.0f; },
          [](SceneDescription& s) { s.material.transmission = 1e-3f; }},
-        // Issue 22: the point light's shadow map (one depth pass + PCSS per pixel) over the sphere
-        // on the ground plane; "present" is shadows on at the default light size.
-        {"point_shadows", BenchScene::Sphere,
-         [](SceneDescription& s) {
-             s.objects.showPlane = true;
-             s.light.enabled = true;
-             s.light.castsShadows = false;
-         },
-         [](SceneDescription& s) {
-             s.objects.showPlane = true;
-             s.light.enabled = true;
-             s.light.castsShadows = true;
-         }},
+        // Issue 22's shadows (point_shadows and the rest) are timed in pairs: benchShadowFeatures().
         // The layered lobes (docs/lobe-*.md): off at glTF's default (the key is the plain one, so
         // "absent" is also what a material with the lobe at 0 costs), and on at a typical value.
         {"clearcoat", BenchScene::Sphere, [](SceneDescription& s) { s.material.clearcoat = 0.0f; },
@@ -264,6 +252,8 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
                        {"presentZeroStrength", toJson(z)},
                        {"ratio", a.wallMs.median > 0.0 ? z.wallMs.median / a.wallMs.median : 0.0}});
     }
+    for (auto& row : benchShadowFeatures(shaders, env, width, height, frames))
+        out.push_back(std::move(row));
     return out;
 }
 

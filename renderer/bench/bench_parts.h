@@ -82,6 +82,9 @@ nlohmann::json benchDisplayPaths(ShaderLibrary& shaders, std::shared_ptr<const E
                                  const std::vector<std::pair<int, int>>& sizes, int frames);
 nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                              const std::string& workDir, int width, int height, int frames);
+// Issue 22's shadow rows of the features section (bench_shadows.cpp): off and on frame for frame.
+nlohmann::json benchShadowFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env, int width,
+                                   int height, int frames);
 nlohmann::json benchInvalidation(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                                  const std::string& heightMap, int width, int height, int frames);
 nlohmann::json benchStiff(ShaderLibrary& shaders, IblBaker& baker, const std::string& heightMap, int width,

@@ -46,8 +46,14 @@ nlohmann::json runBench(const BenchOptions& o)
         for (BenchScene k : kinds)
             scenes.push_back(makeBenchScene(k, heightMap, aspect));
         for (const std::string& section : o.only) {
+            if (section == "features") { // issue 22: the shadow rows without the rest of the bench
+                report[section] = benchFeatures(shaders, env, o.workDir, o.sizes.front().first,
+                                                o.sizes.front().second, o.frames);
+                continue;
+            }
             if (section != "interactiveLatency")
-                throw std::runtime_error("--only " + section + ": not a section that runs alone (interactiveLatency)");
+                throw std::runtime_error("--only " + section +
+                                         ": not a section that runs alone (interactiveLatency, features)");
             report[section] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
         }
         return report;

@@ -182,6 +182,17 @@ private slots:
                 QVERIFY(absent.find("USE_POINT_SHADOWS") == std::string::npos);
                 QVERIFY(zero.find("USE_POINT_SHADOWS") != std::string::npos);
             }
+            // Issue 22's other shadow rows: off lacks the define, on has it, timed in pairs.
+            for (const auto& [feature, define] :
+                 {std::pair<std::string, std::string>{"contact_occlusion", "USE_CONTACT_OCCLUSION"},
+                  {"model_occlusion", "USE_MODEL_OCCLUSION"}, {"shadow_catcher", "USE_SHADOW_CATCHER"}})
+                if (name == feature) {
+                    QVERIFY(absent.find(define) == std::string::npos);
+                    QVERIFY(zero.find(define) != std::string::npos);
+                    QVERIFY(f["paired"].get<bool>());
+                }
+            if (name == "model_occlusion")
+                QVERIFY(f["bakeMs"].get<double>() > 0.0);
             // The layered lobes: off leaves the key as it was, on adds exactly the lobe's bit.
             for (const auto& [lobe, define] : {std::pair<std::string, std::string>{"clearcoat", "MATERIAL_CLEARCOAT"},
                                                {"sheen", "MATERIAL_SHEEN"}, {"specular", "MATERIAL_SPECULAR"}})
@@ -191,7 +202,8 @@ private slots:
                 }
         }
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
-                                                  "point_shadows", "clearcoat", "sheen", "specular"}));
+                                                  "point_shadows", "clearcoat", "sheen", "specular",
+                                                  "contact_occlusion", "model_occlusion", "shadow_catcher"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
