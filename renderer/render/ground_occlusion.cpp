@@ -50,28 +50,52 @@ PlaneFrame planeFrame(const Transform& plane)
 }
 } // namespace
 
-GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& in)
+GroundOcclusionBaker::GroundOcclusionBaker() = default;
+GroundOcclusionBaker::~GroundOcclusionBaker() = default;
+
+void GroundOcclusionBaker::forgetModel()
+{
+    m_rays.reset();
+    m_model = nullptr;
+}
+
+GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& inputs)
+{
+    return GroundOcclusionBaker().bake(inputs);
+}
+
+GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in)
 {
     GroundOcclusionMap map;
     if (!in.model || in.settings.size < 2 || in.settings.raysPerTexel < 1)
         return map;
-    // The model alone, as the reference traces it.
-    SceneDescription scene;
-    scene.objects.showSphere = false;
-    scene.objects.showPlane = false;
-    scene.objects.showModel = true;
-    scene.objects.modelTransform = in.modelTransform;
-    const RayScene rays(scene, in.model);
+    if (m_model != in.model || !m_rays) {
+        // The model alone, as the reference traces it, in model space.
+        SceneDescription scene;
+        scene.objects.showSphere = false;
+        scene.objects.showPlane = false;
+        scene.objects.showModel = true;
+        m_rays = std::make_unique<RayScene>(scene, in.model);
+        m_model = in.model;
+    }
+    const RayScene& rays = *m_rays;
     if (rays.bvh().empty())
         return map;
+    const glm::mat4 modelToWorld = toMatrix(in.modelTransform);
+    const float det = glm::determinant(glm::mat3(modelToWorld));
+    if (!std::isfinite(det) || std::abs(det) < 1e-30f)
+        return map;
+    const glm::mat4 worldToModel = glm::inverse(modelToWorld);
 
     const PlaneFrame f = planeFrame(in.planeTransform);
+    if (!std::isfinite(glm::dot(f.origin + f.ex + f.ez + f.n, glm::vec3(1.0f))))
+        return map; // a plane of zero scale has no frame
     // The model's extent in the plane's frame (its triangles' vertices: exact, any transform).
     glm::vec2 lo(1e30f), hi(-1e30f);
     float top = -1e30f;
     for (const BvhTriangle& t : rays.bvh().triangles())
-        for (const glm::vec3& p : {t.a, t.b, t.c}) {
-            const glm::vec3 d = p - f.origin;
+        for (const glm::vec3& local : {t.a, t.b, t.c}) {
+            const glm::vec3 d = glm::vec3(modelToWorld * glm::vec4(local, 1.0f)) - f.origin;
             const glm::vec2 q(glm::dot(d, f.ex), glm::dot(d, f.ez));
             lo = glm::min(lo, q);
             hi = glm::max(hi, q);
@@ -94,8 +118,10 @@ GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& in)
     map.occlusion.assign(size_t(map.size) * size_t(map.size), 0.0f);
 
     const int strata = std::max(1, int(std::lround(std::sqrt(double(in.settings.raysPerTexel)))));
-    const float lift = rays.originOffset();
-    const float reach = 4.0f * (side + top); // past every triangle
+    // Rays leave the plane at the RayScene's offset, in world units (its own are the model's).
+    const float lift = rays.originOffset() * std::cbrt(std::abs(det));
+    const float reach = 4.0f * (side + top); // past every triangle, in world units
+    const glm::mat3 directionToModel(worldToModel);
     const auto bakeRows = [&](int first, int step) {
         for (int row = first; row < map.size; row += step)
             for (int col = 0; col < map.size; ++col) {
@@ -111,7 +137,9 @@ GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& in)
                         const float r = std::sqrt(std::min(a, 1.0f)), phi = 6.28318530718f * std::min(b, 1.0f);
                         const float z = std::sqrt(std::max(0.0f, 1.0f - r * r));
                         const glm::vec3 dir = f.ex * (r * std::cos(phi)) + f.ez * (r * std::sin(phi)) + f.n * z;
-                        blocked += rays.occluded(p, dir, reach);
+                        // In model space: t along the transformed direction is still world distance.
+                        blocked += rays.occluded(glm::vec3(worldToModel * glm::vec4(p, 1.0f)), directionToModel * dir,
+                                                 reach);
                     }
                 map.occlusion[size_t(row) * size_t(map.size) + size_t(col)] = float(blocked) / float(strata * strata);
             }

@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace lookbench::render {
@@ -44,8 +45,27 @@ struct GroundOcclusionInputs {
     bool operator==(const GroundOcclusionInputs&) const = default;
 };
 
-// Bakes the map (CPU, on the calling thread and std::thread::hardware_concurrency() - 1 more). An
-// empty map when the model has no triangles or lies wholly below the plane.
+class RayScene;
+
+// The model's triangles under a BVH in model space (its instances applied, not its transform): built
+// once per model, so that moving the model or the plane re-casts the rays without rebuilding it.
+class GroundOcclusionBaker {
+public:
+    GroundOcclusionBaker();
+    ~GroundOcclusionBaker();
+    // Bakes the map (CPU, on the calling thread and std::thread::hardware_concurrency() - 1 more,
+    // at most 8 in all). An empty map when the model has no triangles, lies wholly below the plane, or
+    // a transform is degenerate (zero scale, non-finite).
+    GroundOcclusionMap bake(const GroundOcclusionInputs& inputs);
+    // Drops the BVH: the next bake builds it from the model it is given.
+    void forgetModel();
+
+private:
+    const ModelData* m_model = nullptr;
+    std::unique_ptr<RayScene> m_rays;
+};
+
+// The same, with a BVH of its own.
 GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& inputs);
 
 // The map at a world position, bilinear between texel centres, 0 outside: what the shader reads.

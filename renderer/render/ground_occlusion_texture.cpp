@@ -29,7 +29,7 @@ void GroundOcclusionTexture::update(const GroundOcclusionInputs& inputs)
 {
     if (m_inputs && *m_inputs == inputs)
         return;
-    m_map = bakeGroundOcclusion(inputs);
+    m_map = m_baker.bake(inputs);
     m_inputs = inputs;
     ++m_bakes;
     // No map: one texel of 0 and a matrix that puts every point outside it (the border is 0 too).

@@ -23,14 +23,19 @@ public:
     GroundOcclusionTexture();
     // Bakes and uploads the map unless `inputs` are those of the current one.
     void update(const GroundOcclusionInputs& inputs);
-    // Forgets the map (a new model at the old one's address must bake again).
-    void invalidate() { m_inputs.reset(); }
+    // Forgets the map and the BVH (a new model at the old one's address must bake again).
+    void invalidate()
+    {
+        m_inputs.reset();
+        m_baker.forgetModel();
+    }
     void bind() const;
     const GroundOcclusionMap& map() const { return m_map; }
     int bakes() const { return m_bakes; }
 
 private:
     std::optional<GroundOcclusionInputs> m_inputs;
+    GroundOcclusionBaker m_baker; // keeps the model's BVH while only a pose changes
     GroundOcclusionMap m_map;
     gl::Texture m_texture;
     gl::Sampler m_sampler = gl::createSampler();

@@ -149,6 +149,45 @@ private slots:
         QCOMPARE(render::sampleGroundOcclusion(render::GroundOcclusionMap{}, glm::vec3(0.0f)), 0.0f);
     }
 
+    // The model's transform applied to rays in model space (the BVH kept across poses) gives the map
+    // of the same geometry placed in the model itself: a unit sphere scaled by 0.5 and lifted by 0.8,
+    // against the R = 0.5 sphere modelled at h = 0.8: mean |difference| over the ground under 0.002
+    // (the same strata, so rounding only). A second pose with the same baker equals a fresh baker's.
+    void poseMovesRaysNotTheBvh()
+    {
+        const auto placed = sphereMeshModel(kRadius, kCentre);
+        const auto unit = sphereMeshModel(1.0f, glm::vec3(0.0f));
+        render::GroundOcclusionInputs a = inputsOf(modelScene(true), *placed), b = inputsOf(modelScene(true), *unit);
+        b.modelTransform.scale = glm::vec3(0.5f);
+        b.modelTransform.position = kCentre;
+        b.modelTransform.rotationDegrees = glm::vec3(20.0f, 40.0f, 0.0f); // a sphere: rotation changes nothing
+        render::GroundOcclusionBaker baker;
+        const render::GroundOcclusionMap ma = render::bakeGroundOcclusion(a), mb = baker.bake(b);
+        double diff = 0.0;
+        int n = 0;
+        for (int i = 0; i < 100; ++i)
+            for (int j = 0; j < 100; ++j) {
+                const glm::vec3 p(-2.0f + 4.0f * float(i) / 99.0f, 0.0f, -2.0f + 4.0f * float(j) / 99.0f);
+                diff += std::abs(render::sampleGroundOcclusion(ma, p) - render::sampleGroundOcclusion(mb, p));
+                ++n;
+            }
+        qInfo("transformed unit sphere vs modelled sphere: mean |difference| %.5f", diff / n);
+        QVERIFY(diff / n < 0.002);
+        // Moved on the same baker: as a fresh baker bakes it, texel for texel.
+        b.modelTransform.position.x += 0.7f;
+        const render::GroundOcclusionMap again = baker.bake(b), fresh = render::bakeGroundOcclusion(b);
+        QVERIFY(again.occlusion == fresh.occlusion);
+        QVERIFY(again.uvFromWorld == fresh.uvFromWorld);
+        // Degenerate poses bake nothing (the shader then reads 0 everywhere).
+        b.modelTransform.scale = glm::vec3(0.0f);
+        QVERIFY(baker.bake(b).empty());
+        b.modelTransform.scale = glm::vec3(std::nanf(""));
+        QVERIFY(baker.bake(b).empty());
+        render::GroundOcclusionInputs flat = a;
+        flat.planeTransform.scale = glm::vec3(0.0f);
+        QVERIFY(baker.bake(flat).empty());
+    }
+
     // White furnace: per ground pixel, on / off equals 1 - the CPU look-up of the same map within 2e-3
     // (half floats, the map in R16F).
     void gpuLookupMatchesTheCpuTwin()
