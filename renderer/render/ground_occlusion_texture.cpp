@@ -1,10 +1,21 @@
 #include "render/ground_occlusion_texture.h"
 
 #include "render/draw_list.h"
+#include "render/gpu_uniforms.h"
+#include "render/shadow_pass.h"
 
 #include <algorithm>
 
 namespace lookbench::render {
+
+// The PBR program's texture units, each one sampler: a shared unit reads one texture for two
+// (the shadow map's depth once sat on the clearcoat normal map's unit 12).
+static_assert(kUnitGroundOcclusion != kUnitShadowCompare && kUnitGroundOcclusion != kUnitShadowDepth);
+static_assert(kUnitShadowDepth != kUnitClearcoatNormal && kUnitShadowCompare != kUnitClearcoatNormal);
+static_assert(kUnitShadowDepth != kUnitSheenLut && kUnitShadowCompare != kUnitSheenLut &&
+              kUnitGroundOcclusion != kUnitSheenLut && kUnitGroundOcclusion != kUnitClearcoatNormal);
+static_assert(kUnitShadowDepth > kUnitOcclusion && kUnitShadowCompare > kUnitOcclusion &&
+              kUnitGroundOcclusion > kUnitOcclusion); // past the material and IBL units 0..9
 
 bool drawsModelOcclusion(const DrawList& list)
 {

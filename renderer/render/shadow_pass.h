@@ -2,7 +2,7 @@
 // The point light's shadow map (issue 22): the casters' depth from the light (render/shadow_frustum.h
 // decides the frustum), with slope-scaled polygon offset, and its bindings for the PBR programs that
 // read it (USE_POINT_SHADOWS, shaders/pbr/shadows.glsl): the PointShadow UBO at binding 5, the map
-// on texture units 11 (compare sampler, bilinear PCF) and 12 (raw depth, PCSS blocker search).
+// on texture units 11 (compare sampler, bilinear PCF) and 10 (raw depth, PCSS blocker search).
 // Only frames whose key has USE_POINT_SHADOWS run it: shadows off cost nothing.
 
 #include "gl/gl_objects.h"
@@ -15,7 +15,7 @@ namespace lookbench::render {
 
 constexpr unsigned kShadowUniformBinding = 5;
 constexpr unsigned kUnitShadowCompare = 11;
-constexpr unsigned kUnitShadowDepth = 12;
+constexpr unsigned kUnitShadowDepth = 10; // not 12: the clearcoat normal map's unit (gpu_uniforms.h)
 
 class ShadowPass {
 public:

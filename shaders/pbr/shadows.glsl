@@ -10,7 +10,7 @@
 #include "pbr/shadow_uniforms.glsl"
 
 layout(binding = 11) uniform sampler2DShadow uShadowCompare;
-layout(binding = 12) uniform sampler2D uShadowDepth;
+layout(binding = 10) uniform sampler2D uShadowDepth;
 
 const vec2 kShadowPoisson[16] = vec2[](
     vec2(-0.94201624, -0.39906216), vec2(0.94558609, -0.76890725), vec2(-0.09418410, -0.92938870),
