@@ -47,7 +47,8 @@ void printFeatures(const nlohmann::json& r)
                     medianRange(f["absent"]["wallMs"]).c_str(), medianRange(f["presentZeroStrength"]["wallMs"]).c_str(),
                     f["ratio"].get<double>(), f.value("paired", false) ? ", paired" : "");
         if (f.contains("bakeMs"))
-            std::printf("  map bake %.1f ms", f["bakeMs"].get<double>());
+            std::printf("  map bake %.1f ms (1M triangles: %.0f ms, moved %.0f ms)", f["bakeMs"].get<double>(),
+                        f.value("bakeMillionTrianglesMs", 0.0), f.value("rebakeMillionTrianglesMs", 0.0));
         std::printf("\n");
     }
 }

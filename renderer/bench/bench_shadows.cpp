@@ -4,7 +4,9 @@
 // on the shared machine moves both sides of each pair; `ratio` is the median of the pairs' ratios.
 // "absent" is the feature off: its key lacks the feature's define (the bench CLI test checks it), so
 // no program with it runs and nothing of it is allocated. The model's occlusion map is baked once per
-// model and pose: its bake time is reported beside the row (`bakeMs`), steady frames pay one tap.
+// model and pose: its bake times are reported beside the row (`bakeMs` for the row's 2048-triangle
+// model; the 1M-triangle model's first bake with its BVH and a re-bake after a move), steady frames pay
+// one tap.
 #include "bench/bench_parts.h"
 
 #include "geometry/primitives.h"
@@ -122,6 +124,20 @@ nlohmann::json benchShadowFeatures(ShaderLibrary& shaders, std::shared_ptr<const
             row["bakeMs"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             row["bakeTexels"] = map.size * map.size;
             row["bakeRaysPerTexel"] = render::GroundOcclusionSettings{}.raysPerTexel;
+            // The 1M-triangle model (model_1m) 1 above the plane: its first bake builds the BVH, a new
+            // pose only re-casts the rays.
+            const BenchSceneSetup big = makeBenchScene(BenchScene::MillionTriangles, "", float(width) / float(height));
+            render::GroundOcclusionBaker baker;
+            render::GroundOcclusionInputs inputs{big.model.get(), big.scene.objects.modelTransform,
+                                                 big.scene.objects.planeTransform, {}};
+            const auto timed = [&] {
+                const auto t0 = std::chrono::steady_clock::now();
+                baker.bake(inputs);
+                return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            };
+            row["bakeMillionTrianglesMs"] = timed();
+            inputs.modelTransform.position.x += 0.25f;
+            row["rebakeMillionTrianglesMs"] = timed();
         }
         const auto errors = b.takeTextureErrors();
         if (!errors.empty())

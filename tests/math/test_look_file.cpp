@@ -62,6 +62,7 @@ LookDocument fullLook(const fs::path& folder)
     s.objects.modelTransform = transform(3.0f);
     s.objects.modelPath = (folder / "models/teapot.glb").string();
     s.objects.applyMaterialToModel = true;
+    s.objects.shadowCatcher = true; // issue 22
     s.camera = {glm::vec3(0.5f, -0.25f, 1.0f), 7.5f, 135.0f, -30.0f, 65.0f, 0.01f, 500.0f};
     s.display = paneSettings(1.5f, Tonemapper::AgX, DisplayView::FalseColour);
     s.display.encoding = DisplayEncoding::Ocio;
