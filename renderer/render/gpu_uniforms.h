@@ -31,6 +31,7 @@ enum TextureUnit : unsigned {
     kUnitShadowDepth = 12,     // the same map, raw depth for the PCSS blocker search
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
     kUnitEnvironmentDensity = 14, // the reference mode's environment sampling density (REFERENCE_IBL)
+    kUnitGroundOcclusion = 15,    // the model's ground occlusion map (render/ground_occlusion_texture.h)
 };
 
 // The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).

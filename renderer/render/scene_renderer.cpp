@@ -12,11 +12,13 @@
 #include "render/gpu_mesh.h"
 #include "render/gpu_timer_ring.h"
 #include "render/gpu_uniforms.h"
+#include "render/ground_occlusion_texture.h"
 #include "render/material_gpu.h"
 #include "render/model_gpu.h"
 #include "render/program_cache.h"
 #include "render/render_targets.h"
 #include "render/shadow_casters.h"
+#include "render/shadow_catcher.h"
 #include "render/shadow_pass.h"
 #include "render/sky_pass.h"
 #include "render/texture_cache.h"
@@ -65,6 +67,7 @@ struct SceneRenderer::Impl {
     DrawSubmission draws;
     std::unique_ptr<ShadowPass> shadows; // issue 22: made by the first frame with USE_POINT_SHADOWS
     gl::Buffer contactOcclusion;         // issue 22: the occluding sphere (UBO binding 6), made on first use
+    std::unique_ptr<GroundOcclusionTexture> groundOcclusion; // issue 22: the model's, made on first use
     GpuTimerRing timers;
     MaterialTextures editedTextures;
     std::array<TextureRef, kTextureSlotCount> editedTextureRefs;
@@ -185,7 +188,7 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     in.displayFastPath = DisplayPass::isFastPath(scene.display);
     in.referenceIbl = referenceIbl;
     in.samples = targets.samples();
-    in.blending = modelHasBlending;
+    in.blending = modelHasBlending || drawsShadowCatcher(scene); // the catcher blends over the sky
     const std::optional<DisplayAttachment> colour =
         wantsDirectDisplay(in) ? plainDisplayAttachment(target.framebuffer, target.width, target.height) : std::nullopt;
     const FramePath path = chooseFramePath(in, colour.has_value());
@@ -211,6 +214,12 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         const glm::vec4 sphere = contactOccluderSphere(scene.objects.sphereTransform);
         glNamedBufferSubData(contactOcclusion.id(), 0, sizeof(sphere), &sphere);
         glBindBufferBase(GL_UNIFORM_BUFFER, kContactOcclusionBinding, contactOcclusion.id());
+    }
+    if (!referenceIbl && drawsModelOcclusion(drawList)) {
+        if (!groundOcclusion)
+            groundOcclusion = std::make_unique<GroundOcclusionTexture>();
+        groundOcclusion->update({model.get(), scene.objects.modelTransform, scene.objects.planeTransform, {}});
+        groundOcclusion->bind();
     }
     // The reference traces its shadows (reference/scene_rays.glsl): only real-time frames need the map.
     const bool shadowMap = !referenceIbl && sceneFeatures(scene, environmentValid()).has(ShaderFeature::UsePointShadows);
@@ -277,6 +286,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         glBindSampler(kUnitShadowCompare, 0);
         glBindSampler(kUnitShadowDepth, 0);
     }
+    if (groundOcclusion)
+        glBindSampler(kUnitGroundOcclusion, 0);
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
     glDisable(GL_DEPTH_TEST);
@@ -379,6 +390,8 @@ void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
                 d.modelHasBlending = true;
     }
     d.draws.setModelMaterialCount(d.model ? d.model->materials.size() : 0);
+    if (d.groundOcclusion)
+        d.groundOcclusion->invalidate(); // a new model may sit at the old one's address
     ++m_resourceGeneration;
 }
 

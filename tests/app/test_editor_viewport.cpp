@@ -234,8 +234,15 @@ private slots:
     void idleEditorRendersNothing()
     {
         view()->update();
-        QTest::qWait(300); // let the pending frame (and any queued resize) be drawn
-        const int frames = view()->framesRendered();
+        // Let the pending frame (and any queued resize) be drawn: on a loaded machine one frame can
+        // take longer than a fixed wait, so wait until the count holds still for 400 ms.
+        int frames = view()->framesRendered();
+        for (int tries = 0; tries < 20; ++tries) {
+            QTest::qWait(400);
+            if (view()->framesRendered() == frames)
+                break;
+            frames = view()->framesRendered();
+        }
         QTest::qWait(1000);
         QCOMPARE(view()->framesRendered(), frames);
         // An edit asks for exactly the frames it needs, and then it is quiet again.

@@ -152,6 +152,22 @@ private slots:
         }
         qInfo("%d active samplers on %zu units (the GL has %d)", samplers, byUnit.size(), units);
         QVERIFY(samplers >= 10);
+        // Uniform blocks and storage blocks likewise: one binding point each.
+        for (const GLenum interface : {GL_UNIFORM_BLOCK, GL_SHADER_STORAGE_BLOCK}) {
+            GLint blocks = 0;
+            glGetProgramInterfaceiv(program, interface, GL_ACTIVE_RESOURCES, &blocks);
+            std::map<GLint, std::string> byBinding;
+            for (GLint i = 0; i < blocks; ++i) {
+                const GLenum prop = GL_BUFFER_BINDING;
+                GLint binding = -1;
+                glGetProgramResourceiv(program, interface, GLuint(i), 1, &prop, 1, nullptr, &binding);
+                char name[128] = {};
+                glGetProgramResourceName(program, interface, GLuint(i), sizeof name, nullptr, name);
+                const auto [at, fresh] = byBinding.emplace(binding, name);
+                QVERIFY2(fresh, qPrintable(QString("%1 and %2 share binding %3").arg(at->second.c_str(), name).arg(binding)));
+            }
+            qInfo("%d %s blocks on distinct bindings", blocks, interface == GL_UNIFORM_BLOCK ? "uniform" : "storage");
+        }
     }
 };
 
