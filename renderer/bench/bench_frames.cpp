@@ -243,6 +243,24 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
          }},
         {"specular", BenchScene::Sphere, [](SceneDescription& s) { s.material.specular = 1.0f; },
          [](SceneDescription& s) { s.material.specular = 0.5f; }},
+        // Issue 21: the volume under full transmission (thin-walled transmission is "absent", so the row
+        // is what the thickness adds), and the sphere blended over the sky (two draws) against opaque.
+        {"volume", BenchScene::Sphere,
+         [](SceneDescription& s) {
+             s.material.transmission = 1.0f;
+             s.material.thickness = 0.0f;
+         },
+         [](SceneDescription& s) {
+             s.material.transmission = 1.0f;
+             s.material.thickness = 1.0f;
+             s.material.attenuationColor = glm::vec3(0.3f, 0.75f, 0.7f);
+             s.material.attenuationDistance = 0.6f;
+         }},
+        {"blend", BenchScene::Sphere, [](SceneDescription& s) { s.material.alphaMode = AlphaMode::Opaque; },
+         [](SceneDescription& s) {
+             s.material.alphaMode = AlphaMode::Blend;
+             s.material.opacity = 0.5f;
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

@@ -93,7 +93,11 @@ private:
     {
         const tinygltf::Value* v = extensionMember(m_g.extensions, p.gltf.where, p.gltf.key);
         if (p.kind == ParameterKind::Number) {
-            const double value = v && v->IsNumber() ? v->GetNumberAsDouble() : p.gltf.absent;
+            if (!v || !v->IsNumber()) { // glTF's default, which may be infinite (attenuationDistance)
+                out.*p.number = float(p.gltf.absent);
+                return;
+            }
+            const double value = v->GetNumberAsDouble();
             const bool infinite = value == 0.0 && p.gltf.conversion == GltfConversion::ZeroIsMax;
             out.*p.number = infinite ? float(p.max) : scalar(p, value);
         } else if (p.kind == ParameterKind::Colour) {
@@ -177,6 +181,31 @@ void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Materi
     FactorReader reader(g, what, notes);
     for (const MaterialParameter& p : materialParameters())
         reader.read(p, out);
+    mapGltfAlpha(g, out);
+}
+
+void mapGltfAlpha(const tinygltf::Material& g, Material& out)
+{
+    // An invalid mode is OPAQUE (the model loader warns about it); values outside [0, 1] are clamped.
+    out.alphaMode = g.alphaMode == "MASK" ? AlphaMode::Mask : g.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+    const std::vector<double>& base = g.pbrMetallicRoughness.baseColorFactor;
+    const auto unit = [](double v, double otherwise) { return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : float(otherwise); };
+    out.opacity = base.size() == 4 ? unit(base[3], 1.0) : 1.0f;
+    out.alphaCutoff = unit(g.alphaCutoff, 0.5);
+}
+
+void writeGltfAlpha(const Material& m, tinygltf::Material& out)
+{
+    // OPAQUE ignores alpha and the cutoff: they are written only where the mode reads them (the
+    // validator flags an alphaCutoff outside MASK), so an opaque material's export says nothing of them.
+    if (m.alphaMode == AlphaMode::Opaque)
+        return;
+    out.alphaMode = m.alphaMode == AlphaMode::Mask ? "MASK" : "BLEND";
+    std::vector<double>& base = out.pbrMetallicRoughness.baseColorFactor;
+    if (base.size() == 4)
+        base[3] = shortestDouble(std::clamp(m.opacity, 0.0f, 1.0f));
+    if (m.alphaMode == AlphaMode::Mask)
+        out.alphaCutoff = shortestDouble(m.alphaCutoff);
 }
 
 void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<std::string>* extensionsUsed)
@@ -208,6 +237,7 @@ void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<st
         out.extensions[name] = tinygltf::Value(std::move(members));
         extensionsUsed->push_back(name);
     }
+    writeGltfAlpha(m, out);
 }
 
 } // namespace lookbench

@@ -35,4 +35,9 @@ void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Materi
 // not written.
 void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<std::string>* extensionsUsed);
 
+// glTF's alphaMode, baseColorFactor's alpha and alphaCutoff into our alphaMode, opacity and
+// alphaCutoff (part of mapGltfFactors), and back (part of writeGltfFactors, after the base colour).
+void mapGltfAlpha(const tinygltf::Material& g, Material& out);
+void writeGltfAlpha(const Material& m, tinygltf::Material& out);
+
 } // namespace lookbench

@@ -273,6 +273,19 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         coat["clearcoatNormalTexture"] = tinygltf::Value(std::move(info));
         mat.extensions["KHR_materials_clearcoat"] = tinygltf::Value(std::move(coat));
     }
+    if (int t = slotTexture(TextureSlot::Thickness); t >= 0) {
+        // KHR_materials_volume's thicknessTexture (G channel, as our slot reads it), in the extension's object.
+        tinygltf::Value::Object volume;
+        if (const auto it = mat.extensions.find("KHR_materials_volume"); it != mat.extensions.end())
+            volume = it->second.Get<tinygltf::Value::Object>();
+        else
+            used.push_back("KHR_materials_volume");
+        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
+        if (transformed)
+            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
+        volume["thicknessTexture"] = tinygltf::Value(std::move(info));
+        mat.extensions["KHR_materials_volume"] = tinygltf::Value(std::move(volume));
+    }
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())
         used.push_back("KHR_texture_transform");

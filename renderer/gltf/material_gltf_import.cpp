@@ -259,6 +259,13 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         m.texture(TextureSlot::ClearcoatNormal).path = importer.textureFile(
             coat["clearcoatNormalTexture"]["index"].get<int>(), "clearcoatNormal", &failure);
 
+    // KHR_materials_volume's thickness map: G holds the thickness, as our slot reads it.
+    if (const json volume = extension(g.extensions, "KHR_materials_volume");
+        volume.contains("thicknessTexture") && volume["thicknessTexture"].is_object() &&
+        volume["thicknessTexture"].value("index", json()).is_number_integer())
+        m.texture(TextureSlot::Thickness).path =
+            importer.textureFile(volume["thicknessTexture"]["index"].get<int>(), "thickness", &failure);
+
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
     const bool sameImage = g.occlusionTexture.index >= 0 && g.occlusionTexture.index == pbr.metallicRoughnessTexture.index;

@@ -36,8 +36,6 @@ struct ModelTexture {
     bool mipmaps = true;           // minFilter is one of the *_MIPMAP_* filters: build the mip chain
 };
 
-enum class AlphaMode { Opaque, Mask, Blend };
-
 // Where one material slot reads its texture.
 struct ModelTextureBinding {
     int texture = -1;              // index into ModelData::textures, -1: none

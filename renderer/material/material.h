@@ -5,12 +5,14 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <limits>
 #include <string>
 
 namespace lookbench {
 
 // ClearcoatNormal (schema 2): the coat's own tangent-space normal map (glTF clearcoatNormalTexture).
-enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Count };
+// Thickness (schema 2): the volume's thickness in its G channel (glTF KHR_materials_volume thicknessTexture).
+enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Thickness, Count };
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
 
 // How a slot's pixels are interpreted. Colour maps default to sRGB, data maps to Raw (never converted).
@@ -24,6 +26,9 @@ struct TextureRef {
 };
 
 enum class NormalConvention { OpenGL, DirectX }; // DirectX flips green
+
+// glTF's alphaMode: opaque ignores alpha, mask discards below the cutoff, blend composites back to front.
+enum class AlphaMode { Opaque, Mask, Blend };
 
 struct Material {
     std::string name = "Default";
@@ -48,12 +53,20 @@ struct Material {
     float sheenRoughness = 0.0f;                // perceptual, [0, 1]
     float specular = 1.0f;                      // [0, 1] dielectric specular weight (KHR_materials_specular)
     glm::vec3 specularColor{1.0f};              // linear, tints the dielectric F0
+    // Opacity (schema 2, docs/opacity.md): glTF's alphaMode, baseColorFactor's alpha and alphaCutoff.
+    float opacity = 1.0f;                       // [0, 1], multiplies the base colour map's alpha
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;                   // AlphaMode::Mask: alpha below it is discarded
+    // Volume under transmission (schema 2, KHR_materials_volume, docs/lobe-volume.md).
+    float thickness = 0.0f;                     // mesh units; 0 = thin-walled (no volume)
+    glm::vec3 attenuationColor{1.0f};           // linear, the colour white light becomes at attenuationDistance
+    float attenuationDistance = std::numeric_limits<float>::infinity(); // mesh units; infinite = no absorption
     glm::vec2 uvTiling{1.0f, 1.0f};
     glm::vec2 uvOffset{0.0f, 0.0f};
     NormalConvention normalConvention = NormalConvention::OpenGL;
     std::array<TextureRef, kTextureSlotCount> textures{
         TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}, TextureRef{},
-        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}};
+        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }

@@ -8,6 +8,7 @@
 #include "material/material_parameters.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace lookbench {
@@ -17,7 +18,7 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive",
-                                                          "clearcoatNormal"};
+                                                          "clearcoatNormal", "thickness"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)
@@ -97,6 +98,15 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
     else if (!convention.empty())
         throw FieldError{"normalConvention", "unknown value \"" + convention + "\" (expected opengl or directx)"};
 
+    std::string alphaMode;
+    r.string("alphaMode", alphaMode);
+    if (!alphaMode.empty()) {
+        const std::optional<AlphaMode> mode = alphaModeFromName(alphaMode);
+        if (!mode)
+            throw FieldError{"alphaMode", "unknown value \"" + alphaMode + "\" (expected opaque, mask or blend)"};
+        m.alphaMode = *mode;
+    }
+
     if (const json* textures = r.take("textures")) {
         if (!textures->is_object())
             throw FieldError{"textures", "expected an object, got " + jsonTypeName(*textures)};
@@ -148,6 +158,24 @@ std::optional<TextureSlot> textureSlotFromName(const std::string& name)
     for (size_t i = 0; i < kTextureSlotCount; ++i)
         if (name == kSlotNames[i])
             return TextureSlot(i);
+    return std::nullopt;
+}
+
+const char* alphaModeName(AlphaMode mode)
+{
+    switch (mode) {
+    case AlphaMode::Mask: return "mask";
+    case AlphaMode::Blend: return "blend";
+    case AlphaMode::Opaque: break;
+    }
+    return "opaque";
+}
+
+std::optional<AlphaMode> alphaModeFromName(const std::string& name)
+{
+    for (AlphaMode mode : {AlphaMode::Opaque, AlphaMode::Mask, AlphaMode::Blend})
+        if (name == alphaModeName(mode))
+            return mode;
     return std::nullopt;
 }
 
@@ -210,7 +238,13 @@ std::string materialToJson(const MaterialDocument& document, const fs::path& fol
     out["name"] = m.name;
     for (const MaterialParameter& p : materialParameters())
         switch (p.kind) {
-        case ParameterKind::Number: out[p.key] = shortestDouble(m.*p.number); break;
+        case ParameterKind::Number:
+            // JSON has no infinity: an infinite value (attenuationDistance's default) is left out, read back as it.
+            if (std::isfinite(m.*p.number))
+                out[p.key] = shortestDouble(m.*p.number);
+            else
+                out.erase(p.key);
+            break;
         case ParameterKind::Integer: out[p.key] = m.*p.integer; break;
         case ParameterKind::Boolean: out[p.key] = m.*p.boolean; break;
         case ParameterKind::Colour: {
@@ -225,6 +259,7 @@ std::string materialToJson(const MaterialDocument& document, const fs::path& fol
         }
         }
     out["normalConvention"] = m.normalConvention == NormalConvention::DirectX ? "directx" : "opengl";
+    out["alphaMode"] = alphaModeName(m.alphaMode);
 
     json textures = out.contains("textures") && out["textures"].is_object() ? out["textures"] : json::object();
     const fs::path absoluteFolder = fs::absolute(folder).lexically_normal();

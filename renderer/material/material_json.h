@@ -44,10 +44,12 @@ struct MaterialDocument {
     }
 };
 
-// The JSON name of a slot ("baseColor", "orm", "normal", "height", "emissive", "clearcoatNormal").
+// The JSON name of a slot ("baseColor", "orm", "normal", "height", "emissive", "clearcoatNormal", "thickness").
 const char* textureSlotName(TextureSlot slot);
 std::optional<TextureSlot> textureSlotFromName(const std::string& name);
 const char* colorSpaceName(TextureColorSpace space); // "srgb", "linear", "raw", "ocio"
+const char* alphaModeName(AlphaMode mode);            // "opaque", "mask", "blend" (JSON alphaMode)
+std::optional<AlphaMode> alphaModeFromName(const std::string& name);
 
 // Loads `path`. On failure returns nullopt and sets *error to "<file>: <field>: <reason>" (for a
 // syntax error: "<file>: line L, column C: <reason>"). Missing textures are not an error: they are

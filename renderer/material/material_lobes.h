@@ -15,5 +15,10 @@ inline bool clearcoatOn(const Material& m) { return m.clearcoat > 0.0f; }
 inline bool sheenOn(const Material& m) { return std::max({m.sheenColor.r, m.sheenColor.g, m.sheenColor.b}) > 0.0f; }
 // specularFactor or specularColorFactor away from 1 changes the dielectric's Fresnel.
 inline bool specularOn(const Material& m) { return m.specular != 1.0f || m.specularColor != glm::vec3(1.0f); }
+// KHR_materials_volume: a thickness under some transmission (thickness 0 is glTF's thin-walled surface,
+// and the thickness texture multiplies the factor, so a factor of 0 is no volume at all).
+inline bool volumeOn(const Material& m) { return m.transmission > 0.0f && m.thickness > 0.0f; }
+// Alpha that matters: mask or blend (opaque ignores the alpha, as glTF's OPAQUE does).
+inline bool alphaOn(const Material& m) { return m.alphaMode != AlphaMode::Opaque; }
 
 } // namespace lookbench

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace lookbench {
 namespace {
@@ -99,6 +100,8 @@ constexpr MaterialXMapping mtlxNodeInput(const char* node, const char* input)
 
 constexpr MaterialXMapping mtlxAttribute{MaterialXPlace::Attribute};
 constexpr MaterialXMapping mtlxUvTransform{MaterialXPlace::UvTransform};
+constexpr MaterialXMapping mtlxCustom{MaterialXPlace::Custom};
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Each row: key, label, valid range, ui range, decimals, field, then where glTF and MaterialX keep it. glTF keeps
 // occlusion strength and normal scale on their texture infos, so they travel with a bound texture.
@@ -145,6 +148,21 @@ const std::array kParameters = {
                                           gltfExtension("KHR_materials_specular", "specularFactor", 1.0), mtlxSurface("specular_weight"))),
     inLobe(MaterialLobe::Specular, colour("specularColor", "Specular colour", &Material::specularColor,
                                           gltfExtension("KHR_materials_specular", "specularColorFactor", 1.0), mtlxSurface("specular_color"))),
+    // Opacity (docs/opacity.md): glTF keeps them with alphaMode (baseColorFactor's alpha, alphaCutoff),
+    // which gltf/gltf_material_factors.cpp maps with the mode; MaterialX's geometry_opacity likewise.
+    inLobe(MaterialLobe::Opacity, number("opacity", "Opacity", 0.0, 1.0, 0.0, 1.0, 3, &Material::opacity, noGltf,
+                                         mtlxCustom)),
+    inLobe(MaterialLobe::Opacity, number("alphaCutoff", "Alpha cutoff", 0.0, 1.0, 0.0, 1.0, 3, &Material::alphaCutoff,
+                                         noGltf, mtlxAttribute)),
+    // Volume (KHR_materials_volume, docs/lobe-volume.md): an infinite attenuation distance absorbs nothing.
+    inLobe(MaterialLobe::Volume, number("thickness", "Thickness", 0.0, 1e6, 0.0, 2.0, 3, &Material::thickness,
+                                        gltfExtension("KHR_materials_volume", "thicknessFactor", 0.0), mtlxAttribute)),
+    inLobe(MaterialLobe::Volume, colour("attenuationColor", "Attenuation colour", &Material::attenuationColor,
+                                        gltfExtension("KHR_materials_volume", "attenuationColor", 1.0), mtlxCustom)),
+    inLobe(MaterialLobe::Volume,
+           number("attenuationDistance", "Attenuation distance", 1e-4, kInfinity, 0.01, 10.0, 3,
+                  &Material::attenuationDistance,
+                  gltfExtension("KHR_materials_volume", "attenuationDistance", kInfinity), mtlxCustom)),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
     // MaterialX: the texcoord transform the image nodes read).
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),

@@ -46,6 +46,8 @@ enum class MaterialXPlace {
     NodeInput,   // input `input` of the node the export makes for a texture (`node`: "normalmap")
     UvTransform, // the texture coordinate transform every image node reads
     Attribute,   // no MaterialX input: custom attribute lookbench_<JSON key> on the surfacematerial, noted
+    Custom,      // written by code of its own in materialx_export.cpp: geometry_opacity with the alpha mode,
+                 // transmission_color and transmission_depth from the volume (docs/lobe-volume.md)
 };
 
 struct MaterialXMapping {
@@ -56,7 +58,8 @@ struct MaterialXMapping {
 
 // The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
 // in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
-enum class MaterialLobe { Base, Clearcoat, Sheen, Specular };
+// Opacity and Volume (docs/opacity.md, docs/lobe-volume.md) have sections of their own too.
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Opacity, Volume };
 
 struct MaterialParameter {
     const char* key;   // JSON key

@@ -3,11 +3,14 @@
 
 #include "core/atomic_file.h"
 #include "core/input_file.h"
+#include "material/material_json.h"
+#include "material/material_lobes.h"
 #include "material/material_parameters.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -326,14 +329,26 @@ class GraphWriter {
                 break;
             case MaterialXPlace::NodeInput:
             case MaterialXPlace::UvTransform:
+            case MaterialXPlace::Custom:
             case MaterialXPlace::Unset:
-                break; // written with their nodes (or not at all: the table's test)
+                break; // written with their nodes, below (or not at all: the table's test)
             }
         }
         if (const auto it = m_connections.find("geometry_normal"); it != m_connections.end())
             surface.inputs.push_back(linkInput("geometry_normal", "vector3", it->second));
+        addOpacity(surface, material);
+        // A volume that absorbs: OpenPBR's transmission_color is the colour white light takes at
+        // transmission_depth inside, glTF's attenuationColor at attenuationDistance (docs/lobe-volume.md).
+        const bool absorbs = volumeOn(m) && std::isfinite(m.attenuationDistance);
+        if (absorbs) {
+            surface.inputs.push_back(valueInput("transmission_color", "color3", formatVector(&m.attenuationColor.x, 3)));
+            surface.inputs.push_back(valueInput("transmission_depth", "float", formatNumber(m.attenuationDistance)));
+            note("transmission_color: the volume's attenuation colour; OpenPBR has no second tint for the base colour's");
+        } else if (m.attenuationColor != glm::vec3(1.0f) && std::isfinite(m.attenuationDistance)) {
+            note("attenuationColor: no volume (transmission and thickness both needed), not written");
+        }
         // Light through the material takes its base colour, as the renderer's transmission does.
-        if (m.transmission > 0.0f) {
+        if (m.transmission > 0.0f && !absorbs) {
             const auto base = m_connections.find("base_color");
             surface.inputs.push_back(base == m_connections.end()
                                          ? valueInput("transmission_color", "color3", formatVector(&m.baseColor.x, 3))
@@ -345,6 +360,21 @@ class GraphWriter {
         }
         material.inputs.push_back(linkInput("surfaceshader", "surfaceshader", add(std::move(surface))));
         add(std::move(material));
+    }
+
+    // OpenPBR's geometry_opacity is glTF's alpha in BLEND and MASK (MaterialX has no cutoff: the mode
+    // and the cutoff are kept as attributes); OPAQUE writes none, its default 1.
+    void addOpacity(MxNode& surface, MxNode& material)
+    {
+        const Material& m = m_material;
+        if (m.alphaMode == AlphaMode::Opaque)
+            return;
+        surface.inputs.push_back(valueInput("geometry_opacity", "float", formatNumber(m.opacity)));
+        material.attributes.emplace_back("lookbench_alphaMode", alphaModeName(m.alphaMode));
+        note(std::string("alphaMode = ") + alphaModeName(m.alphaMode) +
+             ": no MaterialX input, kept as attribute lookbench_alphaMode (geometry_opacity = opacity)");
+        if (!file(TextureSlot::BaseColor).empty())
+            note("textures.baseColor: its alpha channel is not wired into geometry_opacity");
     }
 
     std::string text() const

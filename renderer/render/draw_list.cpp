@@ -66,6 +66,8 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         item.object.model = world;
         item.object.normalMatrix = glm::mat4(normalMatrix(world));
         item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
+        const glm::vec3 centre(world * glm::vec4(0.5f * (mesh.boxMin + mesh.boxMax), 1.0f));
+        item.blendDistance = glm::length(centre - glm::vec3(frame.cameraPosition));
         (blend ? list.blended : list.opaque).push_back(item);
         return item.key;
     };
@@ -77,11 +79,28 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         return item;
     };
 
+    // The edited material in alpha mode BLEND (issue 21): its draws join the blended pass, sorted with
+    // the model's; the closed sphere shows its inside first (front faces culled, normals flipped), then
+    // its outside, so the far wall is seen through the near one.
+    const bool editedBlends = editedFeatures.has(ShaderFeature::AlphaBlend);
     list.shownKey = editedKey;
-    if (scene.objects.showSphere)
-        list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, toMatrix(scene.objects.sphereTransform), false);
+    if (scene.objects.showSphere) {
+        const glm::mat4 world = toMatrix(scene.objects.sphereTransform);
+        if (editedBlends) {
+            DrawItem inside = edited(DrawMesh::Sphere, -1);
+            inside.key.set(ShaderFeature::DoubleSided);
+            inside.cullFrontFaces = true;
+            add(inside, sources.sphere, world, true);
+            DrawItem outside = inside;
+            outside.cullFrontFaces = false;
+            list.shownKey = add(outside, sources.sphere, world, true);
+        } else {
+            list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, world, false);
+        }
+    }
     if (scene.objects.showPlane) {
-        const ShaderKey k = add(edited(DrawMesh::Plane, -1), sources.plane, toMatrix(scene.objects.planeTransform), false);
+        const ShaderKey k = add(edited(DrawMesh::Plane, -1), sources.plane, toMatrix(scene.objects.planeTransform),
+                                editedBlends);
         if (!scene.objects.showSphere)
             list.shownKey = k;
     }
@@ -98,7 +117,7 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
             const MeshBounds& mesh = sources.primitives[size_t(inst.primitive)];
             const glm::mat4 world = modelMatrix * inst.world;
             if (!own) {
-                add(edited(DrawMesh::ModelPrimitive, inst.primitive), mesh, world, false);
+                add(edited(DrawMesh::ModelPrimitive, inst.primitive), mesh, world, editedBlends);
                 return;
             }
             const int materialIndex = model.primitives[size_t(inst.primitive)].material;
@@ -123,6 +142,11 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         for (int i : blendOrder)
             addInstance(i, true);
     }
+    // The model's own blended instances come sorted already; the edited material's join them by distance
+    // (stable: the sphere's inside stays before its outside).
+    if (editedBlends)
+        std::stable_sort(list.blended.begin(), list.blended.end(),
+                         [](const DrawItem& a, const DrawItem& b) { return a.blendDistance > b.blendDistance; });
     if (scene.light.enabled) {
         ObjectUniforms o;
         o.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.light.position), glm::vec3(kGizmoRadius));

@@ -45,7 +45,9 @@ struct DrawItem {
     ShaderKey key;          // scene + material features, HAS_VERTEX_TANGENTS from the mesh
     ObjectUniforms object;
     bool cullBackFaces = true;
+    bool cullFrontFaces = false;     // instead of the back faces: a blended sphere's inside, drawn first
     bool frontFaceClockwise = false; // a mirroring transform turns counter-clockwise triangles clockwise
+    float blendDistance = 0.0f;      // blended draws: eye to the world bounds' centre, sorted far to near
 };
 
 struct DrawList {

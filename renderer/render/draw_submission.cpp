@@ -42,6 +42,7 @@ void DrawSubmission::build(const DrawList& list, const Meshes& meshes, const Edi
             d.textures = &mat.textures;
         }
         d.cullBackFaces = item.cullBackFaces;
+        d.cullFrontFaces = item.cullFrontFaces;
         d.frontFaceClockwise = item.frontFaceClockwise;
         d.castsShadow = castsShadow(item);
         return d;
@@ -101,14 +102,16 @@ int DrawSubmission::drawAll(const std::vector<GpuDraw>& draws) const
             boundMaterial = d.materialSlot;
         }
         m_objects.bind(kObjectUniformBinding, d.objectSlot);
-        if (d.cullBackFaces)
+        if (d.cullBackFaces || d.cullFrontFaces)
             glEnable(GL_CULL_FACE);
         else
             glDisable(GL_CULL_FACE);
+        glCullFace(d.cullFrontFaces ? GL_FRONT : GL_BACK);
         glFrontFace(d.frontFaceClockwise ? GL_CW : GL_CCW);
         d.mesh->draw();
     }
     glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
     return int(draws.size());
 }
 

@@ -52,6 +52,7 @@ private:
         int materialSlot = 0;
         const MaterialTextures* textures = nullptr;
         bool cullBackFaces = true;
+        bool cullFrontFaces = false;
         bool frontFaceClockwise = false;
         bool castsShadow = true;
     };

@@ -26,12 +26,13 @@ enum TextureUnit : unsigned {
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
     kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
+    kUnitThickness = 15,       // TextureSlot::Thickness, G channel (HAS_THICKNESS_MAP)
 };
 
 // The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).
 constexpr unsigned textureSlotUnit(size_t slot)
 {
-    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : unsigned(kUnitClearcoatNormal);
+    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : slot == 5 ? unsigned(kUnitClearcoatNormal) : unsigned(kUnitThickness);
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
@@ -89,10 +90,13 @@ struct MaterialUniforms {
     glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness (shading-clamped), z coat normal strength
     glm::vec4 sheen{0.0f};     // rgb colour, a perceptual roughness (clamped to kMinSheenRoughness)
     glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f}; // rgb dielectric F0 (IOR, colour and weight), a dielectric F90
+    // KHR_materials_volume (MATERIAL_VOLUME, math/volume_transmission.h): rgb the absorption coefficient
+    // per mesh unit (0: none), a the thickness factor in mesh units.
+    glm::vec4 volume{0.0f};
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 3 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 4 * 16);
 
 } // namespace lookbench::render

@@ -3,6 +3,7 @@
 #include "material/material_lobes.h"
 #include "math/constants.h"
 #include "math/layered_brdf.h"
+#include "math/volume_transmission.h"
 
 #include <algorithm>
 
@@ -11,12 +12,12 @@ namespace lookbench::render {
 MaterialUniforms materialUniforms(const Material& m)
 {
     MaterialUniforms u;
-    u.baseColorFactor = glm::vec4(m.baseColor, 1.0f);
+    u.baseColorFactor = glm::vec4(m.baseColor, std::clamp(m.opacity, 0.0f, 1.0f));
     u.surface = glm::vec4(m.metallic, m.roughness, m.aoStrength, m.normalStrength);
     const float minSteps = float(std::max(m.parallaxMinSteps, 1));
     u.parallax = glm::vec4(m.parallaxScale, minSteps, float(std::max(m.parallaxMaxSteps, int(minSteps))),
                            m.normalConvention == NormalConvention::DirectX ? -1.0f : 1.0f);
-    u.emissive = glm::vec4(m.emissiveColor * m.emissiveStrength, 0.5f);
+    u.emissive = glm::vec4(m.emissiveColor * m.emissiveStrength, m.alphaCutoff);
     // w: the dielectric's normal-incidence reflectance ((n - 1) / (n + 1))^2, once per material
     // rather than a division on every pixel.
     const float n = std::max(m.ior, 1.0f), r0 = (n - 1.0f) / (n + 1.0f);
@@ -29,6 +30,8 @@ MaterialUniforms materialUniforms(const Material& m)
     const brdf::DielectricSpecular d =
         brdf::dielectricSpecular(m.ior, std::clamp(m.specular, 0.0f, 1.0f), glm::dvec3(m.specularColor));
     u.specular = glm::vec4(glm::vec3(d.f0), float(d.f90));
+    u.volume = glm::vec4(glm::vec3(volume::absorptionCoefficient(glm::dvec3(m.attenuationColor), m.attenuationDistance)),
+                         std::max(m.thickness, 0.0f));
     return u;
 }
 
@@ -57,6 +60,10 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::MaterialSheen, sheenOn(m));
     k.set(ShaderFeature::MaterialSpecular, specularOn(m));
     k.set(ShaderFeature::HasClearcoatNormalMap, t[TextureSlot::ClearcoatNormal] != 0);
+    k.set(ShaderFeature::AlphaMask, m.alphaMode == AlphaMode::Mask);
+    k.set(ShaderFeature::AlphaBlend, m.alphaMode == AlphaMode::Blend);
+    k.set(ShaderFeature::MaterialVolume, volumeOn(m));
+    k.set(ShaderFeature::HasThicknessMap, volumeOn(m) && t[TextureSlot::Thickness] != 0);
     return k;
 }
 

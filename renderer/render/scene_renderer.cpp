@@ -185,7 +185,7 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     in.displayFastPath = DisplayPass::isFastPath(scene.display);
     in.referenceIbl = referenceIbl;
     in.samples = targets.samples();
-    in.blending = modelHasBlending;
+    in.blending = modelHasBlending || scene.material.alphaMode == AlphaMode::Blend; // the edited material blends too
     const std::optional<DisplayAttachment> colour =
         wantsDirectDisplay(in) ? plainDisplayAttachment(target.framebuffer, target.width, target.height) : std::nullopt;
     const FramePath path = chooseFramePath(in, colour.has_value());

@@ -13,6 +13,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
     ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
     ShaderFeature::HasClearcoatNormalMap,
+    ShaderFeature::MaterialVolume, ShaderFeature::HasThicknessMap,
 };
 } // namespace
 
@@ -43,13 +44,15 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
     case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
     case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
+    case ShaderFeature::MaterialVolume: return "MATERIAL_VOLUME";
+    case ShaderFeature::HasThicknessMap: return "HAS_THICKNESS_MAP";
     }
     return "UNKNOWN_FEATURE";
 }
 
 ShaderKey ShaderKey::normalised() const
 {
-    // Bits no feature is named for (20 and 21 are kept for anisotropy and volume) define nothing:
+    // Bits no feature is named for (20 is kept for anisotropy) define nothing:
     // dropped, so they never make a second key for one program.
     std::uint32_t known = 0;
     for (ShaderFeature f : kAllFeatures)
@@ -70,6 +73,11 @@ ShaderKey ShaderKey::normalised() const
         k.set(ShaderFeature::MaterialTransmission, false);
     if (has(ShaderFeature::AlphaBlend))
         k.set(ShaderFeature::AlphaMask, false);
+    // A volume is what transmitted light crosses: nothing without transmission; its map nothing without it.
+    if (!k.has(ShaderFeature::MaterialTransmission))
+        k.set(ShaderFeature::MaterialVolume, false);
+    if (!k.has(ShaderFeature::MaterialVolume))
+        k.set(ShaderFeature::HasThicknessMap, false);
     // Bump from the height map only where there is one and no normal map says otherwise.
     if (!has(ShaderFeature::HasHeightMap) || has(ShaderFeature::HasNormalMap))
         k.set(ShaderFeature::HeightAsBump, false);

@@ -33,14 +33,16 @@ enum class ShaderFeature : std::uint32_t {
     MaterialClearcoat = 1u << 17,  // clearcoat > 0: a GGX coat over the base (KHR_materials_clearcoat)
     MaterialSheen = 1u << 18,      // sheen colour not black: Charlie sheen (KHR_materials_sheen)
     MaterialSpecular = 1u << 19,   // specular or its colour not 1: dielectric F0/F90 (KHR_materials_specular)
-    // Bits 20 and 21 are kept for anisotropy and volume.
+    // Bit 20 is kept for anisotropy.
+    MaterialVolume = 1u << 21,     // transmission through a thickness: refraction and Beer-Lambert (KHR_materials_volume)
     HasClearcoatNormalMap = 1u << 22, // the coat's own normal map (needs MaterialClearcoat)
     HeightAsBump = 1u << 23,       // a height map without a normal map: normal from its gradient (pbr/bump.glsl)
     UsePointShadows = 1u << 24,    // the first point light's shadow map (render/shadow_pass.h; needs UsePunctualLight)
     UseContactOcclusion = 1u << 25, // the preview sphere occludes the sky of the rest (math/sphere_occlusion.h; needs UseIbl)
+    HasThicknessMap = 1u << 31,    // the volume's thickness map, G channel (needs MaterialVolume)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 32 bits of a program's key).
-constexpr int kShaderFeatureBits = 26;
+constexpr int kShaderFeatureBits = 32;
 
 class ShaderKey {
 public:

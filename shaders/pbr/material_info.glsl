@@ -77,6 +77,9 @@ struct MaterialInfo {
     vec3 emissive;
     float ior;
     float transmission;
+#ifdef MATERIAL_VOLUME
+    float thickness;           // mesh units (KHR_materials_volume): factor times the map's G
+#endif
 };
 
 MaterialInfo getBaseMaterialInfo(vec2 uv)
@@ -120,6 +123,12 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     m.emissive = uEmissive.rgb;
 #ifdef HAS_EMISSIVE_MAP
     m.emissive *= texture(uEmissiveMap, slotUv(UV_EMISSIVE, uv)).rgb;
+#endif
+#ifdef MATERIAL_VOLUME
+    m.thickness = uVolume.a;
+#ifdef HAS_THICKNESS_MAP
+    m.thickness *= texture(uThicknessMap, uv).g;
+#endif
 #endif
     return m;
 }

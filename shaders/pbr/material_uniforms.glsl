@@ -11,6 +11,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uClearcoat;       // x factor, y perceptual roughness, z coat normal-map strength (MATERIAL_CLEARCOAT)
     vec4 uSheen;           // rgb colour, a perceptual roughness (MATERIAL_SHEEN)
     vec4 uSpecular;        // rgb dielectric F0, a dielectric F90 (MATERIAL_SPECULAR)
+    vec4 uVolume;          // rgb absorption coefficient per mesh unit, a thickness factor (MATERIAL_VOLUME)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
@@ -20,3 +21,4 @@ layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; ra
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
 layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)
 layout(binding = 12) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw
+layout(binding = 15) uniform sampler2D uThicknessMap; // G: thickness times the factor (HAS_THICKNESS_MAP); raw

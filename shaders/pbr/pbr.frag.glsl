@@ -17,6 +17,9 @@
 #ifdef HAS_HEIGHT_MAP
 #include "pbr/parallax.glsl"
 #endif
+#ifdef MATERIAL_VOLUME
+#include "pbr/volume.glsl"
+#endif
 #ifdef HEIGHT_AS_BUMP
 #include "pbr/bump.glsl"
 #endif
@@ -133,9 +136,17 @@ void main()
 #ifdef MATERIAL_TRANSMISSION
     // Refraction through the environment (single interface, thin-walled): the transmitted lobe
     // replaces the share of the diffuse lobe given by the transmission amount, tinted by base colour.
+#ifdef MATERIAL_VOLUME
+    // Through a thickness (KHR_materials_volume): toward the refracted ray's exit point, absorbed on the way.
+    VolumeLookup volume = volumeTransmissionLookup(vWorldPosition, N, V, uCameraPosition.xyz, m.ior, m.thickness,
+                                                   uVolume.rgb);
+    diffuse = mix(diffuse, iblPrefiltered(volume.direction, transmissionRoughness(m.perceptualRoughness, m.ior)) *
+                               m.baseColor * volume.transmittance, m.transmission);
+#else
     vec3 T = refract(-V, N, 1.0 / m.ior);
     if (dot(T, T) > 0.0)
         diffuse = mix(diffuse, iblPrefiltered(T, m.perceptualRoughness) * m.baseColor, m.transmission);
+#endif
 #endif
     diffuse *= w.dielectric;
 #if defined(HAS_ORM_MAP) || defined(HAS_OCCLUSION_MAP)

@@ -23,6 +23,9 @@
 #include "reference/reference_uniforms.glsl"
 #include "reference/scene_rays.glsl"
 #include "scene/frame_uniforms.glsl"
+#ifdef MATERIAL_VOLUME
+#include "pbr/volume.glsl"
+#endif
 
 layout(binding = 8) uniform samplerCube uEnvironmentMap;
 // Environment importance sampling: inclusive CDF over the texels of an N^2-per-face level, and per
@@ -131,7 +134,18 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
     bool useCosine = max(m.diffuseColor.r, max(m.diffuseColor.g, m.diffuseColor.b)) > 0.0;
     vec3 specular = vec3(0.0), diffuse = vec3(0.0);
 #ifdef MATERIAL_TRANSMISSION
+#ifdef MATERIAL_VOLUME
+    // The same single refraction through a slab of the material's thickness as the real-time path
+    // (pbr/volume.glsl): the lobe about its exit direction, absorbed along it (not traced through the mesh).
+    VolumeLookup volume = volumeTransmissionLookup(worldPosition, N, V, uCameraPosition.xyz, m.ior, m.thickness,
+                                                   uVolume.rgb);
+    vec3 T = volume.direction;
+    float transmittedAlpha = max(transmissionRoughness(m.perceptualRoughness, m.ior), MIN_SHADING_ROUGHNESS);
+    transmittedAlpha *= transmittedAlpha;
+#else
     vec3 T = refract(-V, N, 1.0 / m.ior);
+    float transmittedAlpha = alpha;
+#endif
     bool refracts = dot(T, T) > 0.0;
     vec3 tt, tb;
     orthonormalBasis(refracts ? T : N, tt, tb);
@@ -153,7 +167,7 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
         // weighted); estimated here from the base level with the same GGX lobe (a ratio estimate:
         // consistent, its bias falls with the samples).
         if (refracts) {
-            vec3 hT = importanceSampleGgx(xi, alpha);
+            vec3 hT = importanceSampleGgx(xi, transmittedAlpha);
             vec3 Lt = reflect(-T, hT.x * tt + hT.y * tb + hT.z * T);
             float w = dot(T, Lt);
             if (w > 0.0) {
@@ -168,6 +182,9 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
 #ifdef MATERIAL_TRANSMISSION
     if (refracts && transmittedWeight > 0.0) {
         vec3 throughput = vec3(1.0) - fresnelSchlick90(NdotV, m.f0, m.f90);
+#ifdef MATERIAL_VOLUME
+        throughput *= volume.transmittance;
+#endif
         diffuse = mix(diffuse, transmitted / transmittedWeight * m.baseColor * throughput, m.transmission);
     }
 #endif

@@ -12,6 +12,7 @@
 #include "editor/panels/ibl_map_window.h"
 #include "editor/panels/ibl_maps_panel.h"
 #include "editor/panels/material_lobe_sections.h"
+#include "editor/panels/material_volume_sections.h"
 #include "editor/panels/material_panel.h"
 #include "editor/viewport/viewport_widget.h"
 #include "editor/widgets/color_button.h"
@@ -232,6 +233,11 @@ private slots:
         for (const MaterialParameter& p : materialParameters()) {
             const std::string_view key = p.key;
             QWidget* control = nullptr;
+            if (p.lobe == MaterialLobe::Opacity || p.lobe == MaterialLobe::Volume) { // material_volume_sections.h
+                control = material()->volumeSections()->findChild<QWidget*>(QString::fromLatin1(p.key));
+                QVERIFY2(control, p.key);
+                continue;
+            }
             if (p.lobe != MaterialLobe::Base) { // in its lobe's section (material_lobe_sections.h)
                 MaterialLobeSections* lobes = material()->lobeSections();
                 control = p.kind == ParameterKind::Colour ? static_cast<QWidget*>(lobes->colourButton(p.key))

@@ -189,9 +189,20 @@ private slots:
                     QVERIFY(absent.find("MATERIAL_") == std::string::npos);
                     QCOMPARE(zero.find(define) != std::string::npos, true);
                 }
+            // Issue 21: the volume adds its bit to transmission; blending adds ALPHA_BLEND.
+            if (name == "volume") {
+                QVERIFY(absent.find("MATERIAL_TRANSMISSION") != std::string::npos);
+                QVERIFY(absent.find("MATERIAL_VOLUME") == std::string::npos);
+                QVERIFY(zero.find("MATERIAL_VOLUME") != std::string::npos);
+            }
+            if (name == "blend") {
+                QVERIFY(absent.find("ALPHA_BLEND") == std::string::npos);
+                QVERIFY(zero.find("ALPHA_BLEND") != std::string::npos);
+            }
         }
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
-                                                  "point_shadows", "clearcoat", "sheen", "specular"}));
+                                                  "point_shadows", "clearcoat", "sheen", "specular", "volume",
+                                                  "blend"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));

@@ -131,7 +131,9 @@ private slots:
     // Rows with no glTF word are listed here on purpose: a new one must be added knowingly.
     void everyRowSaysWhereGltfKeepsIt()
     {
-        const std::set<std::string> withoutGltf = {"uvTiling", "uvOffset"}; // KHR_texture_transform, per texture
+        // uvTiling, uvOffset: KHR_texture_transform, per texture. opacity, alphaCutoff: with alphaMode
+        // (gltf_material_factors.h mapGltfAlpha), written only where the mode reads them.
+        const std::set<std::string> withoutGltf = {"uvTiling", "uvOffset", "opacity", "alphaCutoff"};
         std::set<std::string> places;
         for (const MaterialParameter& p : materialParameters()) {
             const GltfMapping& g = p.gltf;

@@ -6,6 +6,8 @@
 
 #include <QTest>
 
+#include <cmath>
+
 #include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -252,6 +254,45 @@ private slots:
         QVERIFY2(error.find("s.json: sheenColor[1]") == 0, error.c_str());
     }
 
+    // Opacity and volume (schema 2): alphaMode by name, the thickness slot, an infinite attenuation
+    // distance written by leaving the key out and read back from its absence.
+    void opacityAndVolumeRoundTrip()
+    {
+        std::string error;
+        const auto doc = parseMaterial(R"({"schemaVersion": 2, "alphaMode": "mask", "opacity": 0.25,
+            "alphaCutoff": 0.75, "thickness": 0.5, "attenuationColor": [0.5, 1, 0.25], "attenuationDistance": 2,
+            "textures": {"thickness": {"path": "t.png"}}})",
+                                       "/tmp/x/g.json", &error);
+        QVERIFY2(doc, error.c_str());
+        const Material& m = doc->material;
+        QCOMPARE(m.alphaMode, AlphaMode::Mask);
+        QCOMPARE(m.opacity, 0.25f);
+        QCOMPARE(m.alphaCutoff, 0.75f);
+        QCOMPARE(m.thickness, 0.5f);
+        QCOMPARE(m.attenuationColor, glm::vec3(0.5f, 1.0f, 0.25f));
+        QCOMPARE(m.attenuationDistance, 2.0f);
+        QCOMPARE(m.texture(TextureSlot::Thickness).path, std::string("/tmp/x/t.png"));
+        const auto again = parseMaterial(materialToJson(*doc, "/tmp/x"), "/tmp/x/g.json", &error);
+        QVERIFY2(again, error.c_str());
+        QVERIFY(again->material == m);
+
+        const json defaults = json::parse(materialToJson(MaterialDocument{}, "/tmp/x"));
+        QCOMPARE(defaults["alphaMode"].get<std::string>(), std::string("opaque"));
+        QVERIFY(!defaults.contains("attenuationDistance"));
+        const auto back = parseMaterial(defaults.dump(), "/tmp/x/d.json", &error);
+        QVERIFY2(back, error.c_str());
+        QVERIFY(std::isinf(back->material.attenuationDistance));
+        QVERIFY(back->material == Material{});
+
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "alphaMode": "BLEND"})", "a.json", &error));
+        QVERIFY2(error.find("a.json: alphaMode: unknown value \"BLEND\" (expected opaque, mask or blend)") == 0,
+                 error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "attenuationDistance": 0})", "d.json", &error));
+        QVERIFY2(error.find("d.json: attenuationDistance") == 0, error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "opacity": 1.5})", "o.json", &error));
+        QVERIFY2(error.find("o.json: opacity") == 0, error.c_str());
+    }
+
     void missingSchemaVersionIsRefused()
     {
         std::string error;
@@ -386,9 +427,16 @@ private slots:
             QVERIFY2(range.contains("minimum") || p.kind == ParameterKind::Boolean, p.key);
             if (p.kind != ParameterKind::Boolean) {
                 QCOMPARE(range["minimum"].get<double>(), p.min);
-                QCOMPARE(range["maximum"].get<double>(), p.max);
+                // JSON has no infinity: an unbounded parameter (attenuationDistance) has no maximum.
+                if (std::isinf(p.max))
+                    QVERIFY2(!range.contains("maximum"), p.key);
+                else
+                    QCOMPARE(range["maximum"].get<double>(), p.max);
             }
-            QVERIFY2(property["default"] == defaults[p.key], p.key); // the table's default is the struct's
+            if (std::isfinite(parameterDefault(p)))
+                QVERIFY2(property["default"] == defaults[p.key], p.key); // the table's default is the struct's
+            else // an infinite default is written by leaving the key out
+                QVERIFY2(!property.contains("default") && !defaults.contains(p.key), p.key);
             QVERIFY(p.uiMin >= p.min && p.uiMax <= p.max && p.uiMin < p.uiMax);
             QCOMPARE(findMaterialParameter(p.key), &p);
         }

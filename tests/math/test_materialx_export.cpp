@@ -10,6 +10,8 @@
 
 #include <QTest>
 
+#include <limits>
+
 #include <map>
 
 using namespace lookbench;
@@ -147,10 +149,54 @@ class MaterialXExportTest : public QObject {
                 QVERIFY2(noted, p.key);
                 break;
             }
+            case MaterialXPlace::Custom:
+                break; // their own mapping: opacityFollowsTheAlphaMode, volumeMapsToTransmissionDepth
             case MaterialXPlace::Unset:
                 QFAIL(p.key);
             }
         }
+    }
+
+    // geometry_opacity is the opacity where the alpha mode reads it (blend, mask; the mode kept as an
+    // attribute), and absent (OpenPBR's 1) for an opaque material.
+    void opacityFollowsTheAlphaMode()
+    {
+        Material m;
+        m.opacity = 0.25f;
+        QVERIFY(!contains(documentOf(m), "geometry_opacity"));
+        for (AlphaMode mode : {AlphaMode::Blend, AlphaMode::Mask}) {
+            m.alphaMode = mode;
+            const std::string doc = documentOf(m);
+            QVERIFY2(contains(element(doc, "open_pbr_surface"), R"(<input name="geometry_opacity" type="float" value="0.25")"),
+                     doc.c_str());
+            QVERIFY2(contains(element(doc, "surfacematerial"),
+                              std::string("lookbench_alphaMode=\"") + (mode == AlphaMode::Blend ? "blend" : "mask") + "\""),
+                     doc.c_str());
+        }
+    }
+
+    // An absorbing volume is OpenPBR's transmission depth and colour (the colour white light takes at
+    // that depth, as glTF's attenuation colour at its distance); without absorption the transmission
+    // colour stays the base colour.
+    void volumeMapsToTransmissionDepth()
+    {
+        Material m;
+        m.baseColor = glm::vec3(0.5f);
+        m.transmission = 1.0f;
+        m.thickness = 0.5f;
+        m.attenuationColor = glm::vec3(0.25f, 0.5f, 0.125f);
+        m.attenuationDistance = 2.0f;
+        std::string doc = documentOf(m);
+        const std::string surface = element(doc, "open_pbr_surface");
+        QVERIFY2(contains(surface, R"(<input name="transmission_color" type="color3" value="0.25, 0.5, 0.125")"), doc.c_str());
+        QVERIFY2(contains(surface, R"(<input name="transmission_depth" type="float" value="2.0")"), doc.c_str());
+        QCOMPARE(surface.find("transmission_color"), surface.rfind("transmission_color")); // once
+        m.attenuationDistance = std::numeric_limits<float>::infinity();
+        doc = documentOf(m);
+        QVERIFY2(contains(element(doc, "open_pbr_surface"), R"(<input name="transmission_color" type="color3" value="0.5, 0.5, 0.5")"),
+                 doc.c_str());
+        QVERIFY(!contains(doc, "transmission_depth"));
+        QVERIFY(!contains(doc, "inf"));
     }
 
     void texturesAreWiredWithTheirColourSpaces()

@@ -21,7 +21,9 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
     case MaterialLobe::Clearcoat: return clearcoatOn(m);
     case MaterialLobe::Sheen: return sheenOn(m);
     case MaterialLobe::Specular: return specularOn(m);
-    case MaterialLobe::Base: break;
+    case MaterialLobe::Base:
+    case MaterialLobe::Opacity: // their own sections: material_volume_sections.h
+    case MaterialLobe::Volume: break;
     }
     return true;
 }

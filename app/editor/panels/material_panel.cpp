@@ -2,6 +2,7 @@
 
 #include "editor/document/scene_document.h"
 #include "editor/panels/material_lobe_sections.h"
+#include "editor/panels/material_volume_sections.h"
 #include "editor/panels/texture_slot_widget.h"
 #include "editor/widgets/color_button.h"
 #include "editor/widgets/float_control.h"
@@ -75,6 +76,8 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
         if (MaterialLobeSections::isLobeSlot(TextureSlot(i)))
             m_slots[i] = m_lobes->slotWidget(TextureSlot(i));
     connect(m_lobes, &MaterialLobeSections::message, this, &MaterialPanel::message);
+    m_volumeSections = new MaterialVolumeSections(m_document, this); // opacity and volume (issue 21)
+    layout->addWidget(m_volumeSections);
     layout->addStretch(1);
 
     connect(m_document, &SceneDocument::changed, this, &MaterialPanel::refresh);

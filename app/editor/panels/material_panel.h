@@ -24,6 +24,7 @@ namespace lookbench::editor {
 class ColorButton;
 class FloatControl;
 class MaterialLobeSections;
+class MaterialVolumeSections;
 class SceneDocument;
 class TextureSlotWidget;
 
@@ -45,6 +46,7 @@ public:
     ColorButton* colourControl(std::string_view key) const;
     // The layered lobes' sections (clearcoat, sheen, specular), below the factors.
     MaterialLobeSections* lobeSections() const { return m_lobes; }
+    MaterialVolumeSections* volumeSections() const { return m_volumeSections; }
 
 signals:
     void message(const QString& text); // refusals and notes, for the status bar
@@ -73,6 +75,7 @@ private:
     QComboBox* m_normalConvention = nullptr;
     std::vector<Row> m_rows;
     MaterialLobeSections* m_lobes = nullptr;
+    MaterialVolumeSections* m_volumeSections = nullptr;
 };
 
 } // namespace lookbench::editor
