@@ -39,11 +39,23 @@ void printInteractiveLatency(const nlohmann::json& r)
                     p["interactiveOverFull"].get<double>());
 }
 
+void printFeatures(const nlohmann::json& r)
+{
+    const auto ms = [](const nlohmann::json& s) { return medianRange(s); };
+    std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
+    for (const auto& f : r["features"])
+        std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),
+                    ms(f["absent"]["wallMs"]).c_str(), ms(f["presentZeroStrength"]["wallMs"]).c_str(),
+                    f["ratio"].get<double>());
+}
+
 void printSummary(const nlohmann::json& r)
 {
     if (!r.contains("bake")) { // --only: the sections run
         if (r.contains("interactiveLatency"))
             printInteractiveLatency(r);
+        if (r.contains("features"))
+            printFeatures(r);
         return;
     }
     const auto ms = [](const nlohmann::json& s) { return medianRange(s); };
@@ -79,11 +91,7 @@ void printSummary(const nlohmann::json& r)
                     p["size"].get<std::string>().c_str(), p["msaa"].get<int>(), p["shortcut"].get<std::string>().c_str(),
                     ms(p["hdrPathWallMs"]).c_str(), ms(p["shortcutWallMs"]).c_str(),
                     p["shortcutOverHdrPath"].get<double>());
-    std::printf("\nFeatures (absent vs present at zero strength, wall ms):\n");
-    for (const auto& f : r["features"])
-        std::printf("  %-13s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),
-                    ms(f["absent"]["wallMs"]).c_str(), ms(f["presentZeroStrength"]["wallMs"]).c_str(),
-                    f["ratio"].get<double>());
+    printFeatures(r);
     std::printf("\nStiff cases (1e5 sun bake %s ms, finite: %s):\n", ms(r["stiff"]["bakeMs"]).c_str(),
                 r["stiff"]["bakeFinite"].get<bool>() ? "yes" : "NO");
     for (const auto& c : r["stiff"]["cases"])
@@ -106,7 +114,7 @@ int runBench(const QStringList& args)
                               "and forest).",
                       "FILE"});
     parser.addOption({"json", "Write every measurement to this JSON file (atomically).", "OUT"});
-    parser.addOption({"only", "Run only this section (interactiveLatency); repeatable.", "SECTION"});
+    parser.addOption({"only", "Run only this section (interactiveLatency, features); repeatable.", "SECTION"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
                                 "cases on this machine."))

@@ -46,9 +46,14 @@ nlohmann::json runBench(const BenchOptions& o)
         for (BenchScene k : kinds)
             scenes.push_back(makeBenchScene(k, heightMap, aspect));
         for (const std::string& section : o.only) {
-            if (section != "interactiveLatency")
-                throw std::runtime_error("--only " + section + ": not a section that runs alone (interactiveLatency)");
-            report[section] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
+            if (section == "features") // each feature's cost on and off (issue 21's rows among them)
+                report[section] = benchFeatures(shaders, env, o.workDir, o.sizes.front().first, o.sizes.front().second,
+                                                o.frames);
+            else if (section == "interactiveLatency")
+                report[section] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
+            else
+                throw std::runtime_error("--only " + section +
+                                         ": not a section that runs alone (interactiveLatency, features)");
         }
         return report;
     }

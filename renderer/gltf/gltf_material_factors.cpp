@@ -187,9 +187,13 @@ void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Materi
 void mapGltfAlpha(const tinygltf::Material& g, Material& out)
 {
     // An invalid mode is OPAQUE (the model loader warns about it); values outside [0, 1] are clamped.
-    out.alphaMode = g.alphaMode == "MASK" ? AlphaMode::Mask : g.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+    out.alphaMode = g.alphaMode == "MASK"    ? AlphaMode::Mask
+                    : g.alphaMode == "BLEND" ? AlphaMode::Blend
+                                             : AlphaMode::Opaque;
     const std::vector<double>& base = g.pbrMetallicRoughness.baseColorFactor;
-    const auto unit = [](double v, double otherwise) { return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : float(otherwise); };
+    const auto unit = [](double v, double otherwise) {
+        return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : float(otherwise);
+    };
     out.opacity = base.size() == 4 ? unit(base[3], 1.0) : 1.0f;
     out.alphaCutoff = unit(g.alphaCutoff, 0.5);
 }

@@ -337,13 +337,19 @@ class GraphWriter {
         if (const auto it = m_connections.find("geometry_normal"); it != m_connections.end())
             surface.inputs.push_back(linkInput("geometry_normal", "vector3", it->second));
         addOpacity(surface, material);
+        // glTF's sheen is OpenPBR's fuzz: a black sheen colour is no sheen, so the weight is 1 exactly
+        // when the colour is not black (the colour and roughness rows write fuzz_color, fuzz_roughness).
+        if (sheenOn(m))
+            surface.inputs.push_back(valueInput("fuzz_weight", "float", "1.0"));
         // A volume that absorbs: OpenPBR's transmission_color is the colour white light takes at
         // transmission_depth inside, glTF's attenuationColor at attenuationDistance (docs/lobe-volume.md).
         const bool absorbs = volumeOn(m) && std::isfinite(m.attenuationDistance);
         if (absorbs) {
-            surface.inputs.push_back(valueInput("transmission_color", "color3", formatVector(&m.attenuationColor.x, 3)));
+            surface.inputs.push_back(
+                valueInput("transmission_color", "color3", formatVector(&m.attenuationColor.x, 3)));
             surface.inputs.push_back(valueInput("transmission_depth", "float", formatNumber(m.attenuationDistance)));
-            note("transmission_color: the volume's attenuation colour; OpenPBR has no second tint for the base colour's");
+            note("transmission_color: the volume's attenuation colour; OpenPBR has no second tint for the base "
+                 "colour's");
         } else if (m.attenuationColor != glm::vec3(1.0f) && std::isfinite(m.attenuationDistance)) {
             note("attenuationColor: no volume (transmission and thickness both needed), not written");
         }

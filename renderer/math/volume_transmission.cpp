@@ -28,8 +28,8 @@ double transmissionRoughness(double perceptualRoughness, double ior)
 }
 
 VolumeLookup volumeTransmissionLookup(const glm::dvec3& position, const glm::dvec3& N, const glm::dvec3& V,
-                                      const glm::dvec3& eye, double ior, double thickness,
-                                      const glm::dvec3& modelScale, const glm::dvec3& absorption)
+                                      const glm::dvec3& eye, double ior, double thickness, const glm::dvec3& modelScale,
+                                      const glm::dvec3& absorption)
 {
     VolumeLookup out;
     const glm::dvec3 refracted = glm::refract(-V, N, 1.0 / std::max(ior, 1.0));

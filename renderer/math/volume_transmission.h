@@ -37,8 +37,8 @@ struct VolumeLookup {
 // the refracted ray refract(-V, N, 1 / ior), `thickness` mesh units long, scaled per axis by
 // `modelScale` (the lengths of the model matrix's columns), as the Sample Viewer does.
 VolumeLookup volumeTransmissionLookup(const glm::dvec3& position, const glm::dvec3& N, const glm::dvec3& V,
-                                      const glm::dvec3& eye, double ior, double thickness,
-                                      const glm::dvec3& modelScale, const glm::dvec3& absorption);
+                                      const glm::dvec3& eye, double ior, double thickness, const glm::dvec3& modelScale,
+                                      const glm::dvec3& absorption);
 
 // What the environment radiance along the lookup is multiplied by for the transmitted lobe, before
 // the transmission weight and the dielectric's (1 - F) share: base colour (the surface's tint) times

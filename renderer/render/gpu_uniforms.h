@@ -32,7 +32,9 @@ enum TextureUnit : unsigned {
 // The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).
 constexpr unsigned textureSlotUnit(size_t slot)
 {
-    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : slot == 5 ? unsigned(kUnitClearcoatNormal) : unsigned(kUnitThickness);
+    return slot <= 4    ? unsigned(kUnitBaseColor + slot)
+           : slot == 5 ? unsigned(kUnitClearcoatNormal)
+                       : unsigned(kUnitThickness);
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);

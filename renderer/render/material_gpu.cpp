@@ -30,8 +30,8 @@ MaterialUniforms materialUniforms(const Material& m)
     const brdf::DielectricSpecular d =
         brdf::dielectricSpecular(m.ior, std::clamp(m.specular, 0.0f, 1.0f), glm::dvec3(m.specularColor));
     u.specular = glm::vec4(glm::vec3(d.f0), float(d.f90));
-    u.volume = glm::vec4(glm::vec3(volume::absorptionCoefficient(glm::dvec3(m.attenuationColor), m.attenuationDistance)),
-                         std::max(m.thickness, 0.0f));
+    const glm::dvec3 absorption = volume::absorptionCoefficient(glm::dvec3(m.attenuationColor), m.attenuationDistance);
+    u.volume = glm::vec4(glm::vec3(absorption), std::max(m.thickness, 0.0f));
     return u;
 }
 

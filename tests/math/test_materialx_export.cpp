@@ -199,6 +199,23 @@ class MaterialXExportTest : public QObject {
         QVERIFY(!contains(doc, "inf"));
     }
 
+    // glTF's sheen is OpenPBR's fuzz: colour and roughness as they are, weight 1 exactly when the
+    // colour is not black (glTF's "no sheen"), and no lookbench_sheen* attribute left.
+    void sheenIsOpenPbrFuzz()
+    {
+        Material m;
+        std::string doc = documentOf(m);
+        QVERIFY(!contains(doc, "fuzz_weight") && !contains(doc, "lookbench_sheen"));
+        m.sheenColor = glm::vec3(0.5f, 0.25f, 1.0f);
+        m.sheenRoughness = 0.75f;
+        doc = documentOf(m);
+        const std::string surface = element(doc, "open_pbr_surface");
+        QVERIFY2(contains(surface, R"(<input name="fuzz_weight" type="float" value="1.0")"), doc.c_str());
+        QVERIFY2(contains(surface, R"(<input name="fuzz_color" type="color3" value="0.5, 0.25, 1.0")"), doc.c_str());
+        QVERIFY2(contains(surface, R"(<input name="fuzz_roughness" type="float" value="0.75")"), doc.c_str());
+        QVERIFY(!contains(doc, "lookbench_sheen"));
+    }
+
     void texturesAreWiredWithTheirColourSpaces()
     {
         Material m;

@@ -53,8 +53,9 @@ MaterialVolumeSections::MaterialVolumeSections(SceneDocument* document, QWidget*
     volumeForm->addRow(tr("Attenuation colour"), m_attenuationColor);
     // One colour dialog session is one undo step: the live edits merge until it closes.
     connect(m_attenuationColor, &ColorButton::colorEdited, this, [this](const glm::vec3& c) {
-        m_document->edit(tr("Attenuation colour"), [&](SceneDescription& d) { d.material.attenuationColor = c; },
-                         SceneDocument::mergeKeyFor("attenuationColor"));
+        m_document->edit(
+            tr("Attenuation colour"), [&](SceneDescription& d) { d.material.attenuationColor = c; },
+            SceneDocument::mergeKeyFor("attenuationColor"));
     });
     connect(m_attenuationColor, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
     m_noAbsorption = new QCheckBox(tr("No absorption (infinite distance)"), m_volume.body);
@@ -111,8 +112,8 @@ FloatControl* MaterialVolumeSections::addNumber(QWidget* body, const char* key)
     const QString label = tr(p->label);
     static_cast<QFormLayout*>(body->layout())->addRow(label, control);
     connect(control, &FloatControl::valueEdited, this, [this, label, key, field = p->number](double v) {
-        m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v); },
-                         SceneDocument::mergeKeyFor(key));
+        m_document->edit(
+            label, [&](SceneDescription& d) { d.material.*field = float(v); }, SceneDocument::mergeKeyFor(key));
     });
     connect(control, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
     return control;

@@ -21,7 +21,7 @@ class SceneDocument;
 
 class MaterialVolumeSections : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit MaterialVolumeSections(SceneDocument* document, QWidget* parent = nullptr);
 
     QToolButton* opacityHeader() const { return m_opacity.header; }
@@ -34,7 +34,7 @@ public:
     FloatControl* attenuationDistance() const { return m_distance; }
     QCheckBox* noAbsorption() const { return m_noAbsorption; }
 
-private:
+  private:
     struct Section {
         QToolButton* header = nullptr;
         QWidget* body = nullptr;
