@@ -321,7 +321,9 @@ private slots:
         for (int i = 0; i < 20000; ++i) {
             ProgramVariant v;
             v.pass = ProgramPass(rng() % kProgramPassCount);
-            v.features = ShaderKey::fromBits(std::uint32_t(rng()) & ((1u << kShaderFeatureBits) - 1u));
+            // 64-bit shift: with bit 31 in use the features fill all 32 bits.
+            v.features = ShaderKey::fromBits(std::uint32_t(rng()) &
+                                             std::uint32_t((std::uint64_t(1) << kShaderFeatureBits) - 1u));
             v.extraPointLights = int(rng() % 4);
             v.referenceIbl = rng() % 2;
             if (rng() % 2)
