@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace lookbench::render {
 namespace {
@@ -70,6 +71,11 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
             return item.key;
         }
         cover.add(world, mesh.boxMin, mesh.boxMax, mesh.sphereCentre, mesh.sphereRadius);
+        const glm::vec3 centre(world * glm::vec4(0.5f * (mesh.boxMin + mesh.boxMax), 1.0f));
+        // A shadow catcher lies behind what it catches: first of the blended draws.
+        item.blendDistance = item.key.has(ShaderFeature::UseShadowCatcher)
+                                 ? std::numeric_limits<float>::max()
+                                 : glm::length(centre - glm::vec3(frame.cameraPosition));
         (blend ? list.blended : list.opaque).push_back(item);
         return item.key;
     };
@@ -81,9 +87,25 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         return item;
     };
 
+    // The edited material in alpha mode BLEND (issue 21): its draws join the blended pass, sorted with
+    // the model's; the closed sphere shows its inside first (front faces culled, normals flipped), then
+    // its outside, so the far wall is seen through the near one.
+    const bool editedBlends = editedFeatures.has(ShaderFeature::AlphaBlend);
     list.shownKey = editedKey;
-    if (scene.objects.showSphere)
-        list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, toMatrix(scene.objects.sphereTransform), false);
+    if (scene.objects.showSphere) {
+        const glm::mat4 world = toMatrix(scene.objects.sphereTransform);
+        if (editedBlends) {
+            DrawItem inside = edited(DrawMesh::Sphere, -1);
+            inside.key.set(ShaderFeature::DoubleSided);
+            inside.cullFrontFaces = true;
+            add(inside, sources.sphere, world, true);
+            DrawItem outside = inside;
+            outside.cullFrontFaces = false;
+            list.shownKey = add(outside, sources.sphere, world, true);
+        } else {
+            list.shownKey = add(edited(DrawMesh::Sphere, -1), sources.sphere, world, false);
+        }
+    }
     if (scene.objects.showPlane) {
         // A shadow catcher blends over the sky, first of the blended draws (the ground is behind them).
         const bool catcher = drawsShadowCatcher(scene);
@@ -92,7 +114,7 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         // Contact occlusion from a model: the ground reads its baked map (render/ground_occlusion.h).
         plane.key.set(ShaderFeature::UseModelOcclusion,
                       scene.options.contactOcclusion && scene.objects.showModel && sources.model != nullptr);
-        const ShaderKey k = add(plane, sources.plane, toMatrix(scene.objects.planeTransform), catcher);
+        const ShaderKey k = add(plane, sources.plane, toMatrix(scene.objects.planeTransform), catcher || editedBlends);
         if (!scene.objects.showSphere)
             list.shownKey = k;
     }
@@ -109,7 +131,7 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
             const MeshBounds& mesh = sources.primitives[size_t(inst.primitive)];
             const glm::mat4 world = modelMatrix * inst.world;
             if (!own) {
-                add(edited(DrawMesh::ModelPrimitive, inst.primitive), mesh, world, false);
+                add(edited(DrawMesh::ModelPrimitive, inst.primitive), mesh, world, editedBlends);
                 return;
             }
             const int materialIndex = model.primitives[size_t(inst.primitive)].material;
@@ -134,6 +156,11 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         for (int i : blendOrder)
             addInstance(i, true);
     }
+    // The model's own blended instances come sorted already; the edited material's join them by distance
+    // (stable: the sphere's inside stays before its outside).
+    if (editedBlends)
+        std::stable_sort(list.blended.begin(), list.blended.end(),
+                         [](const DrawItem& a, const DrawItem& b) { return a.blendDistance > b.blendDistance; });
     if (scene.light.enabled) {
         ObjectUniforms o;
         o.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.light.position), glm::vec3(kGizmoRadius));

@@ -188,7 +188,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
     in.displayFastPath = DisplayPass::isFastPath(scene.display);
     in.referenceIbl = referenceIbl;
     in.samples = targets.samples();
-    in.blending = modelHasBlending || drawsShadowCatcher(scene); // the catcher blends over the sky
+    // The catcher blends over the sky, and the edited material may blend too.
+    in.blending = modelHasBlending || drawsShadowCatcher(scene) || scene.material.alphaMode == AlphaMode::Blend;
     const std::optional<DisplayAttachment> colour =
         wantsDirectDisplay(in) ? plainDisplayAttachment(target.framebuffer, target.width, target.height) : std::nullopt;
     const FramePath path = chooseFramePath(in, colour.has_value());
