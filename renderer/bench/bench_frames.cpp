@@ -196,6 +196,19 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
         if (const std::string e = writePng8(flatNormal, 64, 64, rgb.data()); !e.empty())
             throw std::runtime_error(e);
     }
+    const std::string whiteMap = (std::filesystem::path(workDir) / "bench_white.png").string();
+    {
+        const std::vector<float> white(64 * 64 * 3, 1.0f);
+        if (const std::string e = writePng8(whiteMap, 64, 64, white.data()); !e.empty())
+            throw std::runtime_error(e);
+    }
+    const auto allLobesOn = [](Material& m) {
+        m.clearcoat = 1.0f;
+        m.clearcoatRoughness = 0.05f;
+        m.sheenColor = glm::vec3(1.0f);
+        m.sheenRoughness = 0.4f;
+        m.specular = 0.5f;
+    };
     struct Case {
         const char* feature;
         BenchScene scene;
@@ -243,6 +256,15 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
          }},
         {"specular", BenchScene::Sphere, [](SceneDescription& s) { s.material.specular = 1.0f; },
          [](SceneDescription& s) { s.material.specular = 0.5f; }},
+        // The lobes' factor textures (docs/exchange.md): every lobe on, the six slots empty (each reads
+        // the 1x1 white) against six 64x64 maps of 1, the same image.
+        {"lobe_textures", BenchScene::Sphere, [](SceneDescription& s) { allLobesOn(s.material); },
+         [&](SceneDescription& s) {
+             allLobesOn(s.material);
+             for (TextureSlot slot : {TextureSlot::Clearcoat, TextureSlot::ClearcoatRoughness, TextureSlot::SheenColor,
+                                      TextureSlot::SheenRoughness, TextureSlot::Specular, TextureSlot::SpecularColor})
+                 s.material.texture(slot).path = whiteMap;
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

@@ -1,5 +1,6 @@
 #include "gltf/gltf_materials.h"
 
+#include "gltf/gltf_lobe_textures.h"
 #include "gltf/gltf_material_factors.h"
 
 #include <algorithm>
@@ -223,6 +224,46 @@ void GltfMaterialMapper::mapOrm(const tinygltf::Material& m, const std::string& 
                           m_out->textures[size_t(mr.texture)].image == m_out->textures[size_t(occ.texture)].image;
 }
 
+ModelTextureBinding GltfMaterialMapper::extensionBinding(const tinygltf::Material& m, const char* extension,
+                                                         const char* key, bool srgb, const std::string& use)
+{
+    const auto it = m.extensions.find(extension);
+    if (it == m.extensions.end())
+        return {};
+    const tinygltf::Value& info = member(it->second, key);
+    if (!info.IsObject())
+        return {};
+    const tinygltf::Value& index = member(info, "index");
+    if (!index.IsNumber() || !std::isfinite(index.GetNumberAsDouble()) || index.GetNumberAsDouble() < 0.0 ||
+        index.GetNumberAsDouble() > 1e9) {
+        warn(use + " has no valid index; left out");
+        return {};
+    }
+    const tinygltf::Value& tc = member(info, "texCoord");
+    const double texCoord = tc.IsNumber() ? tc.GetNumberAsDouble() : 0.0;
+    // Inside an extension the textureInfo is a plain value: its own extensions (KHR_texture_transform)
+    // become the map binding() reads.
+    tinygltf::ExtensionMap nested;
+    if (const tinygltf::Value& ext = member(info, "extensions"); ext.IsObject())
+        for (const std::string& name : ext.Keys())
+            nested[name] = ext.Get(name);
+    return binding(int(index.GetNumberAsDouble()), std::isfinite(texCoord) && texCoord >= 0.0 && texCoord < 1e9 ? int(texCoord) : -1,
+                   nested, srgb, use);
+}
+
+void GltfMaterialMapper::mapLobeTextures(const tinygltf::Material& m, const std::string& what, ModelMaterial* out)
+{
+    const std::pair<TextureSlot, ModelTextureBinding*> targets[] = {
+        {TextureSlot::ClearcoatNormal, &out->clearcoatNormal}, {TextureSlot::Clearcoat, &out->clearcoat},
+        {TextureSlot::ClearcoatRoughness, &out->clearcoatRoughness}, {TextureSlot::SheenColor, &out->sheenColor},
+        {TextureSlot::SheenRoughness, &out->sheenRoughness}, {TextureSlot::Specular, &out->specular},
+        {TextureSlot::SpecularColor, &out->specularColor}};
+    for (const GltfExtensionTexture& e : kGltfExtensionTextures)
+        for (const auto& [slot, binding] : targets)
+            if (slot == e.slot)
+                *binding = extensionBinding(m, e.extension, e.key, e.srgb, std::string("the ") + e.key + " of " + what);
+}
+
 int GltfMaterialMapper::material(int gltfIndex)
 {
     if (gltfIndex == -1)
@@ -256,13 +297,7 @@ int GltfMaterialMapper::material(int gltfIndex)
     for (const auto& [name, value] : m.extensions)
         if (!isSupportedGltfExtension(name))
             warn(what + " uses the unsupported extension " + name + "; ignored");
-    // The layered lobes' factors are read (the parameter table); their textures are not bound to
-    // models yet, so say so rather than render a textured coat or sheen as uniform.
-    for (const char* lobe : {"KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_specular"})
-        if (const auto it = m.extensions.find(lobe); it != m.extensions.end() && it->second.IsObject())
-            for (const std::string& key : it->second.Keys())
-                if (key.size() > 7 && key.compare(key.size() - 7, 7, "Texture") == 0)
-                    warn(what + ": " + lobe + " " + key + " is not supported on models yet; its factor is used alone");
+    mapLobeTextures(m, what, &out);
     if (m.alphaMode == "MASK")
         out.alphaMode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND")

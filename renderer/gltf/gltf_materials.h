@@ -40,6 +40,10 @@ private:
     ModelTextureBinding binding(int index, int texCoord, const tinygltf::ExtensionMap& ext, bool srgb,
                                 const std::string& use);
     void mapOrm(const tinygltf::Material& m, const std::string& what, ModelMaterial* out);
+    // A textureInfo inside a material extension (KHR_materials_clearcoat's clearcoatTexture, ...).
+    ModelTextureBinding extensionBinding(const tinygltf::Material& m, const char* extension, const char* key,
+                                         bool srgb, const std::string& use);
+    void mapLobeTextures(const tinygltf::Material& m, const std::string& what, ModelMaterial* out);
     void warn(const std::string& line);
 
     const tinygltf::Model& m_model;

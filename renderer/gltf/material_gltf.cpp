@@ -3,10 +3,13 @@
 
 #include "core/atomic_file.h"
 #include "geometry/primitives.h"
+#include "gltf/gltf_lobe_textures.h"
 #include "gltf/gltf_material_factors.h"
 #include "gltf/gltf_value.h"
 #include "gltf/material_gltf_textures.h"
 #include "material/material_parameters.h"
+#include "material/orm_packing.h"
+#include "material/texture_channels.h"
 
 #include <cctype>
 #include <cstring>
@@ -177,11 +180,14 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
     std::array<int, kTextureSlotCount> textureOf;
     textureOf.fill(-1);
     json heightImage; // where our import finds the height map: a file name (.gltf) or an image index (.glb)
+    const OrmInputs orm = ormInputs(m);
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
         const TextureRef& t = m.textures[i];
-        if (t.empty())
-            continue;
         const TextureSlot slot = TextureSlot(i);
+        // Separate roughness / metallic / occlusion maps travel packed into the ORM image, glTF's layout.
+        const bool packed = slot == TextureSlot::Orm && orm.hasSeparateMaps();
+        if ((t.empty() && !packed) || isOrmChannelSlot(slot))
+            continue;
         const bool flip = slot == TextureSlot::Normal && m.normalConvention == NormalConvention::DirectX;
         const std::string base = stem + "_" + textureSlotName(slot);
         tinygltf::Image image;
@@ -198,7 +204,7 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
             continue;
         }
         std::string error;
-        auto encoded = gltfImageBytes(t.path, flip, &error);
+        auto encoded = packed ? packedOrmBytes(orm, &error) : gltfImageBytes(t.path, flip, &error);
         if (!encoded)
             return error;
         if (container == Container::Gltf) {
@@ -260,18 +266,21 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         mat.emissiveTexture.index = t;
         mat.emissiveTexture.extensions = uvTransform;
     }
-    if (int t = slotTexture(TextureSlot::ClearcoatNormal); t >= 0) {
-        // The coat's own normal map lives in its extension's object (KHR_materials_clearcoat).
-        tinygltf::Value::Object coat;
-        if (const auto it = mat.extensions.find("KHR_materials_clearcoat"); it != mat.extensions.end())
-            coat = it->second.Get<tinygltf::Value::Object>();
+    for (const GltfExtensionTexture& e : kGltfExtensionTextures) {
+        const int t = slotTexture(e.slot);
+        if (t < 0)
+            continue;
+        // The lobes' textures live in their extension's object (KHR_materials_clearcoat, ...).
+        tinygltf::Value::Object lobe;
+        if (const auto it = mat.extensions.find(e.extension); it != mat.extensions.end())
+            lobe = it->second.Get<tinygltf::Value::Object>();
         else
-            used.push_back("KHR_materials_clearcoat");
+            used.push_back(e.extension);
         tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
         if (transformed)
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
-        coat["clearcoatNormalTexture"] = tinygltf::Value(std::move(info));
-        mat.extensions["KHR_materials_clearcoat"] = tinygltf::Value(std::move(coat));
+        lobe[e.key] = tinygltf::Value(std::move(info));
+        mat.extensions[e.extension] = tinygltf::Value(std::move(lobe));
     }
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())

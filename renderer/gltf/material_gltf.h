@@ -5,11 +5,12 @@
 // (material_gltf_textures.h re-encodes other formats as PNG). The core glTF material gets base colour, metallic/roughness + occlusion (our ORM map is
 // glTF's channel layout, so one image serves both), normal (scale = normalStrength), emissive
 // (+ KHR_materials_emissive_strength), KHR_materials_ior, KHR_materials_transmission,
-// KHR_materials_clearcoat (with clearcoatNormalTexture), _sheen, _specular and
-// KHR_texture_transform for UV tiling/offset. What glTF has no slot for (the height map, parallax
-// settings) goes into material.extras.lookbench, which importGltfMaterial() reads back (the height map
-// as a file name, heightTexture, beside a .gltf, or as an image index, heightImage, in a .glb). A DirectX
-// normal map is exported with its green channel flipped, since glTF normal maps are OpenGL convention.
+// KHR_materials_clearcoat, _sheen, _specular (each lobe's textures in its extension object,
+// gltf_lobe_textures.h) and KHR_texture_transform for UV tiling/offset. Separate roughness / metallic /
+// occlusion maps travel packed as the ORM image (material/orm_packing.h). What glTF has no slot for
+// (the height map, parallax settings) goes into material.extras.lookbench, which importGltfMaterial()
+// reads back (the height map as a file name, heightTexture, beside a .gltf, or as an image index,
+// heightImage, in a .glb). A DirectX normal map is exported with its green channel flipped, since glTF normal maps are OpenGL convention.
 // Import: material i of a .gltf/.glb becomes a MaterialDocument; embedded images (bufferView or data
 // URI) and a separate occlusion map are written as files into an extraction folder.
 

@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 #include "core/input_file.h"
 #include "gltf/gltf_images.h"
+#include "gltf/gltf_lobe_textures.h"
 #include "gltf/gltf_material_factors.h"
 #include "image/rgba_reader.h"
 #include "material/material_archive.h"
@@ -253,11 +254,12 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     m.texture(TextureSlot::Emissive).path = importer.textureFile(g.emissiveTexture.index, "emissive", &failure);
     m.texture(TextureSlot::Normal).path = importer.textureFile(g.normalTexture.index, "normal", &failure);
 
-    if (const json coat = extension(g.extensions, "KHR_materials_clearcoat");
-        coat.contains("clearcoatNormalTexture") && coat["clearcoatNormalTexture"].is_object() &&
-        coat["clearcoatNormalTexture"].value("index", json()).is_number_integer())
-        m.texture(TextureSlot::ClearcoatNormal).path = importer.textureFile(
-            coat["clearcoatNormalTexture"]["index"].get<int>(), "clearcoatNormal", &failure);
+    // The lobes' textures, each a textureInfo in its extension's object.
+    for (const GltfExtensionTexture& e : kGltfExtensionTextures)
+        if (const json lobe = extension(g.extensions, e.extension);
+            lobe.contains(e.key) && lobe[e.key].is_object() && lobe[e.key].value("index", json()).is_number_integer())
+            m.texture(e.slot).path =
+                importer.textureFile(lobe[e.key]["index"].get<int>(), textureSlotName(e.slot), &failure);
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
@@ -270,11 +272,23 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     if (ao.empty() && !mr.empty())
         m.aoStrength = 0.0f; // without an occlusion map glTF's R channel is arbitrary: AO off
 
-    if (const auto it = extension(pbr.baseColorTexture.extensions, "KHR_texture_transform"); it.contains("scale")) {
-        m.uvTiling = glm::vec2(it["scale"][0].get<float>(), it["scale"][1].get<float>());
-        if (it.contains("offset"))
-            m.uvOffset = glm::vec2(it["offset"][0].get<float>(), it["offset"][1].get<float>());
-    }
+    // One tiling and offset for every slot (our export writes the same on each): from the base colour
+    // texture, or else the first other texture that carries KHR_texture_transform.
+    std::vector<json> transforms;
+    for (const tinygltf::ExtensionMap* e : {&pbr.baseColorTexture.extensions, &pbr.metallicRoughnessTexture.extensions,
+                                            &g.normalTexture.extensions, &g.occlusionTexture.extensions,
+                                            &g.emissiveTexture.extensions})
+        transforms.push_back(extension(*e, "KHR_texture_transform"));
+    for (const GltfExtensionTexture& e : kGltfExtensionTextures)
+        if (const json lobe = extension(g.extensions, e.extension); lobe.contains(e.key) && lobe[e.key].is_object())
+            transforms.push_back(lobe[e.key].value("extensions", json::object()).value("KHR_texture_transform", json()));
+    for (const json& it : transforms)
+        if (it.is_object() && it.contains("scale")) {
+            m.uvTiling = glm::vec2(it["scale"][0].get<float>(), it["scale"][1].get<float>());
+            if (it.contains("offset"))
+                m.uvOffset = glm::vec2(it["offset"][0].get<float>(), it["offset"][1].get<float>());
+            break;
+        }
     // Our own export's extras: what glTF has no slot for.
     const json extras = fromValue(g.extras);
     if (extras.is_object() && extras.contains("lookbench") && extras["lookbench"].is_object()) {

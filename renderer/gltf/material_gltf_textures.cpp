@@ -3,6 +3,7 @@
 #include "core/file_names.h"
 #include "core/input_file.h"
 #include "image/rgba_reader.h"
+#include "material/orm_packing.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
@@ -55,6 +56,32 @@ std::optional<GltfImageBytes> gltfImageBytes(const fs::path& source, bool flipGr
     image.set_write_ioproxy(&proxy);
     if (!image.write("texture.png", format, "png")) {
         *error = source.string() + ": cannot encode the texture as PNG: " + image.geterror();
+        return std::nullopt;
+    }
+    return GltfImageBytes{std::string(encoded.begin(), encoded.end()), ".png", "image/png"};
+}
+
+std::optional<GltfImageBytes> packedOrmBytes(const OrmInputs& inputs, std::string* error)
+{
+    constexpr int kMaxSide = 16384; // the texture-size limit the packing reads to (as a GPU would)
+    const PackedOrm packed = packOrm(inputs, kMaxSide);
+    if (!packed.errors.empty()) {
+        *error = packed.errors.front();
+        return std::nullopt;
+    }
+    if (packed.width == 0) {
+        *error = "orm: nothing to pack";
+        return std::nullopt;
+    }
+    OIIO::ImageBuf image(OIIO::ImageSpec(packed.width, packed.height, 3, OIIO::TypeDesc::FLOAT));
+    for (int y = 0; y < packed.height; ++y)
+        for (int x = 0; x < packed.width; ++x)
+            image.setpixel(x, y, &packed.rgba[(size_t(y) * size_t(packed.width) + size_t(x)) * 4], 3);
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput proxy(encoded);
+    image.set_write_ioproxy(&proxy);
+    if (!image.write("orm.png", OIIO::TypeDesc::UINT16, "png")) {
+        *error = "orm: cannot encode the packed map as PNG: " + image.geterror();
         return std::nullopt;
     }
     return GltfImageBytes{std::string(encoded.begin(), encoded.end()), ".png", "image/png"};

@@ -9,6 +9,8 @@
 
 namespace lookbench {
 
+struct OrmInputs; // material/orm_packing.h
+
 struct GltfImageBytes {
     std::string bytes;     // the encoded file
     std::string extension; // ".png" or ".jpg"
@@ -18,6 +20,10 @@ struct GltfImageBytes {
 // The glTF image for texture file `source`. On failure returns nullopt and sets *error to
 // "<source>: <reason>".
 std::optional<GltfImageBytes> gltfImageBytes(const std::filesystem::path& source, bool flipGreen, std::string* error);
+
+// The ORM map packed with the separate roughness / metallic / occlusion maps (material/orm_packing.h)
+// as a 16-bit RGB PNG. On failure returns nullopt and sets *error to "<file>: <reason>".
+std::optional<GltfImageBytes> packedOrmBytes(const OrmInputs& inputs, std::string* error);
 
 // A texture file's bytes through core/input_file.h (a folder, FIFO or oversized file is refused, not
 // read). Returns "" or "<path>: <reason>".

@@ -17,7 +17,9 @@ size_t ModelData::gpuBytesEstimate() const
     // textures once per image here (the estimate ignores per-sampler duplicates: docs/README.md).
     std::set<int> sampled;
     for (const ModelMaterial& m : materials)
-        for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive})
+        for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive, &m.clearcoat,
+                                               &m.clearcoatRoughness, &m.clearcoatNormal, &m.sheenColor,
+                                               &m.sheenRoughness, &m.specular, &m.specularColor})
             sampled.insert(b->texture);
     std::set<const ModelImage*> counted;
     for (size_t i = 0; i < textures.size(); ++i) {

@@ -61,6 +61,11 @@ struct ModelMaterial {
     ModelTextureBinding occlusion;
     ModelTextureBinding normal;      // linear; scale is material.normalStrength
     ModelTextureBinding emissive;    // sRGB rgb
+    // The lobes' textures (KHR_materials_clearcoat / _sheen / _specular), glTF's channels, each
+    // multiplying its factor in material; sRGB for the two colours.
+    ModelTextureBinding clearcoat, clearcoatRoughness, clearcoatNormal;
+    ModelTextureBinding sheenColor, sheenRoughness;
+    ModelTextureBinding specular, specularColor;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;        // AlphaMode::Mask: fragments with alpha < cutoff are discarded
     bool doubleSided = false;        // true: no back-face culling, back faces shade with the flipped normal

@@ -10,16 +10,28 @@
 namespace lookbench {
 
 // ClearcoatNormal (schema 2): the coat's own tangent-space normal map (glTF clearcoatNormalTexture).
-enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Count };
+// Clearcoat .. SpecularColor: the lobes' factor textures, glTF's meaning (each multiplies its factor).
+// Roughness, Metallic, Occlusion: separate data maps, one channel each, packed into the ORM layout on
+// load (material/orm_packing.h); the one named wins over the ORM map's channel.
+enum class TextureSlot {
+    BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal,
+    Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, SpecularColor,
+    Roughness, Metallic, Occlusion,
+    Count
+};
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
 
 // How a slot's pixels are interpreted. Colour maps default to sRGB, data maps to Raw (never converted).
 enum class TextureColorSpace { Srgb, Linear, Raw, Ocio };
 
+// The channel a single-channel slot reads (Roughness, Metallic, Occlusion); other slots ignore it.
+enum class TextureChannel { R, G, B, A };
+
 struct TextureRef {
     std::string path;                          // absolute, or relative to the material's JSON file
     TextureColorSpace colorSpace = TextureColorSpace::Raw;
     std::string ocioColorSpace;                // when colorSpace == Ocio: a colour space of the OCIO config
+    TextureChannel channel = TextureChannel::R; // Roughness / Metallic / Occlusion: the channel read
     bool empty() const { return path.empty(); }
 };
 
@@ -53,7 +65,13 @@ struct Material {
     NormalConvention normalConvention = NormalConvention::OpenGL;
     std::array<TextureRef, kTextureSlotCount> textures{
         TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}, TextureRef{},
-        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}};
+        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{},
+        TextureRef{}, TextureRef{}, TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{},
+        TextureRef{{}, TextureColorSpace::Srgb, {}},
+        // Separate maps default to the channel the ORM layout gives them (a grey map reads the same).
+        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::G},
+        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::B},
+        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::R}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }
@@ -62,7 +80,8 @@ struct Material {
 
 inline bool operator==(const TextureRef& a, const TextureRef& b)
 {
-    return a.path == b.path && a.colorSpace == b.colorSpace && a.ocioColorSpace == b.ocioColorSpace;
+    return a.path == b.path && a.colorSpace == b.colorSpace && a.ocioColorSpace == b.ocioColorSpace &&
+           a.channel == b.channel;
 }
 
 } // namespace lookbench

@@ -6,6 +6,7 @@
 #include "core/json_fields.h"
 #include "core/json_text.h"
 #include "material/material_parameters.h"
+#include "material/texture_channels.h"
 
 #include <charconv>
 #include <cstdlib>
@@ -17,7 +18,12 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive",
-                                                          "clearcoatNormal"};
+                                                          "clearcoatNormal",
+                                                          // The lobes' factor textures (glTF's <name>Texture).
+                                                          "clearcoat", "clearcoatRoughness", "sheenColor",
+                                                          "sheenRoughness", "specular", "specularColor",
+                                                          // Separate maps with a channel each.
+                                                          "roughness", "metallic", "occlusion"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)
@@ -28,7 +34,8 @@ TextureColorSpace colorSpaceFromName(const std::string& name, const std::string&
     throw FieldError{field, "unknown colour space \"" + name + "\" (expected srgb, linear, raw or ocio)"};
 }
 
-void readTexture(const json& value, json& rest, const std::string& prefix, TextureRef& out, const fs::path& folder)
+void readTexture(const json& value, json& rest, const std::string& prefix, TextureRef& out, const fs::path& folder,
+                 bool readsChannel)
 {
     if (!value.is_object())
         throw FieldError{prefix.substr(0, prefix.size() - 1), "expected an object, got " + jsonTypeName(value)};
@@ -45,6 +52,16 @@ void readTexture(const json& value, json& rest, const std::string& prefix, Textu
     r.string("ocioColorSpace", out.ocioColorSpace);
     if (out.colorSpace == TextureColorSpace::Ocio && out.ocioColorSpace.empty())
         throw FieldError{r.field("ocioColorSpace"), "required when colorSpace is \"ocio\""};
+    if (!readsChannel)
+        return; // a "channel" elsewhere is kept as an unknown field
+    std::string channel;
+    r.string("channel", channel);
+    if (channel.empty())
+        return;
+    const auto c = channelFromName(channel);
+    if (!c)
+        throw FieldError{r.field("channel"), "unknown channel \"" + channel + "\" (expected r, g, b or a)"};
+    out.channel = *c;
 }
 
 void readSchemaVersion(const json& root, json& rest)
@@ -106,7 +123,8 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
             if (it == textures->end())
                 continue;
             json slotRest = *it;
-            readTexture(*it, slotRest, std::string("textures.") + kSlotNames[i] + ".", m.textures[i], folder);
+            readTexture(*it, slotRest, std::string("textures.") + kSlotNames[i] + ".", m.textures[i], folder,
+                        isOrmChannelSlot(TextureSlot(i)));
             if (slotRest.empty())
                 texturesRest.erase(kSlotNames[i]);
             else
@@ -118,7 +136,7 @@ void readDocument(const json& root, MaterialDocument& doc, const fs::path& folde
     doc.unknownFields = std::move(rest);
 }
 
-json textureToJson(const TextureRef& t, const json& unknown, const fs::path& folder)
+json textureToJson(const TextureRef& t, const json& unknown, const fs::path& folder, bool writesChannel)
 {
     json out = unknown.is_object() ? unknown : json::object();
     const std::string path = portablePath(t.path, folder);
@@ -126,6 +144,8 @@ json textureToJson(const TextureRef& t, const json& unknown, const fs::path& fol
     out["colorSpace"] = colorSpaceName(t.colorSpace);
     if (t.colorSpace == TextureColorSpace::Ocio || !t.ocioColorSpace.empty())
         out["ocioColorSpace"] = t.ocioColorSpace;
+    if (writesChannel)
+        out["channel"] = channelName(t.channel);
     return out;
 }
 
@@ -231,10 +251,11 @@ std::string materialToJson(const MaterialDocument& document, const fs::path& fol
     const Material defaults;
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
         if (m.textures[i].empty() && m.textures[i].colorSpace == defaults.textures[i].colorSpace &&
-            m.textures[i].ocioColorSpace.empty())
+            m.textures[i].ocioColorSpace.empty() && m.textures[i].channel == defaults.textures[i].channel)
             continue; // nothing to say; unknown keys of the slot stay as they were
         const json unknown = textures.contains(kSlotNames[i]) ? textures[kSlotNames[i]] : json::object();
-        textures[kSlotNames[i]] = textureToJson(m.textures[i], unknown, absoluteFolder);
+        textures[kSlotNames[i]] =
+            textureToJson(m.textures[i], unknown, absoluteFolder, isOrmChannelSlot(TextureSlot(i)));
     }
     if (textures.empty())
         out.erase("textures");

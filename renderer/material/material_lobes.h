@@ -13,7 +13,12 @@ namespace lookbench {
 inline bool clearcoatOn(const Material& m) { return m.clearcoat > 0.0f; }
 // A sheen colour that is not black (glTF: sheenColorFactor 0 = no sheen).
 inline bool sheenOn(const Material& m) { return std::max({m.sheenColor.r, m.sheenColor.g, m.sheenColor.b}) > 0.0f; }
-// specularFactor or specularColorFactor away from 1 changes the dielectric's Fresnel.
-inline bool specularOn(const Material& m) { return m.specular != 1.0f || m.specularColor != glm::vec3(1.0f); }
+// specularFactor or specularColorFactor away from 1 changes the dielectric's Fresnel, and so can a
+// specular or specular colour texture (glTF multiplies it into the factor of 1).
+inline bool specularOn(const Material& m)
+{
+    return m.specular != 1.0f || m.specularColor != glm::vec3(1.0f) || !m.texture(TextureSlot::Specular).empty() ||
+           !m.texture(TextureSlot::SpecularColor).empty();
+}
 
 } // namespace lookbench

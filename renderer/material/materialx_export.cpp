@@ -162,6 +162,8 @@ class GraphWriter {
         addUvTransform();
         addBaseColour();
         addOrm();
+        addSeparateMaps();
+        addLobeTextures();
         addNormal();
         addEmission();
         addSurfaceAndMaterial();
@@ -252,20 +254,76 @@ class GraphWriter {
     {
         if (file(TextureSlot::Orm).empty())
             return;
+        // A separate roughness or metallic map wins over the ORM's channel (addSeparateMaps), as on load.
+        const bool ownRoughness = !file(TextureSlot::Roughness).empty(), ownMetallic = !file(TextureSlot::Metallic).empty();
+        if (ownRoughness && ownMetallic)
+            return;
         const std::string orm = addImage(TextureSlot::Orm, "vector3");
-        const std::string roughness = add({"extract",
-                                           "N_orm_roughness",
-                                           "float",
-                                           {linkInput("in", "vector3", orm), valueInput("index", "integer", "1")},
-                                           {}});
-        const std::string metalness = add({"extract",
-                                           "N_orm_metalness",
-                                           "float",
-                                           {linkInput("in", "vector3", orm), valueInput("index", "integer", "2")},
-                                           {}});
-        connectMultiplied("specular_roughness", roughness, "float");
-        connectMultiplied("base_metalness", metalness, "float");
+        if (!ownRoughness) {
+            const std::string roughness = add({"extract",
+                                               "N_orm_roughness",
+                                               "float",
+                                               {linkInput("in", "vector3", orm), valueInput("index", "integer", "1")},
+                                               {}});
+            connectMultiplied("specular_roughness", roughness, "float");
+        }
+        if (!ownMetallic) {
+            const std::string metalness = add({"extract",
+                                               "N_orm_metalness",
+                                               "float",
+                                               {linkInput("in", "vector3", orm), valueInput("index", "integer", "2")},
+                                               {}});
+            connectMultiplied("base_metalness", metalness, "float");
+        }
         note("textures.orm: its red channel (ambient occlusion) has no OpenPBR input and is not wired");
+    }
+
+    // One channel (0 R .. 3 A) of a slot's image as a float node.
+    std::string addChannel(TextureSlot slot, int channel)
+    {
+        const char* type = channel == 3 ? "vector4" : "vector3";
+        const std::string image = addImage(slot, type);
+        return add({"extract",
+                    std::string("N_") + textureSlotName(slot) + "_channel",
+                    "float",
+                    {linkInput("in", type, image), valueInput("index", "integer", std::to_string(channel))},
+                    {}});
+    }
+
+    // Separate roughness / metallic maps: the chosen channel times the factor; occlusion has no input.
+    void addSeparateMaps()
+    {
+        if (!file(TextureSlot::Roughness).empty())
+            connectMultiplied("specular_roughness",
+                              addChannel(TextureSlot::Roughness, int(m_material.texture(TextureSlot::Roughness).channel)),
+                              "float");
+        if (!file(TextureSlot::Metallic).empty())
+            connectMultiplied("base_metalness",
+                              addChannel(TextureSlot::Metallic, int(m_material.texture(TextureSlot::Metallic).channel)),
+                              "float");
+        if (!file(TextureSlot::Occlusion).empty())
+            note("textures.occlusion: ambient occlusion has no OpenPBR input and is not wired");
+    }
+
+    // The lobes' factor textures, glTF's channels, each times its factor on the OpenPBR input the
+    // table maps the factor to. Sheen has no OpenPBR input here (its factors are attributes too).
+    void addLobeTextures()
+    {
+        if (!file(TextureSlot::Clearcoat).empty())
+            connectMultiplied("coat_weight", addChannel(TextureSlot::Clearcoat, 0), "float");
+        if (!file(TextureSlot::ClearcoatRoughness).empty())
+            connectMultiplied("coat_roughness", addChannel(TextureSlot::ClearcoatRoughness, 1), "float");
+        if (!file(TextureSlot::Specular).empty())
+            connectMultiplied("specular_weight", addChannel(TextureSlot::Specular, 3), "float");
+        if (!file(TextureSlot::SpecularColor).empty())
+            connectMultiplied("specular_color", addImage(TextureSlot::SpecularColor, "color3"), "color3");
+        for (TextureSlot slot : {TextureSlot::SheenColor, TextureSlot::SheenRoughness})
+            if (const std::string& f = file(slot); !f.empty()) {
+                m_sheenFiles.emplace_back(std::string("lookbench_") + textureSlotName(slot) + "Texture", f);
+                note(std::string("textures.") + textureSlotName(slot) +
+                     ": sheen has no OpenPBR input here, kept as attribute lookbench_" + textureSlotName(slot) +
+                     "Texture = " + f);
+            }
     }
 
     void addNormal()
@@ -339,6 +397,8 @@ class GraphWriter {
                                          ? valueInput("transmission_color", "color3", formatVector(&m.baseColor.x, 3))
                                          : linkInput("transmission_color", "color3", base->second));
         }
+        for (const auto& attribute : m_sheenFiles)
+            material.attributes.push_back(attribute);
         if (const std::string& height = file(TextureSlot::Height); !height.empty()) {
             material.attributes.emplace_back("lookbench_heightTexture", height);
             note("textures.height: no OpenPBR input (parallax), kept as attribute lookbench_heightTexture = " + height);
@@ -384,6 +444,7 @@ class GraphWriter {
     std::set<std::string> m_names;
     std::map<std::string, std::string> m_connections; // surface input -> node feeding it
     std::string m_texcoord;                           // the transformed texcoord node, "" for uv0 as is
+    std::vector<std::pair<std::string, std::string>> m_sheenFiles; // attributes naming the sheen textures
 };
 
 } // namespace

@@ -2,6 +2,8 @@
 // std140 mirrors of the UBOs in shaders/scene/frame_uniforms.glsl and
 // shaders/pbr/material_uniforms.glsl. Only vec4 and mat4 members, so the C++ layout equals std140.
 
+#include "material/material.h"
+
 #include <glm/glm.hpp>
 
 #include <cstddef>
@@ -26,12 +28,39 @@ enum TextureUnit : unsigned {
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
     kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
+    // The lobes' factor textures, read under their lobe's bit; an empty one is bound to 1x1 white.
+    kUnitClearcoat = 18,
+    kUnitClearcoatRoughness = 19,
+    kUnitSheenColor = 20,
+    kUnitSheenRoughness = 21,
+    kUnitSpecular = 22,
+    kUnitSpecularColor = 23,
 };
 
-// The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).
+// The unit a material texture slot is bound to. Roughness, Metallic and Occlusion have none: they are
+// packed into the ORM map on load (material/orm_packing.h), so their ids stay 0 and are never bound.
 constexpr unsigned textureSlotUnit(size_t slot)
 {
-    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : unsigned(kUnitClearcoatNormal);
+    switch (TextureSlot(slot)) {
+    case TextureSlot::ClearcoatNormal: return kUnitClearcoatNormal;
+    case TextureSlot::Clearcoat: return kUnitClearcoat;
+    case TextureSlot::ClearcoatRoughness: return kUnitClearcoatRoughness;
+    case TextureSlot::SheenColor: return kUnitSheenColor;
+    case TextureSlot::SheenRoughness: return kUnitSheenRoughness;
+    case TextureSlot::Specular: return kUnitSpecular;
+    case TextureSlot::SpecularColor: return kUnitSpecularColor;
+    case TextureSlot::Roughness:
+    case TextureSlot::Metallic:
+    case TextureSlot::Occlusion: return kUnitOrm;
+    default: return unsigned(kUnitBaseColor + slot); // BaseColor .. Emissive follow kUnitBaseColor
+    }
+}
+
+// The lobe factor textures: sampled whenever their lobe's bit is on, so bound to white when empty.
+constexpr bool isLobeFactorSlot(TextureSlot s)
+{
+    return s == TextureSlot::Clearcoat || s == TextureSlot::ClearcoatRoughness || s == TextureSlot::SheenColor ||
+           s == TextureSlot::SheenRoughness || s == TextureSlot::Specular || s == TextureSlot::SpecularColor;
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
@@ -42,7 +71,14 @@ enum UvSlot : unsigned {
     kUvNormal = 2,
     kUvEmissive = 3,
     kUvOcclusion = 4,
-    kUvSlotCount = 5,
+    kUvClearcoat = 5, // the lobes' textures on glTF models, each at its own texCoord and transform
+    kUvClearcoatRoughness = 6,
+    kUvSheenColor = 7,
+    kUvSheenRoughness = 8,
+    kUvSpecular = 9,
+    kUvSpecularColor = 10,
+    kUvClearcoatNormal = 11,
+    kUvSlotCount = 12,
 };
 
 struct FrameUniforms {
@@ -83,12 +119,25 @@ struct MaterialUniforms {
     // uvSlots[2s] = (m00, m01, m02, UV set 0 or 1), uvSlots[2s + 1] = (m10, m11, m12, 0), so
     // u' = dot(row0.xyz, (u, v, 1)) and v' = dot(row1.xyz, (u, v, 1)). Identity by default.
     glm::vec4 uvSlots[2 * kUvSlotCount]{
-        {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0},
-        {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0}};
     // Layered lobes (read only under their permutation bits, docs/lobe-*.md):
-    glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness (shading-clamped), z coat normal strength
-    glm::vec4 sheen{0.0f};     // rgb colour, a perceptual roughness (clamped to kMinSheenRoughness)
-    glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f}; // rgb dielectric F0 (IOR, colour and weight), a dielectric F90
+    // The roughness factors are glTF's [0, 1]: the shader multiplies its texture in, then clamps.
+    glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness factor, z coat normal strength
+    glm::vec4 sheen{0.0f};     // rgb colour, a perceptual roughness factor
+    // rgb: IOR's F0 x specularColorFactor (unclamped), a: specularFactor; the shader applies the
+    // textures, then F0 = min(rgb x colour map, 1) x a x specular map, F90 = a x specular map.
+    glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f};
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);

@@ -3,6 +3,8 @@
 #include "material/material_lobes.h"
 #include "math/constants.h"
 #include "math/layered_brdf.h"
+#include "material/orm_packing.h"
+#include "material/texture_channels.h"
 
 #include <algorithm>
 
@@ -22,13 +24,14 @@ MaterialUniforms materialUniforms(const Material& m)
     const float n = std::max(m.ior, 1.0f), r0 = (n - 1.0f) / (n + 1.0f);
     u.optics = glm::vec4(m.ior, m.transmission, m.specularOcclusion, r0 * r0);
     u.uvTransform = glm::vec4(m.uvTiling, m.uvOffset);
-    u.clearcoat = glm::vec4(std::clamp(m.clearcoat, 0.0f, 1.0f),
-                            std::clamp(m.clearcoatRoughness, kMinShadingRoughness, 1.0f), m.normalStrength, 0.0f);
-    u.sheen = glm::vec4(m.sheenColor, std::clamp(m.sheenRoughness, float(brdf::kMinSheenRoughness), 1.0f));
-    // KHR_materials_specular: the dielectric's F0 tinted and both F0 and F90 weighted, once per material.
-    const brdf::DielectricSpecular d =
-        brdf::dielectricSpecular(m.ior, std::clamp(m.specular, 0.0f, 1.0f), glm::dvec3(m.specularColor));
-    u.specular = glm::vec4(glm::vec3(d.f0), float(d.f90));
+    // Factors only: the shader multiplies the lobes' textures in and clamps afterwards (glTF's order),
+    // to kMinShadingRoughness and kMinSheenRoughness (shaders/pbr/layers.glsl).
+    u.clearcoat = glm::vec4(std::clamp(m.clearcoat, 0.0f, 1.0f), std::clamp(m.clearcoatRoughness, 0.0f, 1.0f),
+                            m.normalStrength, 0.0f);
+    u.sheen = glm::vec4(m.sheenColor, std::clamp(m.sheenRoughness, 0.0f, 1.0f));
+    // KHR_materials_specular: the IOR's F0 tinted by the colour factor, unclamped, and the weight; the
+    // shader finishes brdf::dielectricSpecular() with the textures (material_info.glsl).
+    u.specular = glm::vec4(r0 * r0 * m.specularColor, std::clamp(m.specular, 0.0f, 1.0f));
     return u;
 }
 
@@ -36,7 +39,11 @@ MaterialTextures resolveMaterialTextures(const Material& m, TextureCache& cache)
 {
     MaterialTextures t;
     for (size_t i = 0; i < kTextureSlotCount; ++i)
-        t.ids[i] = cache.get(m.textures[i]);
+        if (!isOrmChannelSlot(TextureSlot(i)) && TextureSlot(i) != TextureSlot::Orm)
+            t.ids[i] = cache.get(m.textures[i]);
+    // Separate roughness / metallic / occlusion maps are packed with the ORM map into one ORM texture.
+    t.ids[size_t(TextureSlot::Orm)] = cache.getOrm(ormInputs(m));
+    t.white = cache.white();
     return t;
 }
 
@@ -55,16 +62,21 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::ParallaxShadows, m.parallaxShadows);
     k.set(ShaderFeature::MaterialClearcoat, clearcoatOn(m));
     k.set(ShaderFeature::MaterialSheen, sheenOn(m));
-    k.set(ShaderFeature::MaterialSpecular, specularOn(m));
+    // A specular texture can lower F0 even at factor 1 (glTF multiplies), so it turns the lobe on.
+    k.set(ShaderFeature::MaterialSpecular,
+          specularOn(m) || t[TextureSlot::Specular] != 0 || t[TextureSlot::SpecularColor] != 0);
     k.set(ShaderFeature::HasClearcoatNormalMap, t[TextureSlot::ClearcoatNormal] != 0);
     return k;
 }
 
 void bindMaterialTextures(const MaterialTextures& t)
 {
-    for (size_t i = 0; i < kTextureSlotCount; ++i)
-        if (t.ids[i])
-            glBindTextureUnit(GLuint(textureSlotUnit(i)), t.ids[i]);
+    for (size_t i = 0; i < kTextureSlotCount; ++i) {
+        // A lobe's empty slot reads white (the factor alone): its unit may hold another draw's map.
+        const GLuint id = t.ids[i] ? t.ids[i] : isLobeFactorSlot(TextureSlot(i)) ? t.white : 0;
+        if (id)
+            glBindTextureUnit(GLuint(textureSlotUnit(i)), id);
+    }
     if (t.occlusion)
         glBindTextureUnit(kUnitOcclusion, t.occlusion);
 }

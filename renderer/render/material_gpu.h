@@ -21,18 +21,21 @@ struct MaterialTextures {
     // one tiling/offset; uv1: some slot reads TEXCOORD_1.
     bool perSlotUvs = false;
     bool uv1 = false;
+    // 1x1 white, bound in place of an empty lobe factor slot (isLobeFactorSlot): the factor alone.
+    GLuint white = 0;
     GLuint operator[](TextureSlot s) const { return ids[size_t(s)]; }
 };
 
 MaterialUniforms materialUniforms(const Material& m);
-// Loads (or finds in the cache) every texture the material names; failures become 0 (absent).
+// Loads (or finds in the cache) every texture the material names; failures become 0 (absent). The ORM
+// id is the ORM map packed with any separate roughness / metallic / occlusion map (orm_packing.h).
 MaterialTextures resolveMaterialTextures(const Material& m, TextureCache& cache);
 // `sceneKey` plus HAS_*_MAP for the maps present (HAS_OCCLUSION_MAP for textures.occlusion),
 // HAS_TEXTURE_TRANSFORMS / HAS_UV1 for per-slot UVs, MATERIAL_TRANSMISSION when transmission > 0 and
 // PARALLAX_SHADOWS when asked for (normalised away without a height map or a light).
 ShaderKey materialKey(ShaderKey sceneKey, const Material& m, const MaterialTextures& textures);
 // Binds the present maps to their units (render/gpu_uniforms.h); absent slots are left alone, the
-// permutation never samples them.
+// permutation never samples them, except the lobes' factor slots, which get textures.white.
 void bindMaterialTextures(const MaterialTextures& textures);
 
 } // namespace lookbench::render

@@ -46,6 +46,14 @@ gl::Texture uploadTexture(const ModelTexture& t, std::size_t* bytes)
     return tex;
 }
 
+// The lobes' UV slots and the material texture slot each one feeds.
+constexpr std::pair<unsigned, TextureSlot> kLobeUvSlots[] = {
+    {kUvClearcoat, TextureSlot::Clearcoat},         {kUvClearcoatRoughness, TextureSlot::ClearcoatRoughness},
+    {kUvClearcoatNormal, TextureSlot::ClearcoatNormal}, {kUvSheenColor, TextureSlot::SheenColor},
+    {kUvSheenRoughness, TextureSlot::SheenRoughness}, {kUvSpecular, TextureSlot::Specular},
+    {kUvSpecularColor, TextureSlot::SpecularColor},
+};
+
 // The bindings one material samples through, in UvSlot order (texture -1: slot unused).
 struct SlotBindings {
     std::array<ModelTextureBinding, kUvSlotCount> slot;
@@ -73,6 +81,13 @@ SlotBindings slotBindings(const ModelMaterial& mm, const std::vector<ModelTextur
     const bool packed = imageOf(occ) && imageOf(occ) == imageOf(mr) && sameUvs(occ, mr);
     if (!packed)
         s.slot[kUvOcclusion] = occ;
+    s.slot[kUvClearcoat] = mm.clearcoat;
+    s.slot[kUvClearcoatRoughness] = mm.clearcoatRoughness;
+    s.slot[kUvClearcoatNormal] = mm.clearcoatNormal;
+    s.slot[kUvSheenColor] = mm.sheenColor;
+    s.slot[kUvSheenRoughness] = mm.sheenRoughness;
+    s.slot[kUvSpecular] = mm.specular;
+    s.slot[kUvSpecularColor] = mm.specularColor;
     return s;
 }
 
@@ -146,6 +161,12 @@ ModelGpu::ModelGpu(const ModelData& model)
         else
             m_textures.emplace_back();
     }
+    // What an empty lobe factor slot reads (render/material_gpu.h): the factor alone.
+    m_white = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(m_white.id(), 1, GL_RGBA8, 1, 1);
+    const unsigned char white[4] = {255, 255, 255, 255};
+    glTextureSubImage2D(m_white.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    m_default.textures.white = m_white.id();
     const auto textureId = [&](const ModelTextureBinding& b) -> GLuint {
         return b.texture >= 0 && size_t(b.texture) < m_textures.size() ? m_textures[size_t(b.texture)].id() : 0;
     };
@@ -161,6 +182,9 @@ ModelGpu::ModelGpu(const ModelData& model)
         g.textures.ids[size_t(TextureSlot::Normal)] = textureId(s.slot[kUvNormal]);
         g.textures.ids[size_t(TextureSlot::Emissive)] = textureId(s.slot[kUvEmissive]);
         g.textures.occlusion = textureId(s.slot[kUvOcclusion]);
+        for (const auto& [uvSlot, slot] : kLobeUvSlots)
+            g.textures.ids[size_t(slot)] = textureId(s.slot[uvSlot]);
+        g.textures.white = m_white.id();
         // The ORM map's R is occlusion only when the file packed occlusion there; metallicRoughness
         // alone leaves R meaningless, so its strength is zeroed (a separate occlusion map has its own).
         const bool ormHoldsOcclusion = mm.occlusion.texture >= 0 && s.slot[kUvOcclusion].texture < 0;

@@ -37,6 +37,7 @@ public:
 private:
     std::vector<GpuMesh> m_meshes;
     std::vector<gl::Texture> m_textures;
+    gl::Texture m_white; // 1x1, bound in place of empty lobe factor slots
     std::vector<Material> m_materials;
     Material m_default;
     std::size_t m_bytes = 0;

@@ -2,6 +2,7 @@
 
 #include "core/input_file.h"
 #include "image/rgba_reader.h"
+#include "material/orm_packing.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -30,6 +31,20 @@ int mipLevels(int w, int h)
     while ((std::max(w, h) >> levels) > 0)
         ++levels;
     return levels;
+}
+
+void setSampling(GLuint tex)
+{
+    glGenerateTextureMipmap(tex);
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
+        GLfloat maxAniso = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &maxAniso);
+        glTextureParameterf(tex, GL_TEXTURE_MAX_ANISOTROPY, std::min(maxAniso, 8.0f));
+    }
 }
 
 // Loads `ref` into `out`; returns "" or the reason. Notes on what was changed go to *notes.
@@ -90,16 +105,7 @@ std::string load(const TextureRef& ref, const OcioConfig* ocio, CachedTexture& o
         glTextureSubImage2D(tex, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glGenerateTextureMipmap(tex);
-    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    if (epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
-        GLfloat maxAniso = 1.0f;
-        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &maxAniso);
-        glTextureParameterf(tex, GL_TEXTURE_MAX_ANISOTROPY, std::min(maxAniso, 8.0f));
-    }
+    setSampling(tex);
     out.width = w;
     out.height = h;
     out.channels = spec.nchannels;
@@ -130,6 +136,62 @@ GLuint TextureCache::get(const TextureRef& ref)
         it = m_textures.emplace(key, std::move(t)).first;
     }
     return it->second.texture.id();
+}
+
+GLuint TextureCache::getOrm(const OrmInputs& inputs)
+{
+    if (!inputs.hasSeparateMaps())
+        return get(inputs.orm);
+    const std::string key = inputs.key();
+    auto it = m_textures.find(key);
+    if (it == m_textures.end()) {
+        GLint maxSize = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+        PackedOrm packed = packOrm(inputs, maxSize);
+        m_errors.insert(m_errors.end(), packed.errors.begin(), packed.errors.end());
+        m_notes.insert(m_notes.end(), packed.notes.begin(), packed.notes.end());
+        CachedTexture t;
+        if (packed.width > 0) {
+            // 8-bit codes stay RGBA8, as the ORM map alone would load (the same filtering and mips);
+            // anything else (16-bit, float, decoded, resampled) is RGBA16. The values are data.
+            t.texture = gl::createTexture(GL_TEXTURE_2D);
+            const int levels = mipLevels(packed.width, packed.height);
+            if (packed.eightBit) {
+                std::vector<std::uint8_t> codes(packed.rgba.size());
+                for (size_t i = 0; i < codes.size(); ++i)
+                    codes[i] = std::uint8_t(std::lround(std::clamp(packed.rgba[i], 0.0f, 1.0f) * 255.0f));
+                glTextureStorage2D(t.texture.id(), levels, GL_RGBA8, packed.width, packed.height);
+                glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                glTextureSubImage2D(t.texture.id(), 0, 0, 0, packed.width, packed.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                                    codes.data());
+            } else {
+                glTextureStorage2D(t.texture.id(), levels, GL_RGBA16, packed.width, packed.height);
+                glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+                glTextureSubImage2D(t.texture.id(), 0, 0, 0, packed.width, packed.height, GL_RGBA, GL_FLOAT,
+                                    packed.rgba.data());
+            }
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            setSampling(t.texture.id());
+            t.width = packed.width;
+            t.height = packed.height;
+            t.channels = 3;
+        }
+        it = m_textures.emplace(key, std::move(t)).first;
+    }
+    return it->second.texture.id();
+}
+
+GLuint TextureCache::white()
+{
+    if (!m_white.id()) {
+        m_white = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_white.id(), 1, GL_RGBA8, 1, 1);
+        const std::uint8_t texel[4] = {255, 255, 255, 255};
+        glTextureSubImage2D(m_white.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+        glTextureParameteri(m_white.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(m_white.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    return m_white.id();
 }
 
 std::vector<std::string> TextureCache::takeErrors()

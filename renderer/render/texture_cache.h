@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace lookbench {
+struct OrmInputs; // material/orm_packing.h
+}
+
 namespace lookbench::render {
 
 struct CachedTexture {
@@ -29,6 +33,12 @@ public:
     // the file, is queued for takeErrors() once, and the failure is cached so it is not retried per frame).
     GLuint get(const TextureRef& ref);
     std::vector<std::string> takeErrors();
+    // The ORM texture for `inputs`: the ORM map as get() loads it when no separate map is named,
+    // otherwise the packed RGB (material/orm_packing.h; RGBA8 when every input is 8-bit codes, else
+    // RGBA16) cached by every input's (path, channel).
+    GLuint getOrm(const OrmInputs& inputs);
+    // A 1x1 white RGBA8 texture (what an empty lobe factor slot reads), made on first use.
+    GLuint white();
     // What loading changed but did not refuse (a texture reduced to the GPU's size limit, NaN or Inf
     // set to 0), naming the file; queued once per texture.
     std::vector<std::string> takeNotes();
@@ -43,6 +53,7 @@ private:
     std::map<std::string, CachedTexture> m_textures; // key: colour space + '|' + path
     std::vector<std::string> m_errors;
     std::vector<std::string> m_notes;
+    gl::Texture m_white;
 };
 
 } // namespace lookbench::render

@@ -9,6 +9,9 @@
 #include "pbr/ibl.glsl"
 #include "pbr/material_uniforms.glsl"
 
+// renderer/math/layered_brdf.h kMinSheenRoughness: the sheen roughness floor, applied after its texture.
+const float MIN_SHEEN_ROUGHNESS = 0.07;
+
 layout(binding = 13) uniform sampler2D uSheenLut; // E(NdotV, sheen roughness), R32F (renderer/ibl/sheen_lut.h)
 
 struct LayerInfo {
@@ -25,7 +28,8 @@ struct LayerInfo {
     float sheenScaling;       // 1 - max(sheenColor) min(E, 1): what the sheen leaves to the base
 };
 
-LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV)
+// uv: where the lobes' factor textures are read (each factor times its texture, glTF's channels).
+LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV, vec2 uv)
 {
     LayerInfo l;
     l.clearcoat = 0.0;
@@ -40,15 +44,17 @@ LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV)
     l.sheenNormalisation = 1.0;
     l.sheenScaling = 1.0;
 #ifdef MATERIAL_CLEARCOAT
-    l.clearcoat = uClearcoat.x;
-    l.clearcoatRoughness = uClearcoat.y;
+    l.clearcoat = uClearcoat.x * texture(uClearcoatMap, slotUv(UV_CLEARCOAT, uv)).r;
+    l.clearcoatRoughness = clamp(uClearcoat.y * texture(uClearcoatRoughnessMap, slotUv(UV_CLEARCOAT_ROUGHNESS, uv)).g,
+                                 MIN_SHADING_ROUGHNESS, 1.0);
     l.NcdotV = clamp(dot(Nc, V), 1e-4, 1.0);
     l.coatLut = brdfLut(l.NcdotV, l.clearcoatRoughness);
     l.coatAlbedo = CLEARCOAT_F0 * l.coatLut.x + l.coatLut.y;
 #endif
 #ifdef MATERIAL_SHEEN
-    l.sheenColor = uSheen.rgb;
-    l.sheenRoughness = uSheen.a;
+    l.sheenColor = uSheen.rgb * texture(uSheenColorMap, slotUv(UV_SHEEN_COLOR, uv)).rgb;
+    l.sheenRoughness = clamp(uSheen.a * texture(uSheenRoughnessMap, slotUv(UV_SHEEN_ROUGHNESS, uv)).a,
+                             MIN_SHEEN_ROUGHNESS, 1.0);
     float E = texture(uSheenLut, vec2(NdotV, l.sheenRoughness)).r;
     l.sheenAlbedo = min(E, 1.0);
     l.sheenNormalisation = 1.0 / max(E, 1.0);

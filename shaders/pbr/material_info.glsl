@@ -12,6 +12,13 @@ const int UV_ORM = 1;
 const int UV_NORMAL = 2;
 const int UV_EMISSIVE = 3;
 const int UV_OCCLUSION = 4;
+const int UV_CLEARCOAT = 5;
+const int UV_CLEARCOAT_ROUGHNESS = 6;
+const int UV_SHEEN_COLOR = 7;
+const int UV_SHEEN_ROUGHNESS = 8;
+const int UV_SPECULAR = 9;
+const int UV_SPECULAR_COLOR = 10;
+const int UV_CLEARCOAT_NORMAL = 11;
 
 #ifdef HAS_UV1
 in vec2 vUv1;
@@ -110,9 +117,12 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
     m.f0 = mix(vec3(uOptics.w), m.baseColor, m.metallic); // uOptics.w = ((IOR - 1) / (IOR + 1))^2
     m.f90 = vec3(1.0);
 #ifdef MATERIAL_SPECULAR
-    // KHR_materials_specular (docs/lobe-specular.md): the dielectric's F0 tinted and weighted, F90 weighted.
-    m.f0 = mix(uSpecular.rgb, m.baseColor, m.metallic);
-    m.f90 = mix(vec3(uSpecular.a), vec3(1.0), m.metallic);
+    // KHR_materials_specular (docs/lobe-specular.md): the dielectric's F0 tinted and weighted, F90
+    // weighted; each factor times its texture (white when the slot is empty), brdf::dielectricSpecular().
+    float specularWeight = uSpecular.a * texture(uSpecularMap, slotUv(UV_SPECULAR, uv)).a;
+    vec3 specularTint = uSpecular.rgb * texture(uSpecularColorMap, slotUv(UV_SPECULAR_COLOR, uv)).rgb;
+    m.f0 = mix(min(specularTint, vec3(1.0)) * specularWeight, m.baseColor, m.metallic);
+    m.f90 = mix(vec3(specularWeight), vec3(1.0), m.metallic);
 #endif
     m.diffuseColor = m.baseColor * (1.0 - m.metallic);
     m.specularOcclusion = uOptics.z;

@@ -7,10 +7,10 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uEmissive;        // rgb: colour * strength, w: alpha cutoff (ALPHA_MASK)
     vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount, w dielectric f0 from the IOR
     vec4 uUvTransform;     // xy tiling, zw offset (the vertex stage; not under HAS_TEXTURE_TRANSFORMS)
-    vec4 uUvSlots[10];     // per UV_* slot two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
-    vec4 uClearcoat;       // x factor, y perceptual roughness, z coat normal-map strength (MATERIAL_CLEARCOAT)
-    vec4 uSheen;           // rgb colour, a perceptual roughness (MATERIAL_SHEEN)
-    vec4 uSpecular;        // rgb dielectric F0, a dielectric F90 (MATERIAL_SPECULAR)
+    vec4 uUvSlots[24];     // per UV_* slot (kUvSlotCount 12) two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
+    vec4 uClearcoat;       // x factor, y perceptual roughness factor, z coat normal-map strength (MATERIAL_CLEARCOAT)
+    vec4 uSheen;           // rgb colour, a perceptual roughness factor (MATERIAL_SHEEN)
+    vec4 uSpecular;        // rgb IOR's F0 x colour factor (unclamped), a specular factor (MATERIAL_SPECULAR)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
@@ -20,3 +20,10 @@ layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; ra
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
 layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)
 layout(binding = 12) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw
+// The lobes' factor textures (glTF's channels), sampled under their lobe's bit; 1x1 white when empty.
+layout(binding = 18) uniform sampler2D uClearcoatMap;          // R x clearcoat factor; raw
+layout(binding = 19) uniform sampler2D uClearcoatRoughnessMap; // G x coat roughness factor; raw
+layout(binding = 20) uniform sampler2D uSheenColorMap;         // RGB x sheen colour; sRGB decoded
+layout(binding = 21) uniform sampler2D uSheenRoughnessMap;     // A x sheen roughness factor; raw
+layout(binding = 22) uniform sampler2D uSpecularMap;           // A x specular factor; raw
+layout(binding = 23) uniform sampler2D uSpecularColorMap;      // RGB x specular colour; sRGB decoded

@@ -92,7 +92,7 @@ void main()
     // unless it has a map of its own.
     vec3 Nc = N;
 #ifdef HAS_CLEARCOAT_NORMAL_MAP
-    vec3 ncTs = texture(uClearcoatNormalMap, slotUv(UV_NORMAL, uv)).xyz * 2.0 - 1.0;
+    vec3 ncTs = texture(uClearcoatNormalMap, slotUv(UV_CLEARCOAT_NORMAL, uv)).xyz * 2.0 - 1.0;
     ncTs.y *= uParallax.w;
     ncTs.xy *= uClearcoat.z;
     Nc = normalize(tbn * ncTs);
@@ -115,7 +115,7 @@ void main()
 #ifndef MATERIAL_CLEARCOAT
     vec3 Nc = N;
 #endif
-    LayerInfo layers = layerInfo(N, Nc, V, NdotV);
+    LayerInfo layers = layerInfo(N, Nc, V, NdotV, uv);
     vec3 sheenLight = vec3(0.0), coatLight = vec3(0.0); // each lobe's own light, before composeLayers
 #endif
 

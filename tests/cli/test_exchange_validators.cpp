@@ -1,11 +1,13 @@
-// Every built-in preset, exported by `lookbench export` as .gltf, .glb and .mtlx, passes the other side's
-// own checks: the Khronos glTF Validator (0 errors, 0 warnings; infos and hints are printed) and
+// Every built-in preset, and a material using every texture slot, exported by `lookbench export` as
+// .gltf, .glb and .mtlx, passes the other side's own checks: the Khronos glTF Validator (0 errors, 0 warnings; infos and hints are printed) and
 // MaterialX's document validate() plus GLSL shader generation with its standard libraries. Both run in
 // node from tests/node (packaging/install-npm-tools.sh installs them); without node or the packages the
 // test exits 77, which ctest reports as skipped, with the reason on stderr.
+#include "material/material_json.h"
 #include "material/preset_library.h"
 #include "support/test_support.h"
 
+#include <OpenImageIO/typedesc.h>
 #include <QCoreApplication>
 #include <QProcess>
 #include <QRegularExpression>
@@ -18,6 +20,7 @@
 using namespace lookbench;
 using namespace lookbench::test;
 namespace fs = std::filesystem;
+using nlohmann::json;
 
 namespace {
 constexpr int kSkipped = 77; // SKIP_RETURN_CODE in tests/CMakeLists.txt
@@ -59,6 +62,30 @@ NodeResult runNodeScript(const char* script, const QStringList& files)
     return {node.exitStatus() == QProcess::NormalExit ? node.exitCode() : -1, QString::fromUtf8(node.readAll())};
 }
 
+// A material naming a texture in every slot (small RGBA PNGs, lobes on), in `dir`; "" on failure.
+std::string allSlotsMaterial(const TempDir& dir)
+{
+    std::vector<float> px;
+    for (int i = 0; i < 8 * 8; ++i)
+        px.insert(px.end(), {float(i % 8) / 7.0f, float(i / 8) / 7.0f, 0.5f, 0.75f});
+    const std::string folder = dir.file("all_slots_src");
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (!writeImageFile(folder + "/rgba.png", 8, 8, 4, OIIO::TypeDesc::UINT8, px) ||
+        !writeImageFile(folder + "/small.png", 4, 4, 4, OIIO::TypeDesc::UINT8, std::vector<float>(4 * 4 * 4, 0.5f)))
+        return {};
+    json textures = json::object();
+    for (size_t i = 0; i < kTextureSlotCount; ++i)
+        textures[textureSlotName(TextureSlot(i))] = {{"path", TextureSlot(i) == TextureSlot::Metallic ? "small.png" : "rgba.png"}};
+    textures["normal"]["colorSpace"] = "raw";
+    textures["roughness"]["channel"] = "a";
+    const json material = {{"schemaVersion", 2}, {"name", "All slots"}, {"clearcoat", 1.0}, {"clearcoatRoughness", 0.2},
+                           {"sheenColor", {1.0, 0.5, 0.25}}, {"sheenRoughness", 0.5}, {"specular", 0.5},
+                           {"specularColor", {1.0, 0.9, 0.8}}, {"uvTiling", {2.0, 2.0}}, {"textures", textures}};
+    const std::string path = folder + "/material.json";
+    return writeTextFile(path, material.dump(2)) ? path : std::string();
+}
+
 // Every built-in preset exported as `extension` into `dir`: the files written (one per preset).
 QStringList exportEveryPreset(const TempDir& dir, const std::string& extension, QString* failure)
 {
@@ -69,6 +96,19 @@ QStringList exportEveryPreset(const TempDir& dir, const std::string& extension, 
         return {};
     }
     QStringList files;
+    // Beside the presets, one material using every texture slot (issue 21's lobe textures and the
+    // separate roughness / metallic / occlusion maps with their channels), written here.
+    const std::string slots = allSlotsMaterial(dir);
+    if (slots.empty()) {
+        *failure = "cannot write the all-slots material";
+        return {};
+    }
+    const std::string slotsOut = dir.file("all_slots" + extension);
+    if (const ProcessResult r = runLookbench({"export", "--material", q(slots), "--to", q(slotsOut)}); r.exitCode != 0) {
+        *failure = "all_slots: " + r.err;
+        return {};
+    }
+    files << q(slotsOut);
     for (const PresetEntry& preset : presets) {
         const std::string out = dir.file(preset.id + extension);
         const ProcessResult r = runLookbench({"export", "--material", q(preset.jsonPath.string()), "--to", q(out)});

@@ -40,7 +40,7 @@ json fullDocument()
         "normal": {"path": "tex/normal.png", "colorSpace": "raw"},
         "height": {"path": "../shared/height.png", "colorSpace": "linear"},
         "emissive": {"path": "tex/glow.exr", "colorSpace": "ocio", "ocioColorSpace": "ACEScg"},
-        "clearcoat": {"path": "tex/cc.png"}
+        "futureSlot": {"path": "tex/cc.png"}
       },
       "author": {"name": "someone", "tags": ["a", "b"]}
     })");
@@ -80,7 +80,7 @@ private slots:
         // Only what this build does not know is left in unknownFields.
         // (QCOMPARE cannot take nlohmann::json: Qt's overloads try to convert it to qfloat16.)
         QVERIFY2(doc->unknownFields == json::parse(R"({"author": {"name": "someone", "tags": ["a", "b"]},
-            "textures": {"baseColor": {"note": "from the scan"}, "clearcoat": {"path": "tex/cc.png"}}})"),
+            "textures": {"baseColor": {"note": "from the scan"}, "futureSlot": {"path": "tex/cc.png"}}})"),
                  doc->unknownFields.dump().c_str());
     }
 
@@ -111,7 +111,7 @@ private slots:
         const json saved = json::parse(test::readFileBytes(dir.file("b.json")));
         QVERIFY2(saved["author"]["tags"][1] == json("b"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["baseColor"]["note"] == json("from the scan"), saved.dump().c_str());
-        QVERIFY2(saved["textures"]["clearcoat"]["path"] == json("tex/cc.png"), saved.dump().c_str());
+        QVERIFY2(saved["textures"]["futureSlot"]["path"] == json("tex/cc.png"), saved.dump().c_str());
         QVERIFY2(saved["textures"]["height"]["path"] == json("../shared/height.png"), saved.dump().c_str());
         // Floats are written in their shortest form, not as the nearest double's digits.
         const std::string text = test::readFileBytes(dir.file("b.json"));

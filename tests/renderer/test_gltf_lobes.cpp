@@ -1,7 +1,8 @@
 // glTF files with the layered-lobe extensions (ClearCoatTest- and SheenCloth-like, built in code):
 // the model loader accepts them in extensionsRequired, maps their factors through the parameter
 // table, and the lobe is visibly on: the coated or sheened quad differs from the plain one where
-// nothing else does. The material import reads the coat's normal texture, the export writes it back.
+// nothing else does; a clearcoat texture on a model shows where it is 1 only. The material import
+// reads the coat's normal texture, the export writes it back.
 #include "gltf/gltf_loader.h"
 #include "gltf/material_gltf.h"
 #include "material/material_json.h"
@@ -24,7 +25,7 @@ constexpr int kSize = 48;
 // A 2 x 2 quad facing the camera (+Z) with one material; `extension` is added to it and, when
 // `required`, to extensionsRequired as ClearCoatTest does.
 std::string writeQuad(const TempDir& dir, const std::string& stem, const char* extension, const json& members,
-                      bool required)
+                      bool required, const std::string& image = {})
 {
     gltftest::Builder b;
     b.addMesh({b.primitive({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, gltftest::kQuadNormals, gltftest::kQuadUvs,
@@ -41,6 +42,10 @@ std::string writeQuad(const TempDir& dir, const std::string& stem, const char* e
             b.doc["extensionsRequired"] = {extension};
     }
     b.doc["materials"] = json::array({material});
+    if (!image.empty()) { // texture 0: the image file beside the .gltf
+        b.doc["images"] = json::array({{{"uri", image}}});
+        b.doc["textures"] = json::array({{{"source", 0}}});
+    }
     return b.write(dir.path(), stem);
 }
 
@@ -74,6 +79,17 @@ class GltfLobesTest : public QObject {
         gpu.renderer.setModel(std::make_shared<ModelData>(std::move(*model)));
         const HdrFrame f = gpu.renderHdr(quadScene(), kSize, kSize);
         return {f.at(kSize / 2, kSize / 2)[1], key};
+    }
+
+    HdrFrame quadFrame(const std::string& path)
+    {
+        std::string error;
+        auto model = loadGltf(path, GltfLoadOptions{}, &error);
+        if (!model)
+            qFatal("%s", error.c_str());
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        gpu.renderer.setModel(std::make_shared<ModelData>(std::move(*model)));
+        return gpu.renderHdr(quadScene(), kSize, kSize);
     }
 
 private slots:
@@ -129,20 +145,37 @@ private slots:
         QCOMPARE(model->materials[0].material.specularColor, glm::vec3(1.0f, 0.5f, 0.5f));
     }
 
-    // A lobe texture on a model is not bound yet: the loader says so (and uses the factor).
-    void lobeTexturesOnModelsAreReported()
+    // A model's clearcoatTexture multiplies its factor (R): a texture of R = 0 on the quad's left half
+    // and 1 on its right renders the left like the uncoated quad and the right like the coated one.
+    void clearcoatTextureOnModelRenders()
     {
         TempDir dir;
-        const std::string path = writeQuad(dir, "textured_coat", "KHR_materials_clearcoat",
-                                           {{"clearcoatFactor", 1.0}, {"clearcoatTexture", {{"index", 0}}}}, true);
+        std::vector<std::uint8_t> halves;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x)
+                halves.insert(halves.end(), {std::uint8_t(x < 8 ? 0 : 255), std::uint8_t(x < 8 ? 255 : 0), 0, 255});
+        gltftest::writePng(dir.file("coat.png"), 16, 16, halves);
+        const json coat = {{"clearcoatFactor", 1.0}, {"clearcoatRoughnessFactor", 0.05}};
+        json textured = coat;
+        textured["clearcoatTexture"] = {{"index", 0}};
+        const std::string plain = writeQuad(dir, "plain", nullptr, {}, false);
+        const std::string coated = writeQuad(dir, "coated", "KHR_materials_clearcoat", coat, true);
+        const std::string half = writeQuad(dir, "half", "KHR_materials_clearcoat", textured, true, "coat.png");
         std::string error;
-        const auto model = loadGltf(path, GltfLoadOptions{}, &error);
+        const auto model = loadGltf(half, GltfLoadOptions{}, &error);
         QVERIFY2(model, error.c_str());
-        bool reported = false;
+        QVERIFY(model->materials[0].clearcoat.texture >= 0);
         for (const std::string& w : model->warnings)
-            reported = reported || w.find("clearcoatTexture is not supported on models yet") != std::string::npos;
-        QVERIFY(reported);
-        QCOMPARE(model->materials[0].material.clearcoat, 1.0f);
+            QVERIFY2(w.find("clearcoat") == std::string::npos, w.c_str());
+        const HdrFrame p = quadFrame(plain), c = quadFrame(coated), h = quadFrame(half);
+        // The quad spans the middle of the frame; sample a quarter in from each side, on the centre row.
+        const int y = kSize / 2, left = kSize / 2 - kSize / 8, right = kSize / 2 + kSize / 8;
+        qInfo("left green: plain %.4f coated %.4f textured %.4f; right: plain %.4f coated %.4f textured %.4f",
+              double(p.at(left, y)[1]), double(c.at(left, y)[1]), double(h.at(left, y)[1]), double(p.at(right, y)[1]),
+              double(c.at(right, y)[1]), double(h.at(right, y)[1]));
+        QVERIFY(c.at(left, y)[1] > p.at(left, y)[1] + 0.02f); // the coat shows at all
+        QVERIFY(nearScaled(h.at(left, y), p.at(left, y), 2e-3f));
+        QVERIFY(nearScaled(h.at(right, y), c.at(right, y), 2e-3f));
     }
 
     // The coat's own normal map goes out as clearcoatNormalTexture and comes back into its slot.

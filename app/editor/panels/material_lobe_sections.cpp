@@ -26,7 +26,27 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
     return true;
 }
 
+// The factor texture beside a lobe parameter (glTF's <key>Texture), or Count for none.
+TextureSlot factorSlotOf(std::string_view key)
+{
+    constexpr std::pair<const char*, TextureSlot> slots[] = {
+        {"clearcoat", TextureSlot::Clearcoat},         {"clearcoatRoughness", TextureSlot::ClearcoatRoughness},
+        {"sheenColor", TextureSlot::SheenColor},       {"sheenRoughness", TextureSlot::SheenRoughness},
+        {"specular", TextureSlot::Specular},           {"specularColor", TextureSlot::SpecularColor}};
+    for (const auto& [name, slot] : slots)
+        if (key == name)
+            return slot;
+    return TextureSlot::Count;
+}
+
 } // namespace
+
+bool MaterialLobeSections::isLobeSlot(TextureSlot slot)
+{
+    return slot == TextureSlot::ClearcoatNormal || slot == TextureSlot::Clearcoat ||
+           slot == TextureSlot::ClearcoatRoughness || slot == TextureSlot::SheenColor ||
+           slot == TextureSlot::SheenRoughness || slot == TextureSlot::Specular || slot == TextureSlot::SpecularColor;
+}
 
 MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* parent)
     : QWidget(parent), m_document(document)
@@ -90,29 +110,36 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
             continue;
         }
         m_rows.push_back(row);
+        // The factor's texture right under it, as base colour has its map (glTF multiplies the two).
+        if (const TextureSlot slot = factorSlotOf(p.key); slot != TextureSlot::Count)
+            addSlot(form, slot);
     }
-    if (hasSlot) {
-        auto* slotWidget = new TextureSlotWidget(slot, section.body);
-        form->addRow(slotWidget);
-        m_slots.push_back(slotWidget);
-        connect(slotWidget, &TextureSlotWidget::textureChosen, this, [this](TextureSlot s, const QString& path) {
-            m_document->edit(tr("Load %1 map").arg(TextureSlotWidget::slotLabel(s)),
-                             [&](SceneDescription& d) { d.material.texture(s).path = path.toStdString(); });
-        });
-        connect(slotWidget, &TextureSlotWidget::textureCleared, this, [this](TextureSlot s) {
-            m_document->edit(tr("Clear %1 map").arg(TextureSlotWidget::slotLabel(s)),
-                             [&](SceneDescription& d) { d.material.texture(s).path.clear(); });
-        });
-        connect(slotWidget, &TextureSlotWidget::colorSpaceChosen, this, [this](TextureSlot s, TextureColorSpace cs) {
-            m_document->edit(tr("%1 colour space").arg(TextureSlotWidget::slotLabel(s)),
-                             [&](SceneDescription& d) { d.material.texture(s).colorSpace = cs; });
-        });
-        connect(slotWidget, &TextureSlotWidget::refused, this, &MaterialLobeSections::message);
-    }
+    if (hasSlot)
+        addSlot(form, slot);
     auto* outer = static_cast<QVBoxLayout*>(layout());
     outer->addWidget(section.header);
     outer->addWidget(section.body);
     m_sections.push_back(section);
+}
+
+void MaterialLobeSections::addSlot(QFormLayout* form, TextureSlot slot)
+{
+    auto* slotWidget = new TextureSlotWidget(slot, form->parentWidget());
+    form->addRow(slotWidget);
+    m_slots.push_back(slotWidget);
+    connect(slotWidget, &TextureSlotWidget::textureChosen, this, [this](TextureSlot s, const QString& path) {
+        m_document->edit(tr("Load %1 map").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).path = path.toStdString(); });
+    });
+    connect(slotWidget, &TextureSlotWidget::textureCleared, this, [this](TextureSlot s) {
+        m_document->edit(tr("Clear %1 map").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).path.clear(); });
+    });
+    connect(slotWidget, &TextureSlotWidget::colorSpaceChosen, this, [this](TextureSlot s, TextureColorSpace cs) {
+        m_document->edit(tr("%1 colour space").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).colorSpace = cs; });
+    });
+    connect(slotWidget, &TextureSlotWidget::refused, this, &MaterialLobeSections::message);
 }
 
 void MaterialLobeSections::refresh(SceneParts parts)

@@ -13,6 +13,7 @@
 #include <array>
 #include <vector>
 
+class QFormLayout;
 class QToolButton;
 
 namespace lookbench::editor {
@@ -26,10 +27,10 @@ class MaterialLobeSections : public QWidget {
     Q_OBJECT
 public:
     MaterialLobeSections(SceneDocument* document, QWidget* parent = nullptr);
-    // The slot widget of a lobe's texture (TextureSlot::ClearcoatNormal), or nullptr.
+    // The slot widget of a lobe's texture (ClearcoatNormal and the factor textures), or nullptr.
     TextureSlotWidget* slotWidget(TextureSlot slot) const;
     // Whether `slot` belongs to a lobe section rather than the panel's Maps.
-    static bool isLobeSlot(TextureSlot slot) { return slot == TextureSlot::ClearcoatNormal; }
+    static bool isLobeSlot(TextureSlot slot);
     // A lobe's header button (checked = expanded) and a parameter's controls, by JSON key.
     QToolButton* header(MaterialLobe lobe) const;
     FloatControl* floatControl(const char* key) const;
@@ -52,6 +53,7 @@ private:
     };
 
     void addSection(MaterialLobe lobe, const QString& title, TextureSlot slot, bool hasSlot);
+    void addSlot(QFormLayout* form, TextureSlot slot);
     void refresh(SceneParts parts);
 
     SceneDocument* m_document;

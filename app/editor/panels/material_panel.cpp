@@ -40,6 +40,10 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
             m_document->edit(tr("%1 colour space").arg(TextureSlotWidget::slotLabel(s)),
                              [&](SceneDescription& d) { d.material.texture(s).colorSpace = cs; });
         });
+        connect(slotWidget, &TextureSlotWidget::channelChosen, this, [this](TextureSlot s, TextureChannel c) {
+            m_document->edit(tr("%1 channel").arg(TextureSlotWidget::slotLabel(s)),
+                             [&](SceneDescription& d) { d.material.texture(s).channel = c; });
+        });
         connect(slotWidget, &TextureSlotWidget::refused, this, &MaterialPanel::message);
     }
     layout->addWidget(maps);

@@ -1,6 +1,7 @@
 #include "editor/panels/texture_slot_widget.h"
 
 #include "editor/material/texture_probe.h"
+#include "material/texture_channels.h"
 
 #include <QComboBox>
 #include <QDragEnterEvent>
@@ -34,6 +35,15 @@ QString TextureSlotWidget::slotLabel(TextureSlot slot)
     case TextureSlot::Height: return tr("Height");
     case TextureSlot::Emissive: return tr("Emissive");
     case TextureSlot::ClearcoatNormal: return tr("Coat normal");
+    case TextureSlot::Clearcoat: return tr("Coat");
+    case TextureSlot::ClearcoatRoughness: return tr("Coat roughness");
+    case TextureSlot::SheenColor: return tr("Sheen colour");
+    case TextureSlot::SheenRoughness: return tr("Sheen roughness");
+    case TextureSlot::Specular: return tr("Specular");
+    case TextureSlot::SpecularColor: return tr("Specular colour");
+    case TextureSlot::Roughness: return tr("Roughness");
+    case TextureSlot::Metallic: return tr("Metallic");
+    case TextureSlot::Occlusion: return tr("Occlusion");
     case TextureSlot::Count: break;
     }
     return {};
@@ -66,6 +76,17 @@ TextureSlotWidget::TextureSlotWidget(TextureSlot slot, QWidget* parent)
     layout->addWidget(m_clear, 2, 2);
     layout->addWidget(m_colorSpace, 2, 3);
     layout->addWidget(m_error, 3, 0, 1, 4);
+    if (isOrmChannelSlot(slot)) {
+        // A separate map reads one channel of its file, packed into the ORM layout on load.
+        m_channel = new QComboBox(this);
+        m_channel->setObjectName(QStringLiteral("channel"));
+        for (const char* name : {"R", "G", "B", "A"})
+            m_channel->addItem(tr("Channel %1").arg(QLatin1String(name)));
+        m_channel->setToolTip(tr("The channel of the file this map reads; it replaces the ORM map's own"));
+        layout->addWidget(m_channel, 4, 1, 1, 3);
+        connect(m_channel, &QComboBox::activated, this,
+                [this](int index) { emit channelChosen(m_slot, TextureChannel(index)); });
+    }
     layout->setColumnStretch(3, 1);
 
     connect(load, &QPushButton::clicked, this, [this] {
@@ -89,6 +110,10 @@ void TextureSlotWidget::showTexture(const TextureRef& ref)
         const QSignalBlocker block(m_colorSpace);
         const int index = m_colorSpace->findData(int(ref.colorSpace));
         m_colorSpace->setCurrentIndex(index >= 0 ? index : 0);
+    }
+    if (m_channel) {
+        const QSignalBlocker block(m_channel);
+        m_channel->setCurrentIndex(int(ref.channel));
     }
     m_clear->setEnabled(!path.isEmpty());
     if (path == m_shownPath && (path.isEmpty() || hasThumbnail()))

@@ -24,6 +24,8 @@ public:
     bool tryLoad(const QString& path);
     QString errorText() const;
     QComboBox* colorSpaceBox() const { return m_colorSpace; }
+    // The channel choice of a separate roughness / metallic / occlusion map; nullptr on other slots.
+    QComboBox* channelBox() const { return m_channel; }
     bool hasThumbnail() const;
 
     static QString slotLabel(TextureSlot slot);
@@ -32,6 +34,7 @@ signals:
     void textureChosen(lookbench::TextureSlot slot, const QString& path);
     void textureCleared(lookbench::TextureSlot slot);
     void colorSpaceChosen(lookbench::TextureSlot slot, lookbench::TextureColorSpace space);
+    void channelChosen(lookbench::TextureSlot slot, lookbench::TextureChannel channel);
     void refused(const QString& message);
 
 protected:
@@ -45,6 +48,7 @@ private:
     QLabel* m_error;
     QPushButton* m_clear;
     QComboBox* m_colorSpace;
+    QComboBox* m_channel = nullptr;
     QString m_shownPath;
 };
 
