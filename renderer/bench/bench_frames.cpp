@@ -258,7 +258,7 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
          [](SceneDescription& s) { s.material.specular = 0.5f; }},
         // The lobes' factor textures (docs/exchange.md): every lobe on, the six slots empty (each reads
         // the 1x1 white) against six 64x64 maps of 1, the same image.
-        {"lobe_textures", BenchScene::Sphere, [](SceneDescription& s) { allLobesOn(s.material); },
+        {"lobe_textures", BenchScene::Sphere, [allLobesOn](SceneDescription& s) { allLobesOn(s.material); },
          [&](SceneDescription& s) {
              allLobesOn(s.material);
              for (TextureSlot slot : {TextureSlot::Clearcoat, TextureSlot::ClearcoatRoughness, TextureSlot::SheenColor,

@@ -26,7 +26,9 @@ enum TextureUnit : unsigned {
     kUnitBrdfLut = 7,
     kUnitEnvironment = 8,
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
-    kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
+    // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP). Not 12: the point shadow depth map
+    // (render/shadow_pass.h kUnitShadowDepth) is there, and a coat normal map used to replace it.
+    kUnitClearcoatNormal = 24,
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
     // The lobes' factor textures, read under their lobe's bit; an empty one is bound to 1x1 white.
     kUnitClearcoat = 18,

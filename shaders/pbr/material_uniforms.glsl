@@ -19,7 +19,7 @@ layout(binding = 2) uniform sampler2D uNormalMap;    // tangent space, raw
 layout(binding = 3) uniform sampler2D uHeightMap;    // 1 highest, 0 deepest; raw
 layout(binding = 4) uniform sampler2D uEmissiveMap;  // sRGB decoded
 layout(binding = 9) uniform sampler2D uOcclusionMap; // R occlusion; raw (HAS_OCCLUSION_MAP)
-layout(binding = 12) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw
+layout(binding = 24) uniform sampler2D uClearcoatNormalMap; // the coat's tangent-space normals; raw
 // The lobes' factor textures (glTF's channels), sampled under their lobe's bit; 1x1 white when empty.
 layout(binding = 18) uniform sampler2D uClearcoatMap;          // R x clearcoat factor; raw
 layout(binding = 19) uniform sampler2D uClearcoatRoughnessMap; // G x coat roughness factor; raw

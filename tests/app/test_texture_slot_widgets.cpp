@@ -37,11 +37,11 @@ private slots:
         SceneDocument doc;
         MaterialPanel panel(&doc);
         MaterialLobeSections* lobes = panel.lobeSections();
-        const std::pair<const char*, TextureSlot> slots[] = {
+        const std::pair<const char*, TextureSlot> factorSlots[] = {
             {"clearcoat", TextureSlot::Clearcoat},   {"clearcoatRoughness", TextureSlot::ClearcoatRoughness},
             {"sheenColor", TextureSlot::SheenColor}, {"sheenRoughness", TextureSlot::SheenRoughness},
             {"specular", TextureSlot::Specular},     {"specularColor", TextureSlot::SpecularColor}};
-        for (const auto& [key, slot] : slots) {
+        for (const auto& [key, slot] : factorSlots) {
             TextureSlotWidget* w = lobes->slotWidget(slot);
             QVERIFY2(w, key);
             QCOMPARE(panel.slotWidget(slot), w);

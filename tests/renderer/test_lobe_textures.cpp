@@ -169,6 +169,42 @@ private slots:
                      }});
     }
 
+    // The coat's normal map has a unit of its own: it used to share unit 12 with the point light's
+    // shadow depth map, so a coated sphere with a coat normal map read its shadows from the normal map.
+    void coatNormalMapLeavesTheShadowAlone()
+    {
+        TempDir dir;
+        std::vector<float> flat;
+        for (int i = 0; i < 4 * 4; ++i)
+            flat.insert(flat.end(), {0.5f, 0.5f, 1.0f});
+        QVERIFY(writeImageFile(dir.file("flat.png"), 4, 4, 3, OIIO::TypeDesc::UINT8, flat));
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.05f)));
+        SceneDescription s = lobeScene();
+        s.objects.showPlane = true;
+        s.light.castsShadows = true;
+        s.material.clearcoat = 1.0f;
+        const HdrFrame none = gpu.renderHdr(s, kSize, kSize);
+        s.material.texture(TextureSlot::ClearcoatNormal) = TextureRef{dir.file("flat.png"), TextureColorSpace::Raw, {}};
+        const HdrFrame mapped = gpu.renderHdr(s, kSize, kSize);
+        const std::string key = gpu.renderer.lastFrame().shaderKey;
+        s.light.castsShadows = false;
+        const HdrFrame unshadowed = gpu.renderHdr(s, kSize, kSize);
+        // Summed over the ground below the sphere (its screen radius is a quarter of the frame) and the
+        // sphere's shadow on it.
+        double mapEffect = 0.0, shadowEffect = 0.0;
+        for (int y = kSize / 2 + kSize * 3 / 10; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                mapEffect += double(glm::length(mapped.at(x, y) - none.at(x, y)));
+                shadowEffect += double(glm::length(unshadowed.at(x, y) - mapped.at(x, y)));
+            }
+        qInfo("coat normal map with point shadows (%s): map vs none %.4f, shadows on vs off %.4f", key.c_str(),
+              mapEffect, shadowEffect);
+        QVERIFY2(key.find("USE_POINT_SHADOWS") != std::string::npos && key.find("HAS_CLEARCOAT_NORMAL_MAP") != std::string::npos,
+                 key.c_str());
+        QVERIFY(shadowEffect > 0.5);                 // there is a shadow to lose
+        QVERIFY(mapEffect < 0.02 * shadowEffect);    // and the flat coat map does not change it
+    }
+
     // glTF multiplies: a coat texture under a factor of 0 is no coat, so the bit stays off; a specular
     // texture under the default factor 1 lowers F0, so it turns its bit on.
     void bitsFollowTheProduct()

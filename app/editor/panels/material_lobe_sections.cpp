@@ -29,11 +29,11 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
 // The factor texture beside a lobe parameter (glTF's <key>Texture), or Count for none.
 TextureSlot factorSlotOf(std::string_view key)
 {
-    constexpr std::pair<const char*, TextureSlot> slots[] = {
+    constexpr std::pair<const char*, TextureSlot> kFactorSlots[] = {
         {"clearcoat", TextureSlot::Clearcoat},         {"clearcoatRoughness", TextureSlot::ClearcoatRoughness},
         {"sheenColor", TextureSlot::SheenColor},       {"sheenRoughness", TextureSlot::SheenRoughness},
         {"specular", TextureSlot::Specular},           {"specularColor", TextureSlot::SpecularColor}};
-    for (const auto& [name, slot] : slots)
+    for (const auto& [name, slot] : kFactorSlots)
         if (key == name)
             return slot;
     return TextureSlot::Count;
