@@ -52,10 +52,10 @@ private slots:
             QCOMPARE(w->parentWidget(), factor->parentWidget()); // in the same section
             QCOMPARE(formRow(w), formRow(factor) + 1);            // right under its factor
             QVERIFY(!w->channelBox());                              // glTF fixes the channel
-            const int steps = doc.undoStack()->count();
+            const int steps = doc.undoStack()->index();
             emit w->textureChosen(slot, "/tmp/lobe.png");
             QCOMPARE(doc.scene().material.texture(slot).path, std::string("/tmp/lobe.png"));
-            QCOMPARE(doc.undoStack()->count(), steps + 1);
+            QCOMPARE(doc.undoStack()->index(), steps + 1);
             doc.undoStack()->undo();
             QVERIFY(doc.scene().material.texture(slot).empty());
         }
@@ -79,11 +79,11 @@ private slots:
             QCOMPARE(channel->count(), 4);
             QCOMPARE(channel->currentIndex(), int(doc.scene().material.texture(slot).channel)); // the default
             emit w->textureChosen(slot, "/tmp/map.png");
-            const int steps = doc.undoStack()->count();
+            const int steps = doc.undoStack()->index();
             channel->setCurrentIndex(3);
             emit channel->activated(3);
             QCOMPARE(doc.scene().material.texture(slot).channel, TextureChannel::A);
-            QCOMPARE(doc.undoStack()->count(), steps + 1);
+            QCOMPARE(doc.undoStack()->index(), steps + 1);
             doc.undoStack()->undo();
             QCOMPARE(doc.scene().material.texture(slot).channel, Material{}.texture(slot).channel);
             QCOMPARE(channel->currentIndex(), int(Material{}.texture(slot).channel)); // redrawn from the document

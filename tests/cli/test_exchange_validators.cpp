@@ -98,13 +98,13 @@ QStringList exportEveryPreset(const TempDir& dir, const std::string& extension, 
     QStringList files;
     // Beside the presets, one material using every texture slot (issue 21's lobe textures and the
     // separate roughness / metallic / occlusion maps with their channels), written here.
-    const std::string slots = allSlotsMaterial(dir);
-    if (slots.empty()) {
+    const std::string allSlots = allSlotsMaterial(dir);
+    if (allSlots.empty()) {
         *failure = "cannot write the all-slots material";
         return {};
     }
     const std::string slotsOut = dir.file("all_slots" + extension);
-    if (const ProcessResult r = runLookbench({"export", "--material", q(slots), "--to", q(slotsOut)}); r.exitCode != 0) {
+    if (const ProcessResult r = runLookbench({"export", "--material", q(allSlots), "--to", q(slotsOut)}); r.exitCode != 0) {
         *failure = "all_slots: " + r.err;
         return {};
     }

@@ -178,31 +178,42 @@ private slots:
         for (int i = 0; i < 4 * 4; ++i)
             flat.insert(flat.end(), {0.5f, 0.5f, 1.0f});
         QVERIFY(writeImageFile(dir.file("flat.png"), 4, 4, 3, OIIO::TypeDesc::UINT8, flat));
-        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.05f)));
+        // No environment: every pixel is the point light's alone, so shadowed / unshadowed is the
+        // shadow's own factor, whatever the (coated) material reflects.
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(0.0f)));
         SceneDescription s = lobeScene();
         s.objects.showPlane = true;
-        s.light.castsShadows = true;
         s.material.clearcoat = 1.0f;
-        const HdrFrame none = gpu.renderHdr(s, kSize, kSize);
-        s.material.texture(TextureSlot::ClearcoatNormal) = TextureRef{dir.file("flat.png"), TextureColorSpace::Raw, {}};
-        const HdrFrame mapped = gpu.renderHdr(s, kSize, kSize);
-        const std::string key = gpu.renderer.lastFrame().shaderKey;
-        s.light.castsShadows = false;
-        const HdrFrame unshadowed = gpu.renderHdr(s, kSize, kSize);
-        // Summed over the ground below the sphere (its screen radius is a quarter of the frame) and the
-        // sphere's shadow on it.
-        double mapEffect = 0.0, shadowEffect = 0.0;
-        for (int y = kSize / 2 + kSize * 3 / 10; y < kSize; ++y)
-            for (int x = 0; x < kSize; ++x) {
-                mapEffect += double(glm::length(mapped.at(x, y) - none.at(x, y)));
-                shadowEffect += double(glm::length(unshadowed.at(x, y) - mapped.at(x, y)));
-            }
-        qInfo("coat normal map with point shadows (%s): map vs none %.4f, shadows on vs off %.4f", key.c_str(),
-              mapEffect, shadowEffect);
-        QVERIFY2(key.find("USE_POINT_SHADOWS") != std::string::npos && key.find("HAS_CLEARCOAT_NORMAL_MAP") != std::string::npos,
-                 key.c_str());
-        QVERIFY(shadowEffect > 0.5);                 // there is a shadow to lose
-        QVERIFY(mapEffect < 0.02 * shadowEffect);    // and the flat coat map does not change it
+        const auto shadowFactors = [&](bool coatMap) {
+            s.material.texture(TextureSlot::ClearcoatNormal) =
+                coatMap ? TextureRef{dir.file("flat.png"), TextureColorSpace::Raw, {}} : TextureRef{};
+            s.light.castsShadows = true;
+            const HdrFrame shadowed = gpu.renderHdr(s, kSize, kSize);
+            s.light.castsShadows = false;
+            const HdrFrame lit = gpu.renderHdr(s, kSize, kSize);
+            std::vector<float> f(size_t(kSize) * size_t(kSize), -1.0f); // -1: too dark to tell
+            for (int y = 0; y < kSize; ++y)
+                for (int x = 0; x < kSize; ++x)
+                    if (luminance(lit.at(x, y)) > 1e-3f)
+                        f[size_t(y) * size_t(kSize) + size_t(x)] = luminance(shadowed.at(x, y)) / luminance(lit.at(x, y));
+            return f;
+        };
+        const std::vector<float> none = shadowFactors(false);
+        const std::vector<float> mapped = shadowFactors(true);
+        const std::string key = gpu.renderer.lastFrame().shaderKey; // the unshadowed frame's
+        float worst = 0.0f;
+        int shadowed = 0;
+        for (size_t i = 0; i < none.size(); ++i) {
+            if (none[i] < 0.0f || mapped[i] < 0.0f)
+                continue;
+            shadowed += none[i] < 0.5f;
+            worst = std::max(worst, std::abs(mapped[i] - none[i]));
+        }
+        qInfo("coat normal map with point shadows (%s): %d pixels in shadow, shadow factor with the map vs "
+              "without: worst %.4f", key.c_str(), shadowed, double(worst));
+        QVERIFY2(key.find("HAS_CLEARCOAT_NORMAL_MAP") != std::string::npos, key.c_str());
+        QVERIFY(shadowed > 50);  // there is a shadow on the ground to lose
+        QVERIFY2(worst < 0.02f, qPrintable(QString::number(worst))); // and the coat's map leaves it alone
     }
 
     // glTF multiplies: a coat texture under a factor of 0 is no coat, so the bit stays off; a specular
