@@ -213,7 +213,8 @@ private slots:
         }
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
                                                   "point_shadows", "clearcoat", "sheen", "specular", "volume",
-                                                  "blend", "contact_occlusion", "model_occlusion", "shadow_catcher"}));
+                                                  "blend", "lobe_textures", "contact_occlusion", "model_occlusion",
+                                                  "shadow_catcher"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
