@@ -40,6 +40,21 @@ const char* methodName(IrradianceMethod m)
 }
 } // namespace
 
+// Issue 22: what the maps lack when the sun was split off (a directional light to add back).
+nlohmann::json sunJson(const BakeOutputInfo& info)
+{
+    if (!info.settings.splitSun)
+        return {{"split", false}};
+    const SunLight& sun = info.sun;
+    nlohmann::json j = {{"split", sun.present}, {"description", info.sunDescription}};
+    if (sun.present) {
+        j["direction"] = {sun.direction.x, sun.direction.y, sun.direction.z};
+        j["angularRadiusDegrees"] = double(sun.angularRadius) * 180.0 / 3.14159265358979323846;
+        j["irradiance"] = {sun.irradiance.r, sun.irradiance.g, sun.irradiance.b};
+    }
+    return j;
+}
+
 nlohmann::json bakeReportJson(const std::vector<PassReport>& reports, const BakeOutputInfo& info)
 {
     nlohmann::json passes = nlohmann::json::array();
@@ -69,7 +84,8 @@ nlohmann::json bakeReportJson(const std::vector<PassReport>& reports, const Bake
              {{"cubeSize", s.cubeSize}, {"prefilterSize", s.prefilterSize}, {"prefilterLevels", s.resolvedPrefilterLevels()},
               {"prefilterSamples", s.prefilterSamples}, {"irradianceSize", s.irradianceSize},
               {"irradianceMethod", methodName(s.irradianceMethod)}, {"irradianceSourceSize", s.irradianceSourceSize}}},
-            {"passes", passes}};
+            {"passes", passes},
+            {"sun", sunJson(info)}};
 }
 
 namespace {

@@ -17,6 +17,9 @@ struct BakeOutputInfo {
     HdrLoadReport load;
     BakeSettings settings;
     std::string glRenderer;
+    // Issue 22 (BakeSettings::splitSun): the sun split off the maps, written to report.json as "sun".
+    SunLight sun;
+    std::string sunDescription;
 };
 
 // Whether `folder` may receive a bake: "" when it does not exist, is empty or holds only what a bake

@@ -4,6 +4,7 @@
 // orientation, sampled with world directions; roughness of prefilter mip m is m / (levels - 1).
 
 #include "gl/gl_objects.h"
+#include "math/sun_detection.h"
 
 #include <glm/glm.hpp>
 
@@ -22,6 +23,13 @@ struct EnvironmentMaps {
     int prefilterLevels = 0;
     int irradianceSize = 0;
     std::string sourceName;   // the HDRI's file name, for labels
+    // Issue 22, BakeSettings::splitSun: the sun split off the HDRI (present only then). Irradiance and
+    // prefilter were baked from `bakeSource` (the HDRI less its disc); `environment` keeps the whole
+    // HDRI for the sky and the reference, so the sun is drawn as a directional light
+    // (shaders/pbr/sun_light.glsl) by real-time frames only.
+    SunLight sun;
+    gl::Texture bakeSource;   // the sunless environment cube the maps were baked from (split only)
+    std::string sunDescription; // describeSun() of the bake's detection ("" when the split was not asked)
     bool valid() const { return bool(environment); }
 };
 

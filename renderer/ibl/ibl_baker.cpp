@@ -274,15 +274,20 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
     if (s.irradianceMethod == IrradianceMethod::CosineConvolution)
         m_shaders.compute("ibl/irradiance_convolve.comp.glsl");
     EnvironmentMaps maps;
+    PassReport sunReport; // issue 22: the sun split's detection and second environment pass
+    HdrImage sunless;
+    const HdrImage& source = s.splitSun ? sunSplitSource(image, maps, &sunless, sunReport) : image;
     TimedPass environment, irradiance;
     environment.timer->begin();
-    environmentPass(image, s, maps);
+    environmentPass(source, s, maps);
     environment.timer->end();
     irradiance.timer->begin();
     irradiancePass(s, maps);
     irradiance.timer->end();
     std::vector<PassReport> prefilterReports;
     prefilterPass(s, maps, &prefilterReports);
+    if (maps.sun.present)
+        finishSunSplit(image, s, maps, sunReport);
 
     environment.report.name = "environment";
     environment.report.resolution = cubeResolution(s.cubeSize) + " +mips";
@@ -298,6 +303,8 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
         reports->push_back(environment.report);
         reports->push_back(irradiance.report);
         reports->insert(reports->end(), prefilterReports.begin(), prefilterReports.end());
+        if (s.splitSun)
+            reports->push_back(sunReport);
     }
     return maps;
 }
@@ -321,6 +328,7 @@ void IblBaker::recycle(EnvironmentMaps&& maps)
     };
     keep(maps.environment, maps.environmentSize, log2Int(std::max(maps.environmentSize, 1)) + 1);
     keep(maps.prefiltered, maps.prefilterSize, maps.prefilterLevels);
+    keep(maps.bakeSource, maps.environmentSize, log2Int(std::max(maps.environmentSize, 1)) + 1);
     keep(maps.irradiance, maps.irradianceSize, 1);
     constexpr size_t kMaxSpares = 6; // two bakes' worth: the maps in use and the ones being replaced
     while (m_spareCubes.size() > kMaxSpares)
@@ -372,7 +380,8 @@ HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSet
     glUseProgram(program);
     glProgramUniform2i(program, prefilter::kTargetSize, width, height);
     glProgramUniform1i(program, prefilter::kSampleCount, count);
-    glBindTextureUnit(0, maps.environment.id());
+    // The cube the prefilter was baked from: without the sun when it was split off (issue 22).
+    glBindTextureUnit(0, maps.bakeSource ? maps.bakeSource.id() : maps.environment.id());
     glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, samples.id());
     glDispatchCompute(groupsFor(width), groupsFor(height), 1);

@@ -39,6 +39,9 @@ struct BakeSettings {
     int irradianceSize = 32;     // irradiance cube face edge
     IrradianceMethod irradianceMethod = IrradianceMethod::SphericalHarmonics;
     int irradianceSourceSize = 32; // face edge of the environment mip that SH projection / convolution reads
+    // Issue 22: find the HDRI's sun (math/sun_detection.h) and bake irradiance and prefilter without
+    // it (math/sun_split.h); the maps then carry it as EnvironmentMaps::sun. No sun found: as off.
+    bool splitSun = false;
     int resolvedPrefilterLevels() const;
     // Samples per texel of prefilter mip m (m >= 1): prefilterSamples * 2^(m - 1), at most 65536.
     int prefilterSamplesAt(int mip) const;
@@ -87,6 +90,15 @@ public:
 
 private:
     void environmentPass(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps);
+    // splitSun: detects the sun, bakes the environment cube of the image without it into maps (the
+    // passes' source) and returns the detection; maps.environment is replaced by the whole image's
+    // cube after the passes (finishSunSplit).
+    // Issue 22 (ibl/sun_split_bake.cpp): with splitSun, detects the sun and returns the image the
+    // passes bake from (`image` less its disc, kept in *sunless; `image` when no sun was found),
+    // setting maps.sun; finishSunSplit then keeps that cube as maps.bakeSource and bakes the whole
+    // image's cube as maps.environment (the sky and the reference see the real HDRI).
+    const HdrImage& sunSplitSource(const HdrImage& image, EnvironmentMaps& maps, HdrImage* sunless, PassReport& report);
+    void finishSunSplit(const HdrImage& image, const BakeSettings& s, EnvironmentMaps& maps, PassReport& report);
     void irradiancePass(const BakeSettings& s, EnvironmentMaps& maps);
     // Fills `buffer` with mip m's samples (math/prefilter_samples.h), std430 layout; returns the count.
     int uploadPrefilterSamples(const BakeSettings& s, int mip, GLuint buffer) const;

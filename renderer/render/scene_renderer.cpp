@@ -19,6 +19,8 @@
 #include "render/shadow_casters.h"
 #include "render/shadow_pass.h"
 #include "render/sky_pass.h"
+#include "render/sun_light.h"
+#include "render/sun_shadow_pass.h"
 #include "render/texture_cache.h"
 #include "render/tiled_render.h"
 
@@ -65,6 +67,7 @@ struct SceneRenderer::Impl {
     DrawSubmission draws;
     std::unique_ptr<ShadowPass> shadows; // issue 22: made by the first frame with USE_POINT_SHADOWS
     gl::Buffer contactOcclusion;         // issue 22: the occluding sphere (UBO binding 6), made on first use
+    std::unique_ptr<SunShadowPass> sun;  // issue 22: made by the first frame with USE_SUN_LIGHT
     GpuTimerRing timers;
     MaterialTextures editedTextures;
     std::array<TextureRef, kTextureSlotCount> editedTextureRefs;
@@ -139,7 +142,8 @@ struct SceneRenderer::Impl {
 
 void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const FrameUniforms& frame)
 {
-    const ShaderKey sceneKey = sceneFeatures(scene, environmentValid());
+    const ShaderKey sceneKey =
+        withSunFeatures(sceneFeatures(scene, environmentValid()), environment.get(), scene.environment, referenceIbl);
     extraLightCount = enabledExtraLights(scene);
     // The edited material: shared by the sphere, the plane and (when applied) the model.
     // Texture look-ups build cache keys (strings): only redo them when the material's maps changed.
@@ -223,6 +227,21 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         drawCalls += shadows->render(frustum, scene.light.size, [this] { return draws.drawShadowCasters(); });
         shadows->bind();
     }
+    // The sun split off the environment (issue 22): its uniforms, and its shadow map when asked.
+    const ShaderKey sunKey = withSunFeatures(ShaderKey{}, environment.get(), scene.environment, referenceIbl);
+    const bool sunLight = sunKey.has(ShaderFeature::UseSunLight);
+    const bool sunShadows = sunKey.has(ShaderFeature::UseSunShadows);
+    if (sunLight) {
+        if (!sun)
+            sun = std::make_unique<SunShadowPass>(shaders);
+        const CasterBounds casters = shadowCasterBounds(drawList, sources);
+        const SunShadowFrustum frustum =
+            casters.any ? sunShadowFrustum(sunWorldDirection(environment->sun, scene.environment), casters.centre,
+                                           casters.radius)
+                        : SunShadowFrustum{};
+        drawCalls += sun->prepare(environment->sun, scene, sunShadows, frustum, [this] { return draws.drawShadowCasters(); });
+        sun->bind(sunShadows);
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, targets.width(), targets.height());
@@ -277,6 +296,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         glBindSampler(kUnitShadowCompare, 0);
         glBindSampler(kUnitShadowDepth, 0);
     }
+    if (sunLight)
+        SunShadowPass::unbind(sunShadows);
     // The display pass draws a full-screen triangle into a framebuffer that may have a depth buffer
     // of its own (QOpenGLWidget's): leave no depth test or culling behind for it or the caller.
     glDisable(GL_DEPTH_TEST);

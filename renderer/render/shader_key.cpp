@@ -13,6 +13,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
     ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
     ShaderFeature::HasClearcoatNormalMap,
+    ShaderFeature::UseSunLight, ShaderFeature::UseSunShadows,
 };
 } // namespace
 
@@ -43,6 +44,8 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
     case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
     case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
+    case ShaderFeature::UseSunLight: return "USE_SUN_LIGHT";
+    case ShaderFeature::UseSunShadows: return "USE_SUN_SHADOWS";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -82,6 +85,11 @@ ShaderKey ShaderKey::normalised() const
     // The sphere occludes the environment; without one there is nothing to occlude.
     if (!has(ShaderFeature::UseIbl))
         k.set(ShaderFeature::UseContactOcclusion, false);
+    // The sun is a part of the environment (split off it), and its shadow map is the sun's.
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::UseSunLight, false);
+    if (!k.has(ShaderFeature::UseSunLight))
+        k.set(ShaderFeature::UseSunShadows, false);
     return k;
 }
 

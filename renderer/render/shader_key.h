@@ -38,9 +38,13 @@ enum class ShaderFeature : std::uint32_t {
     HeightAsBump = 1u << 23,       // a height map without a normal map: normal from its gradient (pbr/bump.glsl)
     UsePointShadows = 1u << 24,    // the first point light's shadow map (render/shadow_pass.h; needs UsePunctualLight)
     UseContactOcclusion = 1u << 25, // the preview sphere occludes the sky of the rest (math/sphere_occlusion.h; needs UseIbl)
+    // The HDRI's sun split off as a directional light of angular size (docs/hdri-sun.md): set only for
+    // real-time frames of maps baked with BakeSettings::splitSun that found a sun.
+    UseSunLight = 1u << 27,        // shaders/pbr/sun_light.glsl (needs UseIbl)
+    UseSunShadows = 1u << 28,      // its directional shadow map (render/sun_shadow_pass.h; needs UseSunLight)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 32 bits of a program's key).
-constexpr int kShaderFeatureBits = 26;
+constexpr int kShaderFeatureBits = 29;
 
 class ShaderKey {
 public:

@@ -197,6 +197,8 @@ void readEnvironment(ObjectReader& r, EnvironmentSettings& e, const fs::path& fo
     enumeration(r, "background", e.background, kBackgrounds);
     r.number("backgroundBlurRoughness", e.backgroundBlurRoughness, 0.0, 1.0);
     r.vector<3>("backgroundColor", e.backgroundColor, 0.0, kMaxColour);
+    r.boolean("splitSun", e.splitSun);     // issue 22
+    r.boolean("sunShadows", e.sunShadows); // issue 22
 }
 
 void readObjects(ObjectReader& r, SceneObjects& o, const fs::path& folder)
@@ -434,6 +436,8 @@ std::string lookToJson(const LookDocument& document, const fs::path& folder)
     env["background"] = nameOf(s.environment.background, kBackgrounds);
     env["backgroundBlurRoughness"] = number(s.environment.backgroundBlurRoughness);
     env["backgroundColor"] = vec3(s.environment.backgroundColor);
+    env["splitSun"] = s.environment.splitSun;     // issue 22
+    env["sunShadows"] = s.environment.sunShadows; // issue 22
 
     json& camera = objectIn(out, "camera");
     camera["target"] = vec3(s.camera.target);

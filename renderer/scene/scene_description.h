@@ -25,6 +25,10 @@ struct EnvironmentSettings {
     BackgroundMode background = BackgroundMode::Environment;
     float backgroundBlurRoughness = 0.5f; // which prefilter roughness the blurred background shows
     glm::vec3 backgroundColor{0.18f};
+    // Issue 22 (docs/hdri-sun.md): bake the HDRI without its sun and light with the sun as a
+    // directional light of its angular size (only when the HDRI has one), casting a shadow map.
+    bool splitSun = false;
+    bool sunShadows = true;
     bool operator==(const EnvironmentSettings&) const = default;
 };
 

@@ -31,6 +31,13 @@
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
 #include "pbr/contact_occlusion.glsl"
 #endif
+#if defined(USE_SUN_LIGHT) && !defined(REFERENCE_IBL)
+// The HDRI's sun split off as a directional light (issue 22); sun_shadows.glsl needs it first.
+#include "pbr/sun_light.glsl"
+#endif
+#if defined(USE_SUN_SHADOWS) && !defined(REFERENCE_IBL)
+#include "pbr/sun_shadows.glsl"
+#endif
 #if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
 // After the estimator, whose includes are all it needs (none of its own to swallow).
 #include "reference/layered_bsdf.glsl"
@@ -157,6 +164,14 @@ void main()
 #if defined(USE_CONTACT_OCCLUSION) && !defined(REFERENCE_IBL)
     // Only the environment terms are in `color` here: the sphere hides part of the sky (issue 22).
     color *= 1.0 - sphereOcclusion(vWorldPosition, normalize(vNormal), uOccluderSphere.xyz, uOccluderSphere.w);
+#endif
+#if defined(USE_SUN_LIGHT) && !defined(REFERENCE_IBL)
+    // The sun the bake split off the environment (the reference sees it in the environment itself).
+    float sunVisibility = 1.0;
+#ifdef USE_SUN_SHADOWS
+    sunVisibility = sunShadow(vWorldPosition, sunShadowGeometricNormal(vWorldPosition, N));
+#endif
+    color += sunLightBrdfCosine(m, N, V, NdotV, directEnergyCompensation(m.f0, lut)) * sunVisibility;
 #endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;

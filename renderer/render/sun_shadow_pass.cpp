@@ -1,0 +1,88 @@
+#include "render/sun_shadow_pass.h"
+
+namespace lookbench::render {
+namespace {
+// The point light's bias (render/shadow_pass.cpp): slope factor for grazing light, units for rounding.
+constexpr float kSlopeBias = 2.0f;
+constexpr float kConstantBias = 4.0f;
+} // namespace
+
+SunShadowPass::SunShadowPass(ShaderLibrary& shaders) : m_shaders(shaders), m_uniforms(gl::createBuffer())
+{
+    glNamedBufferData(m_uniforms.id(), sizeof(SunUniforms), nullptr, GL_DYNAMIC_DRAW);
+}
+
+void SunShadowPass::ensureMap()
+{
+    if (m_depth)
+        return;
+    m_depth = gl::createTexture(GL_TEXTURE_2D);
+    m_framebuffer = gl::createFramebuffer();
+    m_compare = gl::createSampler();
+    m_raw = gl::createSampler();
+    glTextureStorage2D(m_depth.id(), 1, GL_DEPTH_COMPONENT24, kMapSize, kMapSize);
+    glNamedFramebufferTexture(m_framebuffer.id(), GL_DEPTH_ATTACHMENT, m_depth.id(), 0);
+    glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
+    const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f}; // outside the map: the far depth, lit
+    for (GLuint s : {m_compare.id(), m_raw.id()}) {
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
+    }
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+int SunShadowPass::prepare(const SunLight& sun, const SceneDescription& scene, bool shadows,
+                           const SunShadowFrustum& frustum, const std::function<int()>& drawCasters)
+{
+    const SunUniforms u = makeSunUniforms(sun, scene, shadows ? frustum : SunShadowFrustum{}, kMapSize);
+    glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
+    if (!shadows || !frustum.valid)
+        return 0;
+    ensureMap();
+    const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "scene/sun_shadow_depth.vert.glsl"},
+                                              {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}});
+    glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
+    glViewport(0, 0, kMapSize, kMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(m_framebuffer.id(), GL_DEPTH, 0, &clearDepth);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // open meshes cast from both faces
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kSlopeBias, kConstantBias);
+    glUseProgram(program);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kSunUniformBinding, m_uniforms.id());
+    const int calls = drawCasters();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    return calls;
+}
+
+void SunShadowPass::bind(bool shadows) const
+{
+    glBindBufferBase(GL_UNIFORM_BUFFER, kSunUniformBinding, m_uniforms.id());
+    if (!shadows || !m_depth)
+        return;
+    glBindTextureUnit(kUnitSunShadowCompare, m_depth.id());
+    glBindTextureUnit(kUnitSunShadowDepth, m_depth.id());
+    glBindSampler(kUnitSunShadowCompare, m_compare.id());
+    glBindSampler(kUnitSunShadowDepth, m_raw.id());
+}
+
+void SunShadowPass::unbind(bool shadows)
+{
+    if (!shadows)
+        return;
+    glBindSampler(kUnitSunShadowCompare, 0);
+    glBindSampler(kUnitSunShadowDepth, 0);
+}
+
+} // namespace lookbench::render

@@ -1,0 +1,10 @@
+// Depth of the shadow casters along the sun (render/sun_shadow_pass.h).
+#include "scene/frame_uniforms.glsl"
+#include "pbr/sun_uniforms.glsl"
+
+layout(location = 0) in vec3 aPosition;
+
+void main()
+{
+    gl_Position = uSunShadowViewProjection * (uModel * vec4(aPosition, 1.0));
+}
