@@ -5,6 +5,8 @@
 #include "ibl/bake_output.h"
 #include "ibl/bake_validation.h"
 #include "ibl/ibl_baker.h"
+#include "math/sun_detection.h"
+#include "math/sun_split.h"
 
 #include <cstdio>
 
@@ -35,6 +37,8 @@ int runBake(const QStringList& args)
     parser.addOption({"prefilter-size", "Prefiltered cube face size at roughness 0 (default 128, at most the cube size).", "N"});
     parser.addOption({"samples", "GGX samples per prefilter texel at mip 1, doubling per coarser mip (default 64).", "N"});
     parser.addOption({"irradiance", "Irradiance method: sh9 (default) or convolution.", "METHOD"});
+    parser.addOption({"split-sun", "Find the HDRI's sun and bake the maps without it (the sun, a directional light "
+                                   "of its angular size, is written to report.json)."});
     parser.addOption({"force", "Write into a folder that holds other files too (they are kept; stale bake files "
                                "go). Without it such a folder is refused."});
     if (auto exit = parseOrExit(parser, "bake", args,
@@ -66,6 +70,7 @@ int runBake(const QStringList& args)
         else
             return fail("bake", "--irradiance must be sh9 or convolution, got '" + method + "'");
     }
+    settings.splitSun = parser.isSet("split-sun"); // issue 22
     if (const std::string why = validateBakeSettings(settings); !why.empty())
         return fail("bake", QString::fromStdString(why));
 
@@ -92,7 +97,11 @@ int runBake(const QStringList& args)
         IblBaker baker(shaders);
         std::vector<PassReport> reports;
         const EnvironmentMaps maps = baker.bake(*image, settings, &reports);
-        measureBakeErrors(*image, maps, settings, reports);
+        // With the sun split off, the maps are measured against the image they were baked from.
+        const HdrImage measured = maps.sun.present ? removeSun(*image, detectSun(*image)) : HdrImage{};
+        measureBakeErrors(maps.sun.present ? measured : *image, maps, settings, reports);
+        info.sun = maps.sun;
+        info.sunDescription = maps.sunDescription;
         reports.push_back(measureBrdfLutError());
         if (const std::string e = writeBakeOutput(baker, maps, reports, info, out, parser.isSet("force"));
             !e.empty())
@@ -100,6 +109,9 @@ int runBake(const QStringList& args)
         std::printf("Baked %s (%dx%d) on %s\n", info.hdriPath.c_str(), image->width, image->height,
                     info.glRenderer.c_str());
         printTable(reports);
+        if (settings.splitSun)
+            std::printf("%s%s\n", maps.sunDescription.c_str(),
+                        maps.sun.present ? " (split off: a directional light, not in the maps)" : "");
         std::printf("brdf_lut: computed at build time (%u visible-normal samples), costs nothing per HDRI;"
                     " error against a 2^18-sample half-vector reference.\n",
                     unsigned(reports.back().samples));

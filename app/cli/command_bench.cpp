@@ -39,11 +39,31 @@ void printInteractiveLatency(const nlohmann::json& r)
                     p["interactiveOverFull"].get<double>());
 }
 
+// Issue 22: the sun split judged in the shaded sphere (docs/hdri-sun.md).
+void printHdriSun(const nlohmann::json& r)
+{
+    std::printf("\nHDRI sun split: real-time sphere against the reference, RMS relative luminance difference over\n"
+                "the sphere's pixels (default bake; the reference's own noise beside it):\n");
+    for (const auto& e : r["hdriSun"]["environments"])
+        std::printf("  %-24s bake %.1f ms unsplit, %.1f ms split (x%.2f); %s\n",
+                    e["environment"].get<std::string>().c_str(), e["bakeMsUnsplit"].get<double>(),
+                    e["bakeMsSplit"].get<double>(), e["splitOverUnsplit"].get<double>(),
+                    e["sun"].get<std::string>().c_str());
+    std::printf("  %-24s %-10s %9s %9s %9s %9s\n", "environment", "material", "roughness", "unsplit", "split", "noise");
+    for (const auto& row : r["hdriSun"]["rows"])
+        std::printf("  %-24s %-10s %9.1f %8.2f%% %8.2f%% %8.2f%%\n", row["environment"].get<std::string>().c_str(),
+                    row["material"].get<std::string>().c_str(), row["roughness"].get<double>(),
+                    100.0 * row["rmsRelativeUnsplit"].get<double>(), 100.0 * row["rmsRelativeSplit"].get<double>(),
+                    100.0 * row["referenceNoise"].get<double>());
+}
+
 void printSummary(const nlohmann::json& r)
 {
     if (!r.contains("bake")) { // --only: the sections run
         if (r.contains("interactiveLatency"))
             printInteractiveLatency(r);
+        if (r.contains("hdriSun"))
+            printHdriSun(r);
         return;
     }
     const auto ms = [](const nlohmann::json& s) { return medianRange(s); };
@@ -93,6 +113,7 @@ void printSummary(const nlohmann::json& r)
                 r["shaderCompile"]["totalCompileLinkMs"].get<double>(),
                 double(r["gpuMemory"]["iblTotalBytes"].get<size_t>()) / (1024.0 * 1024.0));
     printInteractiveLatency(r);
+    printHdriSun(r);
 }
 
 } // namespace
@@ -106,7 +127,7 @@ int runBench(const QStringList& args)
                               "and forest).",
                       "FILE"});
     parser.addOption({"json", "Write every measurement to this JSON file (atomically).", "OUT"});
-    parser.addOption({"only", "Run only this section (interactiveLatency); repeatable.", "SECTION"});
+    parser.addOption({"only", "Run only this section (interactiveLatency, hdriSun); repeatable.", "SECTION"});
     if (auto exit = parseOrExit(parser, kCommand, args,
                                 "Measure bake, HDRI switch, frame times, shader compilation, GPU memory and stiff "
                                 "cases on this machine."))

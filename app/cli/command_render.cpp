@@ -212,7 +212,12 @@ int runRender(const QStringList& args)
     try {
         ShaderLibrary shaders;
         IblBaker baker(shaders);
-        auto environment = std::make_shared<EnvironmentMaps>(baker.bake(inputs->hdri, BakeSettings{}));
+        BakeSettings bakeSettings;
+        bakeSettings.splitSun = scene.environment.splitSun; // --split-sun or the look's (issue 22)
+        auto environment = std::make_shared<EnvironmentMaps>(baker.bake(inputs->hdri, bakeSettings));
+        if (bakeSettings.splitSun)
+            std::fprintf(stderr, "lookbench render: %s: %s\n", inputs->hdriPath.c_str(),
+                         environment->sunDescription.c_str());
         // The renderer goes first: its GL objects must die while the context is current.
         SceneRenderer renderer(shaders);
         renderer.setEnvironment(environment);

@@ -98,7 +98,9 @@ int runTurntable(const QStringList& args)
     try {
         ShaderLibrary shaders;
         IblBaker baker(shaders);
-        auto environment = std::make_shared<EnvironmentMaps>(baker.bake(inputs->hdri, BakeSettings{}));
+        BakeSettings bakeSettings;
+        bakeSettings.splitSun = inputs->scene.environment.splitSun; // the look's (issue 22)
+        auto environment = std::make_shared<EnvironmentMaps>(baker.bake(inputs->hdri, bakeSettings));
         SceneRenderer renderer(shaders); // before its GL objects' context goes away
         renderer.setEnvironment(environment);
         if (inputs->ocioConfig)

@@ -28,6 +28,8 @@ void addRenderCheckOptions(QCommandLineParser& parser)
     parser.addOption({"shadows", "Real-time shadows of the point light (a shadow map with PCSS soft edges)."});
     parser.addOption({"light-size", "Radius of the point light for soft shadow edges, world units (default 0.05).", "R"});
     parser.addOption({"contact-occlusion", "The sphere darkens the environment lighting around it (the sky it hides)."});
+    parser.addOption({"split-sun", "Split the HDRI's sun off as a directional light of its angular size with a shadow "
+                                   "map; the rest bakes without it (the reference still sees the whole HDRI)."});
     parser.addOption({"reference", "Render the Monte Carlo reference (environment and lights traced against the "
                                    "sphere, plane and model) instead of the real-time frame; prints samples, time "
                                    "and the RMS difference from the real-time frame."});
@@ -51,6 +53,7 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
     }
     request.shadows = parser.isSet("shadows");
     request.contactOcclusion = parser.isSet("contact-occlusion");
+    request.splitSun = parser.isSet("split-sun");
     if (parser.isSet("light-size")) {
         const auto size = doubleOption(parser, "light-size", 0.05, 0.0, 100.0, kCommand);
         if (!size)

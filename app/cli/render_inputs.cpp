@@ -193,6 +193,8 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
         scene.light.size = *request.lightSize;
     if (request.contactOcclusion)
         scene.options.contactOcclusion = true;
+    if (request.splitSun)
+        scene.environment.splitSun = true;
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

@@ -31,6 +31,7 @@ struct RenderRequest {
     bool shadows = false;             // --shadows: the first light's real-time shadow map
     std::optional<float> lightSize;   // --light-size: its radius for the soft edges
     bool contactOcclusion = false;    // --contact-occlusion
+    bool splitSun = false;            // --split-sun: the HDRI's sun as a directional light (docs/hdri-sun.md)
     float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
 };
 

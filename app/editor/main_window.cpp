@@ -75,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     connect(m_environmentLoader, &EnvironmentLoader::progress, m_environmentPanel, &EnvironmentPanel::showBakeProgress);
     connect(m_environmentLoader, &EnvironmentLoader::progress, this, [this](const QString& t) { showMessage(t, false); });
     connect(m_environmentLoader, &EnvironmentLoader::finished, m_environmentPanel, &EnvironmentPanel::showBakeFinished);
+    connect(m_environmentLoader, &EnvironmentLoader::sunDetected, m_environmentPanel, &EnvironmentPanel::showSunDetection);
     connect(m_environmentLoader, &EnvironmentLoader::finished, this,
             [this](const QString& t, bool ok) { showMessage(t, !ok); });
     connect(m_modelLoader, &ModelLoader::progress, m_objectPanel, &ObjectPanel::showModelProgress);

@@ -5,6 +5,7 @@
 #include "editor/widgets/color_button.h"
 #include "editor/widgets/float_control.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
@@ -41,7 +42,9 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     : QWidget(parent), m_document(document), m_hdri(new QComboBox(this)), m_background(new QComboBox(this)),
       m_rotation(new FloatControl(-180, 180, 1, this)), m_exposure(new FloatControl(-10, 10, 2, this)),
       m_intensity(new FloatControl(0, 10, 3, this)), m_blur(new FloatControl(0, 1, 2, this)),
-      m_backgroundColor(new ColorButton(this)), m_progress(new QProgressBar(this)), m_status(new QLabel(this))
+      m_backgroundColor(new ColorButton(this)), m_progress(new QProgressBar(this)), m_status(new QLabel(this)),
+      m_splitSun(new QCheckBox(tr("Split sun"), this)), m_sunShadows(new QCheckBox(tr("Sun shadows"), this)),
+      m_sun(new QLabel(this))
 {
     auto* form = new QFormLayout(this);
     for (const QString& path : builtInHdris())
@@ -58,6 +61,14 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     form->addRow(tr("Background"), m_background);
     form->addRow(tr("Blur roughness"), m_blur);
     form->addRow(tr("Background colour"), m_backgroundColor);
+    // Issue 22 (docs/hdri-sun.md): the HDRI's sun as a directional light, the rest baked without it.
+    m_splitSun->setToolTip(tr("Bake the environment without its sun and light with the sun as a directional "
+                              "light of its angular size, casting a shadow"));
+    m_sun->setWordWrap(true);
+    m_sun->setText(tr("Sun: not detected yet"));
+    form->addRow(m_splitSun);
+    form->addRow(m_sunShadows);
+    form->addRow(m_sun);
     m_progress->setRange(0, 100);
     m_progress->hide();
     m_status->setWordWrap(true);
@@ -86,6 +97,13 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
                          SceneDocument::mergeKeyFor("backgroundColour"));
     });
     connect(m_backgroundColor, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
+    connect(m_splitSun, &QCheckBox::toggled, this, [this](bool on) {
+        m_document->edit(on ? tr("Split sun") : tr("Keep sun in environment"),
+                         [&](SceneDescription& d) { d.environment.splitSun = on; });
+    });
+    connect(m_sunShadows, &QCheckBox::toggled, this, [this](bool on) {
+        m_document->edit(tr("Sun shadows"), [&](SceneDescription& d) { d.environment.sunShadows = on; });
+    });
     const EnvironmentSettings defaults;
     m_rotation->setDefaultValue(double(defaults.rotationDegrees));
     m_exposure->setDefaultValue(double(defaults.exposureEV));
@@ -142,6 +160,17 @@ QString EnvironmentPanel::statusText() const
     return m_status->text();
 }
 
+void EnvironmentPanel::showSunDetection(const QString& text, bool found)
+{
+    m_sun->setStyleSheet(found ? QString() : QStringLiteral("color: palette(mid);"));
+    m_sun->setText(found ? tr("Sun: %1").arg(text) : text.left(1).toUpper() + text.mid(1));
+}
+
+QString EnvironmentPanel::sunText() const
+{
+    return m_sun->text();
+}
+
 void EnvironmentPanel::refresh(SceneParts parts)
 {
     if (!(parts & ScenePart::Environment))
@@ -166,6 +195,10 @@ void EnvironmentPanel::refresh(SceneParts parts)
     m_blur->setEnabled(env.background == BackgroundMode::BlurredEnvironment);
     m_backgroundColor->setLinearColor(env.backgroundColor);
     m_backgroundColor->setEnabled(env.background == BackgroundMode::SolidColor);
+    const QSignalBlocker blockSplit(m_splitSun), blockShadows(m_sunShadows);
+    m_splitSun->setChecked(env.splitSun);
+    m_sunShadows->setChecked(env.sunShadows);
+    m_sunShadows->setEnabled(env.splitSun);
 }
 
 } // namespace lookbench::editor

@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QProgressBar;
@@ -35,6 +36,8 @@ public:
     // Bake feedback: percent in [0, 100]; text names the file (and the error, if any).
     void showBakeProgress(const QString& text, int percent);
     void showBakeFinished(const QString& text, bool ok);
+    // Issue 22: the sun the loaded HDRI has (direction, size, colour) or why it has none.
+    void showSunDetection(const QString& text, bool found);
 
     QComboBox* hdriBox() const { return m_hdri; }
     QComboBox* backgroundBox() const { return m_background; }
@@ -43,6 +46,9 @@ public:
     FloatControl* intensity() const { return m_intensity; }
     QProgressBar* progressBar() const { return m_progress; }
     QString statusText() const;
+    QCheckBox* splitSunBox() const { return m_splitSun; }
+    QCheckBox* sunShadowsBox() const { return m_sunShadows; }
+    QString sunText() const;
 
 signals:
     void openHdriRequested(); // the main window owns file dialogs and recent files
@@ -59,6 +65,9 @@ private:
     ColorButton* m_backgroundColor;
     QProgressBar* m_progress;
     QLabel* m_status;
+    QCheckBox* m_splitSun;   // issue 22: EnvironmentSettings::splitSun
+    QCheckBox* m_sunShadows; // EnvironmentSettings::sunShadows
+    QLabel* m_sun;           // the detection's result
 };
 
 } // namespace lookbench::editor

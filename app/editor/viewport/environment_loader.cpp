@@ -5,6 +5,7 @@
 #include "editor/viewport/viewport_widget.h"
 #include "image/box_downsample.h"
 #include "image/hdr_image.h"
+#include "math/sun_detection.h"
 
 #include <QFileInfo>
 #include <QPointer>
@@ -25,6 +26,8 @@ struct EnvironmentLoader::Loaded {
     std::optional<HdrImage> image;
     std::optional<HdrImage> preview; // box-reduced copy for the coarse first bake, wide HDRIs only
     std::string error;
+    std::string sun; // describeSun of the image (issue 22)
+    bool sunFound = false;
 };
 
 EnvironmentLoader::EnvironmentLoader(SceneDocument* document, ViewportWidget* viewport, QObject* parent)
@@ -54,7 +57,9 @@ QString EnvironmentLoader::wantedPath() const
 void EnvironmentLoader::sync()
 {
     const QString wanted = wantedPath();
-    if (wanted == m_requested || (m_requested.isEmpty() && (wanted == m_bakedPath || wanted == m_failedPath)))
+    const bool split = m_document->scene().environment.splitSun;
+    if ((wanted == m_requested && split == m_requestedSplit) ||
+        (m_requested.isEmpty() && ((wanted == m_bakedPath && split == m_bakedSplit) || wanted == m_failedPath)))
         return;
     if (wanted.isEmpty()) {
         emit finished(tr("No built-in HDRI found (resources/hdri is missing)"), false);
@@ -66,6 +71,7 @@ void EnvironmentLoader::sync()
 void EnvironmentLoader::start(const QString& path)
 {
     m_requested = path;
+    m_requestedSplit = m_document->scene().environment.splitSun;
     m_pending.reset();
     emit progress(tr("Loading %1...").arg(QFileInfo(path).fileName()), 10);
     if (m_watcher.isRunning())
@@ -75,6 +81,11 @@ void EnvironmentLoader::start(const QString& path)
         loaded->path = path;
         HdrLoadReport report;
         loaded->image = loadHdri(path.toStdString(), &report, &loaded->error);
+        if (loaded->image) {
+            const SunDetection sun = detectSun(*loaded->image);
+            loaded->sun = describeSun(sun);
+            loaded->sunFound = sun.sun.present;
+        }
         if (loaded->image && loaded->image->width > kPreviewAboveWidth) {
             int levels = 0;
             while ((loaded->image->width >> (levels + 1)) >= kPreviewWidth)
@@ -101,6 +112,7 @@ void EnvironmentLoader::onLoaded()
         emit environmentFailed(loaded->path);
         return;
     }
+    emit sunDetected(QString::fromStdString(loaded->sun), loaded->sunFound);
     m_pending = std::move(loaded);
     bakePending();
 }
@@ -111,6 +123,7 @@ void EnvironmentLoader::bakePending()
         return; // baked once the viewport's context exists (rendererInitialized)
     const std::shared_ptr<Loaded> loaded = std::move(m_pending);
     const QString name = QFileInfo(loaded->path).fileName();
+    const bool split = m_requestedSplit;
     emit progress(tr("Baking %1...").arg(name), 60);
     QPointer<EnvironmentLoader> self(this);
     // Bakes run in request order: the preview's coarse maps replace the old environment first, the
@@ -123,15 +136,18 @@ void EnvironmentLoader::bakePending()
                 if (self && error.empty() && self->m_requested == path)
                     emit self->progress(tr("Preview of %1 on screen; baking full quality...").arg(name), 80);
             },
-            BakeQuality::Preview);
+            BakeQuality::Preview, split);
     }
     // Off the UI thread: the old environment stays on screen until the new maps arrive.
     auto image = std::make_shared<const HdrImage>(std::move(*loaded->image));
     m_viewport->bakeEnvironmentInBackground(std::move(image), name.toStdString(),
-                                            [self, path = loaded->path, name](const std::string& error) {
-                                                if (self)
+                                            [self, path = loaded->path, name, split](const std::string& error) {
+                                                if (self) {
+                                                    self->m_bakedSplit = split;
                                                     self->onBaked(path, name, error);
-                                            });
+                                                }
+                                            },
+                                            BakeQuality::Full, split);
 }
 
 void EnvironmentLoader::onBaked(const QString& path, const QString& name, const std::string& error)

@@ -36,6 +36,8 @@ signals:
     // The environment at `path` is on screen, or could not be loaded or baked.
     void environmentReady(const QString& path);
     void environmentFailed(const QString& path);
+    // Issue 22: what the sun detection found in the loaded HDRI (math/sun_detection.h describeSun).
+    void sunDetected(const QString& text, bool found);
 
 private:
     struct Loaded;
@@ -50,6 +52,7 @@ private:
     QFutureWatcher<std::shared_ptr<Loaded>> m_watcher;
     QString m_requested;   // being loaded or waiting for the GL context; "" when idle
     QString m_bakedPath;   // on screen now
+    bool m_requestedSplit = false, m_bakedSplit = false; // EnvironmentSettings::splitSun of each (issue 22)
     QString m_failedPath;  // last failure: not retried until the document asks for another file
     std::shared_ptr<Loaded> m_pending;
 };

@@ -36,9 +36,10 @@ namespace lookbench::editor {
 namespace {
 // Interactive bake sizes: a 256 cube and 128 prefilter bake in well under a second on llvmpipe and
 // are sharper than the viewport needs for a 1 m sphere filling a quarter of the screen.
-BakeSettings editorBakeSettings(BakeQuality quality)
+BakeSettings editorBakeSettings(BakeQuality quality, bool splitSun = false)
 {
     BakeSettings s;
+    s.splitSun = splitSun; // issue 22
     if (quality == BakeQuality::Preview) {
         // Shown for the moments a wide HDRI's full bake takes: coarse but lit the right way round.
         s.cubeSize = 64;
@@ -203,13 +204,13 @@ void ViewportWidget::releaseRenderer()
 
 void ViewportWidget::bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
                                                  std::function<void(const std::string& error)> done,
-                                                 BakeQuality quality)
+                                                 BakeQuality quality, bool splitSun)
 {
     if (!m_backgroundBaker) {
-        done(bakeEnvironment(*image, name));
+        done(bakeEnvironment(*image, name, splitSun));
         return;
     }
-    m_backgroundBaker->bake(std::move(image), editorBakeSettings(quality),
+    m_backgroundBaker->bake(std::move(image), editorBakeSettings(quality, splitSun),
                             [this, name, done](std::shared_ptr<EnvironmentMaps> maps, const std::string& error) {
                                 if (!error.empty() || !m_renderer) {
                                     done(error.empty() ? name + ": the viewport has no GL context" : name + ": bake failed: " + error);
@@ -246,19 +247,24 @@ bool ViewportWidget::hasEnvironment() const
     return m_environment && m_environment->valid();
 }
 
+bool ViewportWidget::splitSunShown() const
+{
+    return hasEnvironment() && m_environment->sun.present;
+}
+
 int ViewportWidget::environmentSize() const
 {
     return hasEnvironment() ? m_environment->environmentSize : 0;
 }
 
-std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::string& name)
+std::string ViewportWidget::bakeEnvironment(const HdrImage& image, const std::string& name, bool splitSun)
 {
     if (!m_baker)
         return name + ": the viewport has no GL context yet";
     makeCurrent();
     std::string error;
     try {
-        auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings(BakeQuality::Full)));
+        auto maps = std::make_shared<EnvironmentMaps>(m_baker->bake(image, editorBakeSettings(BakeQuality::Full, splitSun)));
         maps->sourceName = name;
         // Same context, in order: the next bake here writes into them after this frame's reads.
         if (auto replaced = showEnvironment(std::move(maps)))

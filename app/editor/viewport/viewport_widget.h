@@ -66,14 +66,17 @@ public:
     bool hasEnvironment() const;
     // Bakes `image` in this widget's context and swaps it in; the old environment stays until then.
     // Returns "" or the error ("<name>: <reason>").
-    std::string bakeEnvironment(const HdrImage& image, const std::string& name);
+    // splitSun: the bake splits the HDRI's sun off as a directional light (issue 22, BakeSettings::splitSun).
+    std::string bakeEnvironment(const HdrImage& image, const std::string& name, bool splitSun = false);
     // The same off the UI thread (in a shared context) when one could be made, else as above;
     // `done` runs on the UI thread with "" or the error, after the new maps are on screen.
     // Preview: a coarse bake (64 cube, 16 samples) to show while the full one runs behind it.
     bool bakesOffUiThread() const { return m_backgroundBaker != nullptr; }
     void bakeEnvironmentInBackground(std::shared_ptr<const HdrImage> image, const std::string& name,
                                      std::function<void(const std::string& error)> done,
-                                     BakeQuality quality = BakeQuality::Full);
+                                     BakeQuality quality = BakeQuality::Full, bool splitSun = false);
+    // Whether the environment on screen was baked with its sun split off (issue 22).
+    bool splitSunShown() const;
     // Face size of the environment cube on screen (64 while a preview shows); 0 without one.
     int environmentSize() const;
     // How many replaced environments went back to a baker for reuse (tests).
