@@ -3,6 +3,8 @@
 #include "bench/bench_shaders.h"
 #include "bench/bench_parts.h"
 #include "bench/bench_tutorial.h"
+#include "bench/sun_split_accuracy.h"
+#include "math/sun_detection.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -10,6 +12,28 @@
 #include <thread>
 
 namespace lookbench::bench {
+namespace {
+
+// Issue 22's sun split in the shaded image (bench/sun_split_accuracy.h): the first of the bench's
+// HDRIs that has a sun, and two synthetic sun-and-sky environments.
+nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::string>& hdris, int runs)
+{
+    for (const std::string& path : hdris) {
+        std::string error;
+        auto image = loadHdri(path, nullptr, &error);
+        if (!image)
+            throw std::runtime_error(error);
+        if (!detectSun(*image).sun.present)
+            continue;
+        SunSplitSettings settings;
+        settings.bakeRuns = runs;
+        const std::string name = std::filesystem::path(path).filename().string();
+        return toJson(measureSunSplit(shaders, sunSplitEnvironments(name, std::move(*image)), settings));
+    }
+    throw std::runtime_error("bench hdriSun: none of the HDRIs has a sun (try --hdri resources/hdri/sunset.exr)");
+}
+
+} // namespace
 
 nlohmann::json runBench(const BenchOptions& o)
 {
@@ -46,8 +70,13 @@ nlohmann::json runBench(const BenchOptions& o)
         for (BenchScene k : kinds)
             scenes.push_back(makeBenchScene(k, heightMap, aspect));
         for (const std::string& section : o.only) {
+            if (section == "hdriSun") {
+                report[section] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5));
+                continue;
+            }
             if (section != "interactiveLatency")
-                throw std::runtime_error("--only " + section + ": not a section that runs alone (interactiveLatency)");
+                throw std::runtime_error("--only " + section +
+                                         ": not a section that runs alone (interactiveLatency, hdriSun)");
             report[section] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
         }
         return report;
@@ -79,6 +108,7 @@ nlohmann::json runBench(const BenchOptions& o)
     report["invalidation"] = benchInvalidation(shaders, env, heightMap, w0, h0, o.frames);
     report["stiff"] = benchStiff(shaders, baker, heightMap, w0, h0, o.frames);
     report["interactiveLatency"] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
+    report["hdriSun"] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5));
     return report;
 }
 

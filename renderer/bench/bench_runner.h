@@ -5,7 +5,8 @@
 // renderer's GL_TIME_ELAPSED query (llvmpipe's query misses compute work, so bakes use fences only).
 //
 // Sections of the result (each a JSON member): machine, settings, bake, brdfLut, hdriSwitch, frames,
-// shaderCompile, gpuMemory, features, invalidation, stiff, interactiveLatency.
+// shaderCompile, gpuMemory, features, invalidation, stiff, interactiveLatency, hdriSun (issue 22: the sun
+// split's error in the shaded sphere and its bake time, bench/sun_split_accuracy.h).
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +22,7 @@ struct BenchOptions {
     std::vector<std::string> hdris;   // >= 1 HDRI files: the first is baked, all are switched between
     std::string workDir;              // an existing folder for generated inputs (the height map)
     std::string glRenderer, glVersion;
-    // Non-empty: only these sections (of: interactiveLatency), with the machine and settings.
+    // Non-empty: only these sections (of: interactiveLatency, hdriSun), with the machine and settings.
     std::vector<std::string> only;
 };
 

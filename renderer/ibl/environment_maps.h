@@ -29,6 +29,7 @@ struct EnvironmentMaps {
     // (shaders/pbr/sun_light.glsl) by real-time frames only.
     SunLight sun;
     gl::Texture bakeSource;   // the sunless environment cube the maps were baked from (split only)
+    int bakeSourceSize = 0;   // its face edge (half the environment's, at least the prefilter's)
     std::string sunDescription; // describeSun() of the bake's detection ("" when the split was not asked)
     bool valid() const { return bool(environment); }
 };

@@ -277,20 +277,26 @@ EnvironmentMaps IblBaker::bake(const HdrImage& image, const BakeSettings& s, std
     PassReport sunReport; // issue 22: the sun split's detection and second environment pass
     HdrImage sunless;
     const HdrImage& source = s.splitSun ? sunSplitSource(image, maps, &sunless, sunReport) : image;
+    // Without its sun the sky is smooth: the passes read a cube of half the size (at least the
+    // prefilter's), which keeps the split's second environment pass within budget (docs/hdri-sun.md).
+    BakeSettings passSettings = s;
+    if (maps.sun.present)
+        passSettings.cubeSize = std::max(s.prefilterSize, std::max(s.irradianceSourceSize, s.cubeSize / 2));
+    const BakeSettings& ps = passSettings;
     TimedPass environment, irradiance;
     environment.timer->begin();
-    environmentPass(source, s, maps);
+    environmentPass(source, ps, maps);
     environment.timer->end();
     irradiance.timer->begin();
-    irradiancePass(s, maps);
+    irradiancePass(ps, maps);
     irradiance.timer->end();
     std::vector<PassReport> prefilterReports;
-    prefilterPass(s, maps, &prefilterReports);
+    prefilterPass(ps, maps, &prefilterReports);
     if (maps.sun.present)
         finishSunSplit(image, s, maps, sunReport);
 
     environment.report.name = "environment";
-    environment.report.resolution = cubeResolution(s.cubeSize) + " +mips";
+    environment.report.resolution = cubeResolution(ps.cubeSize) + " +mips";
     environment.report.samples = 1;
     environment.report.gpuMs = environment.timer->wallMilliseconds();
     environment.report.timerQueryMs = environment.timer->queryMilliseconds();
@@ -328,7 +334,7 @@ void IblBaker::recycle(EnvironmentMaps&& maps)
     };
     keep(maps.environment, maps.environmentSize, log2Int(std::max(maps.environmentSize, 1)) + 1);
     keep(maps.prefiltered, maps.prefilterSize, maps.prefilterLevels);
-    keep(maps.bakeSource, maps.environmentSize, log2Int(std::max(maps.environmentSize, 1)) + 1);
+    keep(maps.bakeSource, maps.bakeSourceSize, log2Int(std::max(maps.bakeSourceSize, 1)) + 1);
     keep(maps.irradiance, maps.irradianceSize, 1);
     constexpr size_t kMaxSpares = 6; // two bakes' worth: the maps in use and the ones being replaced
     while (m_spareCubes.size() > kMaxSpares)
@@ -366,9 +372,13 @@ HdrImage IblBaker::cubeToLatLong(GLuint cube, int lod, int width, int height)
     return readRgbImage(target.id(), width, height);
 }
 
-HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSettings& s, int mip, int width,
+HdrImage IblBaker::prefilterToLatLong(const EnvironmentMaps& maps, const BakeSettings& settings, int mip, int width,
                                       int height)
 {
+    // After a sun split the prefilter was baked from the smaller sunless cube (issue 22).
+    BakeSettings s = settings;
+    if (maps.bakeSource)
+        s.cubeSize = maps.bakeSourceSize;
     if (mip == 0)
         return cubeToLatLong(maps.prefiltered.id(), 0, width, height);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);

@@ -33,6 +33,7 @@ void IblBaker::finishSunSplit(const HdrImage& image, const BakeSettings& s, Envi
     gl::FencedPassTimer timer;
     timer.begin();
     maps.bakeSource = std::move(maps.environment);
+    maps.bakeSourceSize = maps.environmentSize;
     environmentPass(image, s, maps);
     timer.end();
     report.gpuMs += timer.wallMilliseconds();

@@ -1,0 +1,203 @@
+#include "bench/sun_split_accuracy.h"
+
+#include "bench/bench_stats.h"
+#include "ibl/ibl_baker.h"
+#include "math/constants.h"
+#include "math/sun_sky.h"
+#include "render/reference_renderer.h"
+#include "render/scene_renderer.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+namespace lookbench::bench {
+namespace {
+
+double luminance(const std::vector<float>& rgb, size_t i)
+{
+    return 0.2126 * rgb[i * 3] + 0.7152 * rgb[i * 3 + 1] + 0.0722 * rgb[i * 3 + 2];
+}
+
+// The preview sphere alone on black (so coverage is luminance > 0), one sample per pixel, the sun
+// (if any) 45 degrees to the right of the view and at its own elevation.
+SceneDescription sphereScene(float rotationDegrees)
+{
+    SceneDescription s;
+    s.light.enabled = false;
+    s.objects.showSphere = true;
+    s.objects.showPlane = false;
+    s.objects.showModel = false;
+    s.options.msaaSamples = 1;
+    s.environment.background = BackgroundMode::SolidColor;
+    s.environment.backgroundColor = glm::vec3(0.0f);
+    s.environment.rotationDegrees = rotationDegrees;
+    return s;
+}
+
+struct TimedBake {
+    std::shared_ptr<EnvironmentMaps> maps;
+    double medianMs = 0.0;
+};
+
+TimedBake timedBake(IblBaker& baker, const HdrImage& image, const BakeSettings& settings, int runs)
+{
+    TimedBake out;
+    std::vector<double> ms;
+    for (int i = 0; i < std::max(runs, 1); ++i) {
+        if (out.maps)
+            baker.recycle(std::move(*out.maps));
+        glFinish();
+        const auto start = std::chrono::steady_clock::now();
+        out.maps = std::make_shared<EnvironmentMaps>(baker.bake(image, settings));
+        glFinish();
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    out.medianMs = summarize(ms).median;
+    return out;
+}
+
+std::vector<float> referenceHalf(ReferenceRenderer& reference, const SceneDescription& scene, int size, int samples)
+{
+    ReferenceSettings settings;
+    settings.samplesPerFrame = 32;
+    settings.maxSamplesPerPixel = samples;
+    reference.setSettings(settings);
+    reference.reset();
+    while (reference.wantsMoreFrames(scene, size, size))
+        reference.render(scene, RenderTarget{0, size, size});
+    return reference.readReferencePixels(nullptr, nullptr);
+}
+
+} // namespace
+
+double SunSplitRow::unsplitDenoised() const
+{
+    return std::sqrt(std::max(unsplit * unsplit - referenceNoise * referenceNoise, 0.0));
+}
+
+double SunSplitRow::splitDenoised() const
+{
+    return std::sqrt(std::max(split * split - referenceNoise * referenceNoise, 0.0));
+}
+
+std::vector<SunSplitEnvironment> sunSplitEnvironments(const std::string& name, HdrImage sunHdri)
+{
+    std::vector<SunSplitEnvironment> out;
+    out.push_back({name, std::move(sunHdri)});
+    for (float radius : {0.5f, 3.0f}) {
+        SunSky sky;
+        sky.sunRadiusDegrees = radius;
+        const double e = 35.0 * kPi / 180.0, a = 20.0 * kPi / 180.0;
+        sky.sunDirection = glm::vec3(float(std::cos(e) * std::cos(a)), float(std::sin(e)), float(std::cos(e) * std::sin(a)));
+        char label[64];
+        std::snprintf(label, sizeof label, "synthetic sun %.1f deg", double(radius));
+        out.push_back({label, makeSunSky(sky, 1024, 512)});
+    }
+    return out;
+}
+
+SunSplitReport measureSunSplit(ShaderLibrary& shaders, const std::vector<SunSplitEnvironment>& environments,
+                               const SunSplitSettings& settings)
+{
+    SunSplitReport report;
+    const int size = settings.size;
+    IblBaker baker(shaders);
+    for (const SunSplitEnvironment& env : environments) {
+        BakeSettings unsplitSettings, splitSettings;
+        splitSettings.splitSun = true;
+        const TimedBake unsplit = timedBake(baker, env.image, unsplitSettings, settings.bakeRuns);
+        const TimedBake split = timedBake(baker, env.image, splitSettings, settings.bakeRuns);
+        SunSplitEnvironmentReport e;
+        e.name = env.name;
+        e.sun = split.maps->sunDescription;
+        e.found = split.maps->sun.present;
+        e.bakeMsUnsplit = unsplit.medianMs;
+        e.bakeMsSplit = split.medianMs;
+        report.environments.push_back(e);
+        // The sun 45 degrees right of the view (+z): world azimuth 45 degrees.
+        float rotation = 0.0f;
+        if (e.found) {
+            const glm::vec3 d = split.maps->sun.direction;
+            rotation = float(std::atan2(double(d.z), double(d.x)) * 180.0 / kPi) - 45.0f;
+        }
+        SceneRenderer renderer(shaders);
+        ReferenceRenderer reference(shaders, renderer);
+        for (const bool metal : {false, true})
+            for (const float roughness : {0.1f, 0.5f, 0.9f}) {
+                SceneDescription scene = sphereScene(rotation);
+                scene.material.baseColor = metal ? glm::vec3(0.95f, 0.64f, 0.54f) : glm::vec3(0.5f);
+                scene.material.metallic = metal ? 1.0f : 0.0f;
+                scene.material.roughness = roughness;
+                renderer.setEnvironment(unsplit.maps);
+                const std::vector<float> a = referenceHalf(reference, scene, size, settings.referenceSamples / 2);
+                const std::vector<float> b = referenceHalf(reference, scene, size, settings.referenceSamples / 2);
+                renderer.renderHdrOnly(scene, size, size, false);
+                const std::vector<float> realtimeUnsplit = renderer.readHdrPixels(nullptr, nullptr);
+                renderer.setEnvironment(split.maps);
+                renderer.renderHdrOnly(scene, size, size, false);
+                const std::vector<float> realtimeSplit = renderer.readHdrPixels(nullptr, nullptr);
+                // The sphere's pixels: covered, and all 8 neighbours too (no silhouette pixel).
+                SunSplitRow row;
+                row.environment = env.name;
+                row.material = metal ? "metal" : "dielectric";
+                row.roughness = roughness;
+                double sumUnsplit = 0.0, sumSplit = 0.0, sumNoise = 0.0;
+                const auto covered = [&](int x, int y) {
+                    const size_t i = size_t(y) * size_t(size) + size_t(x);
+                    return luminance(a, i) > 0.0 && luminance(b, i) > 0.0;
+                };
+                for (int y = 1; y + 1 < size; ++y)
+                    for (int x = 1; x + 1 < size; ++x) {
+                        bool inside = true;
+                        for (int dy = -1; dy <= 1 && inside; ++dy)
+                            for (int dx = -1; dx <= 1 && inside; ++dx)
+                                inside = covered(x + dx, y + dy);
+                        if (!inside)
+                            continue;
+                        const size_t i = size_t(y) * size_t(size) + size_t(x);
+                        const double la = luminance(a, i), lb = luminance(b, i), ref = 0.5 * (la + lb);
+                        const double u = (luminance(realtimeUnsplit, i) - ref) / ref;
+                        const double s = (luminance(realtimeSplit, i) - ref) / ref;
+                        // The mean of two independent halves: its noise is half their difference.
+                        const double n = 0.5 * (la - lb) / ref;
+                        sumUnsplit += u * u;
+                        sumSplit += s * s;
+                        sumNoise += n * n;
+                        ++row.pixels;
+                    }
+                const double count = std::max(row.pixels, 1);
+                row.unsplit = std::sqrt(sumUnsplit / count);
+                row.split = std::sqrt(sumSplit / count);
+                row.referenceNoise = std::sqrt(sumNoise / count);
+                report.rows.push_back(row);
+            }
+        baker.recycle(std::move(*split.maps));
+    }
+    return report;
+}
+
+nlohmann::json toJson(const SunSplitReport& report)
+{
+    nlohmann::json envs = nlohmann::json::array(), rows = nlohmann::json::array();
+    for (const SunSplitEnvironmentReport& e : report.environments)
+        envs.push_back({{"environment", e.name},
+                        {"sun", e.sun},
+                        {"found", e.found},
+                        {"bakeMsUnsplit", e.bakeMsUnsplit},
+                        {"bakeMsSplit", e.bakeMsSplit},
+                        {"splitOverUnsplit", e.bakeMsUnsplit > 0.0 ? e.bakeMsSplit / e.bakeMsUnsplit : 0.0}});
+    for (const SunSplitRow& r : report.rows)
+        rows.push_back({{"environment", r.environment},
+                        {"material", r.material},
+                        {"roughness", r.roughness},
+                        {"rmsRelativeUnsplit", r.unsplit},
+                        {"rmsRelativeSplit", r.split},
+                        {"referenceNoise", r.referenceNoise},
+                        {"rmsRelativeUnsplitDenoised", r.unsplitDenoised()},
+                        {"rmsRelativeSplitDenoised", r.splitDenoised()},
+                        {"pixels", r.pixels}});
+    return {{"environments", envs}, {"rows", rows}};
+}
+
+} // namespace lookbench::bench
