@@ -19,8 +19,15 @@ using namespace lookbench;
 using namespace lookbench::bench;
 
 namespace {
-constexpr double kNoiseBound = 0.05;
-constexpr double kSplitBound = 0.5; // placeholder until measured
+// Measured (llvmpipe, 48 x 48, docs/hdri-sun.md): reference noise 0.4-3.1 %. Split, without the
+// reference's noise: synthetic suns 1.5-3.8 % for the dielectric, 2.5-7.6 % for the metal (worst at
+// roughness 0.1, the highlight and the prefilter's mip blend); unsplit 29-188 %. sunset.exr: 1.0-3.3 %
+// dielectric; its metals are 8-28 % off with or without the split (the split sum on its horizon, not
+// its 2.4 % sun).
+constexpr double kNoiseBound = 0.04;
+constexpr double kSyntheticSplitBound = 0.09;
+constexpr double kSunsetDielectricBound = 0.04;
+constexpr double kSunsetMetalBound = 0.30;
 } // namespace
 
 class SunSplitAccuracyTest : public QObject {
@@ -51,7 +58,14 @@ class SunSplitAccuracyTest : public QObject {
             QVERIFY2(std::isfinite(r.split) && std::isfinite(r.unsplit), what);
             // The reference must be good enough to judge a few percent.
             QVERIFY2(r.referenceNoise < kNoiseBound, what);
-            QVERIFY2(r.splitDenoised() < kSplitBound, what);
+            const bool sunset = r.environment == "sunset.exr";
+            const double bound = !sunset ? kSyntheticSplitBound
+                                         : r.material == "metal" ? kSunsetMetalBound : kSunsetDielectricBound;
+            QVERIFY2(r.splitDenoised() < bound, what);
+            // The split never makes the image worse (within the reference's noise).
+            QVERIFY2(r.splitDenoised() <= r.unsplitDenoised() + 0.5 * r.referenceNoise, what);
+            if (!sunset) // a dominant sun: the split is what brings the error down, by far
+                QVERIFY2(r.splitDenoised() < 0.3 * r.unsplitDenoised(), what);
         }
     }
 

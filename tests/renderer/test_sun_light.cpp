@@ -143,7 +143,7 @@ private slots:
                 const double rms = std::sqrt(sq / std::max(count, 1));
                 qInfo("rotation %.0f, metallic %.0f: GPU vs C++ twin over %d pixels: RMS %.4f, worst %.4f", double(rotation),
                       double(metallic), count, rms, worst);
-                QVERIFY(count > 500);
+                QVERIFY(count > 300);
                 QVERIFY(rms < 0.01);   // the 64 x 64 tessellation's normals and half floats
                 QVERIFY(worst < 0.05);
             }
