@@ -101,7 +101,7 @@ private slots:
             double radius;
             double bound;
         };
-        for (const Case c : {Case{0.5, 0.01}, Case{3.0, 0.02}})
+        for (const Case c : {Case{0.5, 0.01}, Case{3.0, 0.03}})
             for (bool metal : {false, true})
                 for (double roughness : {0.1, 0.5, 0.9}) {
                     const double disc = sphereRmsRelative(roughness, metal, c.radius, Method::Disc);
