@@ -50,7 +50,7 @@ LookDocument fullLook(const fs::path& folder)
     doc.materialPath = (folder / "materials/gold.json").string();
     doc.ocioConfigPath = (folder / "ocio/config.ocio").string();
     s.environment = {(folder / "hdri/sky.exr").string(), -45.0f, 1.5f, 2.5f, BackgroundMode::SolidColor, 0.25f,
-                     glm::vec3(0.1f, 0.2f, 0.3f)};
+                     glm::vec3(0.1f, 0.2f, 0.3f), true, false}; // issue 22: splitSun on, sunShadows off
     s.light = {false, glm::vec3(-1.0f, 4.0f, 0.5f), glm::vec3(1.0f, 0.9f, 0.8f), 42.0f, true, 0.25f};
     s.extraLights = {PointLight{true, glm::vec3(3.0f, 1.0f, -2.0f), glm::vec3(0.2f, 0.4f, 1.0f), 5.0f, true, 0.5f},
                      PointLight{false, glm::vec3(0.0f, -3.0f, 0.0f), glm::vec3(2.0f, 1.0f, 0.0f), 0.5f, true, 1.0f}};
