@@ -198,6 +198,8 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
             return refuse("--shadow-catcher: the scene has no ground plane to catch shadows on (add --ground)");
         scene.objects.shadowCatcher = true;
     }
+    if (request.splitSun)
+        scene.environment.splitSun = true;
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

@@ -42,6 +42,8 @@ enum TextureUnit : unsigned {
     kUnitSheenRoughness = 21,
     kUnitSpecular = 22,
     kUnitSpecularColor = 23,
+    kUnitSunShadowCompare = 25, // the split-off sun's shadow map, compare sampler (render/sun_shadow_pass.h)
+    kUnitSunShadowDepth = 26,   // the same map, raw depth for its PCSS blocker search
 };
 
 // The unit a material texture slot is bound to. Roughness, Metallic and Occlusion have none: they are

@@ -15,6 +15,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HasClearcoatNormalMap,
     ShaderFeature::UseShadowCatcher, ShaderFeature::UseModelOcclusion,
     ShaderFeature::MaterialVolume, ShaderFeature::HasThicknessMap,
+    ShaderFeature::UseSunLight, ShaderFeature::UseSunShadows,
 };
 } // namespace
 
@@ -49,6 +50,8 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::UseModelOcclusion: return "USE_MODEL_OCCLUSION";
     case ShaderFeature::MaterialVolume: return "MATERIAL_VOLUME";
     case ShaderFeature::HasThicknessMap: return "HAS_THICKNESS_MAP";
+    case ShaderFeature::UseSunLight: return "USE_SUN_LIGHT";
+    case ShaderFeature::UseSunShadows: return "USE_SUN_SHADOWS";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -95,6 +98,11 @@ ShaderKey ShaderKey::normalised() const
         k.set(ShaderFeature::UseContactOcclusion, false);
     if (!has(ShaderFeature::UseIbl))
         k.set(ShaderFeature::UseModelOcclusion, false);
+    // The sun is a part of the environment (split off it), and its shadow map is the sun's.
+    if (!has(ShaderFeature::UseIbl))
+        k.set(ShaderFeature::UseSunLight, false);
+    if (!k.has(ShaderFeature::UseSunLight))
+        k.set(ShaderFeature::UseSunShadows, false);
     return k;
 }
 

@@ -40,6 +40,13 @@
 #if defined(USE_MODEL_OCCLUSION) && !defined(REFERENCE_IBL)
 #include "pbr/model_occlusion.glsl"
 #endif
+#if defined(USE_SUN_LIGHT) && !defined(REFERENCE_IBL)
+// The HDRI's sun split off as a directional light (issue 22); sun_shadows.glsl needs it first.
+#include "pbr/sun_light.glsl"
+#endif
+#if defined(USE_SUN_SHADOWS) && !defined(REFERENCE_IBL)
+#include "pbr/sun_shadows.glsl"
+#endif
 #if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
 // After the estimator, whose includes are all it needs (none of its own to swallow).
 #include "reference/layered_bsdf.glsl"
@@ -186,6 +193,18 @@ void main()
 #endif
 #if defined(USE_MODEL_OCCLUSION) && !defined(REFERENCE_IBL)
     color *= 1.0 - sampleGroundOcclusion(vWorldPosition); // the model hides part of the ground's sky
+#endif
+#if defined(USE_SUN_LIGHT) && !defined(REFERENCE_IBL)
+    // The sun the bake split off the environment (the reference sees it in the environment itself).
+    float sunVisibility = 1.0;
+#ifdef USE_SUN_SHADOWS
+    sunVisibility = sunShadow(vWorldPosition, sunShadowGeometricNormal(vWorldPosition, N));
+#endif
+    vec3 sunLight = sunLightBrdfCosine(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
+    color += sunLight * sunVisibility;
+#ifdef USE_SHADOW_CATCHER
+    catcherUnshadowed += sunLight; // the sun's shadow is one the catcher shows
+#endif
 #endif
 #ifdef USE_PUNCTUAL_LIGHT
     vec3 L;
