@@ -10,7 +10,8 @@
 namespace lookbench {
 
 // ClearcoatNormal (schema 2): the coat's own tangent-space normal map (glTF clearcoatNormalTexture).
-enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Count };
+// Anisotropy: glTF anisotropyTexture, RG = direction in tangent space ([0, 1] -> [-1, 1]), B = strength.
+enum class TextureSlot { BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Anisotropy, Count };
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
 
 // How a slot's pixels are interpreted. Colour maps default to sRGB, data maps to Raw (never converted).
@@ -48,12 +49,14 @@ struct Material {
     float sheenRoughness = 0.0f;                // perceptual, [0, 1]
     float specular = 1.0f;                      // [0, 1] dielectric specular weight (KHR_materials_specular)
     glm::vec3 specularColor{1.0f};              // linear, tints the dielectric F0
+    float anisotropy = 0.0f;                    // [0, 1] KHR_materials_anisotropy anisotropyStrength
+    float anisotropyRotation = 0.0f;            // radians, counter-clockwise from the tangent
     glm::vec2 uvTiling{1.0f, 1.0f};
     glm::vec2 uvOffset{0.0f, 0.0f};
     NormalConvention normalConvention = NormalConvention::OpenGL;
     std::array<TextureRef, kTextureSlotCount> textures{
         TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}, TextureRef{},
-        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}};
+        TextureRef{{}, TextureColorSpace::Srgb, {}}, TextureRef{}, TextureRef{}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }

@@ -17,7 +17,7 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "normal", "height", "emissive",
-                                                          "clearcoatNormal"};
+                                                          "clearcoatNormal", "anisotropy"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)

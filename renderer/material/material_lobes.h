@@ -15,5 +15,7 @@ inline bool clearcoatOn(const Material& m) { return m.clearcoat > 0.0f; }
 inline bool sheenOn(const Material& m) { return std::max({m.sheenColor.r, m.sheenColor.g, m.sheenColor.b}) > 0.0f; }
 // specularFactor or specularColorFactor away from 1 changes the dielectric's Fresnel.
 inline bool specularOn(const Material& m) { return m.specular != 1.0f || m.specularColor != glm::vec3(1.0f); }
+// anisotropyStrength > 0 (the texture's blue channel multiplies it, so 0 is isotropic whatever the map).
+inline bool anisotropyOn(const Material& m) { return m.anisotropy > 0.0f; }
 
 } // namespace lookbench

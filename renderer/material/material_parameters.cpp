@@ -99,6 +99,7 @@ constexpr MaterialXMapping mtlxNodeInput(const char* node, const char* input)
 
 constexpr MaterialXMapping mtlxAttribute{MaterialXPlace::Attribute};
 constexpr MaterialXMapping mtlxUvTransform{MaterialXPlace::UvTransform};
+constexpr MaterialXMapping mtlxAnisotropy{MaterialXPlace::Anisotropy};
 
 // Each row: key, label, valid range, ui range, decimals, field, then where glTF and MaterialX keep it. glTF keeps
 // occlusion strength and normal scale on their texture infos, so they travel with a bound texture.
@@ -145,6 +146,14 @@ const std::array kParameters = {
                                           gltfExtension("KHR_materials_specular", "specularFactor", 1.0), mtlxSurface("specular_weight"))),
     inLobe(MaterialLobe::Specular, colour("specularColor", "Specular colour", &Material::specularColor,
                                           gltfExtension("KHR_materials_specular", "specularColorFactor", 1.0), mtlxSurface("specular_color"))),
+    // KHR_materials_anisotropy (docs/lobe-anisotropy.md). MaterialX: OpenPBR parameterises anisotropy
+    // differently, so materialx_export.cpp converts the strength and turns the rotation into geometry_tangent.
+    inLobe(MaterialLobe::Anisotropy,
+           number("anisotropy", "Anisotropy", 0.0, 1.0, 0.0, 1.0, 3, &Material::anisotropy,
+                  gltfExtension("KHR_materials_anisotropy", "anisotropyStrength", 0.0), mtlxAnisotropy)),
+    inLobe(MaterialLobe::Anisotropy,
+           number("anisotropyRotation", "Rotation", -1e4, 1e4, -3.14159265, 3.14159265, 3, &Material::anisotropyRotation,
+                  gltfExtension("KHR_materials_anisotropy", "anisotropyRotation", 0.0), mtlxAnisotropy)),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
     // MaterialX: the texcoord transform the image nodes read).
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),

@@ -46,6 +46,7 @@ enum class MaterialXPlace {
     NodeInput,   // input `input` of the node the export makes for a texture (`node`: "normalmap")
     UvTransform, // the texture coordinate transform every image node reads
     Attribute,   // no MaterialX input: custom attribute lookbench_<JSON key> on the surfacematerial, noted
+    Anisotropy,  // converted to OpenPBR's specular_roughness_anisotropy and geometry_tangent (docs/lobe-anisotropy.md)
 };
 
 struct MaterialXMapping {
@@ -56,7 +57,7 @@ struct MaterialXMapping {
 
 // The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
 // in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
-enum class MaterialLobe { Base, Clearcoat, Sheen, Specular };
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Anisotropy };
 
 struct MaterialParameter {
     const char* key;   // JSON key

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -326,12 +328,14 @@ class GraphWriter {
                 break;
             case MaterialXPlace::NodeInput:
             case MaterialXPlace::UvTransform:
+            case MaterialXPlace::Anisotropy: // addAnisotropy(), below
             case MaterialXPlace::Unset:
                 break; // written with their nodes (or not at all: the table's test)
             }
         }
         if (const auto it = m_connections.find("geometry_normal"); it != m_connections.end())
             surface.inputs.push_back(linkInput("geometry_normal", "vector3", it->second));
+        addAnisotropy(surface);
         // Light through the material takes its base colour, as the renderer's transmission does.
         if (m.transmission > 0.0f) {
             const auto base = m_connections.find("base_color");
@@ -345,6 +349,44 @@ class GraphWriter {
         }
         material.inputs.push_back(linkInput("surfaceshader", "surfaceshader", add(std::move(surface))));
         add(std::move(material));
+    }
+
+    // KHR_materials_anisotropy onto OpenPBR (docs/lobe-anisotropy.md): glTF stretches alpha_t =
+    // mix(alpha, 1, s^2) over alpha_b = alpha; OpenPBR has alpha_t = r^2 sqrt(2 / (1 + (1 - a)^2)) and
+    // alpha_b = (1 - a) alpha_t. So a = 1 - alpha_b / alpha_t and r = sqrt(alpha_t sqrt((1 + (1 - a)^2) / 2)),
+    // the same two alphas. The rotation turns geometry_tangent about the normal (rotate3d, degrees).
+    void addAnisotropy(MxNode& surface)
+    {
+        const Material& m = m_material;
+        if (m.anisotropy <= 0.0f)
+            return;
+        const double r = std::clamp(double(m.roughness), 0.0, 1.0), alpha = r * r;
+        const double s = std::clamp(double(m.anisotropy), 0.0, 1.0);
+        const double alphaT = alpha + (1.0 - alpha) * s * s;
+        const double a = alphaT > 0.0 ? 1.0 - alpha / alphaT : 0.0;
+        const double openPbrRoughness = std::sqrt(alphaT * std::sqrt(0.5 * (1.0 + (1.0 - a) * (1.0 - a))));
+        surface.inputs.push_back(valueInput("specular_roughness_anisotropy", "float", formatNumber(float(a))));
+        for (MxInput& in : surface.inputs)
+            if (in.name == "specular_roughness" && in.nodename.empty())
+                in.value = formatNumber(float(openPbrRoughness));
+        if (m_connections.count("specular_roughness"))
+            note("anisotropy: the roughness map is wired as it is; OpenPBR's anisotropy " + formatNumber(float(a)) +
+                 " is the factor roughness's (its conversion is not linear in the map)");
+        if (!file(TextureSlot::Anisotropy).empty())
+            note("textures.anisotropy: the direction map has no OpenPBR input and is not wired");
+        if (m.anisotropyRotation == 0.0f)
+            return;
+        add({"tangent", "N_tangent", "vector3", {valueInput("space", "string", "world")}, {}});
+        add({"normal", "N_anisotropy_axis", "vector3", {valueInput("space", "string", "world")}, {}});
+        const double degrees = double(m.anisotropyRotation) * 180.0 / 3.14159265358979323846;
+        surface.inputs.push_back(linkInput("geometry_tangent", "vector3",
+                                           add({"rotate3d",
+                                                "N_anisotropy_tangent",
+                                                "vector3",
+                                                {linkInput("in", "vector3", "N_tangent"),
+                                                 valueInput("amount", "float", formatNumber(float(degrees))),
+                                                 linkInput("axis", "vector3", "N_anisotropy_axis")},
+                                                {}})));
     }
 
     std::string text() const

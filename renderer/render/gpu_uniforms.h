@@ -26,12 +26,14 @@ enum TextureUnit : unsigned {
     kUnitOcclusion = 9, // glTF occlusion in its own image or UVs (HAS_OCCLUSION_MAP)
     kUnitClearcoatNormal = 12, // TextureSlot::ClearcoatNormal (HAS_CLEARCOAT_NORMAL_MAP)
     kUnitSheenLut = 13,        // the sheen albedo table (ibl/sheen_lut.h), read under MATERIAL_SHEEN
+    kUnitAnisotropy = 15,      // TextureSlot::Anisotropy (MATERIAL_ANISOTROPY, with MaterialUniforms::anisotropy.w)
 };
 
-// The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order).
+// The unit a material texture slot is bound to (the first five follow kUnitBaseColor in order; slot 6
+// is TextureSlot::Anisotropy).
 constexpr unsigned textureSlotUnit(size_t slot)
 {
-    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : unsigned(kUnitClearcoatNormal);
+    return slot <= 4 ? unsigned(kUnitBaseColor + slot) : slot == 6 ? unsigned(kUnitAnisotropy) : unsigned(kUnitClearcoatNormal);
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
@@ -89,10 +91,11 @@ struct MaterialUniforms {
     glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness (shading-clamped), z coat normal strength
     glm::vec4 sheen{0.0f};     // rgb colour, a perceptual roughness (clamped to kMinSheenRoughness)
     glm::vec4 specular{0.04f, 0.04f, 0.04f, 1.0f}; // rgb dielectric F0 (IOR, colour and weight), a dielectric F90
+    glm::vec4 anisotropy{0.0f, 1.0f, 0.0f, 0.0f};  // strength, cos and sin of the rotation, 1 with a direction map
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 8 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 3 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 4 * 16);
 
 } // namespace lookbench::render

@@ -5,6 +5,7 @@
 #include "math/layered_brdf.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lookbench::render {
 
@@ -29,6 +30,15 @@ MaterialUniforms materialUniforms(const Material& m)
     const brdf::DielectricSpecular d =
         brdf::dielectricSpecular(m.ior, std::clamp(m.specular, 0.0f, 1.0f), glm::dvec3(m.specularColor));
     u.specular = glm::vec4(glm::vec3(d.f0), float(d.f90));
+    u.anisotropy = glm::vec4(std::clamp(m.anisotropy, 0.0f, 1.0f), std::cos(m.anisotropyRotation),
+                             std::sin(m.anisotropyRotation), m.texture(TextureSlot::Anisotropy).empty() ? 0.0f : 1.0f);
+    return u;
+}
+
+MaterialUniforms materialUniforms(const Material& m, const MaterialTextures& t)
+{
+    MaterialUniforms u = materialUniforms(m);
+    u.anisotropy.w = t[TextureSlot::Anisotropy] != 0 ? 1.0f : 0.0f;
     return u;
 }
 
@@ -57,6 +67,7 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::MaterialSheen, sheenOn(m));
     k.set(ShaderFeature::MaterialSpecular, specularOn(m));
     k.set(ShaderFeature::HasClearcoatNormalMap, t[TextureSlot::ClearcoatNormal] != 0);
+    k.set(ShaderFeature::MaterialAnisotropy, anisotropyOn(m));
     return k;
 }
 

@@ -25,6 +25,9 @@ struct MaterialTextures {
 };
 
 MaterialUniforms materialUniforms(const Material& m);
+// The same, with the flags that say which optional maps really loaded (anisotropy.w: a direction map
+// is bound, so a map that failed to load reads as none rather than as whatever its unit held).
+MaterialUniforms materialUniforms(const Material& m, const MaterialTextures& textures);
 // Loads (or finds in the cache) every texture the material names; failures become 0 (absent).
 MaterialTextures resolveMaterialTextures(const Material& m, TextureCache& cache);
 // `sceneKey` plus HAS_*_MAP for the maps present (HAS_OCCLUSION_MAP for textures.occlusion),

@@ -151,7 +151,7 @@ void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const Fram
     DrawList& list = drawList;
     buildDrawList(scene, frame, targets.width(), targets.height(), sceneKey,
                   materialKey(ShaderKey{}, scene.material, editedTextures), sources, coverageBounds, list);
-    draws.build(list, {&sphere, &plane, &gizmo, modelGpu.get()}, {materialUniforms(scene.material), &editedTextures},
+    draws.build(list, {&sphere, &plane, &gizmo, modelGpu.get()}, {materialUniforms(scene.material, editedTextures), &editedTextures},
                 [this](const ShaderKey& k) { return pbrProgram(k); });
     culledDraws = int(list.culled.size());
     coverage = list.coverage;

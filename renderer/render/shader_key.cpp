@@ -12,7 +12,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::HasTextureTransforms, ShaderFeature::HasUv1,
     ShaderFeature::HeightAsBump, ShaderFeature::UsePointShadows, ShaderFeature::UseContactOcclusion,
     ShaderFeature::MaterialClearcoat, ShaderFeature::MaterialSheen, ShaderFeature::MaterialSpecular,
-    ShaderFeature::HasClearcoatNormalMap,
+    ShaderFeature::HasClearcoatNormalMap, ShaderFeature::MaterialAnisotropy,
 };
 } // namespace
 
@@ -43,6 +43,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::MaterialSheen: return "MATERIAL_SHEEN";
     case ShaderFeature::MaterialSpecular: return "MATERIAL_SPECULAR";
     case ShaderFeature::HasClearcoatNormalMap: return "HAS_CLEARCOAT_NORMAL_MAP";
+    case ShaderFeature::MaterialAnisotropy: return "MATERIAL_ANISOTROPY";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -59,7 +60,7 @@ ShaderKey ShaderKey::normalised() const
     if (!has(ShaderFeature::MaterialClearcoat))
         k.set(ShaderFeature::HasClearcoatNormalMap, false);
     const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap) ||
-                            k.has(ShaderFeature::HasClearcoatNormalMap);
+                            k.has(ShaderFeature::HasClearcoatNormalMap) || has(ShaderFeature::MaterialAnisotropy);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);
     // Self-shadowing marches toward the point light through the height field: needs both.

@@ -33,7 +33,8 @@ enum class ShaderFeature : std::uint32_t {
     MaterialClearcoat = 1u << 17,  // clearcoat > 0: a GGX coat over the base (KHR_materials_clearcoat)
     MaterialSheen = 1u << 18,      // sheen colour not black: Charlie sheen (KHR_materials_sheen)
     MaterialSpecular = 1u << 19,   // specular or its colour not 1: dielectric F0/F90 (KHR_materials_specular)
-    // Bits 20 and 21 are kept for anisotropy and volume.
+    MaterialAnisotropy = 1u << 20, // anisotropy > 0: stretched GGX and bent IBL reflection (KHR_materials_anisotropy)
+    // Bit 21 is kept for volume.
     HasClearcoatNormalMap = 1u << 22, // the coat's own normal map (needs MaterialClearcoat)
     HeightAsBump = 1u << 23,       // a height map without a normal map: normal from its gradient (pbr/bump.glsl)
     UsePointShadows = 1u << 24,    // the first point light's shadow map (render/shadow_pass.h; needs UsePunctualLight)

@@ -77,6 +77,12 @@ struct MaterialInfo {
     vec3 emissive;
     float ior;
     float transmission;
+#ifdef MATERIAL_ANISOTROPY
+    // Filled by withAnisotropy() (pbr/anisotropy.glsl) once the shading normal is known.
+    vec3 anisotropicT;         // the anisotropy direction, unit, perpendicular to the shading normal
+    vec3 anisotropicB;         // N x T
+    float anisotropyStrength;  // [0, 1], the factor times the map's blue
+#endif
 };
 
 MaterialInfo getBaseMaterialInfo(vec2 uv)

@@ -11,6 +11,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uClearcoat;       // x factor, y perceptual roughness, z coat normal-map strength (MATERIAL_CLEARCOAT)
     vec4 uSheen;           // rgb colour, a perceptual roughness (MATERIAL_SHEEN)
     vec4 uSpecular;        // rgb dielectric F0, a dielectric F90 (MATERIAL_SPECULAR)
+    vec4 uAnisotropy;      // x strength, y cos(rotation), z sin(rotation), w 1 with a map (MATERIAL_ANISOTROPY)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)

@@ -8,10 +8,16 @@
 #include "pbr/punctual.glsl"
 // Plain functions, here and not with the lobes: the reference estimator needs fresnelSchlick90 too.
 #include "common/layered_brdf.glsl"
+// Plain functions too (the reference estimator's anisotropic lobe uses them).
+#include "common/anisotropic_brdf.glsl"
+#ifdef MATERIAL_ANISOTROPY
+#include "pbr/anisotropy.glsl"
+#endif
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
 #include "pbr/layers.glsl"
 #endif
-#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP) || \
+    defined(MATERIAL_ANISOTROPY)
 #include "pbr/tangent_frame.glsl"
 #endif
 #ifdef HAS_HEIGHT_MAP
@@ -63,7 +69,8 @@ void main()
     vec3 V = normalize(uCameraPosition.xyz - vWorldPosition);
     vec2 uv = vUv;
 
-#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP)
+#if defined(HAS_NORMAL_MAP) || defined(HAS_HEIGHT_MAP) || defined(HAS_CLEARCOAT_NORMAL_MAP) || \
+    defined(MATERIAL_ANISOTROPY)
 #ifdef HAS_VERTEX_TANGENTS
     mat3 tbn = normalMapFrame(tangentFrame(N, vWorldPosition, uv, vTangent));
 #else
@@ -109,7 +116,14 @@ void main()
 #endif
 
     float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+#ifdef MATERIAL_ANISOTROPY
+    // The tangent frame's T and B, Gram-Schmidt against the shading normal; the LUT at the lobe's
+    // stand-in roughness (energy compensation and split-sum weights, docs/lobe-anisotropy.md).
+    m = withAnisotropy(m, tbn, N, uv);
+    vec2 lut = brdfLut(NdotV, anisotropicLutRoughness(m.alphaRoughness, m.anisotropyStrength));
+#else
     vec2 lut = brdfLut(NdotV, m.perceptualRoughness);
+#endif
     vec3 color = vec3(0.0);
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
 #ifndef MATERIAL_CLEARCOAT
@@ -127,7 +141,11 @@ void main()
 #elif defined(USE_IBL)
     SplitSumWeights w = splitSumWeights(m.f0, m.f90, m.perceptualRoughness, NdotV, lut);
     vec3 irradiance = iblIrradiance(N);
+#ifdef MATERIAL_ANISOTROPY
+    vec3 R = anisotropicReflection(m, N, V); // the bent reflection vector
+#else
     vec3 R = reflect(-V, N);
+#endif
     vec3 specular = iblPrefiltered(R, m.perceptualRoughness) * w.specular + irradiance * w.multiScatter;
     vec3 diffuse = irradiance * m.diffuseColor;
 #ifdef MATERIAL_TRANSMISSION
@@ -175,7 +193,11 @@ void main()
     shadow *= pointShadow(vWorldPosition, shadowGeometricNormal(vWorldPosition, N), L);
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
+#ifdef MATERIAL_ANISOTROPY
+    color += anisotropicPunctualBrdfCosine(m, surface, L) * radiance * shadow;
+#else
     color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
+#endif
 #ifdef MATERIAL_SHEEN
     sheenLight += sheenPunctual(layers, N, V, L) * radiance * shadow;
 #endif
@@ -191,7 +213,11 @@ void main()
 #ifdef REFERENCE_IBL
         radiance *= sceneLightVisibility(lightRayOrigin, uExtraLightPosition[i].xyz);
 #endif
+#ifdef MATERIAL_ANISOTROPY
+        color += anisotropicPunctualBrdfCosine(m, surface, L) * radiance;
+#else
         color += punctualBrdfCosine(m, surface, L) * radiance;
+#endif
 #ifdef MATERIAL_SHEEN
         sheenLight += sheenPunctual(layers, N, V, L) * radiance;
 #endif

@@ -6,6 +6,9 @@
 //   f = D G F / (4 NdotV NdotL) * compensation + (1 - F(VdotH)) diffuseColor / pi,
 // F = Fresnel-Schlick(VdotH, f0), G = Smith-Schlick-GGX, compensation = the punctual path's
 // multiple-scattering energy compensation (1 + f0 (1 / Ess - 1), 1 without USE_MULTISCATTER).
+// Under MATERIAL_ANISOTROPY the specular lobe is the true anisotropic GGX with the height-correlated
+// Smith, sampled by its own visible normals, and Ess is the lobe's albedo estimated by those samples
+// (docs/lobe-anisotropy.md; C++ twin: renderer/math/anisotropic_brdf.h).
 // Three techniques per sample, combined by multiple importance sampling (Veach 1997, power
 // heuristic with beta = 2, one sample each: a direction drawn by technique i contributes
 // f L p_i / (p_ggx^2 + p_cos^2 + p_env^2)): GGX visible normals (Heitz 2018), cosine, and the
@@ -16,6 +19,7 @@
 // the plane or the model blocks contributes nothing (occlusion only, no interreflection).
 #include "common/brdf.glsl"
 #include "common/layered_brdf.glsl"
+#include "common/anisotropic_brdf.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
@@ -98,14 +102,23 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 origin,
     vec3 H = normalize(L + V);
     float NdotH = clamp(dot(N, H), 0.0, 1.0);
     float VdotH = clamp(dot(V, H), 0.0, 1.0);
+#ifdef MATERIAL_ANISOTROPY
+    // The true anisotropic lobe (docs/lobe-anisotropy.md): D and the height-correlated V.
+    vec3 T = m.anisotropicT, B = m.anisotropicB;
+    vec2 a = anisotropicAlphas(m.alphaRoughness, m.anisotropyStrength);
+    float D = distributionGgxAnisotropic(NdotH, dot(T, H), dot(B, H), a.x, a.y);
+    float specularCosine = D * visibilityGgxAnisotropic(NdotL, NdotV, dot(T, V), dot(B, V), dot(T, L), dot(B, L), a.x, a.y) * NdotL;
+#else
     float D = distributionGgx(NdotH, m.alphaRoughness);
+    float specularCosine = D * geometrySmith(NdotV, NdotL, k) / (4.0 * NdotV); // f_s NdotL = D G F / (4 NdotV)
+#endif
     vec3 F = fresnelSchlick90(VdotH, m.f0, m.f90);
     // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
     // the reflection Jacobian 1 / (4 VdotH)).
     vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));
     float own = technique == 0 ? pdfs.x : (technique == 1 ? pdfs.y : pdfs.z);
     vec3 radiance = referenceEnvironmentRadiance(L) * (own / dot(pdfs, pdfs));
-    specularSum += D * geometrySmith(NdotV, NdotL, k) * F / (4.0 * NdotV) * radiance; // f_s NdotL = D G F / (4 NdotV)
+    specularSum += specularCosine * F * radiance;
     diffuseSum += (vec3(1.0) - F) * (INV_PI * NdotL) * radiance;
 }
 
@@ -117,6 +130,13 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
     vec3 origin = sceneRayOrigin(worldPosition, N);
     vec3 t, b;
     orthonormalBasis(N, t, b);
+#ifdef MATERIAL_ANISOTROPY
+    // Visible normals of the stretched lobe, in the anisotropy frame.
+    t = m.anisotropicT;
+    b = m.anisotropicB;
+    vec2 anisotropicAlpha = anisotropicAlphas(m.alphaRoughness, m.anisotropyStrength);
+    float lobeAlbedo = 0.0; // the white lobe's albedo, estimated by the same samples (G2 / G1 each)
+#endif
     vec3 ve = vec3(dot(V, t), dot(V, b), NdotV);
     uint count = max(uReference.y, 1u);
     vec2 rotation = cranleyPattersonRotation(uvec2(gl_FragCoord.xy), uReference.x);
@@ -126,6 +146,9 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
     float k = smithKIbl(m.perceptualRoughness);
     float alpha = m.alphaRoughness;
     float g1 = smithG1Ggx(NdotV, alpha);
+#ifdef MATERIAL_ANISOTROPY
+    g1 = smithG1GgxAnisotropic(NdotV, ve.x, ve.y, anisotropicAlpha.x, anisotropicAlpha.y);
+#endif
     // A technique with no lobe to serve is left out of the sum (its count is 0): cosine samples on a
     // metal only add the GGX tail's noise.
     bool useCosine = max(m.diffuseColor.r, max(m.diffuseColor.g, m.diffuseColor.b)) > 0.0;
@@ -141,7 +164,16 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
     for (uint i = 0u; i < count; ++i) {
         vec2 point = hammersley(i, count);
         vec2 xi = fract(point + rotation);
+#ifdef MATERIAL_ANISOTROPY
+        vec3 hTs = sampleGgxVisibleNormalAnisotropic(ve, anisotropicAlpha.x, anisotropicAlpha.y, xi);
+        vec3 lTsSpecular = reflect(-ve, hTs);
+        if (lTsSpecular.z > 0.0)
+            lobeAlbedo += 4.0 * lTsSpecular.z * NdotV / g1 *
+                          visibilityGgxAnisotropic(lTsSpecular.z, NdotV, ve.x, ve.y, lTsSpecular.x, lTsSpecular.y,
+                                                   anisotropicAlpha.x, anisotropicAlpha.y);
+#else
         vec3 hTs = sampleGgxVisibleNormal(ve, alpha, xi);
+#endif
         referenceSample(0, useCosine, m, origin, N, V, NdotV, reflect(-V, hTs.x * t + hTs.y * b + hTs.z * N), k, g1, specular, diffuse);
         vec3 lTs = cosineSampleHemisphere(xi);
         if (useCosine)
@@ -163,6 +195,11 @@ vec3 referenceEnvironmentLighting(MaterialInfo m, vec3 worldPosition, vec3 N, ve
         }
 #endif
     }
+#if defined(MATERIAL_ANISOTROPY) && defined(USE_MULTISCATTER)
+    // The compensation 1 + f0 (1 / E - 1) with the true lobe's albedo E (the real-time path can only
+    // read the isotropic LUT at a stand-in roughness: that difference is part of what is measured).
+    specularCompensation = 1.0 + m.f0 * (1.0 / max(lobeAlbedo / float(count), 1e-4) - 1.0);
+#endif
     specular *= specularCompensation / float(count);
     diffuse *= m.diffuseColor / float(count);
 #ifdef MATERIAL_TRANSMISSION

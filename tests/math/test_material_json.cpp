@@ -252,6 +252,31 @@ private slots:
         QVERIFY2(error.find("s.json: sheenColor[1]") == 0, error.c_str());
     }
 
+    // KHR_materials_anisotropy's keys (docs/lobe-anisotropy.md): strength, rotation in radians and the
+    // direction map's slot; absent they are glTF's defaults (isotropic), and they round-trip.
+    void anisotropyKeysRoundTrip()
+    {
+        std::string error;
+        const auto v1 = parseMaterial(R"({"schemaVersion": 1})", "/tmp/x/o.json", &error);
+        QVERIFY2(v1, error.c_str());
+        QCOMPARE(v1->material.anisotropy, 0.0f);
+        QCOMPARE(v1->material.anisotropyRotation, 0.0f);
+        const auto m = parseMaterial(R"({"schemaVersion": 2, "anisotropy": 0.625, "anisotropyRotation": -1.5,
+            "textures": {"anisotropy": {"path": "brush.png"}}})",
+                                     "/tmp/x/a.json", &error);
+        QVERIFY2(m, error.c_str());
+        QCOMPARE(m->material.anisotropy, 0.625f);
+        QCOMPARE(m->material.anisotropyRotation, -1.5f);
+        QCOMPARE(m->material.texture(TextureSlot::Anisotropy).path, std::string("/tmp/x/brush.png"));
+        QCOMPARE(m->material.texture(TextureSlot::Anisotropy).colorSpace, TextureColorSpace::Raw);
+        const json saved = json::parse(materialToJson(*m, "/tmp/x"));
+        QCOMPARE(saved["anisotropy"].get<double>(), 0.625);
+        QCOMPARE(saved["anisotropyRotation"].get<double>(), -1.5);
+        QCOMPARE(saved["textures"]["anisotropy"]["path"].get<std::string>(), std::string("brush.png"));
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "anisotropy": 2})", "b.json", &error));
+        QVERIFY2(error.find("b.json: anisotropy") == 0, error.c_str());
+    }
+
     void missingSchemaVersionIsRefused()
     {
         std::string error;

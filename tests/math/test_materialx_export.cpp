@@ -10,6 +10,7 @@
 
 #include <QTest>
 
+#include <cmath>
 #include <map>
 
 using namespace lookbench;
@@ -147,10 +148,39 @@ class MaterialXExportTest : public QObject {
                 QVERIFY2(noted, p.key);
                 break;
             }
+            case MaterialXPlace::Anisotropy:
+                break; // converted, not copied: anisotropyFollowsOpenPbr()
             case MaterialXPlace::Unset:
                 QFAIL(p.key);
             }
         }
+    }
+
+    // glTF's (roughness, strength) become OpenPBR's (specular_roughness, specular_roughness_anisotropy)
+    // with the same two alphas, and the rotation turns geometry_tangent about the normal.
+    void anisotropyFollowsOpenPbr()
+    {
+        Material m;
+        m.roughness = 0.4f;
+        QVERIFY(!contains(documentOf(m), "specular_roughness_anisotropy"));
+        m.anisotropyRotation = 0.5f;
+        QVERIFY2(!contains(documentOf(m), "rotate3d"), "no anisotropy: the rotation means nothing");
+        m.anisotropy = 0.5f;
+        const std::string doc = documentOf(m);
+        const double alpha = 0.16, alphaT = alpha + (1.0 - alpha) * 0.25; // mix(alpha, 1, 0.5^2)
+        const double a = 1.0 - alpha / alphaT;
+        // OpenPBR's alpha_t = r^2 sqrt(2 / (1 + (1 - a)^2)) must give glTF's alpha_t back.
+        const double r = std::sqrt(alphaT / std::sqrt(2.0 / (1.0 + (1.0 - a) * (1.0 - a))));
+        const std::string surface = element(doc, "open_pbr_surface");
+        const auto number = [&](const std::string& input) {
+            const std::string key = "<input name=\"" + input + "\" type=\"float\" value=\"";
+            const size_t at = surface.find(key);
+            return at == std::string::npos ? -1.0 : std::stod(surface.substr(at + key.size()));
+        };
+        QVERIFY2(std::abs(number("specular_roughness_anisotropy") - a) < 1e-6, surface.c_str());
+        QVERIFY2(std::abs(number("specular_roughness") - r) < 1e-6, surface.c_str());
+        QVERIFY(contains(surface, "<input name=\"geometry_tangent\" type=\"vector3\" nodename=\"N_anisotropy_tangent\""));
+        QVERIFY(contains(element(doc, "rotate3d"), "<input name=\"amount\" type=\"float\" value=\"28.6478"));
     }
 
     void texturesAreWiredWithTheirColourSpaces()

@@ -34,6 +34,7 @@ QString TextureSlotWidget::slotLabel(TextureSlot slot)
     case TextureSlot::Height: return tr("Height");
     case TextureSlot::Emissive: return tr("Emissive");
     case TextureSlot::ClearcoatNormal: return tr("Coat normal");
+    case TextureSlot::Anisotropy: return tr("Anisotropy direction");
     case TextureSlot::Count: break;
     }
     return {};
