@@ -258,7 +258,8 @@ int GltfMaterialMapper::material(int gltfIndex)
             warn(what + " uses the unsupported extension " + name + "; ignored");
     // The layered lobes' factors are read (the parameter table); their textures are not bound to
     // models yet, so say so rather than render a textured coat or sheen as uniform.
-    for (const char* lobe : {"KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_specular"})
+    for (const char* lobe :
+         {"KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_specular", "KHR_materials_anisotropy"})
         if (const auto it = m.extensions.find(lobe); it != m.extensions.end() && it->second.IsObject())
             for (const std::string& key : it->second.Keys())
                 if (key.size() > 7 && key.compare(key.size() - 7, 7, "Texture") == 0)

@@ -182,6 +182,8 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         if (t.empty())
             continue;
         const TextureSlot slot = TextureSlot(i);
+        if (slot == TextureSlot::Anisotropy && !(m.anisotropy > 0.0f))
+            continue; // glTF scales the map by anisotropyStrength: at 0 nothing would use it
         const bool flip = slot == TextureSlot::Normal && m.normalConvention == NormalConvention::DirectX;
         const std::string base = stem + "_" + textureSlotName(slot);
         tinygltf::Image image;
@@ -272,6 +274,20 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
         coat["clearcoatNormalTexture"] = tinygltf::Value(std::move(info));
         mat.extensions["KHR_materials_clearcoat"] = tinygltf::Value(std::move(coat));
+    }
+    // The direction map is glTF's anisotropyTexture (same channel layout); only with a strength, as
+    // glTF multiplies it by anisotropyStrength (an extension holding only the map would mean nothing).
+    if (int t = slotTexture(TextureSlot::Anisotropy); t >= 0 && m.anisotropy > 0.0f) {
+        tinygltf::Value::Object anisotropy;
+        if (const auto it = mat.extensions.find("KHR_materials_anisotropy"); it != mat.extensions.end())
+            anisotropy = it->second.Get<tinygltf::Value::Object>();
+        else
+            used.push_back("KHR_materials_anisotropy");
+        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
+        if (transformed)
+            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
+        anisotropy["anisotropyTexture"] = tinygltf::Value(std::move(info));
+        mat.extensions["KHR_materials_anisotropy"] = tinygltf::Value(std::move(anisotropy));
     }
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())

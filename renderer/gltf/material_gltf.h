@@ -5,7 +5,8 @@
 // (material_gltf_textures.h re-encodes other formats as PNG). The core glTF material gets base colour, metallic/roughness + occlusion (our ORM map is
 // glTF's channel layout, so one image serves both), normal (scale = normalStrength), emissive
 // (+ KHR_materials_emissive_strength), KHR_materials_ior, KHR_materials_transmission,
-// KHR_materials_clearcoat (with clearcoatNormalTexture), _sheen, _specular and
+// KHR_materials_clearcoat (with clearcoatNormalTexture), _sheen, _specular, _anisotropy (with
+// anisotropyTexture) and
 // KHR_texture_transform for UV tiling/offset. What glTF has no slot for (the height map, parallax
 // settings) goes into material.extras.lookbench, which importGltfMaterial() reads back (the height map
 // as a file name, heightTexture, beside a .gltf, or as an image index, heightImage, in a .glb). A DirectX

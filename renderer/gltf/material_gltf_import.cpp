@@ -258,6 +258,11 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         coat["clearcoatNormalTexture"].value("index", json()).is_number_integer())
         m.texture(TextureSlot::ClearcoatNormal).path = importer.textureFile(
             coat["clearcoatNormalTexture"]["index"].get<int>(), "clearcoatNormal", &failure);
+    if (const json anisotropy = extension(g.extensions, "KHR_materials_anisotropy");
+        anisotropy.contains("anisotropyTexture") && anisotropy["anisotropyTexture"].is_object() &&
+        anisotropy["anisotropyTexture"].value("index", json()).is_number_integer())
+        m.texture(TextureSlot::Anisotropy).path = importer.textureFile(
+            anisotropy["anisotropyTexture"]["index"].get<int>(), "anisotropy", &failure);
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);
