@@ -21,9 +21,16 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
     case MaterialLobe::Clearcoat: return clearcoatOn(m);
     case MaterialLobe::Sheen: return sheenOn(m);
     case MaterialLobe::Specular: return specularOn(m);
+    case MaterialLobe::Anisotropy: return anisotropyOn(m);
     case MaterialLobe::Base: break;
     }
     return true;
+}
+
+// Angles are stored in radians (glTF's anisotropyRotation) and shown in degrees.
+double displayScaleOf(std::string_view key)
+{
+    return key == "anisotropyRotation" ? 180.0 / 3.14159265358979323846 : 1.0;
 }
 
 } // namespace
@@ -36,6 +43,7 @@ MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* par
     addSection(MaterialLobe::Clearcoat, tr("Clear coat"), TextureSlot::ClearcoatNormal, true);
     addSection(MaterialLobe::Sheen, tr("Sheen"), TextureSlot::Count, false);
     addSection(MaterialLobe::Specular, tr("Specular (dielectric)"), TextureSlot::Count, false);
+    addSection(MaterialLobe::Anisotropy, tr("Anisotropy"), TextureSlot::Anisotropy, true);
     connect(m_document, &SceneDocument::changed, this, &MaterialLobeSections::refresh);
     const Material& m = m_document->scene().material;
     for (Section& s : m_sections) {
@@ -67,8 +75,9 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
     for (const MaterialParameter& p : materialParameters()) {
         if (p.lobe != lobe || *p.label == '\0')
             continue;
-        const QString label = tr(p.label);
         Row row{&p};
+        row.displayScale = displayScaleOf(p.key);
+        const QString label = row.displayScale != 1.0 ? tr("%1 (degrees)").arg(tr(p.label)) : tr(p.label);
         if (p.kind == ParameterKind::Colour) {
             row.colour = new ColorButton(section.body);
             row.colour->setObjectName(QString::fromLatin1(p.key));
@@ -77,12 +86,13 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
                 m_document->edit(label, [&](SceneDescription& d) { d.material.*field = c; });
             });
         } else if (p.kind == ParameterKind::Number) {
-            row.number = new FloatControl(p.uiMin, p.uiMax, p.decimals, section.body);
+            const double scale = row.displayScale;
+            row.number = new FloatControl(p.uiMin * scale, p.uiMax * scale, scale != 1.0 ? 1 : p.decimals, section.body);
             row.number->setObjectName(QString::fromLatin1(p.key));
             form->addRow(label, row.number);
             const char* key = p.key;
-            connect(row.number, &FloatControl::valueEdited, this, [this, label, key, field = p.number](double v) {
-                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v); },
+            connect(row.number, &FloatControl::valueEdited, this, [this, label, key, scale, field = p.number](double v) {
+                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v / scale); },
                                  SceneDocument::mergeKeyFor(key));
             });
             connect(row.number, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
@@ -129,7 +139,7 @@ void MaterialLobeSections::refresh(SceneParts parts)
     }
     for (const Row& row : m_rows) {
         if (row.number)
-            row.number->setValue(double(m.*row.parameter->number));
+            row.number->setValue(double(m.*row.parameter->number) * row.displayScale);
         if (row.colour)
             row.colour->setLinearColor(m.*row.parameter->colour);
     }

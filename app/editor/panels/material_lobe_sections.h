@@ -1,6 +1,6 @@
 #pragma once
 // The Material panel's layered lobes (docs/lobe-*.md): one collapsible section per lobe (clearcoat,
-// sheen, specular) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
+// sheen, specular, anisotropy) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
 // and its texture slot where it has one. Collapsed while the lobe is off, opened when it comes on;
 // every change is one undoable document edit, and the sections redraw from the document alone.
 
@@ -29,7 +29,10 @@ public:
     // The slot widget of a lobe's texture (TextureSlot::ClearcoatNormal), or nullptr.
     TextureSlotWidget* slotWidget(TextureSlot slot) const;
     // Whether `slot` belongs to a lobe section rather than the panel's Maps.
-    static bool isLobeSlot(TextureSlot slot) { return slot == TextureSlot::ClearcoatNormal; }
+    static bool isLobeSlot(TextureSlot slot)
+    {
+        return slot == TextureSlot::ClearcoatNormal || slot == TextureSlot::Anisotropy;
+    }
     // A lobe's header button (checked = expanded) and a parameter's controls, by JSON key.
     QToolButton* header(MaterialLobe lobe) const;
     FloatControl* floatControl(const char* key) const;
@@ -49,6 +52,7 @@ private:
         const MaterialParameter* parameter = nullptr;
         FloatControl* number = nullptr;
         ColorButton* colour = nullptr;
+        double displayScale = 1.0; // shown value = stored value * scale (radians shown in degrees)
     };
 
     void addSection(MaterialLobe lobe, const QString& title, TextureSlot slot, bool hasSlot);
