@@ -243,6 +243,11 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
          }},
         {"specular", BenchScene::Sphere, [](SceneDescription& s) { s.material.specular = 1.0f; },
          [](SceneDescription& s) { s.material.specular = 0.5f; }},
+        {"anisotropy", BenchScene::Sphere, [](SceneDescription& s) { s.material.anisotropy = 0.0f; },
+         [](SceneDescription& s) {
+             s.material.anisotropy = 0.8f;
+             s.material.anisotropyRotation = 0.5f;
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

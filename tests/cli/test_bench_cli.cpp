@@ -184,14 +184,15 @@ private slots:
             }
             // The layered lobes: off leaves the key as it was, on adds exactly the lobe's bit.
             for (const auto& [lobe, define] : {std::pair<std::string, std::string>{"clearcoat", "MATERIAL_CLEARCOAT"},
-                                               {"sheen", "MATERIAL_SHEEN"}, {"specular", "MATERIAL_SPECULAR"}})
+                                               {"sheen", "MATERIAL_SHEEN"}, {"specular", "MATERIAL_SPECULAR"},
+                                               {"anisotropy", "MATERIAL_ANISOTROPY"}})
                 if (name == lobe) {
                     QVERIFY(absent.find("MATERIAL_") == std::string::npos);
                     QCOMPARE(zero.find(define) != std::string::npos, true);
                 }
         }
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
-                                                  "point_shadows", "clearcoat", "sheen", "specular"}));
+                                                  "point_shadows", "clearcoat", "sheen", "specular", "anisotropy"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
