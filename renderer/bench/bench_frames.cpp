@@ -271,6 +271,11 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
                                       TextureSlot::SheenRoughness, TextureSlot::Specular, TextureSlot::SpecularColor})
                  s.material.texture(slot).path = whiteMap;
          }},
+        {"anisotropy", BenchScene::Sphere, [](SceneDescription& s) { s.material.anisotropy = 0.0f; },
+         [](SceneDescription& s) {
+             s.material.anisotropy = 0.8f;
+             s.material.anisotropyRotation = 0.5f;
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

@@ -298,10 +298,13 @@ int GltfMaterialMapper::material(int gltfIndex)
         if (!isSupportedGltfExtension(name))
             warn(what + " uses the unsupported extension " + name + "; ignored");
     mapLobeTextures(m, what, &out);
-    // The volume's thickness texture is not bound to models yet: say so rather than render it uniform.
-    if (const auto it = m.extensions.find("KHR_materials_volume"); it != m.extensions.end() && it->second.IsObject() &&
-        it->second.Has("thicknessTexture"))
-        warn(what + ": KHR_materials_volume thicknessTexture is not supported on models yet; its factor is used alone");
+    // The volume's thickness and the anisotropy's direction textures are not bound to models yet: say
+    // so rather than render them uniform.
+    for (const auto& [extension, key] : {std::pair{"KHR_materials_volume", "thicknessTexture"},
+                                         std::pair{"KHR_materials_anisotropy", "anisotropyTexture"}})
+        if (const auto it = m.extensions.find(extension); it != m.extensions.end() && it->second.IsObject() &&
+            it->second.Has(key))
+            warn(what + ": " + extension + " " + key + " is not supported on models yet; its factor is used alone");
     if (m.alphaMode == "MASK")
         out.alphaMode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND")

@@ -188,6 +188,8 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         const bool packed = slot == TextureSlot::Orm && orm.hasSeparateMaps();
         if ((t.empty() && !packed) || isOrmChannelSlot(slot))
             continue;
+        if (slot == TextureSlot::Anisotropy && !(m.anisotropy > 0.0f))
+            continue; // glTF scales the map by anisotropyStrength: at 0 nothing would use it
         // glTF normal maps are OpenGL-convention (green up); the convention applies to both of ours.
         const bool flip = (slot == TextureSlot::Normal || slot == TextureSlot::ClearcoatNormal) &&
                           m.normalConvention == NormalConvention::DirectX;
@@ -298,6 +300,20 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
         volume["thicknessTexture"] = tinygltf::Value(std::move(info));
         mat.extensions["KHR_materials_volume"] = tinygltf::Value(std::move(volume));
+    }
+    // The direction map is glTF's anisotropyTexture (same channel layout); only with a strength, as
+    // glTF multiplies it by anisotropyStrength (an extension holding only the map would mean nothing).
+    if (int t = slotTexture(TextureSlot::Anisotropy); t >= 0 && m.anisotropy > 0.0f) {
+        tinygltf::Value::Object anisotropy;
+        if (const auto it = mat.extensions.find("KHR_materials_anisotropy"); it != mat.extensions.end())
+            anisotropy = it->second.Get<tinygltf::Value::Object>();
+        else
+            used.push_back("KHR_materials_anisotropy");
+        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
+        if (transformed)
+            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
+        anisotropy["anisotropyTexture"] = tinygltf::Value(std::move(info));
+        mat.extensions["KHR_materials_anisotropy"] = tinygltf::Value(std::move(anisotropy));
     }
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())

@@ -282,6 +282,11 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         volume["thicknessTexture"].value("index", json()).is_number_integer())
         m.texture(TextureSlot::Thickness).path =
             importer.textureFile(volume["thicknessTexture"]["index"].get<int>(), "thickness", &failure);
+    if (const json anisotropy = extension(g.extensions, "KHR_materials_anisotropy");
+        anisotropy.contains("anisotropyTexture") && anisotropy["anisotropyTexture"].is_object() &&
+        anisotropy["anisotropyTexture"].value("index", json()).is_number_integer())
+        m.texture(TextureSlot::Anisotropy).path = importer.textureFile(
+            anisotropy["anisotropyTexture"]["index"].get<int>(), "anisotropy", &failure);
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);

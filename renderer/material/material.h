@@ -15,10 +15,11 @@ namespace lookbench {
 // Clearcoat .. SpecularColor: the lobes' factor textures, glTF's meaning (each multiplies its factor).
 // Roughness, Metallic, Occlusion: separate data maps, one channel each, packed into the ORM layout on
 // load (material/orm_packing.h); the one named wins over the ORM map's channel.
+// Anisotropy: glTF anisotropyTexture, RG = direction in tangent space ([0, 1] -> [-1, 1]), B = strength.
 enum class TextureSlot {
     BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Thickness,
     Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, SpecularColor,
-    Roughness, Metallic, Occlusion,
+    Roughness, Metallic, Occlusion, Anisotropy,
     Count
 };
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
@@ -73,6 +74,8 @@ struct Material {
     float thickness = 0.0f;                     // mesh units; 0 = thin-walled (no volume)
     glm::vec3 attenuationColor{1.0f};           // linear, the colour white light becomes at attenuationDistance
     float attenuationDistance = std::numeric_limits<float>::infinity(); // mesh units; infinite = no absorption
+    float anisotropy = 0.0f;                    // [0, 1] KHR_materials_anisotropy anisotropyStrength
+    float anisotropyRotation = 0.0f;            // radians, counter-clockwise from the tangent
     glm::vec2 uvTiling{1.0f, 1.0f};
     glm::vec2 uvOffset{0.0f, 0.0f};
     NormalConvention normalConvention = NormalConvention::OpenGL;
@@ -84,7 +87,7 @@ struct Material {
         // Separate maps default to the channel the ORM layout gives them (a grey map reads the same).
         TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::G},
         TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::B},
-        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::R}};
+        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::R}, TextureRef{}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }

@@ -25,5 +25,7 @@ inline bool specularOn(const Material& m)
 inline bool volumeOn(const Material& m) { return m.transmission > 0.0f && m.thickness > 0.0f; }
 // Alpha that matters: mask or blend (opaque ignores the alpha, as glTF's OPAQUE does).
 inline bool alphaOn(const Material& m) { return m.alphaMode != AlphaMode::Opaque; }
+// anisotropyStrength > 0 (the texture's blue channel multiplies it, so 0 is isotropic whatever the map).
+inline bool anisotropyOn(const Material& m) { return m.anisotropy > 0.0f; }
 
 } // namespace lookbench

@@ -48,6 +48,7 @@ enum class MaterialXPlace {
     Attribute,   // no MaterialX input: custom attribute lookbench_<JSON key> on the surfacematerial, noted
     Custom,      // written by code of its own in materialx_export.cpp: geometry_opacity with the alpha mode,
                  // transmission_color and transmission_depth from the volume (docs/lobe-volume.md)
+    Anisotropy,  // converted to OpenPBR's specular_roughness_anisotropy and geometry_tangent (docs/lobe-anisotropy.md)
 };
 
 struct MaterialXMapping {
@@ -59,7 +60,7 @@ struct MaterialXMapping {
 // The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
 // in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
 // Opacity and Volume (docs/opacity.md, docs/lobe-volume.md) have sections of their own too.
-enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Opacity, Volume };
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Opacity, Volume, Anisotropy };
 
 struct MaterialParameter {
     const char* key;   // JSON key

@@ -42,6 +42,7 @@ enum TextureUnit : unsigned {
     kUnitSheenRoughness = 21,
     kUnitSpecular = 22,
     kUnitSpecularColor = 23,
+    kUnitAnisotropy = 17,       // TextureSlot::Anisotropy (MATERIAL_ANISOTROPY, with MaterialUniforms::anisotropy.w)
     kUnitSunShadowCompare = 25, // the split-off sun's shadow map, compare sampler (render/sun_shadow_pass.h)
     kUnitSunShadowDepth = 26,   // the same map, raw depth for its PCSS blocker search
 };
@@ -53,6 +54,7 @@ constexpr unsigned textureSlotUnit(size_t slot)
     switch (TextureSlot(slot)) {
     case TextureSlot::ClearcoatNormal: return kUnitClearcoatNormal;
     case TextureSlot::Thickness: return kUnitThickness;
+    case TextureSlot::Anisotropy: return kUnitAnisotropy;
     case TextureSlot::Clearcoat: return kUnitClearcoat;
     case TextureSlot::ClearcoatRoughness: return kUnitClearcoatRoughness;
     case TextureSlot::SheenColor: return kUnitSheenColor;
@@ -154,10 +156,11 @@ struct MaterialUniforms {
     // KHR_materials_volume (MATERIAL_VOLUME, math/volume_transmission.h): rgb the absorption coefficient
     // per mesh unit (0: none), a the thickness factor in mesh units.
     glm::vec4 volume{0.0f};
+    glm::vec4 anisotropy{0.0f, 1.0f, 0.0f, 0.0f};  // strength, cos and sin of the rotation, 1 with a direction map
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 9 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 4 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 5 * 16);
 
 } // namespace lookbench::render

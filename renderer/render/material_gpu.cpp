@@ -8,6 +8,7 @@
 #include "material/texture_channels.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lookbench::render {
 
@@ -35,6 +36,15 @@ MaterialUniforms materialUniforms(const Material& m)
     u.specular = glm::vec4(r0 * r0 * m.specularColor, std::clamp(m.specular, 0.0f, 1.0f));
     const glm::dvec3 absorption = volume::absorptionCoefficient(glm::dvec3(m.attenuationColor), m.attenuationDistance);
     u.volume = glm::vec4(glm::vec3(absorption), std::max(m.thickness, 0.0f));
+    u.anisotropy = glm::vec4(std::clamp(m.anisotropy, 0.0f, 1.0f), std::cos(m.anisotropyRotation),
+                             std::sin(m.anisotropyRotation), m.texture(TextureSlot::Anisotropy).empty() ? 0.0f : 1.0f);
+    return u;
+}
+
+MaterialUniforms materialUniforms(const Material& m, const MaterialTextures& t)
+{
+    MaterialUniforms u = materialUniforms(m);
+    u.anisotropy.w = t[TextureSlot::Anisotropy] != 0 ? 1.0f : 0.0f;
     return u;
 }
 
@@ -73,6 +83,7 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::AlphaBlend, m.alphaMode == AlphaMode::Blend);
     k.set(ShaderFeature::MaterialVolume, volumeOn(m));
     k.set(ShaderFeature::HasThicknessMap, volumeOn(m) && t[TextureSlot::Thickness] != 0);
+    k.set(ShaderFeature::MaterialAnisotropy, anisotropyOn(m));
     return k;
 }
 

@@ -16,6 +16,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::UseShadowCatcher, ShaderFeature::UseModelOcclusion,
     ShaderFeature::MaterialVolume, ShaderFeature::HasThicknessMap,
     ShaderFeature::UseSunLight, ShaderFeature::UseSunShadows,
+    ShaderFeature::MaterialAnisotropy,
 };
 } // namespace
 
@@ -52,6 +53,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::HasThicknessMap: return "HAS_THICKNESS_MAP";
     case ShaderFeature::UseSunLight: return "USE_SUN_LIGHT";
     case ShaderFeature::UseSunShadows: return "USE_SUN_SHADOWS";
+    case ShaderFeature::MaterialAnisotropy: return "MATERIAL_ANISOTROPY";
     }
     return "UNKNOWN_FEATURE";
 }
@@ -68,7 +70,7 @@ ShaderKey ShaderKey::normalised() const
     if (!has(ShaderFeature::MaterialClearcoat))
         k.set(ShaderFeature::HasClearcoatNormalMap, false);
     const bool needsFrame = has(ShaderFeature::HasNormalMap) || has(ShaderFeature::HasHeightMap) ||
-                            k.has(ShaderFeature::HasClearcoatNormalMap);
+                            k.has(ShaderFeature::HasClearcoatNormalMap) || has(ShaderFeature::MaterialAnisotropy);
     if (!needsFrame)
         k.set(ShaderFeature::HasVertexTangents, false);
     // Self-shadowing marches toward the point light through the height field: needs both.

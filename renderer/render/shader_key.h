@@ -33,7 +33,7 @@ enum class ShaderFeature : std::uint32_t {
     MaterialClearcoat = 1u << 17,  // clearcoat > 0: a GGX coat over the base (KHR_materials_clearcoat)
     MaterialSheen = 1u << 18,      // sheen colour not black: Charlie sheen (KHR_materials_sheen)
     MaterialSpecular = 1u << 19,   // specular or its colour not 1: dielectric F0/F90 (KHR_materials_specular)
-    // Bit 20 is kept for anisotropy.
+    MaterialAnisotropy = 1u << 20, // anisotropy > 0: stretched GGX and bent IBL reflection (KHR_materials_anisotropy)
     MaterialVolume = 1u << 21,     // transmission through a thickness: refraction and Beer-Lambert (KHR_materials_volume)
     HasClearcoatNormalMap = 1u << 22, // the coat's own normal map (needs MaterialClearcoat)
     HeightAsBump = 1u << 23,       // a height map without a normal map: normal from its gradient (pbr/bump.glsl)

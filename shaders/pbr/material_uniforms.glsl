@@ -12,6 +12,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uSheen;           // rgb colour, a perceptual roughness factor (MATERIAL_SHEEN)
     vec4 uSpecular;        // rgb IOR's F0 x colour factor (unclamped), a specular factor (MATERIAL_SPECULAR)
     vec4 uVolume;          // rgb absorption coefficient per mesh unit, a thickness factor (MATERIAL_VOLUME)
+    vec4 uAnisotropy;      // x strength, y cos(rotation), z sin(rotation), w 1 with a map (MATERIAL_ANISOTROPY)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)

@@ -21,6 +21,7 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
     case MaterialLobe::Clearcoat: return clearcoatOn(m);
     case MaterialLobe::Sheen: return sheenOn(m);
     case MaterialLobe::Specular: return specularOn(m);
+    case MaterialLobe::Anisotropy: return anisotropyOn(m);
     case MaterialLobe::Base:
     case MaterialLobe::Opacity: // their own sections: material_volume_sections.h
     case MaterialLobe::Volume: break;
@@ -41,13 +42,20 @@ TextureSlot factorSlotOf(std::string_view key)
     return TextureSlot::Count;
 }
 
+// Angles are stored in radians (glTF's anisotropyRotation) and shown in degrees.
+double displayScaleOf(std::string_view key)
+{
+    return key == "anisotropyRotation" ? 180.0 / 3.14159265358979323846 : 1.0;
+}
+
 } // namespace
 
 bool MaterialLobeSections::isLobeSlot(TextureSlot slot)
 {
     return slot == TextureSlot::ClearcoatNormal || slot == TextureSlot::Clearcoat ||
            slot == TextureSlot::ClearcoatRoughness || slot == TextureSlot::SheenColor ||
-           slot == TextureSlot::SheenRoughness || slot == TextureSlot::Specular || slot == TextureSlot::SpecularColor;
+           slot == TextureSlot::SheenRoughness || slot == TextureSlot::Specular || slot == TextureSlot::SpecularColor ||
+           slot == TextureSlot::Anisotropy;
 }
 
 MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* parent)
@@ -58,6 +66,7 @@ MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* par
     addSection(MaterialLobe::Clearcoat, tr("Clear coat"), TextureSlot::ClearcoatNormal, true);
     addSection(MaterialLobe::Sheen, tr("Sheen"), TextureSlot::Count, false);
     addSection(MaterialLobe::Specular, tr("Specular (dielectric)"), TextureSlot::Count, false);
+    addSection(MaterialLobe::Anisotropy, tr("Anisotropy"), TextureSlot::Anisotropy, true);
     connect(m_document, &SceneDocument::changed, this, &MaterialLobeSections::refresh);
     const Material& m = m_document->scene().material;
     for (Section& s : m_sections) {
@@ -89,8 +98,9 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
     for (const MaterialParameter& p : materialParameters()) {
         if (p.lobe != lobe || *p.label == '\0')
             continue;
-        const QString label = tr(p.label);
         Row row{&p};
+        row.displayScale = displayScaleOf(p.key);
+        const QString label = row.displayScale != 1.0 ? tr("%1 (degrees)").arg(tr(p.label)) : tr(p.label);
         if (p.kind == ParameterKind::Colour) {
             row.colour = new ColorButton(section.body);
             row.colour->setObjectName(QString::fromLatin1(p.key));
@@ -103,12 +113,13 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
             });
             connect(row.colour, &ColorButton::editFinished, this, [this] { m_document->endMerge(); });
         } else if (p.kind == ParameterKind::Number) {
-            row.number = new FloatControl(p.uiMin, p.uiMax, p.decimals, section.body);
+            const double scale = row.displayScale;
+            row.number = new FloatControl(p.uiMin * scale, p.uiMax * scale, scale != 1.0 ? 1 : p.decimals, section.body);
             row.number->setObjectName(QString::fromLatin1(p.key));
             form->addRow(label, row.number);
             const char* key = p.key;
-            connect(row.number, &FloatControl::valueEdited, this, [this, label, key, field = p.number](double v) {
-                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v); },
+            connect(row.number, &FloatControl::valueEdited, this, [this, label, key, scale, field = p.number](double v) {
+                m_document->edit(label, [&](SceneDescription& d) { d.material.*field = float(v / scale); },
                                  SceneDocument::mergeKeyFor(key));
             });
             connect(row.number, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
@@ -162,7 +173,7 @@ void MaterialLobeSections::refresh(SceneParts parts)
     }
     for (const Row& row : m_rows) {
         if (row.number)
-            row.number->setValue(double(m.*row.parameter->number));
+            row.number->setValue(double(m.*row.parameter->number) * row.displayScale);
         if (row.colour)
             row.colour->setLinearColor(m.*row.parameter->colour);
     }

@@ -1,6 +1,6 @@
 #pragma once
 // The Material panel's layered lobes (docs/lobe-*.md): one collapsible section per lobe (clearcoat,
-// sheen, specular) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
+// sheen, specular, anisotropy) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
 // and its texture slot where it has one. Collapsed while the lobe is off, opened when it comes on;
 // every change is one undoable document edit, and the sections redraw from the document alone.
 
@@ -50,6 +50,7 @@ private:
         const MaterialParameter* parameter = nullptr;
         FloatControl* number = nullptr;
         ColorButton* colour = nullptr;
+        double displayScale = 1.0; // shown value = stored value * scale (radians shown in degrees)
     };
 
     void addSection(MaterialLobe lobe, const QString& title, TextureSlot slot, bool hasSlot);

@@ -45,6 +45,7 @@ QString TextureSlotWidget::slotLabel(TextureSlot slot)
     case TextureSlot::Roughness: return tr("Roughness");
     case TextureSlot::Metallic: return tr("Metallic");
     case TextureSlot::Occlusion: return tr("Occlusion");
+    case TextureSlot::Anisotropy: return tr("Anisotropy direction");
     case TextureSlot::Count: break;
     }
     return {};
