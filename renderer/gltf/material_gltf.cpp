@@ -7,10 +7,12 @@
 #include "gltf/gltf_material_factors.h"
 #include "gltf/gltf_value.h"
 #include "gltf/material_gltf_textures.h"
+#include "material/material_lobes.h"
 #include "material/material_parameters.h"
 #include "material/orm_packing.h"
 #include "material/texture_channels.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <sstream>
@@ -281,7 +283,7 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         else
             used.push_back(e.extension);
         tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
-        if (m.normalStrength != 1.0f) // our one normal strength scales both maps
+        if (e.slot == TextureSlot::ClearcoatNormal && m.normalStrength != 1.0f) // one strength scales both normal maps
             info["scale"] = tinygltf::Value(shortestDouble(m.normalStrength));
         if (transformed)
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
@@ -318,6 +320,12 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())
         used.push_back("KHR_texture_transform");
+    // A volume is what transmitted light crosses: without transmission, or at thickness 0 (glTF
+    // multiplies the map by the factor), it means nothing, and the validator warns about it.
+    if (!volumeOn(m)) {
+        mat.extensions.erase("KHR_materials_volume");
+        used.erase(std::remove(used.begin(), used.end(), std::string("KHR_materials_volume")), used.end());
+    }
     model.extensionsUsed = used;
 
     json lookbench = lookbenchExtras(m);

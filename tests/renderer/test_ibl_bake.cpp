@@ -186,7 +186,7 @@ private slots:
         const auto maps = m_baker->bake(image, s, &reports);
         test::TempDir dir;
         const std::string folder = dir.file("bake");
-        QCOMPARE(QString::fromStdString(writeBakeOutput(*m_baker, maps, reports, BakeOutputInfo{"linear", {}, s, ""}, folder)),
+        QCOMPARE(QString::fromStdString(writeBakeOutput(*m_baker, maps, reports, BakeOutputInfo{"linear", {}, s, "", {}, ""}, folder)),
                  QString());
         for (int m = 0; m < maps.prefilterLevels; ++m) {
             const double c = prefilterLinearFactor(double(m) / (maps.prefilterLevels - 1));

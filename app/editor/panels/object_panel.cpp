@@ -39,9 +39,9 @@ ObjectPanel::ObjectPanel(SceneDocument* document, QWidget* parent)
     auto* shown = new QHBoxLayout;
     shown->addWidget(m_sphere);
     shown->addWidget(m_plane);
-    shown->addWidget(m_shadowCatcher);
     shown->addWidget(m_model);
     form->addRow(tr("Show"), shown);
+    form->addRow(QString(), m_shadowCatcher); // under the plane it belongs to; one row keeps the dock narrow
     auto* open = new QPushButton(tr("Open model..."), this);
     form->addRow(open, m_modelName);
     auto* progress = new QHBoxLayout;
