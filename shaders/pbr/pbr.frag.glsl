@@ -242,12 +242,13 @@ void main()
 #endif
     PunctualSurface surface = punctualSurface(m, N, V, directEnergyCompensation(m.f0, lut));
 #ifdef MATERIAL_ANISOTROPY
-    color += anisotropicPunctualBrdfCosine(m, surface, L) * radiance * shadow;
+    vec3 lightBrdfCosine = anisotropicPunctualBrdfCosine(m, surface, L);
 #else
-    color += punctualBrdfCosine(m, surface, L) * radiance * shadow;
+    vec3 lightBrdfCosine = punctualBrdfCosine(m, surface, L);
 #endif
+    color += lightBrdfCosine * radiance * shadow;
 #ifdef USE_SHADOW_CATCHER
-    catcherUnshadowed += punctualBrdfCosine(m, surface, L) * radiance; // the light without any shadow
+    catcherUnshadowed += lightBrdfCosine * radiance; // the light without any shadow
 #endif
 #ifdef MATERIAL_SHEEN
     sheenLight += sheenPunctual(layers, N, V, L) * radiance * shadow;
@@ -265,12 +266,13 @@ void main()
         radiance *= sceneLightVisibility(lightRayOrigin, uExtraLightPosition[i].xyz);
 #endif
 #ifdef MATERIAL_ANISOTROPY
-        color += anisotropicPunctualBrdfCosine(m, surface, L) * radiance;
+        lightBrdfCosine = anisotropicPunctualBrdfCosine(m, surface, L);
 #else
-        color += punctualBrdfCosine(m, surface, L) * radiance;
+        lightBrdfCosine = punctualBrdfCosine(m, surface, L);
 #endif
+        color += lightBrdfCosine * radiance;
 #ifdef USE_SHADOW_CATCHER
-        catcherUnshadowed += punctualBrdfCosine(m, surface, L) * radiance;
+        catcherUnshadowed += lightBrdfCosine * radiance;
 #endif
 #ifdef MATERIAL_SHEEN
         sheenLight += sheenPunctual(layers, N, V, L) * radiance;
