@@ -9,27 +9,32 @@ constexpr float kSlopeBias = 2.0f;
 constexpr float kConstantBias = 4.0f;
 } // namespace
 
-ShadowPass::ShadowPass(ShaderLibrary& shaders)
-    : m_shaders(shaders), m_depth(gl::createTexture(GL_TEXTURE_2D)), m_framebuffer(gl::createFramebuffer()),
-      m_compare(gl::createSampler()), m_raw(gl::createSampler()), m_uniforms(gl::createBuffer())
+void allocateShadowDepthMap(int size, GLuint depth, GLuint framebuffer, GLuint compare, GLuint raw)
 {
-    glTextureStorage2D(m_depth.id(), 1, GL_DEPTH_COMPONENT24, kMapSize, kMapSize);
-    glNamedFramebufferTexture(m_framebuffer.id(), GL_DEPTH_ATTACHMENT, m_depth.id(), 0);
-    glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
+    glTextureStorage2D(depth, 1, GL_DEPTH_COMPONENT24, size, size);
+    glNamedFramebufferTexture(framebuffer, GL_DEPTH_ATTACHMENT, depth, 0);
+    glNamedFramebufferDrawBuffer(framebuffer, GL_NONE);
+    glNamedFramebufferReadBuffer(framebuffer, GL_NONE);
     // Outside the map is lit: the border is the far depth.
     const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-    for (GLuint s : {m_compare.id(), m_raw.id()}) {
+    for (GLuint s : {compare, raw}) {
         glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
         glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
         glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
     }
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glSamplerParameteri(compare, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(compare, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(compare, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(compare, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glSamplerParameteri(raw, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(raw, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+ShadowPass::ShadowPass(ShaderLibrary& shaders)
+    : m_shaders(shaders), m_depth(gl::createTexture(GL_TEXTURE_2D)), m_framebuffer(gl::createFramebuffer()),
+      m_compare(gl::createSampler()), m_raw(gl::createSampler()), m_uniforms(gl::createBuffer())
+{
+    allocateShadowDepthMap(kMapSize, m_depth.id(), m_framebuffer.id(), m_compare.id(), m_raw.id());
     glNamedBufferData(m_uniforms.id(), sizeof(ShadowUniforms), nullptr, GL_DYNAMIC_DRAW);
 }
 

@@ -16,6 +16,10 @@ namespace lookbench::render {
 
 constexpr unsigned kShadowUniformBinding = 5;
 
+// Storage for a size x size depth map, its depth-only framebuffer, and its two samplers: `compare`
+// (bilinear PCF, depth compare) and `raw` (nearest, for a PCSS blocker search), both lit outside.
+void allocateShadowDepthMap(int size, GLuint depth, GLuint framebuffer, GLuint compare, GLuint raw);
+
 class ShadowPass {
 public:
     // Texels per side: fine enough for a sharp edge under a small light at the preview's scale.

@@ -1,5 +1,7 @@
 #include "render/sun_shadow_pass.h"
 
+#include "render/shadow_pass.h"
+
 namespace lookbench::render {
 namespace {
 // The point light's bias (render/shadow_pass.cpp): slope factor for grazing light, units for rounding.
@@ -20,22 +22,7 @@ void SunShadowPass::ensureMap()
     m_framebuffer = gl::createFramebuffer();
     m_compare = gl::createSampler();
     m_raw = gl::createSampler();
-    glTextureStorage2D(m_depth.id(), 1, GL_DEPTH_COMPONENT24, kMapSize, kMapSize);
-    glNamedFramebufferTexture(m_framebuffer.id(), GL_DEPTH_ATTACHMENT, m_depth.id(), 0);
-    glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
-    const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f}; // outside the map: the far depth, lit
-    for (GLuint s : {m_compare.id(), m_raw.id()}) {
-        glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-        glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-        glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, border);
-    }
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glSamplerParameteri(m_compare.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glSamplerParameteri(m_raw.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    allocateShadowDepthMap(kMapSize, m_depth.id(), m_framebuffer.id(), m_compare.id(), m_raw.id());
 }
 
 int SunShadowPass::prepare(const SunLight& sun, const SceneDescription& scene, bool shadows,
