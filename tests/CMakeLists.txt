@@ -42,7 +42,10 @@ function(lookbench_add_tests group)
     endif()
     # Preset tests read the generated preset library; a partial build must generate it first.
     add_dependencies(${target} lookbench_preset_textures)
+    # QtTest's own watchdog (300 s a function) would abort a slow function on a loaded machine before
+    # ctest's limit; ctest's 600 s is the one bound.
     set_tests_properties(${target} PROPERTIES TIMEOUT 600)
+    set_property(TEST ${target} APPEND PROPERTY ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=590000")
   endforeach()
 endfunction()
 
