@@ -8,9 +8,9 @@
 // 3-degree sun), and so it is in a narrow lobe's tail, far from the disc (the tail is nearly linear
 // across it: 17 % RMS at roughness 0.1). So the point moves from the centre toward the nearest point by
 // t = sin^2 r / (sin^2 r + (4 alpha)^2) * clamp(1 - (phi - r) / (4 alpha), 0, 1), phi the angle
-// between R and L, and the renormalisation is (alpha / alpha')^2 with alpha' = alpha + 0.5 t sin r
-// (the constants fitted against sunLightBrdfCosineReference over roughness 0.1 / 0.5 / 0.9, dielectric
-// and metal, 0.5 and 3 degree discs, 96 x 96 normals: tests/math/test_sun_shading.cpp).
+// between R and L (the constants fitted against sunLightBrdfCosineReference over roughness 0.1 / 0.5 /
+// 0.9, dielectric and metal, 0.5 and 3 degree discs, 96 x 96 normals: tests/math/test_sun_shading.cpp),
+// and the peak renormalised so the highlight keeps the disc's energy (sunSpecularNormalisation).
 // The BRDF is the reference mode's (CONVENTIONS.md's image-based G with k = alpha / 2, F with F90,
 // the diffuse lobe weighted by 1 - F(VdotH)): the sun is a part of the environment the reference integrates.
 // GLSL twin: shaders/pbr/sun_light.glsl, same names.
@@ -54,11 +54,22 @@ inline double sunSpecularSpread(double alpha, double radius, double sinRadius, d
     return width * std::clamp(1.0 - beyond / std::max(4.0 * alpha, 1e-12), 0.0, 1.0);
 }
 
-// GGX's peak scaled down by the disc's widening of the lobe (spread: sunSpecularSpread).
-inline double sunSpecularNormalisation(double alpha, double sinRadius, double spread)
+// GGX's peak scaled down so the highlight keeps the disc's energy (spread: sunSpecularSpread; VdotH at
+// the representative point). In the small-angle limit, at normal incidence, the lobe evaluated toward
+// the moved point is a GGX bump of width alpha / (1 - t) inside the disc and GGX's tail beyond its rim,
+// whose integral is
+//   r^2 / (4 alpha^2 + (1 - t)^2 r^2) + (t r / alpha) (pi/2 - atan S - S / (1 + S^2)) / 2 + 1 / (1 + S^2),
+// S = (1 - t) r / (2 alpha); its inverse is the normalisation (t -> 1: Karis's (2 alpha / r)^2; t -> 0: 1).
+// The disc covers 1 / (4 VdotH) times its solid angle in half vectors: r = sin r (VdotH)^-0.35 (the
+// exponent fitted against sunLightBrdfCosineReference's hemispherical energy, 0 to 75 degrees).
+// Karis's alpha' = alpha + t sin(r) / 2 in its place lost up to 38 % of a sharp highlight's energy.
+inline double sunSpecularNormalisation(double alpha, double sinRadius, double spread, double VdotH)
 {
-    const double widened = std::min(alpha + 0.5 * spread * sinRadius, 1.0);
-    return widened > 0.0 ? (alpha * alpha) / (widened * widened) : 1.0;
+    const double r = sinRadius * std::pow(std::clamp(VdotH, 1e-4, 1.0), -0.35), a = std::max(alpha, 1e-12);
+    const double t = spread, S = (1.0 - t) * r / (2.0 * a);
+    const double inside = r * r / (4.0 * a * a + (1.0 - t) * (1.0 - t) * r * r);
+    const double tail = 0.5 * (t * r / a) * (0.5 * kPi - std::atan(S) - S / (1.0 + S * S));
+    return 1.0 / (inside + tail + 1.0 / (1.0 + S * S));
 }
 
 // f(v, l) (N.l) of the reference's BRDF for one light direction l, split into its two lobes.
@@ -91,8 +102,9 @@ inline glm::dvec3 sunLightBrdfCosine(const SunSurface& s, const glm::dvec3& L, d
     glm::dvec3 specular, diffuse, unused;
     sunBrdfLobes(s, Ls, specular, unused);
     sunBrdfLobes(s, L, unused, diffuse);
+    const double VdotH = glm::dot(s.V, glm::normalize(Ls + s.V));
     // Below the horizon the centre decides (the GLSL twin selects the same way).
-    return glm::dot(s.N, L) > 0.0 ? specular * sunSpecularNormalisation(alpha, sinRadius, spread) + diffuse
+    return glm::dot(s.N, L) > 0.0 ? specular * sunSpecularNormalisation(alpha, sinRadius, spread, VdotH) + diffuse
                                   : glm::dvec3(0.0);
 }
 

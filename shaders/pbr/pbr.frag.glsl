@@ -53,6 +53,9 @@
 #if defined(USE_SUN_SHADOWS) && !defined(REFERENCE_IBL)
 #include "pbr/sun_shadows.glsl"
 #endif
+#if defined(USE_SUN_LIGHT) && !defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
+#include "pbr/sun_layers.glsl"
+#endif
 #if defined(REFERENCE_IBL) && (defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN))
 // After the estimator, whose includes are all it needs (none of its own to swallow).
 #include "reference/layered_bsdf.glsl"
@@ -220,6 +223,12 @@ void main()
 #endif
     vec3 sunLight = sunLightBrdfCosine(m, N, V, NdotV, directEnergyCompensation(m.f0, lut));
     color += sunLight * sunVisibility;
+#ifdef MATERIAL_SHEEN
+    sheenLight += sunSheenBrdfCosine(layers, N, V) * sunVisibility; // the layered lobes see the sun too
+#endif
+#ifdef MATERIAL_CLEARCOAT
+    coatLight += sunClearcoatBrdfCosine(layers, V) * sunVisibility;
+#endif
 #ifdef USE_SHADOW_CATCHER
     catcherUnshadowed += sunLight; // the sun's shadow is one the catcher shows
 #endif

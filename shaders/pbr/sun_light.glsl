@@ -3,7 +3,7 @@
 // (toward the disc's direction nearest the mirror direction, Karis 2013; Filament's sun), moved from
 // the centre by t = sin^2 r / (sin^2 r + (4 alpha)^2) * clamp(1 - (phi - r) / (4 alpha), 0, 1) (a wide
 // lobe, or a narrow lobe's tail far from the disc, sees it from its centre; phi: the angle between R
-// and L), with GGX's peak renormalised by (alpha / alpha')^2, alpha' = alpha + 0.5 t sin r. The BRDF is the reference mode's
+// and L), with GGX's peak renormalised so the highlight keeps the disc's energy. The BRDF is the reference mode's
 // (image-based k = alpha / 2, F with F90, diffuse times 1 - F(VdotH)): the sun is part of the
 // environment the reference integrates. C++ twin and its error against the disc integral:
 // renderer/math/sun_shading.h (tests/math/test_sun_shading.cpp).
@@ -27,10 +27,14 @@ float sunSpecularSpread(float alpha, float radius, float sinRadius, float cosRL)
     return width * clamp(1.0 - beyond / max(4.0 * alpha, 1e-12), 0.0, 1.0);
 }
 
-float sunSpecularNormalisation(float alpha, float sinRadius, float spread)
+// The highlight keeps the disc's energy: renderer/math/sun_shading.h has the derivation.
+float sunSpecularNormalisation(float alpha, float sinRadius, float spread, float VdotH)
 {
-    float widened = min(alpha + 0.5 * spread * sinRadius, 1.0);
-    return (alpha * alpha) / max(widened * widened, 1e-30);
+    float r = sinRadius * pow(clamp(VdotH, 1e-4, 1.0), -0.35), a = max(alpha, 1e-12);
+    float t = spread, S = (1.0 - t) * r / (2.0 * a);
+    float inside = r * r / (4.0 * a * a + (1.0 - t) * (1.0 - t) * r * r);
+    float tail = 0.5 * (t * r / a) * (0.5 * PI - atan(S) - S / (1.0 + S * S));
+    return 1.0 / (inside + tail + 1.0 / (1.0 + S * S));
 }
 
 // Reflected radiance from the sun (before its shadow), world space: E f (N.L) as sunLightBrdfCosine.
@@ -45,9 +49,10 @@ vec3 sunLightBrdfCosine(MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 specul
     // Specular at the representative point.
     vec3 Hs = normalize(Ls + V);
     float NdotLs = max(dot(N, Ls), 0.0);
-    vec3 Fs = fresnelSchlick90(clamp(dot(V, Hs), 0.0, 1.0), m.f0, m.f90);
+    float VdotHs = clamp(dot(V, Hs), 0.0, 1.0);
+    vec3 Fs = fresnelSchlick90(VdotHs, m.f0, m.f90);
     float D = distributionGgx(clamp(dot(N, Hs), 0.0, 1.0), m.alphaRoughness) *
-              sunSpecularNormalisation(m.alphaRoughness, sinRadius, spread);
+              sunSpecularNormalisation(m.alphaRoughness, sinRadius, spread, VdotHs);
     vec3 specular = D * geometrySmith(NdotV, NdotLs, k) * Fs / (4.0 * NdotV) * specularCompensation;
     // Diffuse at the centre.
     float NdotL = dot(N, L);

@@ -63,6 +63,33 @@ double sphereRmsRelative(double roughness, bool metal, double radiusDegrees, Met
     return std::sqrt(sum / std::max(count, 1));
 }
 
+// The highlight's energy: integral over the view hemisphere of f(v, disc) (N.l) (N.v), N = +z, the
+// sun `incidence` off the normal, white metal; on a grid polar about the sun's mirror direction and
+// dense near it (angle pi u^2, 64 steps of u, 24 of phi over the symmetric half).
+double highlightEnergy(double roughness, double radius, double incidence, bool exact)
+{
+    SunSurface s;
+    s.f0 = glm::dvec3(1.0);
+    s.diffuseColor = glm::dvec3(0.0);
+    s.perceptualRoughness = roughness;
+    const glm::dvec3 L(std::sin(incidence), 0.0, std::cos(incidence)), M = glm::reflect(-L, s.N);
+    const glm::dvec3 t = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), M)), b = glm::cross(M, t);
+    constexpr int kU = 64, kPhi = 24;
+    double e = 0.0;
+    for (int j = 0; j < kU; ++j) {
+        const double u = (j + 0.5) / kU, theta = kPi * u * u, dTheta = 2.0 * kPi * u / kU;
+        for (int i = 0; i < kPhi; ++i) {
+            const double phi = kPi * (i + 0.5) / kPhi;
+            s.V = M * std::cos(theta) + (t * std::cos(phi) + b * std::sin(phi)) * std::sin(theta);
+            if (s.V.z <= 0.0)
+                continue;
+            const glm::dvec3 v = exact ? sunLightBrdfCosineReference(s, L, radius, 96) : sunLightBrdfCosine(s, L, radius);
+            e += v.g * s.V.z * std::sin(theta) * dTheta * (kPi / kPhi);
+        }
+    }
+    return e;
+}
+
 } // namespace
 
 class TestSunShading : public QObject {
@@ -85,11 +112,28 @@ private slots:
         // No disc: no spread, no renormalisation; a rough lobe keeps the centre.
         const double r3 = 3.0 * kPi / 180.0;
         QCOMPARE(sunSpecularSpread(0.25, 0.0, 0.0, 1.0), 0.0);
-        QCOMPARE(sunSpecularNormalisation(0.25, 0.0, 0.0), 1.0);
+        QCOMPARE(sunSpecularNormalisation(0.25, 0.0, 0.0, 1.0), 1.0);
         QVERIFY(sunSpecularSpread(0.81, r3, std::sin(r3), 1.0) < 0.01);     // a wide lobe: the centre
         QVERIFY(sunSpecularSpread(0.01, r3, std::sin(r3), 1.0) > 0.6);      // a narrow one at the disc
         QVERIFY(sunSpecularSpread(0.01, r3, std::sin(r3), std::cos(0.3)) == 0.0); // its tail far away
-        QVERIFY(std::isfinite(sunSpecularNormalisation(0.0, 0.0, 0.0)));
+        QVERIFY(std::isfinite(sunSpecularNormalisation(0.0, 0.0, 0.0, 1.0)));
+        QVERIFY(std::isfinite(sunSpecularNormalisation(0.0, 0.05, 1.0, 0.0)));
+        QVERIFY(std::isfinite(sunSpecularNormalisation(1e-6, 0.05, 0.5, 1e-6)));
+    }
+
+    // A sharp highlight under a wide disc keeps the disc's energy (Karis's alpha' = alpha + t sin(r) / 2
+    // lost 25-38 % of it at roughness 0.1 under a 3-degree disc, and gained up to 70 % at grazing).
+    void highlightKeepsTheDiscsEnergy()
+    {
+        const double radius = 3.0 * kPi / 180.0;
+        for (double roughness : {0.1, 0.15, 0.3})
+            for (double incidence : {0.0, 0.5, 1.0, 1.3}) {
+                const double ratio =
+                    highlightEnergy(roughness, radius, incidence, false) / highlightEnergy(roughness, radius, incidence, true);
+                qInfo("3 deg sun, roughness %.2f, %.0f deg off the normal: energy %.4f of the disc's", roughness,
+                      incidence * 180.0 / kPi, ratio);
+                QVERIFY(std::abs(ratio - 1.0) < 0.04);
+            }
     }
 
     void sphereAgainstDisc()
@@ -112,7 +156,7 @@ private slots:
                           c.radius, metal ? "metal" : "dielectric", roughness, 100.0 * disc, 100.0 * nearest,
                           100.0 * point);
                     const bool hardest = metal && roughness < 0.2 && c.radius > 1.0;
-                    QVERIFY(disc < (hardest ? 0.05 : c.bound));
+                    QVERIFY(disc < (hardest ? 0.04 : c.bound));
                     if (hardest) // where a point light is furthest off, the disc is closer than either
                         QVERIFY(disc < point && disc < nearest);
                 }

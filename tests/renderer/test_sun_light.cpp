@@ -3,10 +3,13 @@
 // shading against its C++ twin (math/sun_shading.h) on the sphere's pixels, the environment rotation
 // turning the sun, and the directional shadow map against geometry: ground pixels whose ray to the
 // sun's centre crosses the sphere are dark, the others lit, and a larger sun widens the penumbra.
+#include "ibl/sheen_lut.h"
+#include "math/sun_layers.h"
 #include "math/sun_shading.h"
 #include "render/aov_image.h"
 #include "render/ray_scene.h"
 #include "scene/camera.h"
+#include "support/brdf_lut_lookup.h"
 #include "support/headless_renderer.h"
 #include "support/test_environments.h"
 #include "support/test_scenes.h"
@@ -147,6 +150,74 @@ private slots:
                 QVERIFY(rms < 0.01);   // the 64 x 64 tessellation's normals and half floats
                 QVERIFY(worst < 0.05);
             }
+    }
+
+    // A coated and a sheen sphere lit by the sun alone against the C++ twin of the whole stack
+    // (math/sun_layers.h): the layered lobes see the split sun, stacked over the base as every light.
+    void layeredLobesMatchTheCppTwin()
+    {
+        int lutSize = 0;
+        const std::vector<float>& sheenTable = SheenLut::table(&lutSize);
+        for (const bool coat : {true, false}) {
+            const glm::vec3 irradiance(2.0f, 1.5f, 1.0f);
+            HeadlessRenderer h(sunOnly(sunAt(35, 50), 1.0f, irradiance));
+            SceneDescription s = sphereOnGround(false);
+            s.environment.sunShadows = false;
+            brdf::LayeredSurface layered;
+            if (coat) {
+                s.material.clearcoat = 1.0f;
+                s.material.clearcoatRoughness = 0.3f;
+            } else {
+                s.material.sheenColor = glm::vec3(0.9f, 0.8f, 1.0f);
+                s.material.sheenRoughness = 0.4f;
+            }
+            layered.clearcoat = s.material.clearcoat;
+            layered.clearcoatRoughness = s.material.clearcoatRoughness;
+            layered.sheenColor = glm::dvec3(s.material.sheenColor);
+            layered.sheenRoughness = s.material.sheenRoughness;
+            layered.base.perceptualRoughness = s.material.roughness;
+            layered.base.diffuseColor = glm::dvec3(s.material.baseColor);
+            const HdrFrame frame = h.renderHdr(s, kSize, kSize);
+            QVERIFY(h.renderer.lastFrame().shaderKey.find(coat ? "MATERIAL_CLEARCOAT" : "MATERIAL_SHEEN") !=
+                    std::string::npos);
+            const render::RayScene rays(s, nullptr);
+            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
+            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
+            const glm::dvec3 eye(cameraPosition(s.camera)), L(sunAt(35, 50));
+            double sq = 0.0, sqDark = 0.0, peakGain = 0.0;
+            int count = 0;
+            for (int i = 0; i < kSize * kSize; ++i) {
+                if (pos[size_t(i) * 4 + 3] == 0.0f)
+                    continue;
+                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+                const glm::dvec3 N = glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
+                const glm::dvec3 V = glm::normalize(eye - p);
+                if (glm::dot(N, L) < 0.15 || glm::dot(N, V) < 0.2)
+                    continue; // the terminator and the silhouette: tessellation, not shading
+                const double NdotV = glm::dot(N, V);
+                const double sheenAlbedo = coat ? 0.0 : brdf::sampleSheenLut(sheenTable, lutSize, NdotV, layered.sheenRoughness);
+                const glm::dvec2 lut = brdfLutAt(NdotV, layered.clearcoatRoughness);
+                const double coatAlbedo = brdf::kClearcoatF0 * lut.x + lut.y;
+                const double radius = glm::radians(1.0);
+                const glm::dvec3 e = sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius) * glm::dvec3(irradiance);
+                const glm::dvec3 dark = sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius, false) * glm::dvec3(irradiance);
+                const double expected = luminance(glm::vec3(e)), got = luminance(frame.at(i % kSize, i / kSize));
+                const double rel = (got - expected) / std::max(expected, 1e-3);
+                const double lumDark = luminance(glm::vec3(dark));
+                const double relDark = (got - lumDark) / std::max(lumDark, 1e-3);
+                sq += rel * rel;
+                sqDark += relDark * relDark;
+                peakGain = std::max(peakGain, expected / std::max(lumDark, 1e-6));
+                ++count;
+            }
+            const double rms = std::sqrt(sq / std::max(count, 1)), rmsDark = std::sqrt(sqDark / std::max(count, 1));
+            qInfo("%s sphere under the sun alone: GPU vs C++ twin over %d pixels: RMS %.4f (vs the twin with dark "
+                  "layers %.4f); the lit layers give up to %.2f times the light of dark ones",
+                  coat ? "coated" : "sheen", count, rms, rmsDark, peakGain);
+            QVERIFY(count > 300);
+            QVERIFY(rms < 0.01);
+            QVERIFY(rmsDark > 3.0 * rms && peakGain > 1.5); // the lobes' own share of the sun is there
+        }
     }
 
     // Ground pixels in the sun's shadow (the ray to the sun's centre crosses the sphere by more than
