@@ -27,6 +27,9 @@ nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::strin
             continue;
         SunSplitSettings settings;
         settings.bakeRuns = runs;
+        settings.breakdown = true;
+        for (SunSplitMaterial& m : sunSplitLayeredMaterials())
+            settings.materials.push_back(m);
         const std::string name = std::filesystem::path(path).filename().string();
         return toJson(measureSunSplit(shaders, sunSplitEnvironments(name, std::move(*image)), settings));
     }

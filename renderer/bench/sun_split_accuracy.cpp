@@ -128,9 +128,15 @@ Material withRoughness(const SunSplitMaterial& m, float roughness)
 {
     Material out = m.material;
     switch (m.roughnessOf) {
-    case SunSplitMaterial::RoughnessOf::Base: out.roughness = roughness; break;
-    case SunSplitMaterial::RoughnessOf::Clearcoat: out.clearcoatRoughness = roughness; break;
-    case SunSplitMaterial::RoughnessOf::Sheen: out.sheenRoughness = roughness; break;
+    case SunSplitMaterial::RoughnessOf::Base:
+        out.roughness = roughness;
+        break;
+    case SunSplitMaterial::RoughnessOf::Clearcoat:
+        out.clearcoatRoughness = roughness;
+        break;
+    case SunSplitMaterial::RoughnessOf::Sheen:
+        out.sheenRoughness = roughness;
+        break;
     }
     return out;
 }
@@ -196,7 +202,8 @@ SunSplitReport measureSunSplit(ShaderLibrary& shaders, const std::vector<SunSpli
     const int size = settings.size;
     IblBaker baker(shaders);
     for (const SunSplitEnvironment& env : environments) {
-        BakeSettings unsplitSettings, splitSettings;
+        BakeSettings unsplitSettings = settings.bake, splitSettings = settings.bake;
+        unsplitSettings.splitSun = false;
         splitSettings.splitSun = true;
         const TimedBake unsplit = timedBake(baker, env.image, unsplitSettings, settings.bakeRuns);
         const TimedBake split = timedBake(baker, env.image, splitSettings, settings.bakeRuns);

@@ -7,6 +7,7 @@
 // `lookbench bench --only hdriSun` prints the table; tests/bench/test_sun_split_accuracy.cpp bounds it.
 
 #include "gl/shader_library.h"
+#include "ibl/ibl_baker.h"
 #include "image/hdr_image.h"
 #include "material/material.h"
 
@@ -48,6 +49,7 @@ struct SunSplitSettings {
     // Also split the split's error into its sun and its remaining environment (SunSplitRow::breakdown):
     // a second reference, of the HDRI less its sun, per row.
     bool breakdown = false;
+    BakeSettings bake; // both bakes' settings (the split one with splitSun on); the defaults by default
 };
 
 // Where the split's error comes from (relative to the whole reference pixel, RMS over the sphere):

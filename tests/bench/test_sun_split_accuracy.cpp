@@ -19,15 +19,16 @@ using namespace lookbench;
 using namespace lookbench::bench;
 
 namespace {
-// Measured (llvmpipe, 48 x 48, docs/hdri-sun.md): reference noise 0.4-3.1 %. Split, without the
-// reference's noise: synthetic suns 1.5-3.8 % for the dielectric, 2.5-7.6 % for the metal (worst at
-// roughness 0.1, the highlight and the prefilter's mip blend); unsplit 29-188 %. sunset.exr: 1.0-3.3 %
-// dielectric; its metals are 8-28 % off with or without the split (the split sum on its horizon, not
-// its 2.4 % sun).
+// Measured (llvmpipe, 48 x 48, docs/hdri-sun.md): reference noise 0.5-3.2 %. Split, without the
+// reference's noise: synthetic suns 1.4-3.4 % for the dielectric, 2.5-7.3 % for the metal (worst at
+// roughness 0.1: the prefilter's mip blend on the reflected horizon); unsplit 29-188 %. sunset.exr:
+// 1.0-3.3 % dielectric; its metals are 8-28 % off with or without the split: the breakdown puts it in the
+// remaining environment (8-27 %; its sun's part 1.4-2.6 %, the two references' noise included).
 constexpr double kNoiseBound = 0.04;
-constexpr double kSyntheticSplitBound = 0.09;
-constexpr double kSunsetDielectricBound = 0.04;
-constexpr double kSunsetMetalBound = 0.30;
+constexpr double kSyntheticDielectricBound = 0.035;
+constexpr double kSyntheticMetalBound = 0.075;
+constexpr double kSunsetDielectricBound = 0.035;
+constexpr double kSunsetMetalBound = 0.28;
 } // namespace
 
 class SunSplitAccuracyTest : public QObject {
@@ -40,6 +41,7 @@ class SunSplitAccuracyTest : public QObject {
         ShaderLibrary shaders;
         SunSplitSettings settings;
         settings.size = 48; // about 1300 sphere pixels: the llvmpipe reference in minutes, not tens
+        settings.breakdown = true;
         const SunSplitReport report = measureSunSplit(shaders, {m_environments[index]}, settings);
         for (const SunSplitEnvironmentReport& e : report.environments)
             qInfo("%s: %s; bake %.1f ms unsplit, %.1f ms split", e.name.c_str(), e.sun.c_str(), e.bakeMsUnsplit,
@@ -49,6 +51,13 @@ class SunSplitAccuracyTest : public QObject {
                   "%.2f %% and %.2f %%; %d pixels)",
                   r.environment.c_str(), r.material.c_str(), double(r.roughness), 100.0 * r.unsplit, 100.0 * r.split,
                   100.0 * r.referenceNoise, 100.0 * r.unsplitDenoised(), 100.0 * r.splitDenoised(), r.pixels);
+        for (const SunSplitRow& r : report.rows)
+            qInfo(
+                "%-24s %-10s roughness %.1f: the split's error from its remaining environment %.2f %% (noise %.2f %%), "
+                "from its sun %.2f %%; rim %.2f %% (%d pixels), centre %.2f %% (%d pixels)",
+                r.environment.c_str(), r.material.c_str(), double(r.roughness), 100.0 * r.breakdown.remaining,
+                100.0 * r.breakdown.remainingNoise, 100.0 * r.breakdown.sun, 100.0 * r.breakdown.rim,
+                r.breakdown.rimPixels, 100.0 * r.breakdown.centre, r.breakdown.centrePixels);
         for (const SunSplitEnvironmentReport& e : report.environments)
             QVERIFY2(e.found, e.name.c_str());
         for (const SunSplitRow& r : report.rows) {
@@ -58,14 +67,20 @@ class SunSplitAccuracyTest : public QObject {
             QVERIFY2(std::isfinite(r.split) && std::isfinite(r.unsplit), what);
             // The reference must be good enough to judge a few percent.
             QVERIFY2(r.referenceNoise < kNoiseBound, what);
-            const bool sunset = r.environment == "sunset.exr";
-            const double bound = !sunset ? kSyntheticSplitBound
-                                         : r.material == "metal" ? kSunsetMetalBound : kSunsetDielectricBound;
+            const bool sunset = r.environment == "sunset.exr", metal = r.material == "metal";
+            const double bound = sunset ? (metal ? kSunsetMetalBound : kSunsetDielectricBound)
+                                        : (metal ? kSyntheticMetalBound : kSyntheticDielectricBound);
             QVERIFY2(r.splitDenoised() < bound, what);
             // The split never makes the image worse (within the reference's noise).
             QVERIFY2(r.splitDenoised() <= r.unsplitDenoised() + 0.5 * r.referenceNoise, what);
             if (!sunset) // a dominant sun: the split is what brings the error down, by far
                 QVERIFY2(r.splitDenoised() < 0.3 * r.unsplitDenoised(), what);
+            // Where the error is: the two parts add up to it, and the sun's own part stays small (it
+            // holds both references' noise); sunset.exr's metals are off in their remaining environment.
+            QVERIFY2(r.hasBreakdown, what);
+            QVERIFY2(r.breakdown.sun < 0.04, what);
+            if (sunset && metal)
+                QVERIFY2(r.breakdown.remaining > 0.9 * r.splitDenoised() && r.breakdown.remaining > 0.05, what);
         }
     }
 

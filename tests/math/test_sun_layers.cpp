@@ -35,7 +35,10 @@ brdf::LayeredSurface layeredSurface(Lobe lobe, double roughness)
     return s;
 }
 
-double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double luminance(const glm::dvec3& c)
+{
+    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
 struct Albedos {
     double sheen = 0.0, coat = 0.0;
@@ -51,7 +54,10 @@ Albedos albedos(const brdf::LayeredSurface& s, double NdotV)
     return a;
 }
 
-int discSamples(double roughness) { return roughness < 0.2 ? 64 : 16; }
+int discSamples(double roughness)
+{
+    return roughness < 0.2 ? 64 : 16;
+}
 
 struct Result {
     double rms = 0.0, rmsDark = 0.0;
@@ -128,7 +134,7 @@ Energy hemisphereEnergy(Lobe lobe, double roughness, double radiusDegrees)
 
 class TestSunLayers : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void finiteAtTheExtremes()
     {
         const glm::dvec3 N(0.0, 0.0, 1.0);

@@ -83,7 +83,8 @@ double highlightEnergy(double roughness, double radius, double incidence, bool e
             s.V = M * std::cos(theta) + (t * std::cos(phi) + b * std::sin(phi)) * std::sin(theta);
             if (s.V.z <= 0.0)
                 continue;
-            const glm::dvec3 v = exact ? sunLightBrdfCosineReference(s, L, radius, 96) : sunLightBrdfCosine(s, L, radius);
+            const glm::dvec3 v =
+                exact ? sunLightBrdfCosineReference(s, L, radius, 96) : sunLightBrdfCosine(s, L, radius);
             e += v.g * s.V.z * std::sin(theta) * dTheta * (kPi / kPhi);
         }
     }
@@ -128,8 +129,8 @@ private slots:
         const double radius = 3.0 * kPi / 180.0;
         for (double roughness : {0.1, 0.15, 0.3})
             for (double incidence : {0.0, 0.5, 1.0, 1.3}) {
-                const double ratio =
-                    highlightEnergy(roughness, radius, incidence, false) / highlightEnergy(roughness, radius, incidence, true);
+                const double ratio = highlightEnergy(roughness, radius, incidence, false) /
+                                     highlightEnergy(roughness, radius, incidence, true);
                 qInfo("3 deg sun, roughness %.2f, %.0f deg off the normal: energy %.4f of the disc's", roughness,
                       incidence * 180.0 / kPi, ratio);
                 QVERIFY(std::abs(ratio - 1.0) < 0.04);

@@ -190,17 +190,22 @@ private slots:
                 if (pos[size_t(i) * 4 + 3] == 0.0f)
                     continue;
                 const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
-                const glm::dvec3 N = glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
+                const glm::dvec3 N =
+                    glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
                 const glm::dvec3 V = glm::normalize(eye - p);
                 if (glm::dot(N, L) < 0.15 || glm::dot(N, V) < 0.2)
                     continue; // the terminator and the silhouette: tessellation, not shading
                 const double NdotV = glm::dot(N, V);
-                const double sheenAlbedo = coat ? 0.0 : brdf::sampleSheenLut(sheenTable, lutSize, NdotV, layered.sheenRoughness);
+                const double sheenAlbedo =
+                    coat ? 0.0 : brdf::sampleSheenLut(sheenTable, lutSize, NdotV, layered.sheenRoughness);
                 const glm::dvec2 lut = brdfLutAt(NdotV, layered.clearcoatRoughness);
                 const double coatAlbedo = brdf::kClearcoatF0 * lut.x + lut.y;
                 const double radius = glm::radians(1.0);
-                const glm::dvec3 e = sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius) * glm::dvec3(irradiance);
-                const glm::dvec3 dark = sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius, false) * glm::dvec3(irradiance);
+                const glm::dvec3 e = sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius) *
+                                     glm::dvec3(irradiance);
+                const glm::dvec3 dark =
+                    sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius, false) *
+                    glm::dvec3(irradiance);
                 const double expected = luminance(glm::vec3(e)), got = luminance(frame.at(i % kSize, i / kSize));
                 const double rel = (got - expected) / std::max(expected, 1e-3);
                 const double lumDark = luminance(glm::vec3(dark));
