@@ -15,6 +15,7 @@
 #include "editor/settings/recent_files.h"
 #include "editor/settings/scene_settings.h"
 #include "editor/viewport/ab_snapshot.h"
+#include "editor/viewport/background_work_indicator.h"
 #include "editor/viewport/environment_loader.h"
 #include "editor/viewport/export_image_dialog.h"
 #include "editor/viewport/model_loader.h"
@@ -72,6 +73,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<QSettings> settings)
     connect(m_viewport, &ViewportWidget::textureNotes, this,
             [this](const QStringList& messages) { showMessage(messages.join("; "), false); });
     connect(m_viewport, &ViewportWidget::renderError, this, [this](const QString& m) { showMessage(m, true); });
+    // Issue 22 (bake thread): the viewport's background bake, in the status bar while it runs.
+    statusBar()->addPermanentWidget(new BackgroundWorkIndicator(m_viewport, statusBar()));
     connect(m_materialPanel, &MaterialPanel::message, this, [this](const QString& m) { showMessage(m, true); });
     connect(m_environmentLoader, &EnvironmentLoader::progress, m_environmentPanel, &EnvironmentPanel::showBakeProgress);
     connect(m_environmentLoader, &EnvironmentLoader::progress, this, [this](const QString& t) { showMessage(t, false); });

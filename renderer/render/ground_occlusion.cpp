@@ -64,7 +64,7 @@ GroundOcclusionMap bakeGroundOcclusion(const GroundOcclusionInputs& inputs)
     return GroundOcclusionBaker().bake(inputs);
 }
 
-GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in)
+GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in, const GroundOcclusionBakeControl& control)
 {
     GroundOcclusionMap map;
     if (!in.model || in.settings.size < 2 || in.settings.raysPerTexel < 1)
@@ -122,9 +122,12 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in)
     const float lift = rays.originOffset() * std::cbrt(std::abs(det));
     const float reach = 4.0f * (side + top); // past every triangle, in world units
     const glm::mat3 directionToModel(worldToModel);
+    const auto cancelled = [&] { return control.cancel && control.cancel->load(std::memory_order_relaxed); };
     const auto bakeRows = [&](int first, int step) {
-        for (int row = first; row < map.size; row += step)
+        for (int row = first; row < map.size; row += step) {
             for (int col = 0; col < map.size; ++col) {
+                if (cancelled())
+                    return; // checked per texel: 3 ms of rays on a 1M-triangle model
                 const float u = (float(col) + 0.5f) / float(map.size), v = (float(row) + 0.5f) / float(map.size);
                 const glm::vec3 p = f.origin + f.ex * (centre.x - half + u * side) + f.ez * (centre.y - half + v * side) +
                                     f.n * lift;
@@ -143,6 +146,9 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in)
                     }
                 map.occlusion[size_t(row) * size_t(map.size) + size_t(col)] = float(blocked) / float(strata * strata);
             }
+            if (control.rowDone)
+                control.rowDone();
+        }
     };
     const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 8);
     std::vector<std::thread> helpers;
@@ -151,6 +157,8 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in)
     bakeRows(0, threads);
     for (std::thread& t : helpers)
         t.join();
+    if (cancelled())
+        return {};
     return map;
 }
 

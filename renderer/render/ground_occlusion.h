@@ -17,7 +17,9 @@
 
 #include <glm/glm.hpp>
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -47,6 +49,14 @@ struct GroundOcclusionInputs {
 
 class RayScene;
 
+// How a bake runs (render/ground_occlusion_job.h runs it on a worker thread with these).
+struct GroundOcclusionBakeControl {
+    // Set: the bake stops at its next texel and returns an empty map.
+    const std::atomic<bool>* cancel = nullptr;
+    // After each finished row of texels, on whichever bake thread finished it (thread-safe, quick).
+    std::function<void()> rowDone;
+};
+
 // The model's triangles under a BVH in model space (its instances applied, not its transform): built
 // once per model, so that moving the model or the plane re-casts the rays without rebuilding it.
 class GroundOcclusionBaker {
@@ -54,9 +64,10 @@ public:
     GroundOcclusionBaker();
     ~GroundOcclusionBaker();
     // Bakes the map (CPU, on the calling thread and std::thread::hardware_concurrency() - 1 more,
-    // at most 8 in all). An empty map when the model has no triangles, lies wholly below the plane, or
-    // a transform is degenerate (zero scale, non-finite).
-    GroundOcclusionMap bake(const GroundOcclusionInputs& inputs);
+    // at most 8 in all; each texel is one thread's, so the map is the same bit for bit on any count).
+    // An empty map when the model has no triangles, lies wholly below the plane, a transform is
+    // degenerate (zero scale, non-finite), or `control.cancel` was set.
+    GroundOcclusionMap bake(const GroundOcclusionInputs& inputs, const GroundOcclusionBakeControl& control = {});
     // Drops the BVH: the next bake builds it from the model it is given.
     void forgetModel();
 

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <optional>
 #include <utility>
 
@@ -141,6 +142,18 @@ struct SceneRenderer::Impl {
     FramePath drawFrame(const SceneDescription& scene, const RenderTarget& target, bool showDisplay);
     // Makes the last frame's HDR image if the frame did not (direct display, displayed resolve).
     void ensureHdr();
+
+    // Issue 22 (bake thread): the ground occlusion map's worker, and how frames wait for it.
+    bool backgroundWork = false;
+    std::function<void()> backgroundListener;
+    void ensureGroundOcclusion()
+    {
+        if (groundOcclusion)
+            return;
+        groundOcclusion = std::make_unique<GroundOcclusionTexture>();
+        groundOcclusion->setBackground(backgroundWork);
+        groundOcclusion->setListener(backgroundListener);
+    }
 };
 
 void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const FrameUniforms& frame)
@@ -221,9 +234,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         glBindBufferBase(GL_UNIFORM_BUFFER, kContactOcclusionBinding, contactOcclusion.id());
     }
     if (!referenceIbl && drawsModelOcclusion(drawList)) {
-        if (!groundOcclusion)
-            groundOcclusion = std::make_unique<GroundOcclusionTexture>();
-        groundOcclusion->update({model.get(), scene.objects.modelTransform, scene.objects.planeTransform, {}});
+        ensureGroundOcclusion();
+        groundOcclusion->update(model, {model.get(), scene.objects.modelTransform, scene.objects.planeTransform, {}});
         groundOcclusion->bind();
     }
     // The reference traces its shadows (reference/scene_rays.glsl): only real-time frames need the map.
@@ -523,6 +535,40 @@ std::vector<std::string> SceneRenderer::takeTextureErrors()
         for (auto& e : m_impl->modelGpu->takeErrors())
             errors.push_back(std::move(e));
     return errors;
+}
+
+} // namespace lookbench
+
+namespace lookbench {
+
+void SceneRenderer::setBackgroundWork(bool background)
+{
+    m_impl->backgroundWork = background;
+    if (m_impl->groundOcclusion)
+        m_impl->groundOcclusion->setBackground(background);
+}
+
+void SceneRenderer::setBackgroundListener(std::function<void()> listener)
+{
+    m_impl->backgroundListener = listener;
+    if (m_impl->groundOcclusion)
+        m_impl->groundOcclusion->setListener(std::move(listener));
+}
+
+BackgroundWorkStatus SceneRenderer::backgroundWorkStatus() const
+{
+    BackgroundWorkStatus out;
+    if (const auto& g = m_impl->groundOcclusion) {
+        const render::GroundOcclusionJob::Status s = g->status();
+        out.running = s.running;
+        out.ready = s.ready;
+        out.fraction = s.fraction;
+        out.groundOcclusionBakes = s.baked;
+        out.groundOcclusionCancelled = s.cancelled;
+        out.lastGroundOcclusionMs = s.lastBakeMs;
+        out.groundOcclusionUploads = g->bakes();
+    }
+    return out;
 }
 
 } // namespace lookbench

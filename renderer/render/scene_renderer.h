@@ -33,6 +33,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,17 @@ struct FrameStats {
     bool directDisplay = false;    // the frame took the direct display path (see the file comment)
     bool displayResolved = false;  // the MSAA resolve wrote the displayed picture (no display pass)
     double coveredFraction = 1.0;  // share of the frame's pixels inside its coverage rectangle
+};
+
+// Long CPU work frames need, run on a worker thread (issue 22: the model's ground occlusion bake).
+struct BackgroundWorkStatus {
+    bool running = false;  // a bake runs or waits for the worker
+    bool ready = false;    // a baked map waits for the next frame to upload it
+    float fraction = 0.0f; // of the running bake
+    int groundOcclusionBakes = 0;     // finished on the worker
+    int groundOcclusionCancelled = 0; // superseded by a newer pose or model before they finished
+    int groundOcclusionUploads = 0;   // maps frames put on the GPU (the empty stand-in of a new model included)
+    double lastGroundOcclusionMs = 0.0; // the last finished bake, on the worker
 };
 
 class SceneRenderer {
@@ -126,6 +138,16 @@ public:
     // The resolved scene-linear HDR texture of the last frame (GL_TEXTURE_2D, RGBA16F, bottom-left
     // origin); rendered now after a direct-display frame, as readHdrPixels does.
     GLuint hdrTexture();
+
+    // Issue 22 (bake thread): the ground occlusion map is baked on a worker thread. Off (the default:
+    // headless renders, exports, tests) a frame waits for its own pose's map, so its picture is
+    // deterministic; on (the editor) a frame never waits and draws the previous map carried along
+    // (render/ground_occlusion_texture.h) until the next frame after the bake uploads the new one.
+    void setBackgroundWork(bool background);
+    // Runs on the worker thread as a bake progresses and when it ends: schedule a frame (thread-safe,
+    // quick). It is not called after the renderer is destroyed (its destructor joins the worker).
+    void setBackgroundListener(std::function<void()> listener);
+    BackgroundWorkStatus backgroundWorkStatus() const;
 
 private:
     struct Impl;

@@ -114,6 +114,7 @@ void ViewportWidget::initializeGL()
     try {
         m_shaders = std::make_unique<ShaderLibrary>();
         m_renderer = std::make_unique<SceneRenderer>(*m_shaders);
+        startBackgroundWork();
         m_baker = std::make_unique<IblBaker>(*m_shaders);
         m_backgroundBaker = std::make_unique<BackgroundBaker>(context());
         if (!m_backgroundBaker->isValid())
@@ -176,6 +177,7 @@ void ViewportWidget::paintGL()
         emit renderError(QString::fromUtf8(e.what()));
         return;
     }
+    onBackgroundWork(); // a bake this frame asked for shows its progress at once
     if (const std::vector<std::string> notes = m_renderer->takeTextureNotes(); !notes.empty()) {
         QStringList messages;
         for (const auto& n : notes)
@@ -323,6 +325,7 @@ QImage ViewportWidget::renderDisplayImage(int width, int height)
     if (!m_renderer || width <= 0 || height <= 0)
         return {};
     makeCurrent();
+    const ForegroundWork wait(m_renderer.get()); // the map of this pose, not the one on screen
     QImage image;
     {
         // Qt's own FBO wrapper: the app never issues GL calls itself.
@@ -344,6 +347,7 @@ std::vector<float> ViewportWidget::renderHdrImage(int width, int height)
     if (!m_renderer || width <= 0 || height <= 0)
         return {};
     makeCurrent();
+    const ForegroundWork wait(m_renderer.get()); // the map of this pose, not the one on screen
     std::vector<float> pixels;
     {
         QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
@@ -362,6 +366,7 @@ QString ViewportWidget::exportTiledPng(const QString& path, const render::Export
         return tr("%1: the viewport has no GL context yet").arg(path);
     if (const std::string why = checkOutputFile(path.toStdString()); !why.empty())
         return tr("%1: %2").arg(path, QString::fromStdString(why));
+    const ForegroundWork wait(m_renderer.get()); // every tile shows the map of this pose
     makeCurrent();
     auto image = std::make_unique<render::TiledExport>(*m_renderer, m_document->scene(), settings);
     doneCurrent();

@@ -39,6 +39,7 @@ class BackgroundBaker;
 struct EnvironmentMaps;
 struct ModelData;
 struct BakeSettings;
+struct BackgroundWorkStatus;
 } // namespace lookbench
 
 namespace lookbench::render {
@@ -144,7 +145,12 @@ public:
     render::InteractiveResolution& interactiveResolution() { return *m_resolution; }
     bool interacting() const { return m_interacting; }
 
+    // The renderer's work on its worker thread (issue 22: the ground occlusion bake; viewport_background.cpp).
+    BackgroundWorkStatus backgroundWork() const;
+
 signals:
+    // A background bake's progress (percent 0-100) and its end (percent -1); the status bar shows it.
+    void backgroundProgress(const QString& text, int percent);
     void textureErrors(const QStringList& messages);
     // What loading a texture changed without refusing it (reduced to the GPU's limit, NaN set to 0).
     void textureNotes(const QStringList& messages);
@@ -183,6 +189,22 @@ private:
     // Puts `maps` on screen; returns the maps it replaced when nothing else holds them (for a baker
     // to reuse), else nullptr.
     std::shared_ptr<EnvironmentMaps> showEnvironment(std::shared_ptr<EnvironmentMaps> maps);
+
+    // Background work (viewport_background.cpp): frames never wait for it; exports do, through a
+    // ForegroundWork for their length, so that they show the map of their own pose.
+    void startBackgroundWork();
+    void onBackgroundWork();
+    class ForegroundWork {
+    public:
+        explicit ForegroundWork(SceneRenderer* renderer);
+        ~ForegroundWork();
+        ForegroundWork(const ForegroundWork&) = delete;
+        ForegroundWork& operator=(const ForegroundWork&) = delete;
+
+    private:
+        SceneRenderer* m_renderer;
+    };
+    int m_backgroundPercent = -1;
 
     SceneDocument* m_document;
     CompareOverlay* m_compareOverlay;

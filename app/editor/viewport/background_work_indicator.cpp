@@ -1,0 +1,44 @@
+#include "editor/viewport/background_work_indicator.h"
+
+#include "editor/viewport/viewport_widget.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+
+namespace lookbench::editor {
+
+BackgroundWorkIndicator::BackgroundWorkIndicator(ViewportWidget* viewport, QWidget* parent)
+    : QWidget(parent), m_label(new QLabel(this)), m_progress(new QProgressBar(this))
+{
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_label);
+    layout->addWidget(m_progress);
+    m_progress->setRange(0, 100);
+    m_progress->setMaximumWidth(120);
+    m_progress->setTextVisible(false);
+    setVisible(false);
+    connect(viewport, &ViewportWidget::backgroundProgress, this, &BackgroundWorkIndicator::show);
+}
+
+void BackgroundWorkIndicator::show(const QString& text, int percent)
+{
+    m_label->setText(text);
+    setToolTip(text);
+    if (percent >= 0)
+        m_progress->setValue(percent);
+    setVisible(percent >= 0);
+}
+
+QString BackgroundWorkIndicator::text() const
+{
+    return m_label->text();
+}
+
+int BackgroundWorkIndicator::percent() const
+{
+    return isHidden() ? -1 : m_progress->value();
+}
+
+} // namespace lookbench::editor

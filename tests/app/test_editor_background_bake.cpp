@@ -1,0 +1,112 @@
+// The model's ground occlusion bake in the editor (issue 22, bake thread): with a large generated
+// mesh (262k facets, seconds of rays) the viewport keeps presenting frames while the bake runs, the
+// status bar shows its progress and its end, the next frame uploads the map, then the idle editor
+// draws nothing; destroying the editor while a bake runs returns (the renderer joins its worker).
+// Measured with events (frames swapped, the renderer's status at each), never with timings.
+#include "render/scene_renderer.h"
+
+#include "editor/document/scene_document.h"
+#include "editor/editor_main.h"
+#include "editor/main_window.h"
+#include "editor/viewport/background_work_indicator.h"
+#include "editor/viewport/viewport_widget.h"
+#include "support/editor/editor_fixture.h"
+#include "support/test_scenes.h"
+
+#include <QTest>
+
+#include <vector>
+
+using namespace lookbench;
+using namespace lookbench::editor;
+
+namespace {
+constexpr int kSegments = 512, kRings = 256;
+
+std::shared_ptr<ModelData> largeMesh()
+{
+    return test::sphereMeshModel(0.5f, glm::vec3(0.0f, 0.8f, 0.0f), kSegments, kRings);
+}
+} // namespace
+
+class EditorBackgroundBakeTest : public QObject {
+    Q_OBJECT
+    test::EditorFixture m_editor;
+
+    MainWindow* window() { return m_editor.window(); }
+    SceneDocument* doc() { return m_editor.document(); }
+    ViewportWidget* viewport() { return m_editor.viewport(); }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_editor.open(QSize(640, 480)));
+        doc()->edit("test", [](SceneDescription& s) {
+            s.objects.showSphere = false;
+            s.objects.showPlane = true;
+            s.objects.showModel = true;
+            s.options.contactOcclusion = true;
+        });
+    }
+
+    void framesArePresentedWhileTheBakeRuns()
+    {
+        auto* indicator = window()->findChild<BackgroundWorkIndicator*>();
+        QVERIFY(indicator);
+        QObject scope; // the connections end with this test, whatever way it ends
+        // Per frame the viewport drew (paintGL, not a recomposition of the window for the status
+        // bar) and presented: was the bake running then?
+        std::vector<bool> framesDuringBake;
+        int lastDrawn = viewport()->framesRendered();
+        connect(viewport(), &QOpenGLWidget::frameSwapped, &scope, [&] {
+            if (viewport()->framesRendered() == lastDrawn)
+                return;
+            lastDrawn = viewport()->framesRendered();
+            framesDuringBake.push_back(viewport()->backgroundWork().running);
+        });
+        int mostPercent = -1;
+        connect(viewport(), &ViewportWidget::backgroundProgress, &scope,
+                [&](const QString&, int percent) { mostPercent = std::max(mostPercent, percent); });
+        viewport()->setModel(largeMesh());
+        QTRY_VERIFY_WITH_TIMEOUT(!framesDuringBake.empty() && framesDuringBake.back(), 60000); // the bake began
+        // An edit while it runs: its frame is presented before the bake ends.
+        const size_t before = framesDuringBake.size();
+        doc()->edit("exposure", [](SceneDescription& s) { s.display.exposureEV += 0.5f; });
+        QTRY_VERIFY_WITH_TIMEOUT(framesDuringBake.size() > before, 60000);
+        QVERIFY2(framesDuringBake[before], "the edit's frame waited for the bake");
+        QVERIFY(viewport()->backgroundWork().running);
+        QVERIFY(!indicator->isHidden());
+        QTRY_VERIFY_WITH_TIMEOUT(!viewport()->backgroundWork().running, 300000);
+        // The frame after the bake uploads the map; the status bar says so and hides its bar.
+        QTRY_COMPARE_WITH_TIMEOUT(viewport()->backgroundWork().groundOcclusionUploads, 1, 60000);
+        QCOMPARE(viewport()->backgroundWork().groundOcclusionBakes, 1);
+        QTRY_VERIFY_WITH_TIMEOUT(indicator->isHidden(), 10000);
+        QVERIFY2(indicator->text().contains("baked in"), qPrintable(indicator->text()));
+        QVERIFY(mostPercent > 0);
+        qInfo("bake of %d facets on the worker: %.0f ms; %zu frames presented during it", 2 * kSegments * (kRings - 1),
+              viewport()->backgroundWork().lastGroundOcclusionMs, framesDuringBake.size() - 1);
+        // Idle: nothing more is drawn (render on demand).
+        const int frames = viewport()->framesRendered();
+        QTest::qWait(300);
+        QCOMPARE(viewport()->framesRendered(), frames);
+    }
+
+    // A new pose while a bake runs, then the window closed mid-bake: the close returns (the renderer's
+    // destructor cancels and joins the worker) and nothing reaches the destroyed viewport.
+    void closingTheEditorDuringABakeIsClean()
+    {
+        doc()->edit("move", [](SceneDescription& s) { s.objects.modelTransform.position.x += 0.4f; });
+        QTRY_VERIFY_WITH_TIMEOUT(viewport()->backgroundWork().running, 60000);
+        doc()->edit("move", [](SceneDescription& s) { s.objects.modelTransform.position.z += 0.4f; });
+        QTRY_VERIFY_WITH_TIMEOUT(viewport()->backgroundWork().groundOcclusionCancelled >= 1, 60000);
+        QVERIFY(viewport()->backgroundWork().running);
+        m_editor.closeWindow();
+        QTest::qWait(100); // queued notes of the worker, if any, must find nothing to call
+        QVERIFY(!m_editor.window());
+    }
+};
+
+// The editor's GL 4.5 core format must be the default before QTEST_MAIN makes the application.
+Q_CONSTRUCTOR_FUNCTION(configureSurfaceFormat)
+QTEST_MAIN(EditorBackgroundBakeTest)
+#include "test_editor_background_bake.moc"
