@@ -3,6 +3,7 @@
 #include "scene/transform.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -19,9 +20,58 @@ glm::vec3 vector(const glm::mat4& m, const glm::vec3& v)
 {
     return glm::mat3(m) * v;
 }
+
+std::atomic<int> g_modelRaysBuilt{0};
 } // namespace
 
+std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model)
+{
+    g_modelRaysBuilt.fetch_add(1);
+    auto out = std::make_shared<ModelRays>();
+    std::vector<BvhTriangle> triangles;
+    bool any = false;
+    for (const ModelInstance& inst : model.instances) {
+        if (inst.primitive < 0 || std::size_t(inst.primitive) >= model.primitives.size())
+            continue;
+        const ModelPrimitive& prim = model.primitives[std::size_t(inst.primitive)];
+        if (prim.mesh.mode != PrimitiveMode::Triangles)
+            continue;
+        const glm::mat3 normals = normalMatrix(inst.world);
+        const glm::vec3 color = prim.material >= 0 && std::size_t(prim.material) < model.materials.size()
+                                    ? glm::vec3(model.materials[std::size_t(prim.material)].baseColorFactor)
+                                    : glm::vec3(1.0f); // glTF's default material
+        const auto& v = prim.mesh.vertices;
+        const auto& idx = prim.mesh.indices;
+        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+            if (idx[i] >= v.size() || idx[i + 1] >= v.size() || idx[i + 2] >= v.size())
+                continue;
+            BvhTriangle t{point(inst.world, v[idx[i]].position), point(inst.world, v[idx[i + 1]].position),
+                          point(inst.world, v[idx[i + 2]].position)};
+            const glm::vec3 lo = glm::min(t.a, glm::min(t.b, t.c)), hi = glm::max(t.a, glm::max(t.b, t.c));
+            out->lo = any ? glm::min(out->lo, lo) : lo;
+            out->hi = any ? glm::max(out->hi, hi) : hi;
+            any = true;
+            triangles.push_back(t);
+            for (int k = 0; k < 3; ++k)
+                out->normals.push_back(normals * v[idx[i + std::size_t(k)]].normal);
+            out->ownColors.push_back(color);
+        }
+    }
+    out->bvh = TriangleBvh(triangles);
+    return out;
+}
+
+int modelRaysBuilt()
+{
+    return g_modelRaysBuilt.load();
+}
+
 RayScene::RayScene(const SceneDescription& scene, const ModelData* model)
+    : RayScene(scene, model && scene.objects.showModel ? buildModelRays(*model) : nullptr)
+{
+}
+
+RayScene::RayScene(const SceneDescription& scene, std::shared_ptr<const ModelRays> model)
 {
     glm::vec3 lo(0.0f), hi(0.0f);
     bool any = false;
@@ -47,42 +97,27 @@ RayScene::RayScene(const SceneDescription& scene, const ModelData* model)
         transformBounds(m_planeToWorld, glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 0.0f, 0.5f), &a, &b);
         grow(a, b);
     }
-    if (model && scene.objects.showModel) {
-        const glm::mat4 modelMatrix = toMatrix(scene.objects.modelTransform);
-        std::vector<BvhTriangle> triangles;
-        for (const ModelInstance& inst : model->instances) {
-            if (inst.primitive < 0 || std::size_t(inst.primitive) >= model->primitives.size())
-                continue;
-            const ModelPrimitive& prim = model->primitives[std::size_t(inst.primitive)];
-            if (prim.mesh.mode != PrimitiveMode::Triangles)
-                continue;
-            const glm::mat4 world = modelMatrix * inst.world;
-            const glm::mat3 normals = normalMatrix(world);
-            glm::vec3 color = scene.material.baseColor;
-            if (!scene.objects.applyMaterialToModel)
-                color = prim.material >= 0 && std::size_t(prim.material) < model->materials.size()
-                            ? glm::vec3(model->materials[std::size_t(prim.material)].baseColorFactor)
-                            : glm::vec3(1.0f); // glTF's default material
-            const auto& v = prim.mesh.vertices;
-            const auto& idx = prim.mesh.indices;
-            for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
-                if (idx[i] >= v.size() || idx[i + 1] >= v.size() || idx[i + 2] >= v.size())
-                    continue;
-                BvhTriangle t{point(world, v[idx[i]].position), point(world, v[idx[i + 1]].position),
-                              point(world, v[idx[i + 2]].position)};
-                grow(glm::min(t.a, glm::min(t.b, t.c)), glm::max(t.a, glm::max(t.b, t.c)));
-                triangles.push_back(t);
-                for (int k = 0; k < 3; ++k)
-                    m_normals.push_back(normals * v[idx[i + std::size_t(k)]].normal);
-                m_baseColors.push_back(color);
-            }
-        }
-        m_bvh = TriangleBvh(triangles);
+    if (model && scene.objects.showModel && !model->bvh.empty()) {
+        m_model = std::move(model);
+        m_modelToWorld = toMatrix(scene.objects.modelTransform);
+        m_modelFromWorld = glm::inverse(m_modelToWorld);
+        m_modelNormals = normalMatrix(m_modelToWorld);
+        m_modelMoved = m_modelToWorld != glm::mat4(1.0f);
+        m_modelInEditedMaterial = scene.objects.applyMaterialToModel;
+        glm::vec3 a, b;
+        transformBounds(m_modelToWorld, m_model->lo, m_model->hi, &a, &b);
+        grow(a, b);
     }
     // Offsets for secondary rays, relative to the scene's size: float positions carry ~1e-7 of it.
     const float extent = any ? std::max(glm::length(hi - lo), 1e-3f) : 1.0f;
     m_originOffset = 1e-4f * extent;
     m_tMin = 1e-5f * extent;
+}
+
+const TriangleBvh& RayScene::bvh() const
+{
+    static const TriangleBvh none;
+    return m_model ? m_model->bvh : none;
 }
 
 std::optional<float> RayScene::sphereHit(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
@@ -139,16 +174,21 @@ std::optional<RaySceneHit> RayScene::closestHit(const glm::vec3& origin, const g
         h.baseColor = m_sphereColor; // the plane shows the edited material too
         best = h;
     }
-    if (auto tri = m_bvh.closestHit(origin, direction, m_tMin, best ? best->t : tMax)) {
+    if (!m_model)
+        return best;
+    const glm::vec3 o = m_modelMoved ? point(m_modelFromWorld, origin) : origin;
+    const glm::vec3 d = m_modelMoved ? vector(m_modelFromWorld, direction) : direction;
+    if (auto tri = m_model->bvh.closestHit(o, d, m_tMin, best ? best->t : tMax)) {
         RaySceneHit h;
         h.t = tri->t;
         h.object = RayObject::Model;
         h.position = origin + tri->t * direction;
         const std::size_t n = std::size_t(tri->triangle) * 3;
+        const std::vector<glm::vec3>& normals = m_model->normals;
         const glm::vec3 normal =
-            (1.0f - tri->u - tri->v) * m_normals[n] + tri->u * m_normals[n + 1] + tri->v * m_normals[n + 2];
+            m_modelNormals * ((1.0f - tri->u - tri->v) * normals[n] + tri->u * normals[n + 1] + tri->v * normals[n + 2]);
         h.normal = glm::dot(normal, normal) > 0.0f ? glm::normalize(normal) : glm::vec3(0.0f, 1.0f, 0.0f);
-        h.baseColor = m_baseColors[tri->triangle];
+        h.baseColor = m_modelInEditedMaterial ? m_sphereColor : m_model->ownColors[tri->triangle];
         best = h;
     }
     return best;
@@ -156,8 +196,13 @@ std::optional<RaySceneHit> RayScene::closestHit(const glm::vec3& origin, const g
 
 bool RayScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const
 {
-    return sphereHit(origin, direction, tMax) || planeHit(origin, direction, tMax) ||
-           m_bvh.anyHit(origin, direction, m_tMin, tMax);
+    if (sphereHit(origin, direction, tMax) || planeHit(origin, direction, tMax))
+        return true;
+    if (!m_model)
+        return false;
+    if (!m_modelMoved)
+        return m_model->bvh.anyHit(origin, direction, m_tMin, tMax);
+    return m_model->bvh.anyHit(point(m_modelFromWorld, origin), vector(m_modelFromWorld, direction), m_tMin, tMax);
 }
 
 RaySceneUniforms RayScene::uniforms() const
@@ -165,16 +210,17 @@ RaySceneUniforms RayScene::uniforms() const
     RaySceneUniforms u;
     u.sphereFromWorld = m_sphereFromWorld;
     u.planeFromWorld = m_planeFromWorld;
-    u.shapes = glm::uvec4(m_sphere ? 1u : 0u, m_plane ? 1u : 0u, std::uint32_t(m_bvh.nodes().size()), 0u);
+    u.shapes = glm::uvec4(m_sphere ? 1u : 0u, m_plane ? 1u : 0u, std::uint32_t(bvh().nodes().size()), 0u);
     u.ray = glm::vec4(m_originOffset, m_tMin, 0.0f, 0.0f);
+    u.modelFromWorld = m_modelFromWorld;
     return u;
 }
 
 std::vector<glm::vec4> RayScene::packedNodes() const
 {
     std::vector<glm::vec4> out;
-    out.reserve(m_bvh.nodes().size() * 2);
-    for (const BvhNode& n : m_bvh.nodes()) {
+    out.reserve(bvh().nodes().size() * 2);
+    for (const BvhNode& n : bvh().nodes()) {
         // The indices travel as float bit patterns (floatBitsToUint in the shader).
         float right, count;
         std::memcpy(&right, &n.rightOrFirst, sizeof(float));
@@ -188,8 +234,8 @@ std::vector<glm::vec4> RayScene::packedNodes() const
 std::vector<glm::vec4> RayScene::packedTriangles() const
 {
     std::vector<glm::vec4> out;
-    out.reserve(m_bvh.triangles().size() * 3);
-    for (const BvhTriangle& t : m_bvh.triangles()) {
+    out.reserve(bvh().triangles().size() * 3);
+    for (const BvhTriangle& t : bvh().triangles()) {
         out.emplace_back(t.a, 0.0f);
         out.emplace_back(t.b, 0.0f);
         out.emplace_back(t.c, 0.0f);

@@ -1,7 +1,8 @@
 #pragma once
 // The scene as rays see it (issue 22): the preview sphere and the ground plane as exact analytic
-// shapes under their transforms, and the model's triangles in world space under a BVH
-// (geometry/bvh.h). Plain C++: the AOVs (render/aov_image.h) are cast against it, the tests use it as
+// shapes under their transforms, and the model's triangles under a BVH (geometry/bvh.h) in model
+// space (ModelRays), which rays enter through the model's inverse transform: a move of the model
+// re-uses the BVH (a ray's t stays the world distance, as the transform is affine). Plain C++: the AOVs (render/aov_image.h) are cast against it, the tests use it as
 // the CPU twin of shaders/reference/scene_rays.glsl, and ReferenceRenderer uploads gpuData().
 //
 // Occlusion rules shared with the GLSL: a ray whose origin lies on (or inside) the sphere ignores the
@@ -14,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -35,20 +37,36 @@ struct RaySceneUniforms {
     glm::mat4 planeFromWorld{1.0f};
     glm::uvec4 shapes{0u};      // x: sphere shown, y: plane shown, z: BVH node count (0: no triangles)
     glm::vec4 ray{0.0f};        // x: origin offset along the geometric normal, y: tMin (world units)
+    glm::mat4 modelFromWorld{1.0f}; // into the BVH's (model) space
 };
-static_assert(sizeof(RaySceneUniforms) == 2 * 64 + 2 * 16);
+static_assert(sizeof(RaySceneUniforms) == 3 * 64 + 2 * 16);
+
+// The model's triangles as rays see them, in model space (its instances applied, not its transform):
+// built once per model; ReferenceRenderer keeps it (and its upload) while the model only moves.
+struct ModelRays {
+    TriangleBvh bvh;
+    std::vector<glm::vec3> normals;   // three per input triangle (model space)
+    std::vector<glm::vec3> ownColors; // one per input triangle: its material's base colour factor
+    glm::vec3 lo{0.0f}, hi{0.0f};     // model-space bounds of the triangles (empty bvh: unused)
+};
+std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model);
+// How many buildModelRays calls this process made (the tests count BVH builds with it).
+int modelRaysBuilt();
 
 class RayScene {
 public:
     RayScene() = default;
     // What `scene` shows: the sphere, the plane, and `model` (may be null) under its transform when shown.
     RayScene(const SceneDescription& scene, const ModelData* model);
+    // The same with the model's rays built already (null: no model).
+    RayScene(const SceneDescription& scene, std::shared_ptr<const ModelRays> model);
 
     std::optional<RaySceneHit> closestHit(const glm::vec3& origin, const glm::vec3& direction, float tMax) const;
     // Whether anything blocks origin + t direction for tMin < t < tMax (direction unit length).
     bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const;
 
-    const TriangleBvh& bvh() const { return m_bvh; }
+    // The model's BVH, in model space (empty without a model).
+    const TriangleBvh& bvh() const;
     RaySceneUniforms uniforms() const;
     // For the GPU: two vec4 per node, three per triangle (a, b, c; w unused), in BVH order.
     std::vector<glm::vec4> packedNodes() const;
@@ -65,9 +83,11 @@ private:
     glm::mat4 m_sphereToWorld{1.0f}, m_sphereFromWorld{1.0f};
     glm::mat4 m_planeToWorld{1.0f}, m_planeFromWorld{1.0f};
     glm::vec3 m_sphereColor{0.0f};
-    TriangleBvh m_bvh;
-    std::vector<glm::vec3> m_normals;    // three per input triangle (world)
-    std::vector<glm::vec3> m_baseColors; // one per input triangle
+    std::shared_ptr<const ModelRays> m_model; // null: no model shown
+    glm::mat4 m_modelToWorld{1.0f}, m_modelFromWorld{1.0f};
+    glm::mat3 m_modelNormals{1.0f};
+    bool m_modelMoved = false; // a transform other than identity (rays are then moved into model space)
+    bool m_modelInEditedMaterial = false;
     float m_originOffset = 1e-4f, m_tMin = 1e-5f;
 };
 

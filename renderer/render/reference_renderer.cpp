@@ -79,20 +79,31 @@ void ReferenceRenderer::uploadRayScene(const SceneDescription& scene)
 {
     if (m_rayObjects && *m_rayObjects == scene.objects && m_rayGeneration == m_renderer.resourceGeneration())
         return;
+    // The model's BVH (model space) is built and uploaded once per model shown; a move of an object
+    // only re-writes the uniforms (the model's inverse transform among them).
     const auto model = m_renderer.model();
-    const render::RayScene rays(scene, model.get());
+    const bool showsModel = model && scene.objects.showModel;
+    const bool newBvh = !m_bvhNodes || (showsModel && m_rayModel.lock() != model);
+    if (showsModel && m_rayModel.lock() != model) {
+        m_modelRays = render::buildModelRays(*model);
+        m_rayModel = model;
+        ++m_bvhBuilds;
+    }
+    const render::RayScene rays(scene, showsModel ? m_modelRays : nullptr);
     const render::RaySceneUniforms u = rays.uniforms();
     m_sceneUniforms = gl::createBuffer();
     glNamedBufferStorage(m_sceneUniforms.id(), sizeof(u), &u, 0);
-    // An empty SSBO cannot be bound: one zero vec4 stands in (uSceneShapes.z = 0 never reads it).
-    const auto upload = [](gl::Buffer& buffer, std::vector<glm::vec4> data) {
-        if (data.empty())
-            data.assign(1, glm::vec4(0.0f));
-        buffer = gl::createBuffer();
-        glNamedBufferStorage(buffer.id(), GLsizeiptr(data.size() * sizeof(glm::vec4)), data.data(), 0);
-    };
-    upload(m_bvhNodes, rays.packedNodes());
-    upload(m_bvhTriangles, rays.packedTriangles());
+    if (newBvh) {
+        // An empty SSBO cannot be bound: one zero vec4 stands in (uSceneShapes.z = 0 never reads it).
+        const auto upload = [](gl::Buffer& buffer, std::vector<glm::vec4> data) {
+            if (data.empty())
+                data.assign(1, glm::vec4(0.0f));
+            buffer = gl::createBuffer();
+            glNamedBufferStorage(buffer.id(), GLsizeiptr(data.size() * sizeof(glm::vec4)), data.data(), 0);
+        };
+        upload(m_bvhNodes, rays.packedNodes());
+        upload(m_bvhTriangles, rays.packedTriangles());
+    }
     m_rayObjects = scene.objects;
     m_rayGeneration = m_renderer.resourceGeneration();
 }

@@ -24,10 +24,14 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace lookbench {
+namespace render {
+struct ModelRays; // render/ray_scene.h
+}
 
 enum class ReferenceView {
     Reference,  // the accumulated Monte Carlo image through the display pass (comparison panes too)
@@ -82,6 +86,8 @@ public:
     // One texel of the reference mean (x from the left, y from the top): what the pixel probe reads
     // while the reference shows. Black outside the frame or before the first render().
     glm::vec3 readReferenceTexel(int x, int rowFromTop) const;
+    // How often this renderer built the model's BVH: once per model shown, not per move (issue 22).
+    int bvhBuilds() const { return m_bvhBuilds; }
     int width() const { return m_width; }
     int height() const { return m_height; }
 
@@ -117,6 +123,9 @@ private:
     gl::Buffer m_bvhTriangles;    // SSBO binding 3
     std::optional<SceneObjects> m_rayObjects; // what the uploaded RayScene was built from
     std::uint64_t m_rayGeneration = 0;
+    std::weak_ptr<const ModelData> m_rayModel;          // the model m_modelRays was built from
+    std::shared_ptr<const render::ModelRays> m_modelRays; // its BVH in model space, uploaded once
+    int m_bvhBuilds = 0;
     gl::Buffer m_partialSums;
     gl::VertexArray m_emptyVao;
 };

@@ -1,5 +1,7 @@
 // Rays against the scene for the reference mode (issue 22): the preview sphere and the ground plane
-// as exact shapes under their transforms, and a BVH over the model's triangles (world space).
+// as exact shapes under their transforms, and a BVH over the model's triangles in model space, which
+// rays enter through uModelFromWorld (t stays the world distance: the transform is affine), so that a
+// move of the model uploads a matrix, not a BVH.
 // C++ twin: RayScene::occluded in renderer/render/ray_scene.h (same rules) over TriangleBvh
 // (renderer/geometry/bvh.h: same node layout, slab test and triangle test). Occlusion only: a
 // blocked direction brings no light; light reflected between objects is not followed.
@@ -8,6 +10,7 @@ layout(std140, binding = 4) uniform ReferenceScene {
     mat4 uPlaneFromWorld;
     uvec4 uSceneShapes; // x: sphere shown, y: plane shown, z: BVH node count (0: no triangles)
     vec4 uSceneRay;     // x: origin offset along the geometric normal, y: tMin
+    mat4 uModelFromWorld; // into the BVH's space
 };
 // Two vec4 per node: (min, rightOrFirst bits), (max, count bits); count 0: interior, left child next.
 layout(std430, binding = 2) readonly buffer ReferenceBvhNodes {
@@ -88,10 +91,12 @@ bool intersectTriangle(int index, vec3 origin, vec3 direction, float tMin, float
 }
 
 // C++ twin: TriangleBvh::anyHit.
-bool trianglesOcclude(vec3 origin, vec3 direction, float tMax)
+bool trianglesOcclude(vec3 worldOrigin, vec3 worldDirection, float tMax)
 {
     if (uSceneShapes.z == 0u)
         return false;
+    vec3 origin = (uModelFromWorld * vec4(worldOrigin, 1.0)).xyz;
+    vec3 direction = mat3(uModelFromWorld) * worldDirection;
     vec3 inv = safeInverse(direction);
     uint stack[kBvhStackSize];
     int top = 0;

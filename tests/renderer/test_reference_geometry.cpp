@@ -25,6 +25,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdint>
 
 using namespace lookbench;
 using namespace lookbench::test;
@@ -159,6 +160,64 @@ private slots:
         const auto with = reference(h, scene, 256), without = reference(h, bare, 256);
         double worst = 0.0;
         checkFurnace(with, without, positions(scene), 0.015, &worst);
+    }
+
+    // (a) with a model that moved (issue 22, bake thread): a unit sphere mesh first 1.5 to the side,
+    // then under its transform (scale R, lifted by h, turned) over the same ground, in one
+    // ReferenceRenderer: the move builds no BVH (the rays enter model space through the inverse
+    // transform) and the ground matches 1 - R^2 h / d^3 within the same 0.015. On the CPU, the moved
+    // unit sphere and the sphere modelled in place block the same rays but for grazing ones.
+    void furnaceGroundUnderAMovedModel()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        const auto unit = sphereMeshModel(1.0f, glm::vec3(0.0f));
+        h.renderer.setModel(unit);
+        SceneDescription scene = groundScene();
+        scene.objects.showSphere = false;
+        scene.objects.showModel = true;
+        scene.objects.applyMaterialToModel = true;
+        scene.objects.modelTransform.scale = glm::vec3(kRadius);
+        scene.objects.modelTransform.position = glm::vec3(1.5f, kHeight, 0.3f);
+        SceneDescription bare = scene;
+        bare.objects.showModel = false;
+        ReferenceRenderer ref(h.shaders, h.renderer);
+        ReferenceSettings settings;
+        settings.maxSamplesPerPixel = 256;
+        ref.setSettings(settings);
+        ref.render(scene, RenderTarget{0, kSize, kSize});
+        QCOMPARE(ref.bvhBuilds(), 1);
+        const int builtBefore = render::modelRaysBuilt();
+        scene.objects.modelTransform.position = glm::vec3(0.0f, kHeight, 0.0f);
+        scene.objects.modelTransform.rotationDegrees = glm::vec3(20.0f, 40.0f, 0.0f); // a sphere: no change
+        while (ref.wantsMoreFrames(scene, kSize, kSize))
+            ref.render(scene, RenderTarget{0, kSize, kSize});
+        QCOMPARE(ref.bvhBuilds(), 1);
+        QCOMPARE(render::modelRaysBuilt(), builtBefore);
+        const auto with = ref.readReferencePixels(nullptr, nullptr), without = reference(h, bare, 256);
+        double worst = 0.0;
+        checkFurnace(with, without, positions(scene), 0.015, &worst);
+
+        const auto placed = sphereModel();
+        SceneDescription inPlace = scene;
+        inPlace.objects.modelTransform = Transform{};
+        const render::RayScene moved(scene, unit.get()), modelled(inPlace, placed.get());
+        int differ = 0, blocked = 0;
+        const int rays = 20000;
+        for (int i = 0; i < rays; ++i) {
+            // From ground points around the sphere, cosine-ish directions up (a fixed lattice).
+            const auto lattice = [&](std::uint64_t prime) { return float((std::uint64_t(i) * prime) % rays) / float(rays); };
+            const float a = 6.2831853f * float(i) / float(rays), r = 0.3f + 1.7f * lattice(7919);
+            const glm::vec3 o(r * std::cos(a), 1e-3f, r * std::sin(a));
+            const float u = lattice(104729), v = lattice(1299709);
+            const float sr = std::sqrt(u), phi = 6.2831853f * v;
+            const glm::vec3 d(sr * std::cos(phi), std::sqrt(std::max(0.0f, 1.0f - u)), sr * std::sin(phi));
+            const bool x = moved.occluded(o, d, 1e30f), y = modelled.occluded(o, d, 1e30f);
+            differ += x != y;
+            blocked += y;
+        }
+        qInfo("moved unit sphere vs sphere modelled in place: %d of %d rays differ (%d blocked)", differ, rays, blocked);
+        QVERIFY(blocked > 1000);
+        QVERIFY(differ <= rays / 1000);
     }
 
     // (b) The light's segment: no Monte Carlo in it, so one sample decides. Lit pixels within 0.5 %
