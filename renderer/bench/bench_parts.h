@@ -61,6 +61,10 @@ nlohmann::json toJson(const FrameTiming& t);
 nlohmann::json benchFrames(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                            const std::vector<BenchSceneSetup>& scenes, const std::vector<BenchScene>& kinds,
                            const std::vector<std::pair<int, int>>& sizes, int frames);
+// bench_background_bake.cpp (issue 22): the ground occlusion bake of `big` on the renderer's worker
+// while frames are drawn, and those frames against the ones after it.
+nlohmann::json benchBackgroundBake(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
+                                   const BenchSceneSetup& big, int width, int height);
 // Two frames timed alternately, `first` then `second`, `frames` times after warm-up: a load change on
 // the shared machine moves both sides of each pair. secondOverFirst is the median of the pairs' ratios.
 struct PairedTiming {

@@ -6,7 +6,8 @@
 // no program with it runs and nothing of it is allocated. The model's occlusion map is baked once per
 // model and pose: its bake times are reported beside the row (`bakeMs` for the row's 2048-triangle
 // model; the 1M-triangle model's first bake with its BVH and a re-bake after a move), steady frames pay
-// one tap.
+// one tap. `backgroundBake`: the first bake on the renderer's worker while frames are drawn
+// (bench_background_bake.cpp).
 #include "bench/bench_parts.h"
 
 #include "geometry/primitives.h"
@@ -138,6 +139,7 @@ nlohmann::json benchShadowFeatures(ShaderLibrary& shaders, std::shared_ptr<const
             row["bakeMillionTrianglesMs"] = timed();
             inputs.modelTransform.position.x += 0.25f;
             row["rebakeMillionTrianglesMs"] = timed();
+            row["backgroundBake"] = benchBackgroundBake(shaders, env, big, width, height);
         }
         const auto errors = b.takeTextureErrors();
         if (!errors.empty())

@@ -1,6 +1,7 @@
 #include "render/ground_occlusion_job.h"
 
 #include <chrono>
+#include <exception>
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -136,7 +137,15 @@ void GroundOcclusionJob::run()
             m_baker.forgetModel();
         m_bakerModel = request.model;
         const auto start = std::chrono::steady_clock::now();
-        GroundOcclusionMap map = m_baker.bake(request.inputs, control);
+        GroundOcclusionMap map;
+        try {
+            map = m_baker.bake(request.inputs, control);
+        } catch (const std::exception&) {
+            // Out of memory for the BVH or the rays' helpers: no map (no occlusion), never a dead worker.
+            m_baker.forgetModel();
+            m_bakerModel.reset();
+            map = {};
+        }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         {
             std::lock_guard lock(m_mutex);
