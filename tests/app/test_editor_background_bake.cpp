@@ -2,6 +2,8 @@
 // mesh (262k facets, seconds of rays) the viewport keeps presenting frames while the bake runs, the
 // status bar shows its progress and its end, the next frame uploads the map, then the idle editor
 // draws nothing; destroying the editor while a bake runs returns (the renderer joins its worker).
+// (Cancellation by a newer pose is checked in tests/renderer/test_ground_occlusion_thread.cpp, where the
+// bake can be held; here a re-bake of a moved model can end between two polls.)
 // Measured with events (frames swapped, the renderer's status at each), never with timings.
 #include "render/scene_renderer.h"
 
@@ -91,14 +93,21 @@ private slots:
         QCOMPARE(viewport()->framesRendered(), frames);
     }
 
-    // A new pose while a bake runs, then the window closed mid-bake: the close returns (the renderer's
-    // destructor cancels and joins the worker) and nothing reaches the destroyed viewport.
+    // The window closed while a bake runs (a new model: its BVH is built first, 1-6 s here, against
+    // frames of 50-100 ms): the close returns (the renderer's destructor cancels and joins the worker)
+    // and no queued note of the worker reaches the destroyed viewport.
     void closingTheEditorDuringABakeIsClean()
     {
-        doc()->edit("move", [](SceneDescription& s) { s.objects.modelTransform.position.x += 0.4f; });
-        QTRY_VERIFY_WITH_TIMEOUT(viewport()->backgroundWork().running, 60000);
-        doc()->edit("move", [](SceneDescription& s) { s.objects.modelTransform.position.z += 0.4f; });
-        QTRY_VERIFY_WITH_TIMEOUT(viewport()->backgroundWork().groundOcclusionCancelled >= 1, 60000);
+        QObject scope;
+        bool drawnWhileRunning = false;
+        int lastDrawn = viewport()->framesRendered();
+        connect(viewport(), &QOpenGLWidget::frameSwapped, &scope, [&] {
+            if (viewport()->framesRendered() != lastDrawn)
+                drawnWhileRunning = viewport()->backgroundWork().running;
+            lastDrawn = viewport()->framesRendered();
+        });
+        viewport()->setModel(largeMesh());
+        QTRY_VERIFY_WITH_TIMEOUT(drawnWhileRunning, 60000);
         QVERIFY(viewport()->backgroundWork().running);
         m_editor.closeWindow();
         QTest::qWait(100); // queued notes of the worker, if any, must find nothing to call
