@@ -1,6 +1,7 @@
 #pragma once
 // Where the material's lobe texture slots live in glTF: a textureInfo inside the lobe's extension
-// object (KHR_materials_clearcoat's clearcoatTexture, ...). One table for the material export, the
+// object (KHR_materials_clearcoat's clearcoatTexture, ...,
+// KHR_materials_volume's thicknessTexture, KHR_materials_anisotropy's anisotropyTexture). One table for the material export, the
 // material import and the model loader, so the three agree on names and colour spaces.
 
 #include "material/material.h"
@@ -22,6 +23,10 @@ constexpr GltfExtensionTexture kGltfExtensionTextures[] = {
     {TextureSlot::SheenRoughness, "KHR_materials_sheen", "sheenRoughnessTexture", false},
     {TextureSlot::Specular, "KHR_materials_specular", "specularTexture", false},
     {TextureSlot::SpecularColor, "KHR_materials_specular", "specularColorTexture", true},
+    // Data maps of their lobe, not factor multipliers bound to white: G the thickness; RG the
+    // direction in [-1, 1] tangent space and B a strength multiplier.
+    {TextureSlot::Thickness, "KHR_materials_volume", "thicknessTexture", false},
+    {TextureSlot::Anisotropy, "KHR_materials_anisotropy", "anisotropyTexture", false},
 };
 
 } // namespace lookbench

@@ -257,7 +257,8 @@ void GltfMaterialMapper::mapLobeTextures(const tinygltf::Material& m, const std:
         {TextureSlot::ClearcoatNormal, &out->clearcoatNormal}, {TextureSlot::Clearcoat, &out->clearcoat},
         {TextureSlot::ClearcoatRoughness, &out->clearcoatRoughness}, {TextureSlot::SheenColor, &out->sheenColor},
         {TextureSlot::SheenRoughness, &out->sheenRoughness}, {TextureSlot::Specular, &out->specular},
-        {TextureSlot::SpecularColor, &out->specularColor}};
+        {TextureSlot::SpecularColor, &out->specularColor}, {TextureSlot::Thickness, &out->thickness},
+        {TextureSlot::Anisotropy, &out->anisotropy}};
     for (const GltfExtensionTexture& e : kGltfExtensionTextures)
         for (const auto& [slot, binding] : targets)
             if (slot == e.slot)
@@ -298,13 +299,6 @@ int GltfMaterialMapper::material(int gltfIndex)
         if (!isSupportedGltfExtension(name))
             warn(what + " uses the unsupported extension " + name + "; ignored");
     mapLobeTextures(m, what, &out);
-    // The volume's thickness and the anisotropy's direction textures are not bound to models yet: say
-    // so rather than render them uniform.
-    for (const auto& [extension, key] : {std::pair{"KHR_materials_volume", "thicknessTexture"},
-                                         std::pair{"KHR_materials_anisotropy", "anisotropyTexture"}})
-        if (const auto it = m.extensions.find(extension); it != m.extensions.end() && it->second.IsObject() &&
-            it->second.Has(key))
-            warn(what + ": " + extension + " " + key + " is not supported on models yet; its factor is used alone");
     if (m.alphaMode == "MASK")
         out.alphaMode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND")

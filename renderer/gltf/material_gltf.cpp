@@ -276,7 +276,8 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
         const int t = slotTexture(e.slot);
         if (t < 0)
             continue;
-        // The lobes' textures live in their extension's object (KHR_materials_clearcoat, ...).
+        // The lobes' textures live in their extension's object (KHR_materials_clearcoat, ...). The
+        // anisotropy map has a texture only with a strength (above): glTF multiplies the two.
         tinygltf::Value::Object lobe;
         if (const auto it = mat.extensions.find(e.extension); it != mat.extensions.end())
             lobe = it->second.Get<tinygltf::Value::Object>();
@@ -289,33 +290,6 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
             info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
         lobe[e.key] = tinygltf::Value(std::move(info));
         mat.extensions[e.extension] = tinygltf::Value(std::move(lobe));
-    }
-    if (int t = slotTexture(TextureSlot::Thickness); t >= 0) {
-        // KHR_materials_volume's thicknessTexture (G channel, as our slot reads it), in the extension's object.
-        tinygltf::Value::Object volume;
-        if (const auto it = mat.extensions.find("KHR_materials_volume"); it != mat.extensions.end())
-            volume = it->second.Get<tinygltf::Value::Object>();
-        else
-            used.push_back("KHR_materials_volume");
-        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
-        if (transformed)
-            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
-        volume["thicknessTexture"] = tinygltf::Value(std::move(info));
-        mat.extensions["KHR_materials_volume"] = tinygltf::Value(std::move(volume));
-    }
-    // The direction map is glTF's anisotropyTexture (same channel layout); only with a strength, as
-    // glTF multiplies it by anisotropyStrength (an extension holding only the map would mean nothing).
-    if (int t = slotTexture(TextureSlot::Anisotropy); t >= 0 && m.anisotropy > 0.0f) {
-        tinygltf::Value::Object anisotropy;
-        if (const auto it = mat.extensions.find("KHR_materials_anisotropy"); it != mat.extensions.end())
-            anisotropy = it->second.Get<tinygltf::Value::Object>();
-        else
-            used.push_back("KHR_materials_anisotropy");
-        tinygltf::Value::Object info{{"index", tinygltf::Value(t)}};
-        if (transformed)
-            info["extensions"] = tinygltf::Value(tinygltf::Value::Object(uvTransform.begin(), uvTransform.end()));
-        anisotropy["anisotropyTexture"] = tinygltf::Value(std::move(info));
-        mat.extensions["KHR_materials_anisotropy"] = tinygltf::Value(std::move(anisotropy));
     }
     // The extension is used only where a texture carries it (the validator warns otherwise).
     if (transformed && !model.textures.empty())

@@ -262,7 +262,8 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
     m.texture(TextureSlot::Emissive).path = importer.textureFile(g.emissiveTexture.index, "emissive", &failure);
     m.texture(TextureSlot::Normal).path = importer.textureFile(g.normalTexture.index, "normal", &failure);
 
-    // The lobes' textures, each a textureInfo in its extension's object.
+    // The lobes' textures, each a textureInfo in its extension's object (the volume's thickness and the
+    // anisotropy's direction map included).
     for (const GltfExtensionTexture& e : kGltfExtensionTextures)
         if (const json lobe = extension(g.extensions, e.extension);
             lobe.contains(e.key) && lobe[e.key].is_object() && lobe[e.key].value("index", json()).is_number_integer())
@@ -275,18 +276,6 @@ std::optional<MaterialDocument> importMaterial(const fs::path& path, int materia
         if (scale.is_number() && std::isfinite(scale.get<double>()))
             m.normalStrength = float(std::clamp(scale.get<double>(), 0.0, 8.0));
     }
-
-    // KHR_materials_volume's thickness map: G holds the thickness, as our slot reads it.
-    if (const json volume = extension(g.extensions, "KHR_materials_volume");
-        volume.contains("thicknessTexture") && volume["thicknessTexture"].is_object() &&
-        volume["thicknessTexture"].value("index", json()).is_number_integer())
-        m.texture(TextureSlot::Thickness).path =
-            importer.textureFile(volume["thicknessTexture"]["index"].get<int>(), "thickness", &failure);
-    if (const json anisotropy = extension(g.extensions, "KHR_materials_anisotropy");
-        anisotropy.contains("anisotropyTexture") && anisotropy["anisotropyTexture"].is_object() &&
-        anisotropy["anisotropyTexture"].value("index", json()).is_number_integer())
-        m.texture(TextureSlot::Anisotropy).path = importer.textureFile(
-            anisotropy["anisotropyTexture"]["index"].get<int>(), "anisotropy", &failure);
 
     // ORM: glTF's occlusion (R) and metallicRoughness (G, B) images may be one file or two.
     const std::string mr = importer.textureFile(pbr.metallicRoughnessTexture.index, "orm", &failure);

@@ -19,7 +19,7 @@ size_t ModelData::gpuBytesEstimate() const
     for (const ModelMaterial& m : materials)
         for (const ModelTextureBinding* b : {&m.baseColor, &m.metallicRoughness, &m.occlusion, &m.normal, &m.emissive, &m.clearcoat,
                                                &m.clearcoatRoughness, &m.clearcoatNormal, &m.sheenColor,
-                                               &m.sheenRoughness, &m.specular, &m.specularColor})
+                                               &m.sheenRoughness, &m.specular, &m.specularColor, &m.thickness, &m.anisotropy})
             sampled.insert(b->texture);
     std::set<const ModelImage*> counted;
     for (size_t i = 0; i < textures.size(); ++i) {

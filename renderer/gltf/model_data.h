@@ -64,6 +64,10 @@ struct ModelMaterial {
     ModelTextureBinding clearcoat, clearcoatRoughness, clearcoatNormal;
     ModelTextureBinding sheenColor, sheenRoughness;
     ModelTextureBinding specular, specularColor;
+    // KHR_materials_volume's thicknessTexture (G times the thickness factor) and
+    // KHR_materials_anisotropy's anisotropyTexture (RG direction in [-1, 1] tangent space, B times
+    // the strength): raw data, sampled only under their lobe's bit.
+    ModelTextureBinding thickness, anisotropy;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;        // AlphaMode::Mask: fragments with alpha < cutoff are discarded
     bool doubleSided = false;        // true: no back-face culling, back faces shade with the flipped normal

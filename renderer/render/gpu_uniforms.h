@@ -90,7 +90,9 @@ enum UvSlot : unsigned {
     kUvSpecular = 9,
     kUvSpecularColor = 10,
     kUvClearcoatNormal = 11,
-    kUvSlotCount = 12,
+    kUvThickness = 12,  // the volume's thickness and the anisotropy's direction map on glTF models
+    kUvAnisotropy = 13,
+    kUvSlotCount = 14,
 };
 
 struct FrameUniforms {
@@ -134,6 +136,8 @@ struct MaterialUniforms {
     // uvSlots[2s] = (m00, m01, m02, UV set 0 or 1), uvSlots[2s + 1] = (m10, m11, m12, 0), so
     // u' = dot(row0.xyz, (u, v, 1)) and v' = dot(row1.xyz, (u, v, 1)). Identity by default.
     glm::vec4 uvSlots[2 * kUvSlotCount]{
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0},

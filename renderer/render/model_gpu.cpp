@@ -51,7 +51,8 @@ constexpr std::pair<unsigned, TextureSlot> kLobeUvSlots[] = {
     {kUvClearcoat, TextureSlot::Clearcoat},         {kUvClearcoatRoughness, TextureSlot::ClearcoatRoughness},
     {kUvClearcoatNormal, TextureSlot::ClearcoatNormal}, {kUvSheenColor, TextureSlot::SheenColor},
     {kUvSheenRoughness, TextureSlot::SheenRoughness}, {kUvSpecular, TextureSlot::Specular},
-    {kUvSpecularColor, TextureSlot::SpecularColor},
+    {kUvSpecularColor, TextureSlot::SpecularColor}, {kUvThickness, TextureSlot::Thickness},
+    {kUvAnisotropy, TextureSlot::Anisotropy},
 };
 
 // The bindings one material samples through, in UvSlot order (texture -1: slot unused).
@@ -88,6 +89,8 @@ SlotBindings slotBindings(const ModelMaterial& mm, const std::vector<ModelTextur
     s.slot[kUvSheenRoughness] = mm.sheenRoughness;
     s.slot[kUvSpecular] = mm.specular;
     s.slot[kUvSpecularColor] = mm.specularColor;
+    s.slot[kUvThickness] = mm.thickness;
+    s.slot[kUvAnisotropy] = mm.anisotropy;
     return s;
 }
 
@@ -197,7 +200,7 @@ ModelGpu::ModelGpu(const ModelData& model)
             g.material.uvTiling = glm::vec2(common->uvTransform[0][0], common->uvTransform[1][1]);
             g.material.uvOffset = glm::vec2(common->uvTransform[2][0], common->uvTransform[2][1]);
         }
-        g.uniforms = materialUniforms(g.material);
+        g.uniforms = materialUniforms(g.material, g.textures); // anisotropy.w: a direction map is bound
         g.uniforms.baseColorFactor = mm.baseColorFactor;
         g.uniforms.emissive.w = mm.alphaCutoff;
         for (unsigned slot = 0; slot < kUvSlotCount; ++slot)

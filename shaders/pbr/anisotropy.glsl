@@ -14,7 +14,7 @@ layout(binding = 17) uniform sampler2D uAnisotropyMap;
 // direction +T at strength 1, and the map's unit is never bound: its fetch is discarded by the select.
 MaterialInfo withAnisotropy(MaterialInfo m, mat3 tbn, vec3 N, vec2 uv)
 {
-    vec3 texel = texture(uAnisotropyMap, uv).rgb;
+    vec3 texel = texture(uAnisotropyMap, slotUv(UV_ANISOTROPY, uv)).rgb;
     texel = uAnisotropy.w > 0.5 ? texel : vec3(1.0, 0.5, 1.0);
     vec2 direction = texel.rg * 2.0 - 1.0;
     float len = length(direction);

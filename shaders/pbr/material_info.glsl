@@ -19,6 +19,8 @@ const int UV_SHEEN_ROUGHNESS = 8;
 const int UV_SPECULAR = 9;
 const int UV_SPECULAR_COLOR = 10;
 const int UV_CLEARCOAT_NORMAL = 11;
+const int UV_THICKNESS = 12;
+const int UV_ANISOTROPY = 13;
 
 #ifdef HAS_UV1
 in vec2 vUv1;
@@ -143,7 +145,7 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
 #ifdef MATERIAL_VOLUME
     m.thickness = uVolume.a;
 #ifdef HAS_THICKNESS_MAP
-    m.thickness *= texture(uThicknessMap, uv).g;
+    m.thickness *= texture(uThicknessMap, slotUv(UV_THICKNESS, uv)).g;
 #endif
 #endif
     return m;

@@ -7,7 +7,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uEmissive;        // rgb: colour * strength, w: alpha cutoff (ALPHA_MASK)
     vec4 uOptics;          // x IOR, y transmission, z specular occlusion amount, w dielectric f0 from the IOR
     vec4 uUvTransform;     // xy tiling, zw offset (the vertex stage; not under HAS_TEXTURE_TRANSFORMS)
-    vec4 uUvSlots[24];     // per UV_* slot (kUvSlotCount 12) two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
+    vec4 uUvSlots[28];     // per UV_* slot (kUvSlotCount 14) two rows of its 2x3 UV matrix; row 0 w: UV set (material_info.glsl)
     vec4 uClearcoat;       // x factor, y perceptual roughness factor, z coat normal-map strength (MATERIAL_CLEARCOAT)
     vec4 uSheen;           // rgb colour, a perceptual roughness factor (MATERIAL_SHEEN)
     vec4 uSpecular;        // rgb IOR's F0 x colour factor (unclamped), a specular factor (MATERIAL_SPECULAR)

@@ -2,7 +2,8 @@
 // under a point light beside the camera. The loader accepts the extension in extensionsRequired and
 // maps strength and rotation through the parameter table, and the lobe is visibly on: the
 // highlight, round without the extension, is stretched along the quad's tangent (+X, from its UVs)
-// and turned by anisotropyRotation. The material import and export carry anisotropyTexture.
+// and turned by anisotropyRotation. The material import and export carry anisotropyTexture, and a
+// model binds it.
 #include "gltf/gltf_loader.h"
 #include "gltf/material_gltf.h"
 #include "material/material_json.h"
@@ -22,7 +23,8 @@ using gltftest::json;
 namespace {
 constexpr int kSize = 96;
 
-std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const json* anisotropy)
+std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const json* anisotropy,
+                           const std::string& image = {})
 {
     gltftest::Builder b;
     b.addMesh({b.primitive({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, gltftest::kQuadNormals, gltftest::kQuadUvs,
@@ -38,6 +40,10 @@ std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const js
         b.doc["extensionsRequired"] = {"KHR_materials_anisotropy"};
     }
     b.doc["materials"] = json::array({material});
+    if (!image.empty()) { // texture 0: the image file beside the .gltf
+        b.doc["images"] = json::array({{{"uri", image}}});
+        b.doc["textures"] = json::array({{{"source", 0}}});
+    }
     return b.write(dir.path(), stem);
 }
 
@@ -123,20 +129,22 @@ private slots:
         QVERIFY2(t.y >= 2 * t.x && t.y >= 2 * p.y, "turned by the rotation");
     }
 
-    // A direction texture on a model is not bound yet: the loader says so and uses the factors.
-    void anisotropyTextureOnModelsIsReported()
+    // A direction texture on a model is bound (no warning; what it renders: test_gltf_model_lobe_maps).
+    void anisotropyTextureOnModelsIsBound()
     {
         TempDir dir;
-        const json withMap = {{"anisotropyStrength", 0.5}, {"anisotropyTexture", {{"index", 0}}}};
-        const std::string path = writeMetalQuad(dir, "mapped", &withMap);
+        gltftest::writePng(dir.file("direction.png"), 2, 2, std::vector<std::uint8_t>(16, 200));
+        const json withMap = {{"anisotropyStrength", 0.5}, {"anisotropyTexture", {{"index", 0}, {"texCoord", 0}}}};
+        const std::string path = writeMetalQuad(dir, "mapped", &withMap, "direction.png");
         std::string error;
         const auto model = loadGltf(path, GltfLoadOptions{}, &error);
         QVERIFY2(model, error.c_str());
-        bool reported = false;
         for (const std::string& w : model->warnings)
-            reported = reported || w.find("anisotropyTexture is not supported on models yet") != std::string::npos;
-        QVERIFY(reported);
+            QVERIFY2(w.find("anisotropy") == std::string::npos, w.c_str());
         QCOMPARE(model->materials[0].material.anisotropy, 0.5f);
+        const ModelTextureBinding& b = model->materials[0].anisotropy;
+        QVERIFY(b.texture >= 0);
+        QVERIFY(!model->textures.at(size_t(b.texture)).srgb); // a direction is data
     }
 
     // Strength, rotation and the direction map go out as KHR_materials_anisotropy and come back.
