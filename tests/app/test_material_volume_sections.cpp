@@ -97,11 +97,30 @@ private slots:
         QCOMPARE(doc.scene().material.thickness, 0.0f);
         QVERIFY(!s->volumeHeader()->isChecked());
 
-        // The thickness map is a slot of the Maps, G channel.
+        // The thickness map's slot sits in the Volume section (not the Maps), shown and hidden with it,
+        // and loading or clearing it is one undo step each.
         TextureSlotWidget* slot = panel.slotWidget(TextureSlot::Thickness);
         QVERIFY(slot);
+        QCOMPARE(slot, s->thicknessSlot());
+        QVERIFY(s->isAncestorOf(slot));
+        QVERIFY(!slot->isVisible()); // the section closed with the thickness undone
+        s->volumeHeader()->setChecked(true);
+        QVERIFY(slot->isVisible());
+        const int before = doc.undoStack()->index(); // steps done (the undone ones above are dropped)
         emit slot->textureChosen(TextureSlot::Thickness, "/tmp/thickness.png");
         QCOMPARE(doc.scene().material.texture(TextureSlot::Thickness).path, std::string("/tmp/thickness.png"));
+        QCOMPARE(doc.undoStack()->index(), before + 1);
+        emit slot->textureCleared(TextureSlot::Thickness);
+        QVERIFY(doc.scene().material.texture(TextureSlot::Thickness).empty());
+        doc.undoStack()->undo();
+        QCOMPARE(doc.scene().material.texture(TextureSlot::Thickness).path, std::string("/tmp/thickness.png"));
+        doc.undoStack()->undo();
+        QVERIFY(doc.scene().material.texture(TextureSlot::Thickness).empty());
+        // Exactly one thickness slot in the whole panel.
+        int thicknessSlots = 0;
+        for (TextureSlotWidget* w : panel.findChildren<TextureSlotWidget*>())
+            thicknessSlots += w->slot() == TextureSlot::Thickness ? 1 : 0;
+        QCOMPARE(thicknessSlots, 1);
     }
 };
 

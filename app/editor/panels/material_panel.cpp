@@ -24,7 +24,7 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
     auto* maps = new QGroupBox(tr("Maps"), this);
     auto* mapsLayout = new QVBoxLayout(maps);
     for (size_t i = 0; i < kTextureSlotCount; ++i) {
-        if (MaterialLobeSections::isLobeSlot(TextureSlot(i)))
+        if (MaterialLobeSections::isLobeSlot(TextureSlot(i)) || MaterialVolumeSections::isVolumeSlot(TextureSlot(i)))
             continue; // in its lobe's section
         auto* slotWidget = new TextureSlotWidget(TextureSlot(i), maps);
         m_slots[i] = slotWidget;
@@ -82,6 +82,8 @@ MaterialPanel::MaterialPanel(SceneDocument* document, QWidget* parent) : QWidget
     connect(m_lobes, &MaterialLobeSections::message, this, &MaterialPanel::message);
     m_volumeSections = new MaterialVolumeSections(m_document, this); // opacity and volume (issue 21)
     layout->addWidget(m_volumeSections);
+    m_slots[size_t(TextureSlot::Thickness)] = m_volumeSections->thicknessSlot(); // in the Volume section
+    connect(m_volumeSections, &MaterialVolumeSections::message, this, &MaterialPanel::message);
     layout->addStretch(1);
 
     connect(m_document, &SceneDocument::changed, this, &MaterialPanel::refresh);

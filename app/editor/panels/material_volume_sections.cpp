@@ -1,6 +1,7 @@
 #include "editor/panels/material_volume_sections.h"
 
 #include "editor/document/scene_document.h"
+#include "editor/panels/texture_slot_widget.h"
 #include "editor/widgets/color_button.h"
 #include "editor/widgets/float_control.h"
 #include "material/material_lobes.h"
@@ -48,6 +49,7 @@ MaterialVolumeSections::MaterialVolumeSections(SceneDocument* document, QWidget*
     m_volume = addSection(tr("Volume"));
     auto* volumeForm = static_cast<QFormLayout*>(m_volume.body->layout());
     m_thickness = addNumber(m_volume.body, "thickness");
+    m_thicknessSlot = addSlot(m_volume.body, TextureSlot::Thickness); // G times the thickness
     m_attenuationColor = new ColorButton(m_volume.body);
     m_attenuationColor->setObjectName("attenuationColor");
     volumeForm->addRow(tr("Attenuation colour"), m_attenuationColor);
@@ -119,6 +121,27 @@ FloatControl* MaterialVolumeSections::addNumber(QWidget* body, const char* key)
     return control;
 }
 
+// A texture slot in a section's form; loading, clearing and the colour space are undoable edits.
+TextureSlotWidget* MaterialVolumeSections::addSlot(QWidget* body, TextureSlot slot)
+{
+    auto* widget = new TextureSlotWidget(slot, body);
+    static_cast<QFormLayout*>(body->layout())->addRow(widget);
+    connect(widget, &TextureSlotWidget::textureChosen, this, [this](TextureSlot s, const QString& path) {
+        m_document->edit(tr("Load %1 map").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).path = path.toStdString(); });
+    });
+    connect(widget, &TextureSlotWidget::textureCleared, this, [this](TextureSlot s) {
+        m_document->edit(tr("Clear %1 map").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).path.clear(); });
+    });
+    connect(widget, &TextureSlotWidget::colorSpaceChosen, this, [this](TextureSlot s, TextureColorSpace cs) {
+        m_document->edit(tr("%1 colour space").arg(TextureSlotWidget::slotLabel(s)),
+                         [&](SceneDescription& d) { d.material.texture(s).colorSpace = cs; });
+    });
+    connect(widget, &TextureSlotWidget::refused, this, &MaterialVolumeSections::message);
+    return widget;
+}
+
 void MaterialVolumeSections::refresh(SceneParts parts)
 {
     if (!(parts & ScenePart::Material))
@@ -141,6 +164,7 @@ void MaterialVolumeSections::refresh(SceneParts parts)
     if (m_cutoffLabel)
         m_cutoffLabel->setVisible(m.alphaMode == AlphaMode::Mask);
     m_thickness->setValue(double(m.thickness));
+    m_thicknessSlot->showTexture(m.texture(TextureSlot::Thickness));
     m_attenuationColor->setLinearColor(m.attenuationColor);
     const bool infinite = !std::isfinite(m.attenuationDistance);
     {

@@ -1,10 +1,11 @@
 #pragma once
 // The Material panel's Opacity and Volume sections (docs/opacity.md, docs/lobe-volume.md): alpha mode,
-// opacity and the mask's cutoff; the volume's thickness, attenuation colour and distance (infinite:
-// no absorption). Collapsed while off (opaque; no thickness or no transmission), opened when they come
+// opacity and the mask's cutoff; the volume's thickness with its map (G channel), attenuation colour
+// and distance (infinite: no absorption). Collapsed while off (opaque; no thickness or no transmission), opened when they come
 // on; every change is one undoable document edit, and the sections redraw from the document alone.
 
 #include "editor/document/scene_parts.h"
+#include "material/material.h"
 
 #include <QWidget>
 
@@ -18,6 +19,7 @@ namespace lookbench::editor {
 class ColorButton;
 class FloatControl;
 class SceneDocument;
+class TextureSlotWidget;
 
 class MaterialVolumeSections : public QWidget {
     Q_OBJECT
@@ -33,6 +35,13 @@ class MaterialVolumeSections : public QWidget {
     ColorButton* attenuationColor() const { return m_attenuationColor; }
     FloatControl* attenuationDistance() const { return m_distance; }
     QCheckBox* noAbsorption() const { return m_noAbsorption; }
+    // The thickness map's slot, under the thickness (as the anisotropy section shows its direction map).
+    TextureSlotWidget* thicknessSlot() const { return m_thicknessSlot; }
+    // Whether `slot` lives in these sections rather than the panel's Maps.
+    static bool isVolumeSlot(TextureSlot slot) { return slot == TextureSlot::Thickness; }
+
+  signals:
+    void message(const QString& text); // a texture the slot refused, for the status bar
 
   private:
     struct Section {
@@ -42,6 +51,7 @@ class MaterialVolumeSections : public QWidget {
     };
     Section addSection(const QString& title);
     FloatControl* addNumber(QWidget* body, const char* key);
+    TextureSlotWidget* addSlot(QWidget* body, TextureSlot slot);
     void refresh(SceneParts parts);
 
     SceneDocument* m_document;
@@ -51,6 +61,7 @@ class MaterialVolumeSections : public QWidget {
     FloatControl* m_cutoff = nullptr;
     QLabel* m_cutoffLabel = nullptr;
     FloatControl* m_thickness = nullptr;
+    TextureSlotWidget* m_thicknessSlot = nullptr;
     ColorButton* m_attenuationColor = nullptr;
     FloatControl* m_distance = nullptr;
     QCheckBox* m_noAbsorption = nullptr;
