@@ -62,7 +62,7 @@ void buildDrawList(const SceneDescription& scene, const FrameUniforms& frame, in
         item.object.model = world;
         item.object.normalMatrix = glm::mat4(normalMatrix(world));
         item.frontFaceClockwise = glm::determinant(glm::mat3(world)) < 0.0f;
-        if (!blend && castsShadow(item))
+        if (castsShadow(item) && !item.cullFrontFaces)
             list.shadowCasters.push_back(item);
         const glm::mat4 clipFromLocal = frame.viewProjection * world;
         if (boxOutsideFrustum(clipFromLocal, mesh.boxMin, mesh.boxMax) ||

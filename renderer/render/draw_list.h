@@ -50,7 +50,8 @@ struct DrawItem {
     float blendDistance = 0.0f;      // blended draws: eye to the world bounds' centre, sorted far to near
 };
 
-// What casts the point light's shadow: everything opaque but the ground plane.
+// What casts the lights' shadows: everything but the ground plane; masked and blended draws through
+// their alpha test in the depth pass (render/shadow_depth_variant.h).
 inline bool castsShadow(const DrawItem& item)
 {
     return item.mesh != DrawMesh::Plane;
@@ -59,8 +60,9 @@ inline bool castsShadow(const DrawItem& item)
 struct DrawList {
     std::vector<DrawItem> opaque;
     std::vector<DrawItem> blended;          // back to front
-    // The opaque casters whether or not the view culled them: a shadow in view may come from an
-    // object outside it, and every tile of an export must see the same casters.
+    // The casters whether or not the view culled them: a shadow in view may come from an object
+    // outside it, and every tile of an export must see the same casters. Blended objects cast too
+    // (once each: the blended sphere's inside pass is not a caster).
     std::vector<DrawItem> shadowCasters;
     std::vector<ShaderKey> culled;          // keys of draws outside the frustum: their programs are made anyway
     std::optional<ObjectUniforms> gizmo;    // the light's marker, when the light is on

@@ -52,8 +52,13 @@ void DrawSubmission::build(const DrawList& list, const Meshes& meshes, const Edi
         m_opaque.push_back(toGpu(item));
     for (const DrawItem& item : list.blended)
         m_blended.push_back(toGpu(item));
-    for (const DrawItem& item : list.shadowCasters)
+    for (const DrawItem& item : list.shadowCasters) {
         m_shadowCasters.push_back(toGpu(item));
+        m_shadowCasters.back().shadowVariant = shadowDepthVariant(item.key);
+    }
+    // Opaque casters first, all on one program; the alpha-tested ones grouped by variant after them.
+    std::stable_sort(m_shadowCasters.begin(), m_shadowCasters.end(),
+                     [](const GpuDraw& a, const GpuDraw& b) { return a.shadowVariant < b.shadowVariant; });
     m_gizmoMesh = meshes.gizmo;
     m_gizmoSlot = list.gizmo ? m_objects.add(&*list.gizmo) : -1;
     m_objects.upload();
@@ -71,10 +76,21 @@ int DrawSubmission::drawGizmo(GLuint program) const
     return 1;
 }
 
-int DrawSubmission::drawShadowCasters() const
+int DrawSubmission::drawShadowCasters(const ShadowDepthProgramFor& programFor) const
 {
     int calls = 0;
+    unsigned boundVariant = kShadowDepthVariantCount; // none yet
     for (const GpuDraw& d : m_shadowCasters) {
+        if (d.shadowVariant != boundVariant) {
+            glUseProgram(programFor(d.shadowVariant));
+            boundVariant = d.shadowVariant;
+        }
+        if (d.shadowVariant != 0) {
+            // The opacity: the material's factor and cutoff, and its base colour map when it has one.
+            m_materials.bind(kMaterialUniformBinding, d.materialSlot);
+            if ((d.shadowVariant & kShadowBaseColorMap) && d.textures)
+                glBindTextureUnit(kUnitBaseColor, (*d.textures)[TextureSlot::BaseColor]);
+        }
         m_objects.bind(kObjectUniformBinding, d.objectSlot);
         d.mesh->draw();
         ++calls;

@@ -7,6 +7,7 @@
 #include "render/gpu_mesh.h"
 #include "render/material_gpu.h"
 #include "render/model_gpu.h"
+#include "render/shadow_depth_variant.h"
 #include "render/slot_buffer.h"
 
 #include <functional>
@@ -40,9 +41,10 @@ public:
     bool hasBlended() const { return !m_blended.empty(); }
     // The light's marker with `program`, when the list has one.
     int drawGizmo(GLuint program) const;
-    // Shadow pass hook (render/shadow_pass.h): the list's shadow casters (in view or not), object
-    // slots bound, with the caller's program and state.
-    int drawShadowCasters() const;
+    // Shadow pass hook (render/shadow_pass.h): the list's shadow casters (in view or not) with the
+    // caller's state, the opaque ones first on the plain depth program (no material), then the
+    // alpha-tested ones, each with its variant's program, material slot and base colour map.
+    int drawShadowCasters(const ShadowDepthProgramFor& programFor) const;
 
 private:
     struct GpuDraw {
@@ -54,6 +56,7 @@ private:
         bool cullBackFaces = true;
         bool cullFrontFaces = false;
         bool frontFaceClockwise = false;
+        unsigned shadowVariant = 0; // casters: render/shadow_depth_variant.h (0: opaque)
     };
     int drawAll(const std::vector<GpuDraw>& draws) const;
 

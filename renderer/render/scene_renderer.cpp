@@ -234,7 +234,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
         const CasterBounds casters = shadowCasterBounds(drawList, sources);
         const ShadowFrustum frustum = casters.any ? pointShadowFrustum(scene.light.position, casters.centre, casters.radius)
                                                   : ShadowFrustum{};
-        drawCalls += shadows->render(frustum, scene.light.size, [this] { return draws.drawShadowCasters(); });
+        drawCalls += shadows->render(frustum, scene.light.size,
+                                     [this](const ShadowDepthProgramFor& p) { return draws.drawShadowCasters(p); });
         shadows->bind();
     }
     // The sun split off the environment (issue 22): its uniforms, and its shadow map when asked.
@@ -249,7 +250,8 @@ FramePath SceneRenderer::Impl::drawFrame(const SceneDescription& scene, const Re
             casters.any ? sunShadowFrustum(sunWorldDirection(environment->sun, scene.environment), casters.centre,
                                            casters.radius)
                         : SunShadowFrustum{};
-        drawCalls += sun->prepare(environment->sun, scene, sunShadows, frustum, [this] { return draws.drawShadowCasters(); });
+        drawCalls += sun->prepare(environment->sun, scene, sunShadows, frustum,
+                                  [this](const ShadowDepthProgramFor& p) { return draws.drawShadowCasters(p); });
         sun->bind(sunShadows);
     }
 

@@ -38,14 +38,13 @@ ShadowPass::ShadowPass(ShaderLibrary& shaders)
     glNamedBufferData(m_uniforms.id(), sizeof(ShadowUniforms), nullptr, GL_DYNAMIC_DRAW);
 }
 
-int ShadowPass::render(const ShadowFrustum& frustum, float lightRadius, const std::function<int()>& drawCasters)
+int ShadowPass::render(const ShadowFrustum& frustum, float lightRadius,
+                       const std::function<int(const ShadowDepthProgramFor&)>& drawCasters)
 {
     const ShadowUniforms u = shadowUniforms(frustum, lightRadius, kMapSize);
     glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
     if (!frustum.valid)
         return 0;
-    const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "scene/shadow_depth.vert.glsl"},
-                                              {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}});
     glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
     glViewport(0, 0, kMapSize, kMapSize);
     glDisable(GL_SCISSOR_TEST);
@@ -57,9 +56,12 @@ int ShadowPass::render(const ShadowFrustum& frustum, float lightRadius, const st
     glDisable(GL_CULL_FACE); // open meshes (a quad, a leaf) cast from both faces
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(kSlopeBias, kConstantBias);
-    glUseProgram(program);
     glBindBufferBase(GL_UNIFORM_BUFFER, kShadowUniformBinding, m_uniforms.id());
-    const int calls = drawCasters();
+    const int calls = drawCasters([this](unsigned variant) {
+        return m_shaders.program({{GL_VERTEX_SHADER, "scene/shadow_depth.vert.glsl"},
+                                  {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}},
+                                 shadowDepthDefines(variant));
+    });
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_CULL_FACE);
     return calls;

@@ -8,6 +8,7 @@
 #include "gl/gl_objects.h"
 #include "gl/shader_library.h"
 #include "render/gpu_uniforms.h"
+#include "render/shadow_depth_variant.h"
 #include "render/shadow_frustum.h"
 
 #include <functional>
@@ -28,10 +29,12 @@ public:
     explicit ShadowPass(ShaderLibrary& shaders);
 
     // Renders the depth of what `drawCasters` draws (it binds each object's uniforms and draws its
-    // mesh; the depth program is bound) and uploads the uniforms. An invalid frustum clears nothing
+    // mesh with the depth program of its variant, from the function it is given: render/shadow_depth_variant.h)
+    // and uploads the uniforms. An invalid frustum clears nothing
     // and marks the map off in the uniforms. Leaves depth test on, culling and polygon offset off.
     // Returns the draw calls issued.
-    int render(const ShadowFrustum& frustum, float lightRadius, const std::function<int()>& drawCasters);
+    int render(const ShadowFrustum& frustum, float lightRadius,
+               const std::function<int(const ShadowDepthProgramFor&)>& drawCasters);
     void bind() const;
 
 private:

@@ -26,15 +26,14 @@ void SunShadowPass::ensureMap()
 }
 
 int SunShadowPass::prepare(const SunLight& sun, const SceneDescription& scene, bool shadows,
-                           const SunShadowFrustum& frustum, const std::function<int()>& drawCasters)
+                           const SunShadowFrustum& frustum,
+                           const std::function<int(const ShadowDepthProgramFor&)>& drawCasters)
 {
     const SunUniforms u = makeSunUniforms(sun, scene, shadows ? frustum : SunShadowFrustum{}, kMapSize);
     glNamedBufferSubData(m_uniforms.id(), 0, sizeof(u), &u);
     if (!shadows || !frustum.valid)
         return 0;
     ensureMap();
-    const GLuint program = m_shaders.program({{GL_VERTEX_SHADER, "scene/sun_shadow_depth.vert.glsl"},
-                                              {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}});
     glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
     glViewport(0, 0, kMapSize, kMapSize);
     glDisable(GL_SCISSOR_TEST);
@@ -46,9 +45,12 @@ int SunShadowPass::prepare(const SunLight& sun, const SceneDescription& scene, b
     glDisable(GL_CULL_FACE); // open meshes cast from both faces
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(kSlopeBias, kConstantBias);
-    glUseProgram(program);
     glBindBufferBase(GL_UNIFORM_BUFFER, kSunUniformBinding, m_uniforms.id());
-    const int calls = drawCasters();
+    const int calls = drawCasters([this](unsigned variant) {
+        return m_shaders.program({{GL_VERTEX_SHADER, "scene/sun_shadow_depth.vert.glsl"},
+                                  {GL_FRAGMENT_SHADER, "scene/shadow_depth.frag.glsl"}},
+                                 shadowDepthDefines(variant));
+    });
     glDisable(GL_POLYGON_OFFSET_FILL);
     return calls;
 }

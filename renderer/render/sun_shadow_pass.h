@@ -8,6 +8,7 @@
 #include "gl/gl_objects.h"
 #include "gl/shader_library.h"
 #include "ibl/environment_maps.h"
+#include "render/shadow_depth_variant.h"
 #include "render/sun_light.h"
 
 #include <functional>
@@ -22,10 +23,10 @@ public:
     explicit SunShadowPass(ShaderLibrary& shaders);
 
     // Uploads the sun's uniforms; with `shadows` and a valid frustum, renders the depth of what
-    // `drawCasters` draws (it binds each object's uniforms and draws its mesh; the depth program is
-    // bound). Returns the draw calls issued. Leaves depth test on, culling and polygon offset off.
+    // `drawCasters` draws (it binds each object's uniforms and draws its mesh with the depth program
+    // of its variant, from the function it is given). Returns the draw calls issued. Leaves depth test on, culling and polygon offset off.
     int prepare(const SunLight& sun, const SceneDescription& scene, bool shadows, const SunShadowFrustum& frustum,
-                const std::function<int()>& drawCasters);
+                const std::function<int(const ShadowDepthProgramFor&)>& drawCasters);
     void bind(bool shadows) const;
     static void unbind(bool shadows);
 

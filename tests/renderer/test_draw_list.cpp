@@ -6,6 +6,7 @@
 #include "render/frame_path.h"
 #include "render/frame_uniforms.h"
 #include "render/program_variant.h"
+#include "render/shadow_depth_variant.h"
 #include "scene/camera.h"
 
 #include "support/test_support.h"
@@ -213,6 +214,27 @@ private slots:
             QVERIFY(d.key.has(ShaderFeature::DoubleSided));
             QVERIFY(!d.cullBackFaces);
         }
+        // Every instance casts, the blended ones too (through the depth pass's alpha test); only the
+        // opaque ones get the plain depth program (render/shadow_depth_variant.h).
+        QCOMPARE(int(list.shadowCasters.size()), 5);
+        int alphaTested = 0;
+        for (const DrawItem& d : list.shadowCasters)
+            alphaTested += shadowDepthVariant(d.key) != 0 ? 1 : 0;
+        QCOMPARE(alphaTested, 3); // the mask instance and the two blended ones
+        QVERIFY(shadowDepthVariant(list.opaque[0].key) == 0);
+        QVERIFY(shadowDepthVariant(list.opaque[1].key) & kShadowAlphaMask);
+        QVERIFY(shadowDepthVariant(list.blended[0].key) & kShadowAlphaDither);
+        // The edited material blended: the sphere draws its inside and outside, but casts once.
+        ShaderKey blendKey;
+        blendKey.set(ShaderFeature::AlphaBlend);
+        SceneDescription blendedSphere = sphereOnly();
+        DrawList blendedList;
+        const FrameUniforms frame = makeFrameUniforms(blendedSphere, 1, kWidth, kHeight);
+        buildDrawList(blendedSphere, frame, kWidth, kHeight, sceneFeatures(blendedSphere, true), blendKey, previewSources(),
+                      true, blendedList);
+        QCOMPARE(int(blendedList.blended.size()), 2);
+        QCOMPARE(int(blendedList.shadowCasters.size()), 1);
+        QVERIFY(!blendedList.shadowCasters[0].cullFrontFaces);
         // The edited material applied to the model: every instance opaque, with the edited key.
         scene.objects.applyMaterialToModel = true;
         const DrawList applied = build(scene, sources);
