@@ -81,7 +81,9 @@ std::string allSlotsMaterial(const TempDir& dir)
     textures["roughness"]["channel"] = "a";
     const json material = {{"schemaVersion", 2}, {"name", "All slots"}, {"clearcoat", 1.0}, {"clearcoatRoughness", 0.2},
                            {"sheenColor", {1.0, 0.5, 0.25}}, {"sheenRoughness", 0.5}, {"specular", 0.5},
-                           {"specularColor", {1.0, 0.9, 0.8}}, {"uvTiling", {2.0, 2.0}}, {"textures", textures}};
+                           {"specularColor", {1.0, 0.9, 0.8}}, {"uvTiling", {2.0, 2.0}}, {"textures", textures},
+                           // On, so the direction and thickness maps are written (glTF drops them at 0).
+                           {"anisotropy", 0.6}, {"transmission", 1.0}, {"thickness", 0.5}};
     const std::string path = folder + "/material.json";
     return writeTextFile(path, material.dump(2)) ? path : std::string();
 }
