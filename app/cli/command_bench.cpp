@@ -73,6 +73,12 @@ void printHdriSun(const nlohmann::json& r)
                     row["material"].get<std::string>().c_str(), row["roughness"].get<double>(),
                     100.0 * row["rmsRelativeUnsplit"].get<double>(), 100.0 * row["rmsRelativeSplit"].get<double>(),
                     100.0 * row["referenceNoise"].get<double>());
+    if (r["hdriSun"].contains("frames") && r["hdriSun"]["frames"].is_array()) {
+        std::printf("  frame cost against the HDRI unsplit (paired, wall ms):\n");
+        for (const auto& f : r["hdriSun"]["frames"])
+            std::printf("  %-24s %s  vs %s  (x%.2f)\n", f["feature"].get<std::string>().c_str(),
+                        medianRange(f["absentMs"]).c_str(), medianRange(f["presentMs"]).c_str(), f["ratio"].get<double>());
+    }
 }
 
 void printSummary(const nlohmann::json& r)

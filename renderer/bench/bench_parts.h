@@ -89,6 +89,8 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
 // Issue 22's shadow rows of the features section (bench_shadows.cpp): off and on frame for frame.
 nlohmann::json benchShadowFeatures(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env, int width,
                                    int height, int frames);
+// bench_sun_frames.cpp: the split sun's frame cost, with and without its shadow, against the HDRI unsplit.
+nlohmann::json benchSunFrames(ShaderLibrary& shaders, const HdrImage& image, int width, int height, int frames);
 nlohmann::json benchInvalidation(ShaderLibrary& shaders, std::shared_ptr<const EnvironmentMaps> env,
                                  const std::string& heightMap, int width, int height, int frames);
 nlohmann::json benchStiff(ShaderLibrary& shaders, IblBaker& baker, const std::string& heightMap, int width,

@@ -16,7 +16,8 @@ namespace {
 
 // Issue 22's sun split in the shaded image (bench/sun_split_accuracy.h): the first of the bench's
 // HDRIs that has a sun, and two synthetic sun-and-sky environments.
-nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::string>& hdris, int runs)
+nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::string>& hdris, int runs,
+                            std::pair<int, int> frameSize, int frames)
 {
     for (const std::string& path : hdris) {
         std::string error;
@@ -31,7 +32,10 @@ nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::strin
         for (SunSplitMaterial& m : sunSplitLayeredMaterials())
             settings.materials.push_back(m);
         const std::string name = std::filesystem::path(path).filename().string();
-        return toJson(measureSunSplit(shaders, sunSplitEnvironments(name, std::move(*image)), settings));
+        nlohmann::json frameCost = benchSunFrames(shaders, *image, frameSize.first, frameSize.second, frames);
+        nlohmann::json out = toJson(measureSunSplit(shaders, sunSplitEnvironments(name, std::move(*image)), settings));
+        out["frames"] = std::move(frameCost);
+        return out;
     }
     throw std::runtime_error("bench hdriSun: none of the HDRIs has a sun (try --hdri resources/hdri/sunset.exr)");
 }
@@ -79,7 +83,7 @@ nlohmann::json runBench(const BenchOptions& o)
                 continue;
             }
             if (section == "hdriSun") {
-                report[section] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5));
+                report[section] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames);
                 continue;
             }
             if (section != "interactiveLatency")
@@ -119,7 +123,7 @@ nlohmann::json runBench(const BenchOptions& o)
     report["interactiveLatency"] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
     // Measured where one of the HDRIs has a sun; a bench of sunless HDRIs says so instead of failing.
     try {
-        report["hdriSun"] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5));
+        report["hdriSun"] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames);
     } catch (const std::runtime_error& e) {
         report["hdriSun"] = {{"skipped", e.what()}};
     }

@@ -235,6 +235,19 @@ private slots:
         QCOMPARE(j["stiff"]["cases"].size(), size_t(5));
         for (const auto& c : j["stiff"]["cases"])
             QVERIFY2(c["finite"].get<bool>(), c["case"].get<std::string>().c_str());
+        // The split sun's frame cost (sunset.exr has a sun): unsplit maps lack the sun's bits, the
+        // split ones have the light, and its shadow in the second row.
+        QVERIFY2(j.contains("hdriSun") && j["hdriSun"].contains("frames"), "hdriSun.frames");
+        QCOMPARE(j["hdriSun"]["frames"].size(), size_t(2));
+        for (const auto& f : j["hdriSun"]["frames"]) {
+            const std::string absent = f["absentKey"].get<std::string>();
+            const std::string present = f["presentKey"].get<std::string>();
+            const bool shadows = f["feature"].get<std::string>() == "sun_light_and_shadows";
+            QVERIFY(absent.find("USE_SUN_") == std::string::npos);
+            QVERIFY(present.find("USE_SUN_LIGHT") != std::string::npos);
+            QCOMPARE(present.find("USE_SUN_SHADOWS") != std::string::npos, shadows);
+            QVERIFY(f["ratio"].get<double>() > 0.0);
+        }
         QVERIFY(r.out.contains("IBL bake"));
     }
 
