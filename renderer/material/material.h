@@ -16,10 +16,12 @@ namespace lookbench {
 // Roughness, Metallic, Occlusion: separate data maps, one channel each, packed into the ORM layout on
 // load (material/orm_packing.h); the one named wins over the ORM map's channel.
 // Anisotropy: glTF anisotropyTexture, RG = direction in tangent space ([0, 1] -> [-1, 1]), B = strength.
+// Iridescence (R x the factor), IridescenceThickness (G: minimum..maximum): KHR_materials_iridescence's maps.
 enum class TextureSlot {
     BaseColor, Orm, Normal, Height, Emissive, ClearcoatNormal, Thickness,
     Clearcoat, ClearcoatRoughness, SheenColor, SheenRoughness, Specular, SpecularColor,
     Roughness, Metallic, Occlusion, Anisotropy,
+    Iridescence, IridescenceThickness,
     Count
 };
 constexpr size_t kTextureSlotCount = size_t(TextureSlot::Count);
@@ -76,6 +78,10 @@ struct Material {
     float attenuationDistance = std::numeric_limits<float>::infinity(); // mesh units; infinite = no absorption
     float anisotropy = 0.0f;                    // [0, 1] KHR_materials_anisotropy anisotropyStrength
     float anisotropyRotation = 0.0f;            // radians, counter-clockwise from the tangent
+    // Thin film over the base (schema 2, KHR_materials_iridescence, docs/lobe-iridescence.md).
+    float iridescence = 0.0f;                   // [0, 1] iridescenceFactor; 0 = no film
+    float iridescenceIor = 1.3f;                // the film's IOR
+    glm::vec2 iridescenceThickness{100.0f, 400.0f}; // nm, [minimum, maximum]; the maximum without a thickness map
     glm::vec2 uvTiling{1.0f, 1.0f};
     glm::vec2 uvOffset{0.0f, 0.0f};
     NormalConvention normalConvention = NormalConvention::OpenGL;
@@ -87,7 +93,8 @@ struct Material {
         // Separate maps default to the channel the ORM layout gives them (a grey map reads the same).
         TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::G},
         TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::B},
-        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::R}, TextureRef{}};
+        TextureRef{{}, TextureColorSpace::Raw, {}, TextureChannel::R}, TextureRef{},
+        TextureRef{}, TextureRef{}};
 
     TextureRef& texture(TextureSlot s) { return textures[size_t(s)]; }
     const TextureRef& texture(TextureSlot s) const { return textures[size_t(s)]; }

@@ -24,7 +24,8 @@ constexpr const char* kSlotNames[kTextureSlotCount] = {"baseColor", "orm", "norm
                                                           "clearcoat", "clearcoatRoughness", "sheenColor",
                                                           "sheenRoughness", "specular", "specularColor",
                                                           // Separate maps with a channel each.
-                                                          "roughness", "metallic", "occlusion", "anisotropy"};
+                                                          "roughness", "metallic", "occlusion", "anisotropy",
+                                                          "iridescence", "iridescenceThickness"};
 constexpr const char* kColorSpaceNames[] = {"srgb", "linear", "raw", "ocio"};
 
 TextureColorSpace colorSpaceFromName(const std::string& name, const std::string& field)

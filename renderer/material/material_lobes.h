@@ -27,5 +27,7 @@ inline bool volumeOn(const Material& m) { return m.transmission > 0.0f && m.thic
 inline bool alphaOn(const Material& m) { return m.alphaMode != AlphaMode::Opaque; }
 // anisotropyStrength > 0 (the texture's blue channel multiplies it, so 0 is isotropic whatever the map).
 inline bool anisotropyOn(const Material& m) { return m.anisotropy > 0.0f; }
+// iridescenceFactor > 0 (its texture multiplies the factor, so 0 is no film whatever the maps).
+inline bool iridescenceOn(const Material& m) { return m.iridescence > 0.0f; }
 
 } // namespace lookbench

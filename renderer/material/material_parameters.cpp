@@ -175,6 +175,18 @@ const std::array kParameters = {
     inLobe(MaterialLobe::Anisotropy,
            number("anisotropyRotation", "Rotation", -1e4, 1e4, -3.14159265, 3.14159265, 3, &Material::anisotropyRotation,
                   gltfExtension("KHR_materials_anisotropy", "anisotropyRotation", 0.0), mtlxAnisotropy)),
+    // KHR_materials_iridescence (docs/lobe-iridescence.md). The thickness range is glTF's two members
+    // iridescenceThicknessMinimum / Maximum (gltf_material_factors.cpp maps them with the factors); in
+    // MaterialX OpenPBR's thin_film_thickness in micrometres (materialx_export.cpp).
+    inLobe(MaterialLobe::Iridescence,
+           number("iridescence", "Iridescence", 0.0, 1.0, 0.0, 1.0, 3, &Material::iridescence,
+                  gltfExtension("KHR_materials_iridescence", "iridescenceFactor", 0.0), mtlxSurface("thin_film_weight"))),
+    inLobe(MaterialLobe::Iridescence,
+           number("iridescenceIor", "Film IOR", 1.0, 4.0, 1.0, 2.5, 3, &Material::iridescenceIor,
+                  gltfExtension("KHR_materials_iridescence", "iridescenceIor", 1.3), mtlxSurface("thin_film_ior"))),
+    inLobe(MaterialLobe::Iridescence,
+           vec2("iridescenceThickness", "Film thickness", 0.0, 1e5, 0.0, 1200.0, 0, &Material::iridescenceThickness,
+                noGltf, mtlxCustom)),
     // UV tiling and offset travel as KHR_texture_transform on each texture binding, with the textures (in
     // MaterialX: the texcoord transform the image nodes read).
     vec2("uvTiling", "Tiling", 1e-3, 1000.0, 0.01, 64.0, 2, &Material::uvTiling, noGltf, mtlxUvTransform),

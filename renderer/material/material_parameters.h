@@ -60,7 +60,7 @@ struct MaterialXMapping {
 // The layer a parameter belongs to: Base rows are the Material panel's factors; the others are shown
 // in that lobe's own section (app/editor/panels/material_lobe_sections.h, docs/lobe-*.md).
 // Opacity and Volume (docs/opacity.md, docs/lobe-volume.md) have sections of their own too.
-enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Opacity, Volume, Anisotropy };
+enum class MaterialLobe { Base, Clearcoat, Sheen, Specular, Opacity, Volume, Anisotropy, Iridescence };
 
 struct MaterialParameter {
     const char* key;   // JSON key

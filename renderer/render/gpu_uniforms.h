@@ -45,6 +45,8 @@ enum TextureUnit : unsigned {
     kUnitAnisotropy = 17,       // TextureSlot::Anisotropy (MATERIAL_ANISOTROPY, with MaterialUniforms::anisotropy.w)
     kUnitSunShadowCompare = 25, // the split-off sun's shadow map, compare sampler (render/sun_shadow_pass.h)
     kUnitSunShadowDepth = 26,   // the same map, raw depth for its PCSS blocker search
+    kUnitIridescence = 27,          // TextureSlot::Iridescence, R (MATERIAL_IRIDESCENCE; white when empty)
+    kUnitIridescenceThickness = 28, // TextureSlot::IridescenceThickness, G
 };
 
 // The unit a material texture slot is bound to. Roughness, Metallic and Occlusion have none: they are
@@ -61,6 +63,8 @@ constexpr unsigned textureSlotUnit(size_t slot)
     case TextureSlot::SheenRoughness: return kUnitSheenRoughness;
     case TextureSlot::Specular: return kUnitSpecular;
     case TextureSlot::SpecularColor: return kUnitSpecularColor;
+    case TextureSlot::Iridescence: return kUnitIridescence;
+    case TextureSlot::IridescenceThickness: return kUnitIridescenceThickness;
     case TextureSlot::Roughness:
     case TextureSlot::Metallic:
     case TextureSlot::Occlusion: return kUnitOrm;
@@ -72,7 +76,8 @@ constexpr unsigned textureSlotUnit(size_t slot)
 constexpr bool isLobeFactorSlot(TextureSlot s)
 {
     return s == TextureSlot::Clearcoat || s == TextureSlot::ClearcoatRoughness || s == TextureSlot::SheenColor ||
-           s == TextureSlot::SheenRoughness || s == TextureSlot::Specular || s == TextureSlot::SpecularColor;
+           s == TextureSlot::SheenRoughness || s == TextureSlot::Specular || s == TextureSlot::SpecularColor ||
+           s == TextureSlot::Iridescence || s == TextureSlot::IridescenceThickness;
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
@@ -157,10 +162,12 @@ struct MaterialUniforms {
     // per mesh unit (0: none), a the thickness factor in mesh units.
     glm::vec4 volume{0.0f};
     glm::vec4 anisotropy{0.0f, 1.0f, 0.0f, 0.0f};  // strength, cos and sin of the rotation, 1 with a direction map
+    // KHR_materials_iridescence (MATERIAL_IRIDESCENCE): factor, film IOR, thickness minimum and maximum (nm).
+    glm::vec4 iridescence{0.0f, 1.3f, 100.0f, 400.0f};
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 9 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 5 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 6 * 16);
 
 } // namespace lookbench::render

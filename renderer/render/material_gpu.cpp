@@ -38,6 +38,9 @@ MaterialUniforms materialUniforms(const Material& m)
     u.volume = glm::vec4(glm::vec3(absorption), std::max(m.thickness, 0.0f));
     u.anisotropy = glm::vec4(std::clamp(m.anisotropy, 0.0f, 1.0f), std::cos(m.anisotropyRotation),
                              std::sin(m.anisotropyRotation), m.texture(TextureSlot::Anisotropy).empty() ? 0.0f : 1.0f);
+    // The thickness range as given (a minimum above the maximum is glTF's too: G runs from one to the other).
+    u.iridescence = glm::vec4(std::clamp(m.iridescence, 0.0f, 1.0f), std::max(m.iridescenceIor, 1.0f),
+                              std::max(m.iridescenceThickness.x, 0.0f), std::max(m.iridescenceThickness.y, 0.0f));
     return u;
 }
 
@@ -84,6 +87,7 @@ ShaderKey materialKey(ShaderKey k, const Material& m, const MaterialTextures& t)
     k.set(ShaderFeature::MaterialVolume, volumeOn(m));
     k.set(ShaderFeature::HasThicknessMap, volumeOn(m) && t[TextureSlot::Thickness] != 0);
     k.set(ShaderFeature::MaterialAnisotropy, anisotropyOn(m));
+    k.set(ShaderFeature::MaterialIridescence, iridescenceOn(m));
     return k;
 }
 

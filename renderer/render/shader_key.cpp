@@ -17,6 +17,7 @@ constexpr ShaderFeature kAllFeatures[] = {
     ShaderFeature::MaterialVolume, ShaderFeature::HasThicknessMap,
     ShaderFeature::UseSunLight, ShaderFeature::UseSunShadows,
     ShaderFeature::MaterialAnisotropy,
+    ShaderFeature::MaterialIridescence,
 };
 } // namespace
 
@@ -54,6 +55,7 @@ const char* shaderFeatureDefine(ShaderFeature f)
     case ShaderFeature::UseSunLight: return "USE_SUN_LIGHT";
     case ShaderFeature::UseSunShadows: return "USE_SUN_SHADOWS";
     case ShaderFeature::MaterialAnisotropy: return "MATERIAL_ANISOTROPY";
+    case ShaderFeature::MaterialIridescence: return "MATERIAL_IRIDESCENCE";
     }
     return "UNKNOWN_FEATURE";
 }

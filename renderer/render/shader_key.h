@@ -46,6 +46,7 @@ enum class ShaderFeature : std::uint32_t {
     UseShadowCatcher = 1u << 26,   // the ground shows only its shadows over the background (math/shadow_catcher.h)
     UseModelOcclusion = 1u << 30,  // the model occludes the ground's sky (render/ground_occlusion.h; needs UseIbl)
     HasThicknessMap = 1u << 31,    // the volume's thickness map, G channel (needs MaterialVolume)
+    MaterialIridescence = 1u << 29, // iridescence > 0: thin-film Fresnel over the base (KHR_materials_iridescence)
 };
 // Bits the features occupy (render/program_variant.h gives them the low 32 bits of a program's key).
 constexpr int kShaderFeatureBits = 32;

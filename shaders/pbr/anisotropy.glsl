@@ -49,6 +49,9 @@ vec3 anisotropicPunctualBrdfCosine(MaterialInfo m, PunctualSurface s, vec3 L)
     float x = 1.0 - clamp(dot(s.V, H), 0.0, 1.0);
     float x2 = x * x;
     vec3 F = m.f0 + s.f90MinusF0 * (x2 * x2 * x);
+#ifdef MATERIAL_IRIDESCENCE
+    F = mix(F, m.iridescenceFresnel, m.iridescenceFactor); // the film (pbr/iridescence.glsl)
+#endif
     vec3 diffuse = s.diffuse * cosL;
     vec3 result = F * (D * Vis * cosL * s.specularCompensation - diffuse) + diffuse;
     return NdotL > 0.0 ? result : vec3(0.0);

@@ -93,6 +93,12 @@ struct MaterialInfo {
     vec3 anisotropicB;         // N x T
     float anisotropyStrength;  // [0, 1], the factor times the map's blue
 #endif
+#ifdef MATERIAL_IRIDESCENCE
+    float iridescenceFactor;    // [0, 1], the factor times the map's R; 0 on a film of zero thickness
+    float iridescenceIor;       // the film's
+    float iridescenceThickness; // nm, minimum..maximum by the thickness map's G
+    vec3 iridescenceFresnel;    // the film's Fresnel at NdotV, filled by withIridescence() (pbr/iridescence.glsl)
+#endif
 };
 
 MaterialInfo getBaseMaterialInfo(vec2 uv)
@@ -145,6 +151,14 @@ MaterialInfo getBaseMaterialInfo(vec2 uv)
 #ifdef HAS_THICKNESS_MAP
     m.thickness *= texture(uThicknessMap, uv).g;
 #endif
+#endif
+#ifdef MATERIAL_IRIDESCENCE
+    // KHR_materials_iridescence: factor x R, thickness = mix(minimum, maximum, G) (the maximum without a
+    // map: its empty slot reads white); no film at zero thickness.
+    m.iridescenceIor = uIridescence.y;
+    m.iridescenceThickness = mix(uIridescence.z, uIridescence.w, texture(uIridescenceThicknessMap, uv).g);
+    m.iridescenceFactor = m.iridescenceThickness > 0.0 ? clamp(uIridescence.x * texture(uIridescenceMap, uv).r, 0.0, 1.0) : 0.0;
+    m.iridescenceFresnel = m.f0;
 #endif
     return m;
 }

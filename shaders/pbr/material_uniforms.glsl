@@ -13,6 +13,7 @@ layout(std140, binding = 2) uniform MaterialUniforms {
     vec4 uSpecular;        // rgb IOR's F0 x colour factor (unclamped), a specular factor (MATERIAL_SPECULAR)
     vec4 uVolume;          // rgb absorption coefficient per mesh unit, a thickness factor (MATERIAL_VOLUME)
     vec4 uAnisotropy;      // x strength, y cos(rotation), z sin(rotation), w 1 with a map (MATERIAL_ANISOTROPY)
+    vec4 uIridescence;     // x factor, y film IOR, z thickness minimum, w maximum in nm (MATERIAL_IRIDESCENCE)
 };
 
 layout(binding = 0) uniform sampler2D uBaseColorMap; // sRGB decoded by the sampler (GL_SRGB8_ALPHA8)
@@ -30,3 +31,6 @@ layout(binding = 20) uniform sampler2D uSheenColorMap;         // RGB x sheen co
 layout(binding = 21) uniform sampler2D uSheenRoughnessMap;     // A x sheen roughness factor; raw
 layout(binding = 22) uniform sampler2D uSpecularMap;           // A x specular factor; raw
 layout(binding = 23) uniform sampler2D uSpecularColorMap;      // RGB x specular colour; sRGB decoded
+// KHR_materials_iridescence's factor textures (MATERIAL_IRIDESCENCE); 1x1 white when empty.
+layout(binding = 27) uniform sampler2D uIridescenceMap;          // R x iridescence factor; raw
+layout(binding = 28) uniform sampler2D uIridescenceThicknessMap; // G: minimum..maximum thickness; raw

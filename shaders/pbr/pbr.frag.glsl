@@ -13,6 +13,11 @@
 #ifdef MATERIAL_ANISOTROPY
 #include "pbr/anisotropy.glsl"
 #endif
+// Plain functions (the reference estimator evaluates the thin film per sample).
+#include "common/iridescence.glsl"
+#ifdef MATERIAL_IRIDESCENCE
+#include "pbr/iridescence.glsl"
+#endif
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
 #include "pbr/layers.glsl"
 #endif
@@ -140,6 +145,9 @@ void main()
 #else
     vec2 lut = brdfLut(NdotV, m.perceptualRoughness);
 #endif
+#ifdef MATERIAL_IRIDESCENCE
+    m = withIridescence(m, NdotV); // the thin film's Fresnel, once per pixel (docs/lobe-iridescence.md)
+#endif
     vec3 color = vec3(0.0);
 #if defined(MATERIAL_CLEARCOAT) || defined(MATERIAL_SHEEN)
 #ifndef MATERIAL_CLEARCOAT
@@ -155,7 +163,11 @@ void main()
     referenceLayerLighting(m, layers, vWorldPosition, N, V, sheenLight, coatLight);
 #endif
 #elif defined(USE_IBL)
+#ifdef MATERIAL_IRIDESCENCE
+    SplitSumWeights w = iridescentSplitSumWeights(m, NdotV, lut);
+#else
     SplitSumWeights w = splitSumWeights(m.f0, m.f90, m.perceptualRoughness, NdotV, lut);
+#endif
     vec3 irradiance = iblIrradiance(N);
 #ifdef MATERIAL_ANISOTROPY
     vec3 R = anisotropicReflection(m, N, V); // the bent reflection vector

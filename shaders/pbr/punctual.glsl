@@ -74,6 +74,9 @@ vec3 punctualBrdfCosine(MaterialInfo m, PunctualSurface s, vec3 L)
     float x = 1.0 - clamp((1.0 + LdotV) * invLengthLV, 0.0, 1.0);
     float x2 = x * x;
     vec3 F = m.f0 + s.f90MinusF0 * (x2 * x2 * x); // Schlick 1994
+#ifdef MATERIAL_IRIDESCENCE
+    F = mix(F, m.iridescenceFresnel, m.iridescenceFactor); // the film (pbr/iridescence.glsl)
+#endif
     float d = NdotH * NdotH * s.alphaSquaredMinusOne + 1.0; // GGX denominator, as distributionGgx
     float cosL = max(NdotL, 0.0);
     float specular = s.specularScale * cosL / (d * d * (cosL * s.oneMinusK + s.k));

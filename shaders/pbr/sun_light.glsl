@@ -46,6 +46,9 @@ vec3 sunLightBrdfCosine(MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 specul
     vec3 Hs = normalize(Ls + V);
     float NdotLs = max(dot(N, Ls), 0.0);
     vec3 Fs = fresnelSchlick90(clamp(dot(V, Hs), 0.0, 1.0), m.f0, m.f90);
+#ifdef MATERIAL_IRIDESCENCE
+    Fs = mix(Fs, m.iridescenceFresnel, m.iridescenceFactor); // the film (pbr/iridescence.glsl)
+#endif
     float D = distributionGgx(clamp(dot(N, Hs), 0.0, 1.0), m.alphaRoughness) *
               sunSpecularNormalisation(m.alphaRoughness, sinRadius, spread);
     vec3 specular = D * geometrySmith(NdotV, NdotLs, k) * Fs / (4.0 * NdotV) * specularCompensation;
@@ -53,6 +56,9 @@ vec3 sunLightBrdfCosine(MaterialInfo m, vec3 N, vec3 V, float NdotV, vec3 specul
     float NdotL = dot(N, L);
     vec3 H = normalize(L + V);
     vec3 F = fresnelSchlick90(clamp(dot(V, H), 0.0, 1.0), m.f0, m.f90);
+#ifdef MATERIAL_IRIDESCENCE
+    F = mix(F, m.iridescenceFresnel, m.iridescenceFactor); // the film (pbr/iridescence.glsl)
+#endif
     vec3 diffuse = (vec3(1.0) - F) * m.diffuseColor * (INV_PI * max(NdotL, 0.0));
     return NdotL > 0.0 ? (specular + diffuse) * uSunIrradiance.rgb : vec3(0.0);
 }

@@ -20,6 +20,7 @@
 #include "common/brdf.glsl"
 #include "common/layered_brdf.glsl"
 #include "common/anisotropic_brdf.glsl"
+#include "common/iridescence.glsl"
 #include "common/cube_map.glsl"
 #include "common/sampling.glsl"
 #include "pbr/material_info.glsl"
@@ -116,6 +117,10 @@ void referenceSample(int technique, bool useCosine, MaterialInfo m, vec3 origin,
     float specularCosine = D * geometrySmith(NdotV, NdotL, k) / (4.0 * NdotV); // f_s NdotL = D G F / (4 NdotV)
 #endif
     vec3 F = fresnelSchlick90(VdotH, m.f0, m.f90);
+#ifdef MATERIAL_IRIDESCENCE
+    // The film's Fresnel at this sample's VdotH (the real-time path takes it once, at NdotV).
+    F = mix(F, iridescenceFresnel(m.f0, m.f90, m.iridescenceIor, m.iridescenceThickness, VdotH), m.iridescenceFactor);
+#endif
     // Visible-normal density of l: G1(v) D / (4 NdotV) (the VdotH of the half-vector density cancels
     // the reflection Jacobian 1 / (4 VdotH)).
     vec3 pdfs = vec3(g1 * D / (4.0 * NdotV), useCosine ? NdotL * INV_PI : 0.0, environmentPdf(L));

@@ -328,10 +328,10 @@ private slots:
     {
         test::TempDir dir;
         Builder b = quadModel();
-        b.doc["extensionsUsed"] = {"KHR_materials_iridescence", "KHR_texture_transform", "EXT_meshopt_compression"};
+        b.doc["extensionsUsed"] = {"KHR_materials_dispersion", "KHR_texture_transform", "EXT_meshopt_compression"};
         QCOMPARE(loadWarnings(b.write(dir.path(), "ext")),
                  (std::vector<std::string>{
-                     "unsupported extensions, ignored: KHR_materials_iridescence, EXT_meshopt_compression"}));
+                     "unsupported extensions, ignored: KHR_materials_dispersion, EXT_meshopt_compression"}));
         b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression", "KHR_texture_transform"};
         const std::string path = b.write(dir.path(), "ext");
         QCOMPARE(loadError(path),

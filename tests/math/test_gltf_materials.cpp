@@ -205,13 +205,13 @@ private slots:
     {
         test::TempDir dir;
         Builder b = withMaterial({{"alphaMode", "BLEND"},
-                                  {"extensions", {{"KHR_materials_iridescence", {{"iridescenceFactor", 1.0}}}}}});
-        b.doc["extensionsUsed"] = {"KHR_materials_iridescence"};
+                                  {"extensions", {{"KHR_materials_dispersion", {{"dispersion", 0.5}}}}}});
+        b.doc["extensionsUsed"] = {"KHR_materials_dispersion"};
         const ModelData m = loadOk(b.write(dir.path(), "cc"));
         QCOMPARE(m.materials[0].alphaMode, AlphaMode::Blend);
         QCOMPARE(m.warnings, (std::vector<std::string>{
-                                 "unsupported extensions, ignored: KHR_materials_iridescence",
-                                 "material 0 uses the unsupported extension KHR_materials_iridescence; ignored"}));
+                                 "unsupported extensions, ignored: KHR_materials_dispersion",
+                                 "material 0 uses the unsupported extension KHR_materials_dispersion; ignored"}));
     }
 
     void embeddedAndBufferViewImages()

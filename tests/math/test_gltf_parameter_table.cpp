@@ -133,7 +133,9 @@ private slots:
     {
         // uvTiling, uvOffset: KHR_texture_transform, per texture. opacity, alphaCutoff: with alphaMode
         // (gltf_material_factors.h mapGltfAlpha), written only where the mode reads them.
-        const std::set<std::string> withoutGltf = {"uvTiling", "uvOffset", "opacity", "alphaCutoff"};
+        // iridescenceThickness: two members, iridescenceThicknessMinimum / Maximum (gltf_iridescence.h).
+        const std::set<std::string> withoutGltf = {"uvTiling", "uvOffset", "opacity", "alphaCutoff",
+                                                   "iridescenceThickness"};
         std::set<std::string> places;
         for (const MaterialParameter& p : materialParameters()) {
             const GltfMapping& g = p.gltf;
@@ -220,8 +222,10 @@ private slots:
         const auto back = importGltfMaterial(gltf, 0, &error, dir.file("extracted"));
         QVERIFY2(back, error.c_str());
         const Material defaults;
+        // Except iridescenceThickness, which travels in two members of its own (gltf/gltf_iridescence.h).
         for (const MaterialParameter& p : materialParameters())
-            QVERIFY2(sameValue(back->material, defaults, p), p.key);
+            QVERIFY2(sameValue(back->material, std::string_view(p.key) == "iridescenceThickness" ? doc.material : defaults, p),
+                     p.key);
     }
 
     // glTF's defaults are left out of the file, and so are the extensions holding nothing else; the

@@ -318,6 +318,40 @@ private slots:
         QVERIFY2(error.find("b.json: anisotropy") == 0, error.c_str());
     }
 
+    // KHR_materials_iridescence's keys (docs/lobe-iridescence.md): factor, film IOR, the thickness
+    // range [min, max] in nm and the two maps' slots; absent they are glTF's defaults (no film).
+    void iridescenceKeysRoundTrip()
+    {
+        std::string error;
+        const auto v1 = parseMaterial(R"({"schemaVersion": 1})", "/tmp/x/o.json", &error);
+        QVERIFY2(v1, error.c_str());
+        QCOMPARE(v1->material.iridescence, 0.0f);
+        QCOMPARE(v1->material.iridescenceIor, 1.3f);
+        QCOMPARE(v1->material.iridescenceThickness, glm::vec2(100.0f, 400.0f));
+        const auto m = parseMaterial(R"({"schemaVersion": 2, "iridescence": 0.75, "iridescenceIor": 1.8,
+            "iridescenceThickness": [250, 640],
+            "textures": {"iridescence": {"path": "film.png"}, "iridescenceThickness": {"path": "thick.png"}}})",
+                                     "/tmp/x/i.json", &error);
+        QVERIFY2(m, error.c_str());
+        QCOMPARE(m->material.iridescence, 0.75f);
+        QCOMPARE(m->material.iridescenceIor, 1.8f);
+        QCOMPARE(m->material.iridescenceThickness, glm::vec2(250.0f, 640.0f));
+        QCOMPARE(m->material.texture(TextureSlot::Iridescence).path, std::string("/tmp/x/film.png"));
+        QCOMPARE(m->material.texture(TextureSlot::IridescenceThickness).path, std::string("/tmp/x/thick.png"));
+        const json saved = json::parse(materialToJson(*m, "/tmp/x"));
+        QCOMPARE(saved["iridescence"].get<double>(), 0.75);
+        QCOMPARE(saved["iridescenceIor"].get<double>(), 1.8);
+        QVERIFY2(saved["iridescenceThickness"] == json::array({250.0, 640.0}), saved.dump().c_str());
+        QCOMPARE(saved["textures"]["iridescence"]["path"].get<std::string>(), std::string("film.png"));
+        QCOMPARE(saved["textures"]["iridescenceThickness"]["path"].get<std::string>(), std::string("thick.png"));
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "iridescenceThickness": [100, -4]})", "t.json", &error));
+        QVERIFY2(error.find("t.json: iridescenceThickness") == 0, error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "iridescenceThickness": 300})", "u.json", &error));
+        QVERIFY2(error.find("u.json: iridescenceThickness") == 0, error.c_str());
+        QVERIFY(!parseMaterial(R"({"schemaVersion": 2, "iridescenceIor": 0.5})", "v.json", &error));
+        QVERIFY2(error.find("v.json: iridescenceIor") == 0, error.c_str());
+    }
+
     void missingSchemaVersionIsRefused()
     {
         std::string error;

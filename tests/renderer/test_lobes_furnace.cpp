@@ -27,7 +27,7 @@ constexpr int kSize = 64;
 // catches a lobe that adds its light without taking it from below (that excess is >= 0.04).
 constexpr float kLobeTolerance = 5e-3f;
 
-enum Lobes { Coat = 1, Sheen = 2, Specular = 4, All = 7 };
+enum Lobes { Coat = 1, Sheen = 2, Specular = 4, Iridescence = 8, All = 15 };
 
 struct Extremes {
     float min = 1e9f, max = -1e9f;
@@ -64,6 +64,10 @@ void addLobes(Material& m, int lobes, float roughness)
         m.specular = 0.5f;
         m.specularColor = glm::vec3(1.0f, 0.5f, 0.25f);
     }
+    if (lobes & Iridescence) { // a 100..320 nm film (the maximum without a thickness map), docs/lobe-iridescence.md
+        m.iridescence = 1.0f;
+        m.iridescenceThickness = glm::vec2(100.0f, 320.0f);
+    }
 }
 
 std::string keyOf(const Material& m)
@@ -84,7 +88,8 @@ private slots:
         QTest::addColumn<int>("lobes");
         QTest::addColumn<float>("metallic");
         QTest::addColumn<float>("roughness");
-        const std::pair<int, const char*> lobes[] = {{Coat, "coat"}, {Sheen, "sheen"}, {Specular, "specular"}, {All, "all"}};
+        const std::pair<int, const char*> lobes[] = {{Coat, "coat"}, {Sheen, "sheen"}, {Specular, "specular"},
+                                                        {Iridescence, "iridescence"}, {All, "all"}};
         for (const auto& [l, name] : lobes)
             for (float metallic : {0.0f, 1.0f})
                 for (float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f})
@@ -113,6 +118,7 @@ private slots:
         QCOMPARE(key.find("MATERIAL_CLEARCOAT") != std::string::npos, bool(lobes & Coat));
         QCOMPARE(key.find("MATERIAL_SHEEN") != std::string::npos, bool(lobes & Sheen));
         QCOMPARE(key.find("MATERIAL_SPECULAR") != std::string::npos, bool(lobes & Specular));
+        QCOMPARE(key.find("MATERIAL_IRIDESCENCE") != std::string::npos, bool(lobes & Iridescence));
     }
 
     // The key of a material whose lobes are all at glTF's defaults is the key it had before the
@@ -124,7 +130,10 @@ private slots:
         m.clearcoatRoughness = 0.7f;
         m.sheenRoughness = 0.3f;
         QCOMPARE(keyOf(m), plain);
-        QVERIFY(!clearcoatOn(m) && !sheenOn(m) && !specularOn(m));
+        m.iridescenceIor = 1.8f;
+        m.iridescenceThickness = glm::vec2(10.0f, 900.0f);
+        QCOMPARE(keyOf(m), plain);
+        QVERIFY(!clearcoatOn(m) && !sheenOn(m) && !specularOn(m) && !iridescenceOn(m));
         render::MaterialTextures coatNormalOnly;
         coatNormalOnly.ids[size_t(TextureSlot::ClearcoatNormal)] = 1; // a coat map without a coat
         QCOMPARE(render::materialKey(ShaderKey{}, m, coatNormalOnly).toString(), plain);

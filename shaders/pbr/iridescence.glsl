@@ -1,0 +1,39 @@
+// KHR_materials_iridescence's real-time lobe (docs/lobe-iridescence.md), compiled only under
+// MATERIAL_IRIDESCENCE: the thin-film Fresnel over the base, once per pixel at NdotV, mixed into the
+// base's Fresnel by the factor (glTF's mix(F_base, F_film, iridescenceFactor)): inside the punctual
+// BRDF (punctual.glsl, anisotropy.glsl) and as the split-sum's Fresnel for the environment.
+// C++ twins: renderer/math/iridescent_lobe.h (iridescenceFresnel, iridescentSplitSumWeights).
+#include "common/iridescence.glsl"
+#include "pbr/material_info.glsl"
+#include "pbr/multiscatter.glsl"
+
+// Fills m.iridescenceFresnel once the shading normal's NdotV is known.
+MaterialInfo withIridescence(MaterialInfo m, float NdotV)
+{
+    m.iridescenceFresnel = iridescenceFresnel(m.f0, m.f90, m.iridescenceIor, m.iridescenceThickness, NdotV);
+    return m;
+}
+
+// splitSumWeights() with the film: the scale's Fresnel mixed with F_film(NdotV), the multiple
+// scattering's average Fresnel from the mixed F0 (the Sample Viewer's split sum with iridescence).
+SplitSumWeights iridescentSplitSumWeights(MaterialInfo m, float NdotV, vec2 lut)
+{
+    vec3 Fr = max(m.f90 * (1.0 - m.perceptualRoughness), m.f0) - m.f0;
+    float x = 1.0 - NdotV, x2 = x * x;
+    vec3 kS = mix(m.f0 + Fr * (x2 * x2 * x), m.iridescenceFresnel, m.iridescenceFactor);
+    vec3 FssEss = kS * lut.x + m.f90 * lut.y;
+    SplitSumWeights w;
+    w.specular = FssEss;
+#ifdef USE_MULTISCATTER
+    float Ems = 1.0 - (lut.x + lut.y);
+    vec3 mixedF0 = mix(m.f0, clamp(schlickToF0(m.iridescenceFresnel, NdotV), 0.0, 1.0), m.iridescenceFactor);
+    vec3 Favg = mixedF0 + (m.f90 - mixedF0) / 21.0;
+    vec3 FmsEms = Ems * FssEss * Favg / (1.0 - Favg * Ems);
+    w.multiScatter = FmsEms;
+    w.dielectric = 1.0 - FssEss - FmsEms;
+#else
+    w.multiScatter = vec3(0.0);
+    w.dielectric = 1.0 - FssEss;
+#endif
+    return w;
+}
