@@ -22,6 +22,8 @@ constexpr GltfExtensionTexture kGltfExtensionTextures[] = {
     {TextureSlot::SheenRoughness, "KHR_materials_sheen", "sheenRoughnessTexture", false},
     {TextureSlot::Specular, "KHR_materials_specular", "specularTexture", false},
     {TextureSlot::SpecularColor, "KHR_materials_specular", "specularColorTexture", true},
+    {TextureSlot::Iridescence, "KHR_materials_iridescence", "iridescenceTexture", false},
+    {TextureSlot::IridescenceThickness, "KHR_materials_iridescence", "iridescenceThicknessTexture", false},
 };
 
 } // namespace lookbench

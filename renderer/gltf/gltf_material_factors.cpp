@@ -1,5 +1,7 @@
 #include "gltf/gltf_material_factors.h"
 
+#include "gltf/gltf_iridescence.h"
+
 #include "material/material_json.h"
 
 #include <algorithm>
@@ -182,6 +184,7 @@ void mapGltfFactors(const tinygltf::Material& g, const std::string& what, Materi
     for (const MaterialParameter& p : materialParameters())
         reader.read(p, out);
     mapGltfAlpha(g, out);
+    mapGltfIridescenceThickness(g, what, out, notes); // two glTF members for one parameter
 }
 
 void mapGltfAlpha(const tinygltf::Material& g, Material& out)
@@ -241,6 +244,7 @@ void writeGltfFactors(const Material& m, tinygltf::Material& out, std::vector<st
         out.extensions[name] = tinygltf::Value(std::move(members));
         extensionsUsed->push_back(name);
     }
+    writeGltfIridescenceThickness(m, out, extensionsUsed);
     writeGltfAlpha(m, out);
 }
 

@@ -298,10 +298,12 @@ int GltfMaterialMapper::material(int gltfIndex)
         if (!isSupportedGltfExtension(name))
             warn(what + " uses the unsupported extension " + name + "; ignored");
     mapLobeTextures(m, what, &out);
-    // The volume's thickness and the anisotropy's direction textures are not bound to models yet: say
+    // The volume's thickness, the anisotropy's direction and the iridescence's textures are not bound to models yet: say
     // so rather than render them uniform.
     for (const auto& [extension, key] : {std::pair{"KHR_materials_volume", "thicknessTexture"},
-                                         std::pair{"KHR_materials_anisotropy", "anisotropyTexture"}})
+                                         std::pair{"KHR_materials_anisotropy", "anisotropyTexture"},
+                                         std::pair{"KHR_materials_iridescence", "iridescenceTexture"},
+                                         std::pair{"KHR_materials_iridescence", "iridescenceThicknessTexture"}})
         if (const auto it = m.extensions.find(extension); it != m.extensions.end() && it->second.IsObject() &&
             it->second.Has(key))
             warn(what + ": " + extension + " " + key + " is not supported on models yet; its factor is used alone");

@@ -192,6 +192,8 @@ std::string exportMaterial(const MaterialDocument& document, const fs::path& out
             continue;
         if (slot == TextureSlot::Anisotropy && !(m.anisotropy > 0.0f))
             continue; // glTF scales the map by anisotropyStrength: at 0 nothing would use it
+        if ((slot == TextureSlot::Iridescence || slot == TextureSlot::IridescenceThickness) && !(m.iridescence > 0.0f))
+            continue; // likewise iridescenceFactor: without a film its maps mean nothing
         // glTF normal maps are OpenGL-convention (green up); the convention applies to both of ours.
         const bool flip = (slot == TextureSlot::Normal || slot == TextureSlot::ClearcoatNormal) &&
                           m.normalConvention == NormalConvention::DirectX;

@@ -81,7 +81,8 @@ std::string allSlotsMaterial(const TempDir& dir)
     textures["roughness"]["channel"] = "a";
     const json material = {{"schemaVersion", 2}, {"name", "All slots"}, {"clearcoat", 1.0}, {"clearcoatRoughness", 0.2},
                            {"sheenColor", {1.0, 0.5, 0.25}}, {"sheenRoughness", 0.5}, {"specular", 0.5},
-                           {"specularColor", {1.0, 0.9, 0.8}}, {"uvTiling", {2.0, 2.0}}, {"textures", textures}};
+                           {"specularColor", {1.0, 0.9, 0.8}}, {"iridescence", 1.0}, {"iridescenceIor", 1.4},
+                           {"iridescenceThickness", {120.0, 480.0}}, {"uvTiling", {2.0, 2.0}}, {"textures", textures}};
     const std::string path = folder + "/material.json";
     return writeTextFile(path, material.dump(2)) ? path : std::string();
 }
