@@ -323,6 +323,8 @@ class GraphWriter {
             connectMultiplied("specular_weight", addChannel(TextureSlot::Specular, 3), "float");
         if (!file(TextureSlot::SpecularColor).empty())
             connectMultiplied("specular_color", addImage(TextureSlot::SpecularColor, "color3"), "color3");
+        if (!file(TextureSlot::Iridescence).empty())
+            connectMultiplied("thin_film_weight", addChannel(TextureSlot::Iridescence, 0), "float");
         for (TextureSlot slot : {TextureSlot::SheenColor, TextureSlot::SheenRoughness})
             if (const std::string& f = file(slot); !f.empty()) {
                 m_sheenFiles.emplace_back(std::string("lookbench_") + textureSlotName(slot) + "Texture", f);
@@ -422,6 +424,7 @@ class GraphWriter {
             note("attenuationColor: no volume (transmission and thickness both needed), not written");
         }
         addAnisotropy(surface);
+        addThinFilm(surface);
         // Light through the material takes its base colour, as the renderer's transmission does.
         if (m.transmission > 0.0f && !absorbs) {
             const auto base = m_connections.find("base_color");
@@ -452,6 +455,26 @@ class GraphWriter {
              ": no MaterialX input, kept as attribute lookbench_alphaMode (geometry_opacity = opacity)");
         if (!file(TextureSlot::BaseColor).empty())
             note("textures.baseColor: its alpha channel is not wired into geometry_opacity");
+    }
+
+    // KHR_materials_iridescence's thickness (nm; the map's G from minimum to maximum, the maximum without
+    // one) is OpenPBR's thin_film_thickness in micrometres (docs/lobe-iridescence.md).
+    void addThinFilm(MxNode& surface)
+    {
+        const Material& m = m_material;
+        if (!iridescenceOn(m))
+            return;
+        const std::string lo = formatNumber(m.iridescenceThickness.x / 1000.0f);
+        const std::string hi = formatNumber(m.iridescenceThickness.y / 1000.0f);
+        if (file(TextureSlot::IridescenceThickness).empty()) {
+            surface.inputs.push_back(valueInput("thin_film_thickness", "float", hi));
+            return;
+        }
+        const std::string g = addChannel(TextureSlot::IridescenceThickness, 1);
+        surface.inputs.push_back(linkInput(
+            "thin_film_thickness", "float",
+            add({"mix", "N_thin_film_thickness", "float",
+                 {valueInput("bg", "float", lo), valueInput("fg", "float", hi), linkInput("mix", "float", g)}, {}})));
     }
 
     // KHR_materials_anisotropy onto OpenPBR (docs/lobe-anisotropy.md): glTF stretches alpha_t =

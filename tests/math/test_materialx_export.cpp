@@ -246,6 +246,36 @@ class MaterialXExportTest : public QObject {
         QVERIFY(contains(element(doc, "rotate3d"), "<input name=\"amount\" type=\"float\" value=\"28.6478"));
     }
 
+    // KHR_materials_iridescence onto OpenPBR's thin film (docs/lobe-iridescence.md): the factor is
+    // thin_film_weight, the IOR thin_film_ior, the thickness (nm) thin_film_thickness in micrometres: the
+    // maximum without a map, mix(minimum, maximum, the map's G) with one; the factor map multiplies the weight.
+    void iridescenceIsOpenPbrThinFilm()
+    {
+        Material m;
+        m.iridescenceThickness = glm::vec2(150.0f, 650.0f);
+        QVERIFY2(!contains(documentOf(m), "thin_film_thickness"), "no film: no thickness");
+        m.iridescence = 0.8f;
+        m.iridescenceIor = 1.6f;
+        const std::string surface = element(documentOf(m), "open_pbr_surface");
+        QVERIFY2(contains(surface, "<input name=\"thin_film_weight\" type=\"float\" value=\"0.8\""), surface.c_str());
+        QVERIFY(contains(surface, "<input name=\"thin_film_ior\" type=\"float\" value=\"1.6\""));
+        QVERIFY2(contains(surface, "<input name=\"thin_film_thickness\" type=\"float\" value=\"0.65\""), surface.c_str());
+        std::array<std::string, kTextureSlotCount> files{};
+        m.texture(TextureSlot::IridescenceThickness).path = "/t/thick.png";
+        m.texture(TextureSlot::Iridescence).path = "/t/film.png";
+        files[size_t(TextureSlot::IridescenceThickness)] = "m_thick.png";
+        files[size_t(TextureSlot::Iridescence)] = "m_film.png";
+        const std::string mapped = documentOf(m, nullptr, files);
+        const std::string mix = element(mapped, "mix");
+        QVERIFY2(contains(element(mapped, "open_pbr_surface"),
+                          "<input name=\"thin_film_thickness\" type=\"float\" nodename=\"N_thin_film_thickness\""),
+                 mapped.c_str());
+        QVERIFY(contains(mix, "<input name=\"bg\" type=\"float\" value=\"0.15\""));
+        QVERIFY(contains(mix, "<input name=\"fg\" type=\"float\" value=\"0.65\""));
+        QVERIFY(contains(mapped, "m_thick.png") && contains(mapped, "m_film.png"));
+        QVERIFY(contains(element(mapped, "open_pbr_surface"), "<input name=\"thin_film_weight\" type=\"float\" nodename="));
+    }
+
     void texturesAreWiredWithTheirColourSpaces()
     {
         Material m;
