@@ -241,6 +241,7 @@ private slots:
             if (p.lobe != MaterialLobe::Base) { // in its lobe's section (material_lobe_sections.h)
                 MaterialLobeSections* lobes = material()->lobeSections();
                 control = p.kind == ParameterKind::Colour ? static_cast<QWidget*>(lobes->colourButton(p.key))
+                          : p.kind == ParameterKind::Vec2 ? static_cast<QWidget*>(lobes->floatControl(p.key, 1)) // a range's maximum
                                                           : static_cast<QWidget*>(lobes->floatControl(p.key));
                 QVERIFY2(control, p.key);
                 continue;

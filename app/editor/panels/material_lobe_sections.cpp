@@ -10,6 +10,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <string>
 #include <string_view>
 
 namespace lookbench::editor {
@@ -22,6 +23,7 @@ bool lobeOn(MaterialLobe lobe, const Material& m)
     case MaterialLobe::Sheen: return sheenOn(m);
     case MaterialLobe::Specular: return specularOn(m);
     case MaterialLobe::Anisotropy: return anisotropyOn(m);
+    case MaterialLobe::Iridescence: return iridescenceOn(m);
     case MaterialLobe::Base:
     case MaterialLobe::Opacity: // their own sections: material_volume_sections.h
     case MaterialLobe::Volume: break;
@@ -35,7 +37,8 @@ TextureSlot factorSlotOf(std::string_view key)
     constexpr std::pair<const char*, TextureSlot> kFactorSlots[] = {
         {"clearcoat", TextureSlot::Clearcoat},         {"clearcoatRoughness", TextureSlot::ClearcoatRoughness},
         {"sheenColor", TextureSlot::SheenColor},       {"sheenRoughness", TextureSlot::SheenRoughness},
-        {"specular", TextureSlot::Specular},           {"specularColor", TextureSlot::SpecularColor}};
+        {"specular", TextureSlot::Specular},           {"specularColor", TextureSlot::SpecularColor},
+        {"iridescence", TextureSlot::Iridescence},     {"iridescenceThickness", TextureSlot::IridescenceThickness}};
     for (const auto& [name, slot] : kFactorSlots)
         if (key == name)
             return slot;
@@ -55,7 +58,8 @@ bool MaterialLobeSections::isLobeSlot(TextureSlot slot)
     return slot == TextureSlot::ClearcoatNormal || slot == TextureSlot::Clearcoat ||
            slot == TextureSlot::ClearcoatRoughness || slot == TextureSlot::SheenColor ||
            slot == TextureSlot::SheenRoughness || slot == TextureSlot::Specular || slot == TextureSlot::SpecularColor ||
-           slot == TextureSlot::Anisotropy;
+           slot == TextureSlot::Anisotropy || slot == TextureSlot::Iridescence ||
+           slot == TextureSlot::IridescenceThickness;
 }
 
 MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* parent)
@@ -67,6 +71,7 @@ MaterialLobeSections::MaterialLobeSections(SceneDocument* document, QWidget* par
     addSection(MaterialLobe::Sheen, tr("Sheen"), TextureSlot::Count, false);
     addSection(MaterialLobe::Specular, tr("Specular (dielectric)"), TextureSlot::Count, false);
     addSection(MaterialLobe::Anisotropy, tr("Anisotropy"), TextureSlot::Anisotropy, true);
+    addSection(MaterialLobe::Iridescence, tr("Iridescence"), TextureSlot::Count, false);
     connect(m_document, &SceneDocument::changed, this, &MaterialLobeSections::refresh);
     const Material& m = m_document->scene().material;
     for (Section& s : m_sections) {
@@ -123,6 +128,11 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
                                  SceneDocument::mergeKeyFor(key));
             });
             connect(row.number, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+        } else if (p.kind == ParameterKind::Vec2) {
+            addRangeRows(form, p); // a lobe's vec2 is a range: iridescenceThickness's [minimum, maximum]
+            if (const TextureSlot slot = factorSlotOf(p.key); slot != TextureSlot::Count)
+                addSlot(form, slot);
+            continue;
         } else {
             continue;
         }
@@ -137,6 +147,27 @@ void MaterialLobeSections::addSection(MaterialLobe lobe, const QString& title, T
     outer->addWidget(section.header);
     outer->addWidget(section.body);
     m_sections.push_back(section);
+}
+
+void MaterialLobeSections::addRangeRows(QFormLayout* form, const MaterialParameter& p)
+{
+    static constexpr const char* kEnds[2][2] = {{"%1 min (nm)", ".0"}, {"%1 max (nm)", ".1"}};
+    for (int component = 0; component < 2; ++component) {
+        Row row{&p};
+        row.component = component;
+        const QString label = tr(kEnds[component][0]).arg(tr(p.label));
+        row.number = new FloatControl(p.uiMin, p.uiMax, p.decimals, form->parentWidget());
+        row.number->setObjectName(QString::fromLatin1(p.key) + QString::fromLatin1(kEnds[component][1]));
+        form->addRow(label, row.number);
+        const int mergeKey = SceneDocument::mergeKeyFor((std::string(p.key) + kEnds[component][1]).c_str());
+        connect(row.number, &FloatControl::valueEdited, this,
+                [this, label, mergeKey, component, field = p.vec2](double v) {
+                    m_document->edit(label, [&](SceneDescription& d) { (d.material.*field)[component] = float(v); },
+                                     mergeKey);
+                });
+        connect(row.number, &FloatControl::editFinished, this, [this] { m_document->endMerge(); });
+        m_rows.push_back(row);
+    }
 }
 
 void MaterialLobeSections::addSlot(QFormLayout* form, TextureSlot slot)
@@ -172,7 +203,9 @@ void MaterialLobeSections::refresh(SceneParts parts)
         s.wasOn = on;
     }
     for (const Row& row : m_rows) {
-        if (row.number)
+        if (row.number && row.component >= 0)
+            row.number->setValue(double((m.*row.parameter->vec2)[row.component]));
+        else if (row.number)
             row.number->setValue(double(m.*row.parameter->number) * row.displayScale);
         if (row.colour)
             row.colour->setLinearColor(m.*row.parameter->colour);
@@ -197,10 +230,10 @@ QToolButton* MaterialLobeSections::header(MaterialLobe lobe) const
     return nullptr;
 }
 
-FloatControl* MaterialLobeSections::floatControl(const char* key) const
+FloatControl* MaterialLobeSections::floatControl(const char* key, int component) const
 {
     for (const Row& row : m_rows)
-        if (row.number && std::string_view(key) == row.parameter->key)
+        if (row.number && std::string_view(key) == row.parameter->key && row.component == component)
             return row.number;
     return nullptr;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The Material panel's layered lobes (docs/lobe-*.md): one collapsible section per lobe (clearcoat,
-// sheen, specular, anisotropy) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
+// sheen, specular, anisotropy, iridescence) with the lobe's parameters from the parameter table (MaterialParameter::lobe)
 // and its texture slot where it has one. Collapsed while the lobe is off, opened when it comes on;
 // every change is one undoable document edit, and the sections redraw from the document alone.
 
@@ -33,7 +33,8 @@ public:
     static bool isLobeSlot(TextureSlot slot);
     // A lobe's header button (checked = expanded) and a parameter's controls, by JSON key.
     QToolButton* header(MaterialLobe lobe) const;
-    FloatControl* floatControl(const char* key) const;
+    // component: a range's end (0 minimum, 1 maximum: iridescenceThickness), -1 for a number.
+    FloatControl* floatControl(const char* key, int component = -1) const;
     ColorButton* colourButton(const char* key) const;
 
 signals:
@@ -51,10 +52,12 @@ private:
         FloatControl* number = nullptr;
         ColorButton* colour = nullptr;
         double displayScale = 1.0; // shown value = stored value * scale (radians shown in degrees)
+        int component = -1;        // a vec2 range's end, 0 or 1; -1 for a number or colour
     };
 
     void addSection(MaterialLobe lobe, const QString& title, TextureSlot slot, bool hasSlot);
     void addSlot(QFormLayout* form, TextureSlot slot);
+    void addRangeRows(QFormLayout* form, const MaterialParameter& p);
     void refresh(SceneParts parts);
 
     SceneDocument* m_document;

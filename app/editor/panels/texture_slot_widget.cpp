@@ -46,6 +46,8 @@ QString TextureSlotWidget::slotLabel(TextureSlot slot)
     case TextureSlot::Metallic: return tr("Metallic");
     case TextureSlot::Occlusion: return tr("Occlusion");
     case TextureSlot::Anisotropy: return tr("Anisotropy direction");
+    case TextureSlot::Iridescence: return tr("Iridescence");
+    case TextureSlot::IridescenceThickness: return tr("Iridescence thickness");
     case TextureSlot::Count: break;
     }
     return {};
