@@ -276,6 +276,12 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
              s.material.anisotropy = 0.8f;
              s.material.anisotropyRotation = 0.5f;
          }},
+        // The thin film (docs/lobe-iridescence.md): the same key off, on a metal so the film shows.
+        {"iridescence", BenchScene::Sphere, [](SceneDescription& s) { s.material.iridescence = 0.0f; },
+         [](SceneDescription& s) {
+             s.material.iridescence = 1.0f;
+             s.material.iridescenceThickness = glm::vec2(100.0f, 450.0f);
+         }},
     };
     nlohmann::json out = nlohmann::json::array();
     for (const Case& c : cases) {

@@ -196,7 +196,8 @@ private slots:
             // The layered lobes: off leaves the key as it was, on adds exactly the lobe's bit.
             for (const auto& [lobe, define] : {std::pair<std::string, std::string>{"clearcoat", "MATERIAL_CLEARCOAT"},
                                                {"sheen", "MATERIAL_SHEEN"}, {"specular", "MATERIAL_SPECULAR"},
-                                               {"anisotropy", "MATERIAL_ANISOTROPY"}})
+                                               {"anisotropy", "MATERIAL_ANISOTROPY"},
+                                               {"iridescence", "MATERIAL_IRIDESCENCE"}})
                 if (name == lobe) {
                     QVERIFY(absent.find("MATERIAL_") == std::string::npos);
                     QCOMPARE(zero.find(define) != std::string::npos, true);
@@ -215,7 +216,7 @@ private slots:
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
                                                   "point_shadows", "clearcoat", "sheen", "specular", "volume",
                                                   "blend", "lobe_textures", "anisotropy", "contact_occlusion",
-                                                  "model_occlusion", "shadow_catcher"}));
+                                                  "model_occlusion", "shadow_catcher", "iridescence"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));
