@@ -23,6 +23,8 @@ constexpr GltfExtensionTexture kGltfExtensionTextures[] = {
     {TextureSlot::SheenRoughness, "KHR_materials_sheen", "sheenRoughnessTexture", false},
     {TextureSlot::Specular, "KHR_materials_specular", "specularTexture", false},
     {TextureSlot::SpecularColor, "KHR_materials_specular", "specularColorTexture", true},
+    {TextureSlot::Iridescence, "KHR_materials_iridescence", "iridescenceTexture", false},
+    {TextureSlot::IridescenceThickness, "KHR_materials_iridescence", "iridescenceThicknessTexture", false},
     // Data maps of their lobe, not factor multipliers bound to white: G the thickness; RG the
     // direction in [-1, 1] tangent space and B a strength multiplier.
     {TextureSlot::Thickness, "KHR_materials_volume", "thicknessTexture", false},

@@ -258,7 +258,8 @@ void GltfMaterialMapper::mapLobeTextures(const tinygltf::Material& m, const std:
         {TextureSlot::ClearcoatRoughness, &out->clearcoatRoughness}, {TextureSlot::SheenColor, &out->sheenColor},
         {TextureSlot::SheenRoughness, &out->sheenRoughness}, {TextureSlot::Specular, &out->specular},
         {TextureSlot::SpecularColor, &out->specularColor}, {TextureSlot::Thickness, &out->thickness},
-        {TextureSlot::Anisotropy, &out->anisotropy}};
+        {TextureSlot::Anisotropy, &out->anisotropy}, {TextureSlot::Iridescence, &out->iridescence},
+        {TextureSlot::IridescenceThickness, &out->iridescenceThickness}};
     for (const GltfExtensionTexture& e : kGltfExtensionTextures)
         for (const auto& [slot, binding] : targets)
             if (slot == e.slot)

@@ -68,6 +68,9 @@ struct ModelMaterial {
     // KHR_materials_anisotropy's anisotropyTexture (RG direction in [-1, 1] tangent space, B times
     // the strength): raw data, sampled only under their lobe's bit.
     ModelTextureBinding thickness, anisotropy;
+    // KHR_materials_iridescence's iridescenceTexture (R times the factor) and iridescenceThicknessTexture
+    // (G from the thickness minimum to maximum): raw data, sampled only under MATERIAL_IRIDESCENCE.
+    ModelTextureBinding iridescence, iridescenceThickness;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;        // AlphaMode::Mask: fragments with alpha < cutoff are discarded
     bool doubleSided = false;        // true: no back-face culling, back faces shade with the flipped normal

@@ -45,6 +45,8 @@ enum TextureUnit : unsigned {
     kUnitAnisotropy = 17,       // TextureSlot::Anisotropy (MATERIAL_ANISOTROPY, with MaterialUniforms::anisotropy.w)
     kUnitSunShadowCompare = 25, // the split-off sun's shadow map, compare sampler (render/sun_shadow_pass.h)
     kUnitSunShadowDepth = 26,   // the same map, raw depth for its PCSS blocker search
+    kUnitIridescence = 27,          // TextureSlot::Iridescence, R (MATERIAL_IRIDESCENCE; white when empty)
+    kUnitIridescenceThickness = 28, // TextureSlot::IridescenceThickness, G
 };
 
 // The unit a material texture slot is bound to. Roughness, Metallic and Occlusion have none: they are
@@ -61,6 +63,8 @@ constexpr unsigned textureSlotUnit(size_t slot)
     case TextureSlot::SheenRoughness: return kUnitSheenRoughness;
     case TextureSlot::Specular: return kUnitSpecular;
     case TextureSlot::SpecularColor: return kUnitSpecularColor;
+    case TextureSlot::Iridescence: return kUnitIridescence;
+    case TextureSlot::IridescenceThickness: return kUnitIridescenceThickness;
     case TextureSlot::Roughness:
     case TextureSlot::Metallic:
     case TextureSlot::Occlusion: return kUnitOrm;
@@ -72,7 +76,8 @@ constexpr unsigned textureSlotUnit(size_t slot)
 constexpr bool isLobeFactorSlot(TextureSlot s)
 {
     return s == TextureSlot::Clearcoat || s == TextureSlot::ClearcoatRoughness || s == TextureSlot::SheenColor ||
-           s == TextureSlot::SheenRoughness || s == TextureSlot::Specular || s == TextureSlot::SpecularColor;
+           s == TextureSlot::SheenRoughness || s == TextureSlot::Specular || s == TextureSlot::SpecularColor ||
+           s == TextureSlot::Iridescence || s == TextureSlot::IridescenceThickness;
 }
 
 // Texture slots that carry their own UV set and KHR_texture_transform (MaterialUniforms::uvSlots);
@@ -92,7 +97,9 @@ enum UvSlot : unsigned {
     kUvClearcoatNormal = 11,
     kUvThickness = 12,  // the volume's thickness and the anisotropy's direction map on glTF models
     kUvAnisotropy = 13,
-    kUvSlotCount = 14,
+    kUvIridescence = 14, // the thin film's factor and thickness maps on glTF models
+    kUvIridescenceThickness = 15,
+    kUvSlotCount = 16,
 };
 
 struct FrameUniforms {
@@ -149,6 +156,8 @@ struct MaterialUniforms {
         {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
+        {1, 0, 0, 0}, {0, 1, 0, 0},
         {1, 0, 0, 0}, {0, 1, 0, 0}};
     // Layered lobes (read only under their permutation bits, docs/lobe-*.md):
     // The roughness factors are glTF's [0, 1]: the shader multiplies its texture in, then clamps.
@@ -161,10 +170,12 @@ struct MaterialUniforms {
     // per mesh unit (0: none), a the thickness factor in mesh units.
     glm::vec4 volume{0.0f};
     glm::vec4 anisotropy{0.0f, 1.0f, 0.0f, 0.0f};  // strength, cos and sin of the rotation, 1 with a direction map
+    // KHR_materials_iridescence (MATERIAL_IRIDESCENCE): factor, film IOR, thickness minimum and maximum (nm).
+    glm::vec4 iridescence{0.0f, 1.3f, 100.0f, 400.0f};
 };
 
 static_assert(sizeof(FrameUniforms) == 6 * 64 + 6 * 16 + 9 * 16);
 static_assert(sizeof(ObjectUniforms) == 2 * 64 + 16);
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 5 * 16);
+static_assert(sizeof(MaterialUniforms) == 6 * 16 + 2 * kUvSlotCount * 16 + 6 * 16);
 
 } // namespace lookbench::render

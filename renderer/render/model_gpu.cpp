@@ -52,7 +52,8 @@ constexpr std::pair<unsigned, TextureSlot> kLobeUvSlots[] = {
     {kUvClearcoatNormal, TextureSlot::ClearcoatNormal}, {kUvSheenColor, TextureSlot::SheenColor},
     {kUvSheenRoughness, TextureSlot::SheenRoughness}, {kUvSpecular, TextureSlot::Specular},
     {kUvSpecularColor, TextureSlot::SpecularColor}, {kUvThickness, TextureSlot::Thickness},
-    {kUvAnisotropy, TextureSlot::Anisotropy},
+    {kUvAnisotropy, TextureSlot::Anisotropy}, {kUvIridescence, TextureSlot::Iridescence},
+    {kUvIridescenceThickness, TextureSlot::IridescenceThickness},
 };
 
 // The bindings one material samples through, in UvSlot order (texture -1: slot unused).
@@ -91,6 +92,8 @@ SlotBindings slotBindings(const ModelMaterial& mm, const std::vector<ModelTextur
     s.slot[kUvSpecularColor] = mm.specularColor;
     s.slot[kUvThickness] = mm.thickness;
     s.slot[kUvAnisotropy] = mm.anisotropy;
+    s.slot[kUvIridescence] = mm.iridescence;
+    s.slot[kUvIridescenceThickness] = mm.iridescenceThickness;
     return s;
 }
 
