@@ -2,7 +2,7 @@
 // metal quad facing the camera in a constant white environment. The loader accepts the extension in
 // extensionsRequired and maps the factor, film IOR and thickness range, and the lobe is visibly on:
 // without the film every quad pixel is grey, with it the reflection is tinted (counted in pixels, and
-// a change of the thickness maximum moves the tint). The material import and export carry the
+// a change of the thickness maximum moves the tint); a factor map tints only where it is 1. The material import and export carry the
 // factor, IOR, range and both textures; out-of-range and non-numeric thicknesses are reported.
 #include "gltf/gltf_loader.h"
 #include "gltf/material_gltf.h"
@@ -25,7 +25,9 @@ using gltftest::json;
 namespace {
 constexpr int kSize = 64;
 
-std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const json* iridescence)
+// Texture 0, when `image` is given, is that file beside the .gltf, clamped to its edges.
+std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const json* iridescence,
+                           const std::string& image = {})
 {
     gltftest::Builder b;
     b.addMesh({b.primitive({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, gltftest::kQuadNormals, gltftest::kQuadUvs,
@@ -41,7 +43,24 @@ std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const js
         b.doc["extensionsRequired"] = {"KHR_materials_iridescence"};
     }
     b.doc["materials"] = json::array({material});
+    if (!image.empty()) {
+        b.doc["images"] = json::array({{{"uri", image}}});
+        b.doc["textures"] = json::array({{{"source", 0}, {"sampler", 0}}});
+        b.doc["samplers"] = json::array({{{"wrapS", 33071}, {"wrapT", 33071}}}); // GL_CLAMP_TO_EDGE
+    }
     return b.write(dir.path(), stem);
+}
+
+// A 16 x 16 RGBA image: `left` on u < 0.5, `right` on u >= 0.5.
+void writeHalves(const TempDir& dir, const std::string& name, glm::u8vec3 left, glm::u8vec3 right)
+{
+    std::vector<std::uint8_t> rgba;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const glm::u8vec3 c = x < 8 ? left : right;
+            rgba.insert(rgba.end(), {c.r, c.g, c.b, 255});
+        }
+    gltftest::writePng(dir.file(name), 16, 16, rgba);
 }
 
 // Each pixel's chromaticity (r, b over the sum); the sky around the quad is white like the environment.
@@ -63,6 +82,16 @@ int tintedPixels(const HdrFrame& f, const HdrFrame& reference, float* largest)
             *largest = std::max(*largest, d);
             n += d > 0.02f;
         }
+    return n;
+}
+
+// Tinted pixels (as tintedPixels) in columns [x0, x1).
+int tintedColumns(const HdrFrame& f, const HdrFrame& reference, int x0, int x1)
+{
+    int n = 0;
+    for (int y = 0; y < f.height; ++y)
+        for (int x = x0; x < x1; ++x)
+            n += glm::length(chromaticity(f.at(x, y)) - chromaticity(reference.at(x, y))) > 0.02f;
     return n;
 }
 } // namespace
@@ -133,17 +162,43 @@ private slots:
         QVERIFY2(movedTint > kSize * kSize / 5, qPrintable(QString::number(movedTint)));
     }
 
-    // The film's textures on a model are not bound yet: the loader says so and uses the factors; a
-    // thickness outside [0, 1e5] or not a number is reported and replaced.
+    // The film's factor map on a model: R = 0 on the quad's left half, 1 on its right. The left half
+    // renders as without the film, the right one tinted (columns within 4 px of the seam, where the
+    // halves' texels blend, left out).
+    void factorMapOnAModelTintsOneHalf()
+    {
+        TempDir dir;
+        writeHalves(dir, "factor.png", {0, 0, 0}, {255, 255, 255});
+        const json mapped = {{"iridescenceFactor", 1.0},
+                             {"iridescenceIor", 1.3},
+                             {"iridescenceThicknessMaximum", 400.0},
+                             {"iridescenceTexture", {{"index", 0}}}};
+        const std::string plainPath = writeMetalQuad(dir, "plain", nullptr);
+        const std::string mappedPath = writeMetalQuad(dir, "mapped", &mapped, "factor.png");
+        std::string error;
+        const auto model = loadGltf(mappedPath, GltfLoadOptions{}, &error);
+        QVERIFY2(model, error.c_str());
+        QCOMPARE(model->materials[0].iridescence.texture, 0);
+        std::string plainKey, mappedKey;
+        const HdrFrame plain = render(plainPath, &plainKey), film = render(mappedPath, &mappedKey);
+        const int left = tintedColumns(film, plain, 0, kSize / 2 - 4);
+        const int right = tintedColumns(film, plain, kSize / 2 + 4, kSize);
+        qInfo("tinted pixels with a 0 | 1 factor map: left %d, right %d", left, right);
+        QCOMPARE(left, 0);
+        QVERIFY2(right > kSize * kSize / 16, qPrintable(QString::number(right)));
+    }
+
+    // A thickness outside [0, 1e5] or not a number is reported and replaced; the maps are bound.
     void texturesAndBadThicknessesAreReported()
     {
         TempDir dir;
+        writeHalves(dir, "film.png", {128, 128, 128}, {128, 128, 128});
         const json withMaps = {{"iridescenceFactor", 0.5},
                                {"iridescenceTexture", {{"index", 0}}},
                                {"iridescenceThicknessTexture", {{"index", 0}}},
                                {"iridescenceThicknessMinimum", -20.0},
                                {"iridescenceThicknessMaximum", "thick"}};
-        const std::string path = writeMetalQuad(dir, "mapped", &withMaps);
+        const std::string path = writeMetalQuad(dir, "mapped", &withMaps, "film.png");
         std::string error;
         const auto model = loadGltf(path, GltfLoadOptions{}, &error);
         QVERIFY2(model, error.c_str());
@@ -151,8 +206,9 @@ private slots:
             return std::any_of(model->warnings.begin(), model->warnings.end(),
                                [&](const std::string& w) { return w.find(text) != std::string::npos; });
         };
-        QVERIFY(reported("iridescenceTexture is not supported on models yet"));
-        QVERIFY(reported("iridescenceThicknessTexture is not supported on models yet"));
+        QVERIFY(!reported("not supported"));
+        QCOMPARE(model->materials[0].iridescence.texture, 0);
+        QCOMPARE(model->materials[0].iridescenceThickness.texture, 0);
         QVERIFY(reported("material 0: iridescenceThicknessMinimum -20 is outside [0, 100000]; 0 used"));
         QVERIFY(reported("material 0: iridescenceThicknessMaximum is not a finite number; 400 used"));
         QCOMPARE(model->materials[0].material.iridescence, 0.5f);
