@@ -15,9 +15,10 @@ namespace lookbench::bench {
 namespace {
 
 // Issue 22's sun split in the shaded image (bench/sun_split_accuracy.h): the first of the bench's
-// HDRIs that has a sun, and two synthetic sun-and-sky environments.
+// HDRIs that has a sun, and two synthetic sun-and-sky environments. `detailed` (the section run alone,
+// --only hdriSun) adds the layered materials and the error's breakdown, which take minutes more.
 nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::string>& hdris, int runs,
-                            std::pair<int, int> frameSize, int frames)
+                            std::pair<int, int> frameSize, int frames, bool detailed)
 {
     for (const std::string& path : hdris) {
         std::string error;
@@ -28,9 +29,10 @@ nlohmann::json benchHdriSun(ShaderLibrary& shaders, const std::vector<std::strin
             continue;
         SunSplitSettings settings;
         settings.bakeRuns = runs;
-        settings.breakdown = true;
-        for (SunSplitMaterial& m : sunSplitLayeredMaterials())
-            settings.materials.push_back(m);
+        settings.breakdown = detailed;
+        if (detailed)
+            for (SunSplitMaterial& m : sunSplitLayeredMaterials())
+                settings.materials.push_back(m);
         const std::string name = std::filesystem::path(path).filename().string();
         nlohmann::json frameCost = benchSunFrames(shaders, *image, frameSize.first, frameSize.second, frames);
         nlohmann::json out = toJson(measureSunSplit(shaders, sunSplitEnvironments(name, std::move(*image)), settings));
@@ -83,7 +85,7 @@ nlohmann::json runBench(const BenchOptions& o)
                 continue;
             }
             if (section == "hdriSun") {
-                report[section] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames);
+                report[section] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames, true);
                 continue;
             }
             if (section != "interactiveLatency")
@@ -123,7 +125,7 @@ nlohmann::json runBench(const BenchOptions& o)
     report["interactiveLatency"] = benchInteractiveLatency(shaders, env, scenes, kinds, o.sizes, o.frames);
     // Measured where one of the HDRIs has a sun; a bench of sunless HDRIs says so instead of failing.
     try {
-        report["hdriSun"] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames);
+        report["hdriSun"] = benchHdriSun(shaders, o.hdris, std::min(o.frames, 5), o.sizes.front(), o.frames, false);
     } catch (const std::runtime_error& e) {
         report["hdriSun"] = {{"skipped", e.what()}};
     }
