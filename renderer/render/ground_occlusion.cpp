@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace lookbench::render {
@@ -150,13 +153,36 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in, c
                 control.rowDone();
         }
     };
+    // A helper that cannot start leaves its rows to this thread; an exception in a helper is carried
+    // here, after every helper has joined (a joinable thread unwound would terminate the process).
+    std::mutex failureMutex;
+    std::exception_ptr failure;
+    const auto guardedRows = [&](int first, int stride) {
+        try {
+            bakeRows(first, stride);
+        } catch (...) {
+            const std::lock_guard lock(failureMutex);
+            if (!failure)
+                failure = std::current_exception();
+        }
+    };
     const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 8);
     std::vector<std::thread> helpers;
-    for (int t = 1; t < threads; ++t)
-        helpers.emplace_back(bakeRows, t, threads);
-    bakeRows(0, threads);
+    std::vector<int> unstarted;
+    for (int t = 1; t < threads; ++t) {
+        try {
+            helpers.emplace_back(guardedRows, t, threads);
+        } catch (const std::system_error&) {
+            unstarted.push_back(t);
+        }
+    }
+    guardedRows(0, threads);
+    for (int t : unstarted)
+        guardedRows(t, threads);
     for (std::thread& t : helpers)
         t.join();
+    if (failure)
+        std::rethrow_exception(failure);
     if (cancelled())
         return {};
     return map;

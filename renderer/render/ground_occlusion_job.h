@@ -30,6 +30,8 @@ public:
     GroundOcclusionJob(const GroundOcclusionJob&) = delete;
     GroundOcclusionJob& operator=(const GroundOcclusionJob&) = delete;
 
+    // A call of the previous listener may still be running or about to run; only the destructor's
+    // join guarantees none will.
     void setListener(Listener listener);
     // Asks for the map of `inputs` (inputs.model is model.get(); the job holds the model while it
     // bakes); supersedes every earlier request.

@@ -145,7 +145,8 @@ public:
     // (render/ground_occlusion_texture.h) until the next frame after the bake uploads the new one.
     void setBackgroundWork(bool background);
     // Runs on the worker thread as a bake progresses and when it ends: schedule a frame (thread-safe,
-    // quick). It is not called after the renderer is destroyed (its destructor joins the worker).
+    // quick). It is not called after the renderer is destroyed (its destructor joins the worker);
+    // replacing it does not wait for a call of the old one already under way: only destruction does.
     void setBackgroundListener(std::function<void()> listener);
     BackgroundWorkStatus backgroundWorkStatus() const;
 

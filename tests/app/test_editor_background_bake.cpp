@@ -82,8 +82,9 @@ private slots:
         // The frame after the bake uploads the map; the status bar says so and hides its bar.
         QTRY_COMPARE_WITH_TIMEOUT(viewport()->backgroundWork().groundOcclusionUploads, 1, 60000);
         QCOMPARE(viewport()->backgroundWork().groundOcclusionBakes, 1);
-        QTRY_VERIFY_WITH_TIMEOUT(indicator->isHidden(), 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(indicator->percent(), -1, 10000); // the bar goes, the end stays
         QVERIFY2(indicator->text().contains("baked in"), qPrintable(indicator->text()));
+        QVERIFY(!indicator->isHidden()); // the end is on screen, not only in the tooltip
         QVERIFY(mostPercent > 0);
         qInfo("bake of %d facets on the worker: %.0f ms; %zu frames presented during it", 2 * kSegments * (kRings - 1),
               viewport()->backgroundWork().lastGroundOcclusionMs, framesDuringBake.size() - 1);

@@ -127,8 +127,8 @@ private slots:
         render::GroundOcclusionInputs first = inputsOf(modelScene(), *model), second = first;
         second.modelTransform.position = glm::vec3(0.3f, 0.2f, -0.1f);
         second.modelTransform.rotationDegrees = glm::vec3(0.0f, 30.0f, 10.0f);
+        std::atomic<bool> moved{false}; // before the job: the worker's listener outlives no capture
         render::GroundOcclusionJob job;
-        std::atomic<bool> moved{false};
         job.setListener([&] {
             if (!moved.exchange(true))
                 job.request(model, second);
@@ -155,9 +155,9 @@ private slots:
     void destroyedMidBakeCancelsAndJoins()
     {
         const auto model = sphereMeshModel(kRadius, kCentre, kSegments, kRings);
-        auto job = std::make_unique<render::GroundOcclusionJob>();
-        Gate gate;
+        Gate gate; // before the job, so a failed check's early return joins the worker first
         std::atomic<int> notes{0};
+        auto job = std::make_unique<render::GroundOcclusionJob>();
         job->setListener([&] {
             if (notes.fetch_add(1) == 0)
                 gate.waitOpen();
@@ -177,6 +177,12 @@ private slots:
 
     void backgroundFramesDoNotWaitForTheBake()
     {
+        // What the worker's listener captures comes first, so it outlives the renderers' workers even
+        // when a failed check returns early.
+        Gate gate;
+        std::mutex mutex;
+        std::condition_variable noted;
+        std::atomic<bool> armed{true};
         HeadlessRenderer fg(makeConstantEnvironment(glm::vec3(1.0f)));
         HeadlessRenderer bg(makeConstantEnvironment(glm::vec3(1.0f)));
         const auto model = sphereMeshModel(kRadius, kCentre, kSegments, kRings);
@@ -191,10 +197,6 @@ private slots:
 
         // Armed, the next note from the worker holds it until the frame is back: whether that note is
         // a row of the new bake or the end of an older one, the new bake cannot end before release.
-        Gate gate;
-        std::mutex mutex;
-        std::condition_variable noted;
-        std::atomic<bool> armed{true};
         bg.renderer.setBackgroundWork(true);
         bg.renderer.setBackgroundListener([&] {
             if (armed.exchange(false))

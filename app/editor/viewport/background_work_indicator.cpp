@@ -26,9 +26,11 @@ void BackgroundWorkIndicator::show(const QString& text, int percent)
 {
     m_label->setText(text);
     setToolTip(text);
+    // A bake's end stays on the label (without the bar) until the next bake starts.
     if (percent >= 0)
         m_progress->setValue(percent);
-    setVisible(percent >= 0);
+    m_progress->setVisible(percent >= 0);
+    setVisible(!text.isEmpty());
 }
 
 QString BackgroundWorkIndicator::text() const
@@ -38,7 +40,7 @@ QString BackgroundWorkIndicator::text() const
 
 int BackgroundWorkIndicator::percent() const
 {
-    return isHidden() ? -1 : m_progress->value();
+    return isHidden() || m_progress->isHidden() ? -1 : m_progress->value();
 }
 
 } // namespace lookbench::editor

@@ -17,7 +17,7 @@ class BackgroundWorkIndicator : public QWidget {
 public:
     explicit BackgroundWorkIndicator(ViewportWidget* viewport, QWidget* parent = nullptr);
     QString text() const;
-    int percent() const; // -1 while hidden
+    int percent() const; // -1 while no bake runs (the last one's end may still be shown)
 
 private:
     void show(const QString& text, int percent);

@@ -43,16 +43,16 @@ void ViewportWidget::onBackgroundWork()
                             percent);
 }
 
-ViewportWidget::ForegroundWork::ForegroundWork(SceneRenderer* renderer) : m_renderer(renderer)
+ViewportWidget::ForegroundWork::ForegroundWork(ViewportWidget& viewport) : m_viewport(viewport)
 {
-    if (m_renderer)
-        m_renderer->setBackgroundWork(false);
+    if (++m_viewport.m_foregroundDepth == 1 && m_viewport.m_renderer)
+        m_viewport.m_renderer->setBackgroundWork(false);
 }
 
 ViewportWidget::ForegroundWork::~ForegroundWork()
 {
-    if (m_renderer)
-        m_renderer->setBackgroundWork(true);
+    if (--m_viewport.m_foregroundDepth == 0 && m_viewport.m_renderer)
+        m_viewport.m_renderer->setBackgroundWork(true);
 }
 
 } // namespace lookbench::editor

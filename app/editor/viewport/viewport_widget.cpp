@@ -325,7 +325,7 @@ QImage ViewportWidget::renderDisplayImage(int width, int height)
     if (!m_renderer || width <= 0 || height <= 0)
         return {};
     makeCurrent();
-    const ForegroundWork wait(m_renderer.get()); // the map of this pose, not the one on screen
+    const ForegroundWork wait(*this); // the map of this pose, not the one on screen
     QImage image;
     {
         // Qt's own FBO wrapper: the app never issues GL calls itself.
@@ -347,7 +347,7 @@ std::vector<float> ViewportWidget::renderHdrImage(int width, int height)
     if (!m_renderer || width <= 0 || height <= 0)
         return {};
     makeCurrent();
-    const ForegroundWork wait(m_renderer.get()); // the map of this pose, not the one on screen
+    const ForegroundWork wait(*this); // the map of this pose, not the one on screen
     std::vector<float> pixels;
     {
         QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
@@ -366,7 +366,7 @@ QString ViewportWidget::exportTiledPng(const QString& path, const render::Export
         return tr("%1: the viewport has no GL context yet").arg(path);
     if (const std::string why = checkOutputFile(path.toStdString()); !why.empty())
         return tr("%1: %2").arg(path, QString::fromStdString(why));
-    const ForegroundWork wait(m_renderer.get()); // every tile shows the map of this pose
+    const ForegroundWork wait(*this); // every tile shows the map of this pose
     makeCurrent();
     auto image = std::make_unique<render::TiledExport>(*m_renderer, m_document->scene(), settings);
     doneCurrent();

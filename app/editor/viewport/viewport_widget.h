@@ -191,19 +191,22 @@ private:
     std::shared_ptr<EnvironmentMaps> showEnvironment(std::shared_ptr<EnvironmentMaps> maps);
 
     // Background work (viewport_background.cpp): frames never wait for it; exports do, through a
-    // ForegroundWork for their length, so that they show the map of their own pose.
+    // ForegroundWork for their length, so that they show the map of their own pose. It nests (an
+    // export's events may render another image) and reaches the renderer through the widget, which
+    // may have replaced or released it meanwhile.
     void startBackgroundWork();
     void onBackgroundWork();
     class ForegroundWork {
     public:
-        explicit ForegroundWork(SceneRenderer* renderer);
+        explicit ForegroundWork(ViewportWidget& viewport);
         ~ForegroundWork();
         ForegroundWork(const ForegroundWork&) = delete;
         ForegroundWork& operator=(const ForegroundWork&) = delete;
 
     private:
-        SceneRenderer* m_renderer;
+        ViewportWidget& m_viewport;
     };
+    int m_foregroundDepth = 0;
     int m_backgroundPercent = -1;
 
     SceneDocument* m_document;
