@@ -18,6 +18,9 @@ BackgroundWorkIndicator::BackgroundWorkIndicator(ViewportWidget* viewport, QWidg
     m_progress->setRange(0, 100);
     m_progress->setMaximumWidth(120);
     m_progress->setTextVisible(false);
+    QSizePolicy keepPlace = m_progress->sizePolicy(); // the bar going does not relayout the status bar
+    keepPlace.setRetainSizeWhenHidden(true);
+    m_progress->setSizePolicy(keepPlace);
     setVisible(false);
     connect(viewport, &ViewportWidget::backgroundProgress, this, &BackgroundWorkIndicator::show);
 }
