@@ -6,6 +6,7 @@
 #include "support/test_support.h"
 
 #include <OpenImageIO/imageio.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -57,6 +58,18 @@ inline void writePng(const std::string& path, int w, int h, const std::vector<st
     out->open(path, spec);
     out->write_image(OIIO::TypeDesc::UINT8, rgba.data());
     out->close();
+}
+
+// A 16 x 16 RGBA PNG at `path`: `left` on u < 0.5, `right` on u >= 0.5 (alpha 255).
+inline void writeHalves(const std::string& path, glm::u8vec3 left, glm::u8vec3 right)
+{
+    std::vector<std::uint8_t> rgba;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const glm::u8vec3 c = x < 8 ? left : right;
+            rgba.insert(rgba.end(), {c.r, c.g, c.b, 255});
+        }
+    writePng(path, 16, 16, rgba);
 }
 
 enum class Container { Embedded, ExternalBin, Glb };

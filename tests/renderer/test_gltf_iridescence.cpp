@@ -51,16 +51,10 @@ std::string writeMetalQuad(const TempDir& dir, const std::string& stem, const js
     return b.write(dir.path(), stem);
 }
 
-// A 16 x 16 RGBA image: `left` on u < 0.5, `right` on u >= 0.5.
+// A 16 x 16 RGBA image in `dir`: `left` on u < 0.5, `right` on u >= 0.5.
 void writeHalves(const TempDir& dir, const std::string& name, glm::u8vec3 left, glm::u8vec3 right)
 {
-    std::vector<std::uint8_t> rgba;
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) {
-            const glm::u8vec3 c = x < 8 ? left : right;
-            rgba.insert(rgba.end(), {c.r, c.g, c.b, 255});
-        }
-    gltftest::writePng(dir.file(name), 16, 16, rgba);
+    gltftest::writeHalves(dir.file(name), left, right);
 }
 
 // Each pixel's chromaticity (r, b over the sum); the sky around the quad is white like the environment.
