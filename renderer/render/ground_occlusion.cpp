@@ -130,7 +130,7 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in, c
         for (int row = first; row < map.size; row += step) {
             for (int col = 0; col < map.size; ++col) {
                 if (cancelled())
-                    return; // checked per texel: 3 ms of rays on a 1M-triangle model
+                    return; // checked per texel, so a new pose stops a stale bake within one texel of rays
                 const float u = (float(col) + 0.5f) / float(map.size), v = (float(row) + 0.5f) / float(map.size);
                 const glm::vec3 p = f.origin + f.ex * (centre.x - half + u * side) + f.ez * (centre.y - half + v * side) +
                                     f.n * lift;
