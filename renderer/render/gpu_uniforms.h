@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstddef>
 
 namespace lookbench::render {
@@ -102,6 +103,17 @@ enum UvSlot : unsigned {
     kUvSlotCount = 16,
 };
 
+// Every UvSlot's 2 x 3 UV matrix as the identity on UV set 0 (MaterialUniforms::uvSlots' layout).
+inline std::array<glm::vec4, 2 * kUvSlotCount> identityUvSlots()
+{
+    std::array<glm::vec4, 2 * kUvSlotCount> rows{};
+    for (unsigned slot = 0; slot < kUvSlotCount; ++slot) {
+        rows[2 * slot] = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+        rows[2 * slot + 1] = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+    }
+    return rows;
+}
+
 struct FrameUniforms {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
@@ -142,23 +154,7 @@ struct MaterialUniforms {
     // Per UvSlot s, the 2 x 3 affine UV matrix as two rows (read only under HAS_TEXTURE_TRANSFORMS):
     // uvSlots[2s] = (m00, m01, m02, UV set 0 or 1), uvSlots[2s + 1] = (m10, m11, m12, 0), so
     // u' = dot(row0.xyz, (u, v, 1)) and v' = dot(row1.xyz, (u, v, 1)). Identity by default.
-    glm::vec4 uvSlots[2 * kUvSlotCount]{
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0},
-        {1, 0, 0, 0}, {0, 1, 0, 0}};
+    std::array<glm::vec4, 2 * kUvSlotCount> uvSlots = identityUvSlots();
     // Layered lobes (read only under their permutation bits, docs/lobe-*.md):
     // The roughness factors are glTF's [0, 1]: the shader multiplies its texture in, then clamps.
     glm::vec4 clearcoat{0.0f}; // x factor, y perceptual roughness factor, z coat normal strength
