@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace lookbench {
@@ -37,6 +39,17 @@ glm::dvec3 prefilterReference(const std::vector<HdrImage>& pyramid, const glm::d
 // c(r): the NdotL-weighted mean of dot(l, R) over the GGX lobe, so a linear environment
 // L(w) = a + b dot(d, w) prefilters to a + b c(r) dot(d, R) (CONVENTIONS.md).
 double prefilterLinearFactor(double roughness);
+
+// The prefilter mip the real-time lookup reads for perceptual roughness r out of `levels` mips: mip m
+// holds m / (levels - 1), and between two mips the blend is linear in r^4 (alpha^2), so a glossy
+// lobe reads mostly the sharper one. C++ twin of iblPrefiltered() in shaders/pbr/ibl.glsl.
+inline double prefilterLod(double roughness, int levels)
+{
+    const double top = double(std::max(levels - 1, 0));
+    const double x = roughness * top, m = std::min(std::floor(x), std::max(top - 1.0, 0.0));
+    const double x4 = x * x * x * x, m4 = m * m * m * m, n4 = (m + 1.0) * (m + 1.0) * (m + 1.0) * (m + 1.0);
+    return m + (x4 - m4) / (n4 - m4);
+}
 
 // Directions spread over the sphere (spherical Fibonacci), for sampling errors evenly.
 std::vector<glm::dvec3> fibonacciDirections(int count);

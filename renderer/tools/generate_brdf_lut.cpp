@@ -1,6 +1,8 @@
-// Build step: computes the split-sum BRDF LUT once with the CPU reference (renderer/math) and writes
-// it as a C++ table, so no run of Lookbench ever recomputes it (it does not depend on the scene).
+// Build step: computes the split-sum BRDF LUT and the specular lobe's dominant-direction mix once with
+// the CPU references (renderer/math) and writes them as C++ tables, so no run of Lookbench ever
+// recomputes them (they do not depend on the scene).
 #include "math/brdf_lut_reference.h"
+#include "math/specular_dominant_direction.h"
 
 #include <cstdio>
 #include <string>
@@ -13,6 +15,7 @@ int main(int argc, char** argv)
     }
     using namespace lookbench;
     const std::vector<float> table = computeBrdfLut(kBrdfLutSize, kBrdfLutSamples);
+    const std::vector<float> dominant = computeSpecularDominantTable(kBrdfLutSize, kBrdfLutSamples);
     const std::string temp = std::string(argv[1]) + ".tmp";
     std::FILE* f = std::fopen(temp.c_str(), "w");
     if (!f) {
@@ -25,6 +28,9 @@ int main(int argc, char** argv)
                  kBrdfLutSize, kBrdfLutSize, kBrdfLutSamples, kBrdfLutSize);
     for (size_t i = 0; i < table.size(); ++i)
         std::fprintf(f, "%.9g,%s", table[i], (i % 8 == 7) ? "\n" : "");
+    std::fprintf(f, "};\nextern const float kSpecularDominantTable[] = {\n");
+    for (size_t i = 0; i < dominant.size(); ++i)
+        std::fprintf(f, "%.9g,%s", dominant[i], (i % 8 == 7) ? "\n" : "");
     std::fprintf(f, "};\n}\n");
     if (std::fclose(f) != 0 || std::rename(temp.c_str(), argv[1]) != 0) {
         std::perror(argv[1]);

@@ -64,10 +64,11 @@ LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV, vec2 uv)
 }
 
 #ifdef USE_IBL
-// Split sum at the coat's roughness around its own reflection vector: prefiltered * (F0 A + B).
+// Split sum at the coat's roughness around its own dominant direction: prefiltered * (F0 A + B).
 vec3 clearcoatIbl(LayerInfo l, vec3 V)
 {
-    return iblPrefiltered(reflect(-V, l.Nc), l.clearcoatRoughness) * l.coatAlbedo;
+    vec3 R = specularDominantDirection(l.Nc, reflect(-V, l.Nc), l.NcdotV, l.clearcoatRoughness, vec3(CLEARCOAT_F0), vec3(1.0));
+    return iblPrefiltered(R, l.clearcoatRoughness) * l.coatAlbedo;
 }
 
 // The sheen's environment light: its albedo times the cosine-weighted mean radiance around N (the

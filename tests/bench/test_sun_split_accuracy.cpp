@@ -20,15 +20,16 @@ using namespace lookbench::bench;
 
 namespace {
 // Measured (llvmpipe, 48 x 48, docs/hdri-sun.md): reference noise 0.5-3.2 %. Split, without the
-// reference's noise: synthetic suns 1.4-3.4 % for the dielectric, 2.5-7.3 % for the metal (worst at
-// roughness 0.1: the prefilter's mip blend on the reflected horizon); unsplit 29-188 %. sunset.exr:
-// 1.0-3.3 % dielectric; its metals are 8-28 % off with or without the split: the breakdown puts it in the
-// remaining environment (8-27 %; its sun's part 1.4-2.6 %, the two references' noise included).
+// reference's noise: synthetic suns 1.4-3.5 % for the dielectric, 1.8-4.7 % for the metal (worst at
+// roughness 0.1 under the 3 degree sun: its highlight); unsplit 29-188 %. sunset.exr: 1.1-3.5 %
+// dielectric, 6.2-9.0 % metal, off in the remaining environment (its sun's part 1.3-2.6 %, the two
+// references' noise included). Before the lookup blended mips by alpha^2 and faced the dominant
+// direction (docs/ibl.md) the metals were 2.5-7.3 % and 8-28 %.
 constexpr double kNoiseBound = 0.04;
-constexpr double kSyntheticDielectricBound = 0.035;
-constexpr double kSyntheticMetalBound = 0.075;
-constexpr double kSunsetDielectricBound = 0.035;
-constexpr double kSunsetMetalBound = 0.28;
+constexpr double kSyntheticDielectricBound = 0.04;
+constexpr double kSyntheticMetalBound = 0.052;
+constexpr double kSunsetDielectricBound = 0.04;
+constexpr double kSunsetMetalBound = 0.10;
 } // namespace
 
 class SunSplitAccuracyTest : public QObject {
@@ -80,7 +81,7 @@ class SunSplitAccuracyTest : public QObject {
             QVERIFY2(r.hasBreakdown, what);
             QVERIFY2(r.breakdown.sun < 0.04, what);
             if (sunset && metal)
-                QVERIFY2(r.breakdown.remaining > 0.9 * r.splitDenoised() && r.breakdown.remaining > 0.05, what);
+                QVERIFY2(r.breakdown.remaining > 0.9 * r.splitDenoised() && r.breakdown.remaining > 0.04, what);
         }
     }
 

@@ -7,10 +7,11 @@
 
 namespace lookbench::test {
 
-glm::dvec2 brdfLutAt(double NdotV, double perceptualRoughness)
+namespace {
+
+// Bilinear over a size x size table of pairs in the LUT's layout.
+glm::dvec2 pairTableAt(const std::vector<float>& t, int size, double NdotV, double perceptualRoughness)
 {
-    int size = 0;
-    const std::vector<float>& t = BrdfLut::table(&size);
     const auto axis = [size](double v, int* i0, int* i1) {
         const double p = std::clamp(v * size - 0.5, 0.0, double(size - 1));
         *i0 = int(std::floor(p));
@@ -24,6 +25,22 @@ glm::dvec2 brdfLutAt(double NdotV, double perceptualRoughness)
         return glm::dvec2(t[i], t[i + 1]);
     };
     return (at(x0, y0) * (1 - fx) + at(x1, y0) * fx) * (1 - fy) + (at(x0, y1) * (1 - fx) + at(x1, y1) * fx) * fy;
+}
+
+} // namespace
+
+glm::dvec2 brdfLutAt(double NdotV, double perceptualRoughness)
+{
+    int size = 0;
+    const std::vector<float>& t = BrdfLut::table(&size);
+    return pairTableAt(t, size, NdotV, perceptualRoughness);
+}
+
+glm::dvec2 dominantMixAt(double NdotV, double perceptualRoughness)
+{
+    int size = 0;
+    BrdfLut::table(&size);
+    return pairTableAt(BrdfLut::dominantMixTable(), size, NdotV, perceptualRoughness);
 }
 
 } // namespace lookbench::test
