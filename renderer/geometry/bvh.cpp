@@ -84,7 +84,7 @@ bool rayHitsBox(const glm::vec3& boxMin, const glm::vec3& boxMax, const glm::vec
     return enter <= leave;
 }
 
-TriangleBvh::TriangleBvh(const std::vector<BvhTriangle>& triangles)
+TriangleBvh::TriangleBvh(const std::vector<BvhTriangle>& triangles, const std::atomic<bool>* cancel)
 {
     if (triangles.empty())
         return;
@@ -98,7 +98,12 @@ TriangleBvh::TriangleBvh(const std::vector<BvhTriangle>& triangles)
 
     // Depth first (left child next in memory): each node splits at the median centroid along its
     // centroids' longest axis. The recursion is at most kMaxDepth deep.
+    bool cancelled = false;
     const auto build = [&](const auto& self, std::uint32_t begin, std::uint32_t end, int depth) -> void {
+        if (cancelled || (cancel && cancel->load(std::memory_order_relaxed))) {
+            cancelled = true;
+            return;
+        }
         m_depth = std::max(m_depth, depth);
         const std::uint32_t index = std::uint32_t(m_nodes.size());
         m_nodes.emplace_back();
@@ -130,6 +135,10 @@ TriangleBvh::TriangleBvh(const std::vector<BvhTriangle>& triangles)
         self(self, mid, end, depth + 1);
     };
     build(build, 0u, std::uint32_t(n), 1);
+    if (cancelled) {
+        *this = TriangleBvh();
+        return;
+    }
     m_triangles.reserve(n);
     for (std::uint32_t i : m_original)
         m_triangles.push_back(triangles[i]);

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -48,7 +49,8 @@ public:
     static constexpr int kMaxDepth = 48;
 
     TriangleBvh() = default;
-    explicit TriangleBvh(const std::vector<BvhTriangle>& triangles);
+    // `cancel` (may be null), once set, stops the build at its next node and leaves the BVH empty.
+    explicit TriangleBvh(const std::vector<BvhTriangle>& triangles, const std::atomic<bool>* cancel = nullptr);
 
     std::optional<TriangleHit> closestHit(const glm::vec3& origin, const glm::vec3& direction, float tMin,
                                           float tMax) const;

@@ -78,7 +78,10 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in, c
         scene.objects.showSphere = false;
         scene.objects.showPlane = false;
         scene.objects.showModel = true;
-        m_rays = std::make_unique<RayScene>(scene, in.model);
+        std::shared_ptr<const ModelRays> modelRays = buildModelRays(*in.model, control.cancel);
+        if (!modelRays)
+            return map; // cancelled while building the BVH
+        m_rays = std::make_unique<RayScene>(scene, std::move(modelRays));
         m_model = in.model;
     }
     const RayScene& rays = *m_rays;

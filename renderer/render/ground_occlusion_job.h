@@ -24,8 +24,7 @@ public:
     using Listener = std::function<void()>;
 
     GroundOcclusionJob();
-    // Cancels the running bake and joins the worker (at most one texel's rays, or a BVH build that
-    // had already started).
+    // Cancels the running bake and joins the worker (at most one texel's rays, or one BVH node's split).
     ~GroundOcclusionJob();
     GroundOcclusionJob(const GroundOcclusionJob&) = delete;
     GroundOcclusionJob& operator=(const GroundOcclusionJob&) = delete;

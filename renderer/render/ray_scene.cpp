@@ -24,13 +24,16 @@ glm::vec3 vector(const glm::mat4& m, const glm::vec3& v)
 std::atomic<int> g_modelRaysBuilt{0};
 } // namespace
 
-std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model)
+std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model, const std::atomic<bool>* cancel)
 {
+    const auto stopped = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
     g_modelRaysBuilt.fetch_add(1);
     auto out = std::make_shared<ModelRays>();
     std::vector<BvhTriangle> triangles;
     bool any = false;
     for (const ModelInstance& inst : model.instances) {
+        if (stopped())
+            return nullptr;
         if (inst.primitive < 0 || std::size_t(inst.primitive) >= model.primitives.size())
             continue;
         const ModelPrimitive& prim = model.primitives[std::size_t(inst.primitive)];
@@ -57,8 +60,8 @@ std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model)
             out->ownColors.push_back(color);
         }
     }
-    out->bvh = TriangleBvh(triangles);
-    return out;
+    out->bvh = TriangleBvh(triangles, cancel);
+    return stopped() ? nullptr : out;
 }
 
 int modelRaysBuilt()

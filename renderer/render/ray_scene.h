@@ -49,7 +49,8 @@ struct ModelRays {
     std::vector<glm::vec3> ownColors; // one per input triangle: its material's base colour factor
     glm::vec3 lo{0.0f}, hi{0.0f};     // model-space bounds of the triangles (empty bvh: unused)
 };
-std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model);
+// `cancel` (may be null), once set, stops the build soon and makes it return null.
+std::shared_ptr<const ModelRays> buildModelRays(const ModelData& model, const std::atomic<bool>* cancel = nullptr);
 // How many buildModelRays calls this process made (the tests count BVH builds with it).
 int modelRaysBuilt();
 

@@ -5,6 +5,7 @@
 #include "ibl/environment_maps.h"
 #include "math/reference_environment_sampling.h"
 #include "render/gpu_uniforms.h"
+#include "render/model_rays_job.h"
 #include "render/offscreen_frame.h"
 #include "render/ray_scene.h"
 
@@ -83,12 +84,14 @@ void ReferenceRenderer::uploadRayScene(const SceneDescription& scene)
     // only re-writes the uniforms (the model's inverse transform among them).
     const auto model = m_renderer.model();
     const bool showsModel = model && scene.objects.showModel;
-    const bool newBvh = !m_bvhNodes || (showsModel && m_rayModel.lock() != model);
     if (showsModel && m_rayModel.lock() != model) {
         m_modelRays = render::buildModelRays(*model);
         m_rayModel = model;
+        m_bvhStale = true;
         ++m_bvhBuilds;
     }
+    const bool newBvh = !m_bvhNodes || m_bvhStale;
+    m_bvhStale = false;
     const render::RayScene rays(scene, showsModel ? m_modelRays : nullptr);
     const render::RaySceneUniforms u = rays.uniforms();
     m_sceneUniforms = gl::createBuffer();
@@ -106,6 +109,28 @@ void ReferenceRenderer::uploadRayScene(const SceneDescription& scene)
     }
     m_rayObjects = scene.objects;
     m_rayGeneration = m_renderer.resourceGeneration();
+}
+
+void ReferenceRenderer::setBackgroundRays(std::function<void()> ready)
+{
+    m_raysReady = std::move(ready);
+}
+
+bool ReferenceRenderer::waitForModelRays(const SceneDescription& scene)
+{
+    const auto model = m_renderer.model();
+    if (!m_raysReady || !model || !scene.objects.showModel || m_rayModel.lock() == model)
+        return false;
+    if (!m_raysJob || m_raysJob->model() != model.get())
+        m_raysJob = std::make_unique<render::ModelRaysJob>(model, m_raysReady);
+    if (!m_raysJob->finished())
+        return true;
+    m_modelRays = m_raysJob->rays(); // null if the build failed: the reference then traces no model
+    m_rayModel = model;
+    m_bvhStale = true;
+    ++m_bvhBuilds;
+    m_raysJob.reset();
+    return false;
 }
 
 void ReferenceRenderer::bindRayScene() const
@@ -170,6 +195,8 @@ bool ReferenceRenderer::sameFrameContent(const SceneDescription& scene, int widt
 
 bool ReferenceRenderer::wantsMoreFrames(const SceneDescription& scene, int width, int height) const
 {
+    if (m_raysJob && !m_raysJob->finished() && scene.objects.showModel && m_raysJob->model() == m_renderer.model().get())
+        return false; // the build's end schedules the next frame
     return !sameFrameContent(scene, width, height) || m_stats.samplesPerPixel < m_settings.maxSamplesPerPixel;
 }
 
@@ -261,6 +288,12 @@ void ReferenceRenderer::render(const SceneDescription& asShown, const RenderTarg
     SceneDescription scene = asShown;
     scene.objects.shadowCatcher = false;
     const int width = std::max(target.width, 1), height = std::max(target.height, 1);
+    m_stats.buildingModelRays = waitForModelRays(scene);
+    if (m_stats.buildingModelRays) { // the real-time frame until the model's BVH is ready
+        if (target.width > 0 && target.height > 0)
+            m_renderer.render(asShown, target);
+        return;
+    }
     const auto start = std::chrono::steady_clock::now();
     bool added = false;
     if (!sameFrameContent(scene, width, height)) {

@@ -24,13 +24,15 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 namespace lookbench {
 namespace render {
-struct ModelRays; // render/ray_scene.h
+struct ModelRays;    // render/ray_scene.h
+class ModelRaysJob; // render/model_rays_job.h
 }
 
 enum class ReferenceView {
@@ -55,6 +57,7 @@ struct ReferenceStats {
     double rmsRelativeDifference = 0.0; // RMS of the relative luminance error over object pixels
     double objectPixels = 0.0;    // coverage-weighted count of the pixels the RMS is taken over
     bool converged = false;       // samplesPerPixel reached maxSamplesPerPixel
+    bool buildingModelRays = false; // the model's BVH is being built (setBackgroundRays): no samples yet
 };
 
 class ReferenceRenderer {
@@ -77,6 +80,11 @@ public:
     bool wantsMoreFrames(const SceneDescription& scene, int width, int height) const;
     // Forgets the accumulation; the next render() starts again.
     void reset();
+    // The editor: a new model's BVH is built on a thread of its own (render/model_rays_job.h) while
+    // render() draws the real-time frame and wantsMoreFrames() is false; `ready` runs on that thread
+    // when the BVH is (it must schedule a frame; thread-safe, quick). Not set (headless, tests): the
+    // first frame of a new model builds it, so every frame is the same for the same inputs.
+    void setBackgroundRays(std::function<void()> ready);
 
     const ReferenceStats& stats() const { return m_stats; }
     // The reference mean and the real-time frame it is compared with, scene-linear RGB, rows from
@@ -102,6 +110,8 @@ private:
     // The RayScene of `scene`'s objects and the renderer's model, uploaded (rebuilt only when the
     // objects or the model changed: a material edit keeps the BVH).
     void uploadRayScene(const SceneDescription& scene);
+    // With background rays: whether the shown model's BVH is still being built (starting the build).
+    bool waitForModelRays(const SceneDescription& scene);
     void bindRayScene() const;
 
     ShaderLibrary& m_shaders;
@@ -125,6 +135,9 @@ private:
     std::uint64_t m_rayGeneration = 0;
     std::weak_ptr<const ModelData> m_rayModel;          // the model m_modelRays was built from
     std::shared_ptr<const render::ModelRays> m_modelRays; // its BVH in model space, uploaded once
+    bool m_bvhStale = false; // m_modelRays is newer than the uploaded buffers
+    std::function<void()> m_raysReady;          // setBackgroundRays
+    std::unique_ptr<render::ModelRaysJob> m_raysJob;
     int m_bvhBuilds = 0;
     gl::Buffer m_partialSums;
     gl::VertexArray m_emptyVao;

@@ -5,12 +5,15 @@
 #include "geometry/bvh.h"
 #include "geometry/primitives.h"
 #include "render/ray_scene.h"
+#include "support/test_scenes.h"
 #include "support/test_support.h"
 
 #include <QTest>
 
+#include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
 
 using namespace lookbench;
 using lookbench::test::str;
@@ -148,6 +151,31 @@ private slots:
         QVERIFY(!rays.occluded(top, glm::vec3(0.0f, -1.0f, 0.0f), 1.0f)); // through itself: ignored (on it)
         QVERIFY(rays.occluded(glm::vec3(c.x, 1e-3f, c.z), glm::vec3(0.0f, 1.0f, 0.0f), 1e30f));
         QVERIFY(!rays.occluded(glm::vec3(c.x + 2.0f, 1e-3f, c.z), glm::vec3(0.0f, 1.0f, 0.0f), 1e30f));
+    }
+
+    // A cancelled build (closing the editor, a newer model) stops and leaves nothing half built: an
+    // empty BVH, and no ModelRays at all; from another thread mid-build it stops within a node.
+    void aCancelledBuildLeavesNothing()
+    {
+        std::mt19937 rng(7);
+        const std::vector<BvhTriangle> triangles = soup(rng, 20000);
+        const std::atomic<bool> cancelled{true}, running{false};
+        QVERIFY(TriangleBvh(triangles, &cancelled).empty());
+        QVERIFY(!TriangleBvh(triangles, &running).empty());
+        const auto model = test::sphereMeshModel(1.0f, glm::vec3(0.0f));
+        QVERIFY(render::buildModelRays(*model, &cancelled) == nullptr);
+        QVERIFY(render::buildModelRays(*model, &running) != nullptr);
+
+        const std::vector<BvhTriangle> many = soup(rng, 1000000);
+        std::atomic<bool> stop{false};
+        std::thread canceller([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            stop = true;
+        });
+        const TriangleBvh partial(many, &stop);
+        canceller.join();
+        QVERIFY(partial.empty());
+        QVERIFY(partial.nodes().empty() && partial.originalIndex().empty());
     }
 };
 

@@ -20,10 +20,13 @@
 #include "support/test_scenes.h"
 #include "support/test_support.h"
 
+#include <QElapsedTimer>
 #include <QTest>
+#include <QThread>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -160,6 +163,56 @@ private slots:
         const auto with = reference(h, scene, 256), without = reference(h, bare, 256);
         double worst = 0.0;
         checkFurnace(with, without, positions(scene), 0.015, &worst);
+    }
+
+    // (a) with the model's BVH built off the UI thread (the editor's setBackgroundRays): a finely
+    // tessellated sphere (512 x 256 facets, 262144 triangles) takes long enough to build that the
+    // first frames see it building. Meanwhile render() draws the real-time frame and adds no samples,
+    // wantsMoreFrames() is false (no frame loop while waiting), and the build's end calls the
+    // listener once; then the reference traces the model as the synchronous path does (the same
+    // furnace ratio within 0.015).
+    void furnaceGroundUnderAModelBuiltInTheBackground()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        h.renderer.setModel(sphereMeshModel(kRadius, glm::vec3(0.0f, kHeight, 0.0f), 512, 256));
+        SceneDescription scene = groundScene();
+        scene.objects.showSphere = false;
+        scene.objects.showModel = true;
+        scene.objects.applyMaterialToModel = true;
+        SceneDescription bare = scene;
+        bare.objects.showModel = false;
+        ReferenceRenderer ref(h.shaders, h.renderer);
+        ReferenceSettings settings;
+        settings.maxSamplesPerPixel = 256;
+        ref.setSettings(settings);
+        std::atomic<int> ready{0};
+        ref.setBackgroundRays([&ready] { ++ready; });
+        ColourTarget target(kSize, kSize);
+        ref.render(scene, target.target());
+        QVERIFY(ref.stats().buildingModelRays);
+        QCOMPARE(ref.stats().samplesPerPixel, 0);
+        QVERIFY(!ref.wantsMoreFrames(scene, kSize, kSize));
+        QCOMPARE(ref.bvhBuilds(), 0);
+        const std::vector<std::uint8_t> meanwhile = target.bytes();
+        int lit = 0;
+        for (size_t i = 0; i < meanwhile.size(); i += 4)
+            lit += meanwhile[i + 1] > 0;
+        QVERIFY(lit > kSize * kSize / 2); // the real-time frame was drawn meanwhile, not a black one
+        QElapsedTimer clock;
+        clock.start();
+        while (ready.load() == 0 && clock.elapsed() < 120000)
+            QThread::msleep(10);
+        QCOMPARE(ready.load(), 1);
+        QVERIFY(ref.wantsMoreFrames(scene, kSize, kSize));
+        while (ref.wantsMoreFrames(scene, kSize, kSize))
+            ref.render(scene, RenderTarget{0, kSize, kSize});
+        QVERIFY(!ref.stats().buildingModelRays);
+        QCOMPARE(ref.bvhBuilds(), 1);
+        QCOMPARE(ref.stats().samplesPerPixel, 256);
+        const auto with = ref.readReferencePixels(nullptr, nullptr), without = reference(h, bare, 256);
+        double worst = 0.0;
+        checkFurnace(with, without, positions(scene), 0.015, &worst);
+        QCOMPARE(ready.load(), 1);
     }
 
     // (a) with a model that moved (issue 22, bake thread): a unit sphere mesh first 1.5 to the side,

@@ -15,6 +15,8 @@ constexpr int kGradientStops = 24; // the map is piecewise linear in 3 segments 
 
 QString referenceStatsText(const ReferenceStats& stats, const ReferenceSettings& settings)
 {
+    if (stats.buildingModelRays)
+        return QObject::tr("Reference  building the model's ray hierarchy (BVH)...  the real-time frame meanwhile");
     return QObject::tr("Reference  %1 / %2 spp%3   %4 ms/frame   %5 s   RMS %6 (%7 % luminance)")
         .arg(stats.samplesPerPixel)
         .arg(settings.maxSamplesPerPixel)

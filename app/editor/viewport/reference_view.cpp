@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QMetaObject>
 #include <QWidget>
 
 namespace lookbench::editor {
@@ -72,6 +73,10 @@ void ReferenceViewController::create(ShaderLibrary& shaders, SceneRenderer& rend
 {
     m_renderer = std::make_unique<ReferenceRenderer>(shaders, renderer);
     m_renderer->setSettings(effectiveSettings());
+    // Called on the BVH's build thread; release() joins it, and a queued call still pending when this
+    // controller goes is dropped with its context object.
+    m_renderer->setBackgroundRays(
+        [this] { QMetaObject::invokeMethod(this, [this] { emit frameWanted(); }, Qt::QueuedConnection); });
 }
 
 void ReferenceViewController::release()
@@ -93,7 +98,8 @@ bool ReferenceViewController::render(const SceneDescription& scene, const Render
     syncOverlay();
     const ReferenceStats& s = m_renderer->stats();
     // Every frame that added samples (or restarted) changes the run time.
-    if (s.totalMs != before.totalMs || s.samplesPerPixel != before.samplesPerPixel)
+    if (s.totalMs != before.totalMs || s.samplesPerPixel != before.samplesPerPixel ||
+        s.buildingModelRays != before.buildingModelRays)
         emit statsChanged(s);
     return m_renderer->wantsMoreFrames(scene, target.width, target.height);
 }

@@ -53,6 +53,8 @@ public:
 signals:
     void modeChanged(ReferenceMode mode);
     void statsChanged(const ReferenceStats& stats);
+    // The model's BVH is ready (built off the UI thread): the viewport draws the next frame.
+    void frameWanted();
 
 private:
     ReferenceSettings effectiveSettings() const;

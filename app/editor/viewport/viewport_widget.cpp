@@ -85,6 +85,7 @@ ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
         }
     });
     connect(m_reference, &ReferenceViewController::modeChanged, this, [this] { update(); });
+    connect(m_reference, &ReferenceViewController::frameWanted, this, [this] { update(); });
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true); // the cursor changes over the wipe divider
