@@ -60,23 +60,29 @@ glm::dvec2 integrateBrdfLut(double NdotV, double roughness, unsigned samples, Br
     return {A / samples, B / samples};
 }
 
-std::vector<float> computeBrdfLut(int size, unsigned samples, BrdfLutSampling sampling)
+void forEachLutRowInParallel(int size, const std::function<void(int row)>& row)
 {
-    std::vector<float> table(size_t(size) * size * 2);
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
             for (int y = int(t); y < size; y += int(threads))
-                for (int x = 0; x < size; ++x) {
-                    const glm::dvec2 ab =
-                        integrateBrdfLut(brdfLutNdotV(x, size), brdfLutRoughness(y, size), samples, sampling);
-                    table[(size_t(y) * size + x) * 2] = float(ab.x);
-                    table[(size_t(y) * size + x) * 2 + 1] = float(ab.y);
-                }
+                row(y);
         });
     for (auto& th : pool)
         th.join();
+}
+
+std::vector<float> computeBrdfLut(int size, unsigned samples, BrdfLutSampling sampling)
+{
+    std::vector<float> table(size_t(size) * size * 2);
+    forEachLutRowInParallel(size, [&](int y) {
+        for (int x = 0; x < size; ++x) {
+            const glm::dvec2 ab = integrateBrdfLut(brdfLutNdotV(x, size), brdfLutRoughness(y, size), samples, sampling);
+            table[(size_t(y) * size + x) * 2] = float(ab.x);
+            table[(size_t(y) * size + x) * 2 + 1] = float(ab.y);
+        }
+    });
     return table;
 }
 

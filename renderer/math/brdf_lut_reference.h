@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace lookbench {
@@ -37,6 +38,9 @@ inline double brdfLutRoughness(int y, int size) { return (y + 0.5) / size; }
 // Defaults of the table embedded at build time and of the GPU pass.
 constexpr int kBrdfLutSize = 128;
 constexpr unsigned kBrdfLutSamples = 1024;
+
+// Runs row(y) for every y in [0, size) on all cores: a table's rows are independent.
+void forEachLutRowInParallel(int size, const std::function<void(int row)>& row);
 
 // The whole table in GPU layout: index (y * size + x) * 2 holds A, + 1 holds B. Uses all cores.
 std::vector<float> computeBrdfLut(int size, unsigned samples,

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace lookbench {
 
@@ -50,21 +49,14 @@ double dominantMixToward(const glm::dvec3& centroid, double NdotV)
 std::vector<float> computeSpecularDominantTable(int size, unsigned samples)
 {
     std::vector<float> table(size_t(size) * size * 2);
-    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            for (int y = int(t); y < size; y += int(threads))
-                for (int x = 0; x < size; ++x) {
-                    const double NdotV = brdfLutNdotV(x, size);
-                    const SpecularLobeMoments m =
-                        integrateSpecularLobeMoments(NdotV, brdfLutRoughness(y, size), samples);
-                    table[(size_t(y) * size + x) * 2] = float(dominantMixToward(m.a, NdotV));
-                    table[(size_t(y) * size + x) * 2 + 1] = float(dominantMixToward(m.b, NdotV));
-                }
-        });
-    for (auto& th : pool)
-        th.join();
+    forEachLutRowInParallel(size, [&](int y) {
+        for (int x = 0; x < size; ++x) {
+            const double NdotV = brdfLutNdotV(x, size);
+            const SpecularLobeMoments m = integrateSpecularLobeMoments(NdotV, brdfLutRoughness(y, size), samples);
+            table[(size_t(y) * size + x) * 2] = float(dominantMixToward(m.a, NdotV));
+            table[(size_t(y) * size + x) * 2 + 1] = float(dominantMixToward(m.b, NdotV));
+        }
+    });
     return table;
 }
 

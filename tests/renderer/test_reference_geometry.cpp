@@ -48,6 +48,16 @@ SceneDescription groundScene()
     return s;
 }
 
+// groundScene() with the model in the sphere's place, in the edited material.
+SceneDescription modelGroundScene()
+{
+    SceneDescription s = groundScene();
+    s.objects.showSphere = false;
+    s.objects.showModel = true;
+    s.objects.applyMaterialToModel = true;
+    return s;
+}
+
 // The sphere of groundScene() as a model of triangles (64 x 32 facets).
 std::shared_ptr<ModelData> sphereModel()
 {
@@ -154,10 +164,7 @@ private slots:
     {
         HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
         h.renderer.setModel(sphereModel());
-        SceneDescription scene = groundScene();
-        scene.objects.showSphere = false;
-        scene.objects.showModel = true;
-        scene.objects.applyMaterialToModel = true;
+        SceneDescription scene = modelGroundScene();
         SceneDescription bare = scene;
         bare.objects.showModel = false;
         const auto with = reference(h, scene, 256), without = reference(h, bare, 256);
@@ -175,10 +182,7 @@ private slots:
     {
         HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
         h.renderer.setModel(sphereMeshModel(kRadius, glm::vec3(0.0f, kHeight, 0.0f), 512, 256));
-        SceneDescription scene = groundScene();
-        scene.objects.showSphere = false;
-        scene.objects.showModel = true;
-        scene.objects.applyMaterialToModel = true;
+        SceneDescription scene = modelGroundScene();
         SceneDescription bare = scene;
         bare.objects.showModel = false;
         ReferenceRenderer ref(h.shaders, h.renderer);
@@ -225,10 +229,7 @@ private slots:
         HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
         const auto unit = sphereMeshModel(1.0f, glm::vec3(0.0f));
         h.renderer.setModel(unit);
-        SceneDescription scene = groundScene();
-        scene.objects.showSphere = false;
-        scene.objects.showModel = true;
-        scene.objects.applyMaterialToModel = true;
+        SceneDescription scene = modelGroundScene();
         scene.objects.modelTransform.scale = glm::vec3(kRadius);
         scene.objects.modelTransform.position = glm::vec3(1.5f, kHeight, 0.3f);
         SceneDescription bare = scene;
