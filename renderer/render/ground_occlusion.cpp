@@ -78,7 +78,7 @@ GroundOcclusionMap GroundOcclusionBaker::bake(const GroundOcclusionInputs& in, c
         scene.objects.showSphere = false;
         scene.objects.showPlane = false;
         scene.objects.showModel = true;
-        std::shared_ptr<const ModelRays> modelRays = buildModelRays(*in.model, control.cancel);
+        std::shared_ptr<const ModelRays> modelRays = buildModelRays(*in.model, control.cancelModel);
         if (!modelRays)
             return map; // cancelled while building the BVH
         m_rays = std::make_unique<RayScene>(scene, std::move(modelRays));

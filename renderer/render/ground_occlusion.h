@@ -53,6 +53,9 @@ class RayScene;
 struct GroundOcclusionBakeControl {
     // Set: the bake stops at its next texel and returns an empty map.
     const std::atomic<bool>* cancel = nullptr;
+    // Set: a new model's BVH build stops at its next node too (a new pose of the same model leaves
+    // the build running, so the next bake reuses it).
+    const std::atomic<bool>* cancelModel = nullptr;
     // After each finished row of texels, on whichever bake thread finished it (thread-safe, quick).
     std::function<void()> rowDone;
 };

@@ -1,24 +1,11 @@
 #include "render/ground_occlusion_job.h"
 
+#include "render/worker_priority.h"
+
 #include <chrono>
 #include <exception>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 namespace lookbench::render {
-namespace {
-// Linux keeps a nice value per thread, and threads inherit it: the bake's helpers get it too.
-void lowerThisThreadsPriority()
-{
-#ifdef __linux__
-    setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), 10);
-#endif
-}
-} // namespace
 
 GroundOcclusionJob::GroundOcclusionJob() : m_worker([this] { run(); }) {}
 
@@ -29,6 +16,7 @@ GroundOcclusionJob::~GroundOcclusionJob()
         m_quit = true;
         m_pending.reset();
         m_cancel.store(true);
+        m_cancelModel.store(true);
     }
     m_wake.notify_all();
     m_worker.join();
@@ -55,10 +43,14 @@ void GroundOcclusionJob::request(std::shared_ptr<const ModelData> model, const G
 {
     {
         std::lock_guard lock(m_mutex);
+        const bool otherModel = model.get() != m_runningModel;
         m_pending = Request{std::move(model), inputs};
         m_result.reset(); // an older request's map is stale now
-        if (m_running)
+        if (m_running) {
             m_cancel.store(true);
+            if (otherModel)
+                m_cancelModel.store(true);
+        }
     }
     m_wake.notify_all();
 }
@@ -70,8 +62,10 @@ void GroundOcclusionJob::forgetModel()
         m_pending.reset();
         m_result.reset();
         m_forget = true;
-        if (m_running)
+        if (m_running) {
             m_cancel.store(true);
+            m_cancelModel.store(true);
+        }
     }
     m_wake.notify_all();
 }
@@ -108,6 +102,7 @@ void GroundOcclusionJob::run()
     lowerThisThreadsPriority();
     GroundOcclusionBakeControl control;
     control.cancel = &m_cancel;
+    control.cancelModel = &m_cancelModel;
     control.rowDone = [this] {
         m_rowsDone.fetch_add(1);
         notify();
@@ -130,6 +125,8 @@ void GroundOcclusionJob::run()
             m_pending.reset();
             m_running = true;
             m_cancel.store(false); // under the lock: a request() from now on cancels this bake
+            m_cancelModel.store(false);
+            m_runningModel = request.model.get();
             m_rowsDone.store(0);
             m_rows.store(std::max(1, request.inputs.settings.size));
         }
@@ -150,6 +147,7 @@ void GroundOcclusionJob::run()
         {
             std::lock_guard lock(m_mutex);
             m_running = false;
+            m_runningModel = nullptr;
             if (m_cancel.load()) {
                 ++m_cancelled;
             } else {

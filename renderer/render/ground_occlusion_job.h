@@ -77,6 +77,10 @@ private:
     double m_lastBakeMs = 0.0;
     Listener m_listener;
     std::atomic<bool> m_cancel{false};
+    // Set only for a different model, forgetModel and the destructor: a new pose of the same model
+    // lets a BVH build under way finish (the next bake reuses it).
+    std::atomic<bool> m_cancelModel{false};
+    const ModelData* m_runningModel = nullptr; // the running bake's model, under m_mutex
     std::atomic<int> m_rowsDone{0};
     std::atomic<int> m_rows{1};
     // Touched by the worker only: the BVH stays while only a pose changes; the model it was built from

@@ -1,5 +1,7 @@
 #include "render/model_rays_job.h"
 
+#include "render/worker_priority.h"
+
 #include <chrono>
 #include <exception>
 #include <system_error>
@@ -11,6 +13,7 @@ ModelRaysJob::ModelRaysJob(std::shared_ptr<const ModelData> model, std::function
 {
     try {
         m_thread = std::thread([this, done = std::move(done)] {
+            lowerThisThreadsPriority();
             const auto start = std::chrono::steady_clock::now();
             try {
                 m_rays = buildModelRays(*m_model, &m_cancel);

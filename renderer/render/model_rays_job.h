@@ -1,7 +1,8 @@
 #pragma once
 // A model's rays (render/ray_scene.h: its BVH in model space) built on a thread of their own, so that
 // the editor's reference mode does not freeze the UI on a new model (1M triangles: seconds). One
-// model a job; the destructor cancels the build at its next BVH node and joins. Plain C++, no Qt.
+// model a job, at the background priority of render/worker_priority.h; the destructor cancels the
+// build at its next BVH node and joins. Plain C++, no Qt.
 
 #include "render/ray_scene.h"
 

@@ -119,8 +119,9 @@ private slots:
         qInfo("linear environments, relative: dominant direction RMS %.4f worst %.4f; R RMS %.4f worst %.4f", rms,
               worst, rmsR, worstR);
         // Measured: RMS 0.034, worst 0.32 (a rough dielectric at grazing); R: 0.23 and 1.50.
-        QVERIFY(rms < 0.5 * rmsR);
-        QVERIFY(worst < 0.5 * worstR);
+        QVERIFY(rms < 0.05);
+        QVERIFY(worst < 0.4);
+        QVERIFY(rmsR > 0.15);
     }
 
     void edgeCasesStayFinite()
@@ -152,7 +153,7 @@ private slots:
         for (int i = 0; i <= 1000; ++i) {
             const double lod = prefilterLod(i / 1000.0, levels);
             QVERIFY(lod > previous);
-            QVERIFY(lod - previous < 0.02 || i == 0);
+            QVERIFY(lod - previous < 0.03 || i == 0); // the steepest step is 4 (levels - 1) / 1000
             previous = lod;
         }
         QCOMPARE(prefilterLod(0.7, 1), 0.0); // one mip: always it

@@ -1,6 +1,7 @@
 // The model's ground occlusion bake on its worker thread (issue 22, render/ground_occlusion_job.h):
 //  - the worker's map equals the synchronous bake's, bit for bit (each texel is one thread's);
 //  - a newer pose cancels the running bake mid-way, and the map handed out is the final pose's;
+//  - a newer pose during a new model's BVH build keeps the build (one build for both poses);
 //  - destroying the job mid-bake cancels and joins it;
 //  - a background frame returns while the bake runs (the bake is held at its first row until the frame
 //    is back: events, no timing), draws no stale map of a new model, and the next frame after the bake
@@ -8,6 +9,7 @@
 //    model shows the previous map carried along until the new one lands.
 #include "render/ground_occlusion.h"
 #include "render/ground_occlusion_job.h"
+#include "render/ray_scene.h"
 #include "support/headless_renderer.h"
 #include "support/test_environments.h"
 #include "support/test_scenes.h"
@@ -148,6 +150,27 @@ private slots:
         job.forgetModel();
         job.wait();
         QVERIFY(!job.take());
+    }
+
+    // A new pose while a new model's BVH is being built cancels the bake, not the build: the next bake
+    // reuses the BVH (one build for both poses), where a cancelled build would start again from zero
+    // on every frame of a drag. 262144 triangles: the build takes long enough that the second request
+    // (20 ms later) arrives during it.
+    void newerPoseKeepsTheBvhBuild()
+    {
+        const auto model = sphereMeshModel(kRadius, kCentre, 512, 256);
+        render::GroundOcclusionInputs first = inputsOf(modelScene(), *model), second = first;
+        second.modelTransform.position = glm::vec3(0.3f, 0.2f, -0.1f);
+        const int builtBefore = render::modelRaysBuilt();
+        render::GroundOcclusionJob job;
+        job.request(model, first);
+        QTest::qWait(20);
+        job.request(model, second);
+        job.wait();
+        const auto r = job.take();
+        QVERIFY(r.has_value());
+        QVERIFY(r->inputs == second);
+        QCOMPARE(render::modelRaysBuilt() - builtBefore, 1);
     }
 
     // Destroyed at its first row: the destructor cancels the bake and joins the worker; no map, no

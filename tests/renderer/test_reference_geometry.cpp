@@ -192,11 +192,17 @@ private slots:
         std::atomic<int> ready{0};
         ref.setBackgroundRays([&ready] { ++ready; });
         ColourTarget target(kSize, kSize);
+        renderHdr(h.renderer, scene, kSize, kSize); // programs compiled: the first frame below is quick
         ref.render(scene, target.target());
         QVERIFY(ref.stats().buildingModelRays);
         QCOMPARE(ref.stats().samplesPerPixel, 0);
-        QVERIFY(!ref.wantsMoreFrames(scene, kSize, kSize));
         QCOMPARE(ref.bvhBuilds(), 0);
+        // No frame is asked for while the build runs. Its end (flag, then listener) may just have come:
+        // then the listener is about to run.
+        if (ref.wantsMoreFrames(scene, kSize, kSize)) {
+            qInfo("the build ended before the check");
+            QTRY_COMPARE_WITH_TIMEOUT(ready.load(), 1, 5000);
+        }
         const std::vector<std::uint8_t> meanwhile = target.bytes();
         int lit = 0;
         for (size_t i = 0; i < meanwhile.size(); i += 4)
