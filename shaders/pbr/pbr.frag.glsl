@@ -175,8 +175,9 @@ void main()
 #ifdef MATERIAL_ANISOTROPY
     vec3 R = anisotropicReflection(m, N, V); // the bent reflection vector
 #else
-    vec3 R = specularDominantDirection(N, reflect(-V, N), NdotV, m.perceptualRoughness, m.f0, m.f90);
+    vec3 R = reflect(-V, N);
 #endif
+    R = specularDominantDirection(N, R, NdotV, m.perceptualRoughness, m.f0, m.f90);
     vec3 specular = iblPrefiltered(R, m.perceptualRoughness) * w.specular + irradiance * w.multiScatter;
     vec3 diffuse = irradiance * m.diffuseColor;
 #ifdef MATERIAL_TRANSMISSION

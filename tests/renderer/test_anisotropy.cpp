@@ -302,6 +302,37 @@ private slots:
         QVERIFY2(turned.across >= 2 * turned.along, "the rotation turns the stretch");
     }
 
+    // Turning anisotropy on at a vanishing strength changes nothing: the anisotropic program's
+    // image-based specular faces the same dominant direction as the isotropic one (its bent normal is
+    // N then), so the look does not jump when the slider leaves 0, rough metal under the studio HDRI.
+    void aVanishingStrengthMatchesTheIsotropicImage()
+    {
+        HeadlessRenderer gpu;
+        BakeSettings bake;
+        bake.cubeSize = 128;
+        bake.prefilterSize = 64;
+        gpu.renderer.setEnvironment(bakeShippedHdri(gpu.shaders, "studio.exr", bake));
+        SceneDescription s = bareScene();
+        s.options.msaaSamples = 1;
+        s.material.baseColor = glm::vec3(0.9f, 0.7f, 0.5f);
+        s.material.metallic = 1.0f;
+        s.material.roughness = 0.9f;
+        const HdrFrame isotropic = renderHdr(gpu.renderer, s, kSize, kSize);
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("MATERIAL_ANISOTROPY") == std::string::npos);
+        s.material.anisotropy = 1e-4f;
+        const HdrFrame anisotropic = renderHdr(gpu.renderer, s, kSize, kSize);
+        QVERIFY(gpu.renderer.lastFrame().shaderKey.find("MATERIAL_ANISOTROPY") != std::string::npos);
+        double worst = 0.0, peak = 0.0;
+        for (size_t i = 0; i < isotropic.rgb.size(); ++i) {
+            worst = std::max(worst, double(std::abs(isotropic.rgb[i] - anisotropic.rgb[i])));
+            peak = std::max(peak, double(isotropic.rgb[i]));
+        }
+        qInfo("strength 0 against 1e-4, roughness 0.9: worst difference %.2e of a peak %.3f", worst, peak);
+        QVERIFY(peak > 0.05);
+        // Measured 2.4e-4; looking along the bent R alone, the anisotropic program was 0.23 off (a peak of 0.58).
+        QVERIFY(worst < 0.01 * peak);
+    }
+
     // The real-time frame against the reference mode (true anisotropic BRDF, visible normals of the
     // stretched GGX, its own albedo's compensation): RMS printed and bounded at ~1.3 times the measured
     // value (docs/lobe-anisotropy.md), with the isotropic metal as the yardstick. In the constant
@@ -320,6 +351,8 @@ private slots:
         QTest::newRow("s=0.8 r=0.3 studio") << 0.8f << 0.3f << true << 0.7;
         QTest::newRow("isotropic r=0.1 studio") << 0.0f << 0.1f << true << 0.96;
         QTest::newRow("s=1 r=0.1 studio") << 1.0f << 0.1f << true << 1.4;
+        QTest::newRow("isotropic r=0.7 studio") << 0.0f << 0.7f << true << 0.09;
+        QTest::newRow("s=0.8 r=0.7 studio") << 0.8f << 0.7f << true << 0.13;
     }
     void referenceRms()
     {
