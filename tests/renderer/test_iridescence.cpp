@@ -394,12 +394,8 @@ private slots:
         QFETCH(bool, studio);
         QFETCH(double, bound);
         HeadlessRenderer gpu(studio ? nullptr : makeConstantEnvironment(glm::vec3(1.0f)));
-        if (studio) {
-            BakeSettings bake;
-            bake.cubeSize = 128;
-            bake.prefilterSize = 64;
-            gpu.renderer.setEnvironment(bakeShippedHdri(gpu.shaders, "studio.exr", bake));
-        }
+        if (studio)
+            gpu.renderer.setEnvironment(bakeShippedHdriSmall(gpu.shaders, "studio.exr"));
         SceneDescription s = bareScene();
         s.options.msaaSamples = 1;
         s.options.multiScatter = true;

@@ -94,12 +94,8 @@ private slots:
         QFETCH(bool, studio);
         QFETCH(double, bound);
         HeadlessRenderer gpu(studio ? nullptr : makeConstantEnvironment(glm::vec3(1.0f)));
-        if (studio) {
-            BakeSettings bake;
-            bake.cubeSize = 128;
-            bake.prefilterSize = 64;
-            gpu.renderer.setEnvironment(bakeShippedHdri(gpu.shaders, "studio.exr", bake));
-        }
+        if (studio)
+            gpu.renderer.setEnvironment(bakeShippedHdriSmall(gpu.shaders, "studio.exr"));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         const ReferenceStats st = converge(reference, lobeScene(lobes), 256);
         qInfo("lobes %d, %s: RMS %.5f, relative RMS %.4f over %.0f px (%d spp)", lobes, studio ? "studio" : "constant",

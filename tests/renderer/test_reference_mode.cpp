@@ -178,15 +178,6 @@ glm::dvec3 texelIntegral(GLuint cube, int size, const reference::ReferenceSurfac
     return sum * scale;
 }
 
-// A shipped HDRI baked at 128 (prefiltered at 64).
-std::shared_ptr<EnvironmentMaps> bakeHdri(ShaderLibrary& shaders, const char* name)
-{
-    BakeSettings s;
-    s.cubeSize = 128;
-    s.prefilterSize = 64;
-    return bakeShippedHdri(shaders, name, s);
-}
-
 double rmsBetween(const std::vector<float>& a, const std::vector<float>& b)
 {
     double s = 0.0;
@@ -374,7 +365,7 @@ private slots:
     void differenceIsLargeForRoughDielectricAtGrazing()
     {
         HeadlessRenderer gpu;
-        gpu.renderer.setEnvironment(bakeHdri(gpu.shaders, "sunset.exr"));
+        gpu.renderer.setEnvironment(bakeShippedHdriSmall(gpu.shaders, "sunset.exr"));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
@@ -413,7 +404,7 @@ private slots:
     void defaultSceneConvergesNearRealTime()
     {
         HeadlessRenderer gpu;
-        gpu.renderer.setEnvironment(bakeHdri(gpu.shaders, "studio.exr"));
+        gpu.renderer.setEnvironment(bakeShippedHdriSmall(gpu.shaders, "studio.exr"));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         ReferenceSettings settings;
         settings.samplesPerFrame = 32;

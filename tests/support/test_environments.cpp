@@ -73,4 +73,12 @@ std::shared_ptr<EnvironmentMaps> bakeShippedHdri(ShaderLibrary& shaders, const s
     return std::make_shared<EnvironmentMaps>(baker.bake(*image, settings));
 }
 
+std::shared_ptr<EnvironmentMaps> bakeShippedHdriSmall(ShaderLibrary& shaders, const std::string& name)
+{
+    BakeSettings s;
+    s.cubeSize = 128;
+    s.prefilterSize = 64;
+    return bakeShippedHdri(shaders, name, s);
+}
+
 } // namespace lookbench::test

@@ -39,5 +39,7 @@ std::shared_ptr<EnvironmentMaps> makeConstantEnvironment(const glm::vec3& radian
 // loaded (the shipped HDRIs are part of the source tree).
 std::shared_ptr<EnvironmentMaps> bakeShippedHdri(ShaderLibrary& shaders, const std::string& name,
                                                  const BakeSettings& settings);
+// The same with a 128 cube prefiltered at 64: the quick bake the reference comparisons use.
+std::shared_ptr<EnvironmentMaps> bakeShippedHdriSmall(ShaderLibrary& shaders, const std::string& name);
 
 } // namespace lookbench::test
