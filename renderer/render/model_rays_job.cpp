@@ -2,7 +2,6 @@
 
 #include "render/worker_priority.h"
 
-#include <chrono>
 #include <exception>
 #include <system_error>
 
@@ -14,13 +13,11 @@ ModelRaysJob::ModelRaysJob(std::shared_ptr<const ModelData> model, std::function
     try {
         m_thread = std::thread([this, done = std::move(done)] {
             lowerThisThreadsPriority();
-            const auto start = std::chrono::steady_clock::now();
             try {
                 m_rays = buildModelRays(*m_model, &m_cancel);
             } catch (const std::exception&) {
                 m_rays = nullptr; // out of memory: the reference then shows the model as not there
             }
-            m_buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             if (m_cancel.load())
                 return;
             m_finished = true;

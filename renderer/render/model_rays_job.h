@@ -26,13 +26,11 @@ public:
     bool finished() const { return m_finished.load(); }
     // The rays once finished() (null before, or if the build failed).
     std::shared_ptr<const ModelRays> rays() const;
-    double buildMs() const { return m_buildMs.load(); }
 
 private:
     std::shared_ptr<const ModelData> m_model;
     std::shared_ptr<const ModelRays> m_rays; // written by the thread before m_finished is set
     std::atomic<bool> m_cancel{false}, m_finished{false};
-    std::atomic<double> m_buildMs{0.0};
     std::thread m_thread;
 };
 
