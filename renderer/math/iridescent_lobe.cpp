@@ -47,11 +47,9 @@ SplitSumWeights iridescentSplitSumWeights(const IridescentSurface& s, double Ndo
                                           bool multiScatter)
 {
     const double weight = iridescenceWeight(s.factor, s.thicknessNm);
-    const glm::dvec3 fr = glm::max(s.f90 * (1.0 - s.perceptualRoughness), s.f0) - s.f0;
-    const double x5 = std::pow(1.0 - NdotV, 5.0);
     const glm::dvec3 film = iridescenceFresnel(s.f0, s.f90, s.filmIor, s.thicknessNm, NdotV);
-    const glm::dvec3 kS = glm::mix(s.f0 + fr * x5, film, weight);
-    const glm::dvec3 fssEss = kS * lut.x + s.f90 * lut.y;
+    const glm::dvec3 mixedF0 = glm::mix(s.f0, glm::clamp(schlickToF0(film, NdotV), 0.0, 1.0), weight);
+    const glm::dvec3 fssEss = mixedF0 * lut.x + s.f90 * lut.y;
     SplitSumWeights w;
     w.specular = fssEss;
     if (!multiScatter) {
@@ -59,7 +57,6 @@ SplitSumWeights iridescentSplitSumWeights(const IridescentSurface& s, double Ndo
         return w;
     }
     const double ess = lut.x + lut.y, ems = 1.0 - ess;
-    const glm::dvec3 mixedF0 = glm::mix(s.f0, glm::clamp(schlickToF0(film, NdotV), 0.0, 1.0), weight);
     const glm::dvec3 favg = mixedF0 + (s.f90 - mixedF0) / 21.0;
     w.multiScatter = ems * fssEss * favg / (glm::dvec3(1.0) - favg * ems);
     w.dielectric = glm::dvec3(1.0) - fssEss - w.multiScatter;

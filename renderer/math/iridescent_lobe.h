@@ -36,9 +36,9 @@ double iridescenceWeight(double factor, double thicknessNm);
 glm::dvec3 iridescentPunctualBrdfCosine(const IridescentSurface& s, const glm::dvec3& N, const glm::dvec3& V,
                                         const glm::dvec3& L);
 
-// The split-sum weights (multiscatter.glsl's SplitSumWeights) with the film: the roughness-aware
-// Schlick at NdotV mixed with F_film(NdotV) as the scale's Fresnel, F90 on the bias; with multiple
-// scattering the average Fresnel takes the mixed F0 (F_film's F0 by inverting Schlick).
+// The split-sum weights (multiscatter.glsl's SplitSumWeights) with the film: the scale's F0 is f0
+// mixed with F_film's F0 (inverting Schlick at NdotV), F90 on the bias; with multiple scattering the
+// average Fresnel takes the same mixed F0.
 struct SplitSumWeights {
     glm::dvec3 specular{0.0};     // multiplies the prefiltered radiance
     glm::dvec3 dielectric{0.0};   // what reaches the diffuse lobe

@@ -157,9 +157,7 @@ glm::dvec3 splitSumBaseAlbedo(const LayeredSurface& s, double NdotV)
     const double r = s.base.perceptualRoughness;
     const glm::dvec2 lut = integrateBrdfLut(NdotV, r, 1024);
     const glm::dvec3 f0 = s.base.f0, f90 = s.f90;
-    const glm::dvec3 Fr = glm::max(f90 * (1.0 - r), f0) - f0;
-    const glm::dvec3 kS = f0 + Fr * std::pow(1.0 - NdotV, 5.0);
-    const glm::dvec3 FssEss = kS * lut.x + f90 * lut.y;
+    const glm::dvec3 FssEss = f0 * lut.x + f90 * lut.y;
     const double Ems = 1.0 - (lut.x + lut.y);
     const glm::dvec3 Favg = f0 + (f90 - f0) / 21.0;
     const glm::dvec3 FmsEms = Ems * FssEss * Favg / (glm::dvec3(1.0) - Favg * Ems);

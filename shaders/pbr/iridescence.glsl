@@ -14,19 +14,17 @@ MaterialInfo withIridescence(MaterialInfo m, float NdotV)
     return m;
 }
 
-// splitSumWeights() with the film: the scale's Fresnel mixed with F_film(NdotV), the multiple
-// scattering's average Fresnel from the mixed F0 (the Sample Viewer's split sum with iridescence).
+// splitSumWeights() with the film: F0 mixed with the film's, the F0 for which Schlick at NdotV gives
+// F_film(NdotV), in the scale and in the multiple scattering's average Fresnel (the Sample Viewer's
+// split sum with iridescence, less its roughness-aware Fresnel: multiscatter.glsl says why).
 SplitSumWeights iridescentSplitSumWeights(MaterialInfo m, float NdotV, vec2 lut)
 {
-    vec3 Fr = max(m.f90 * (1.0 - m.perceptualRoughness), m.f0) - m.f0;
-    float x = 1.0 - NdotV, x2 = x * x;
-    vec3 kS = mix(m.f0 + Fr * (x2 * x2 * x), m.iridescenceFresnel, m.iridescenceFactor);
-    vec3 FssEss = kS * lut.x + m.f90 * lut.y;
+    vec3 mixedF0 = mix(m.f0, clamp(schlickToF0(m.iridescenceFresnel, NdotV), 0.0, 1.0), m.iridescenceFactor);
+    vec3 FssEss = mixedF0 * lut.x + m.f90 * lut.y;
     SplitSumWeights w;
     w.specular = FssEss;
 #ifdef USE_MULTISCATTER
     float Ems = 1.0 - (lut.x + lut.y);
-    vec3 mixedF0 = mix(m.f0, clamp(schlickToF0(m.iridescenceFresnel, NdotV), 0.0, 1.0), m.iridescenceFactor);
     vec3 Favg = mixedF0 + (m.f90 - mixedF0) / 21.0;
     vec3 FmsEms = Ems * FssEss * Favg / (1.0 - Favg * Ems);
     w.multiScatter = FmsEms;

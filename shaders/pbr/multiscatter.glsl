@@ -1,4 +1,4 @@
-// Split-sum specular with the roughness-aware Fresnel and multiple-scattering energy compensation
+// Split-sum specular with multiple-scattering energy compensation
 // (Fdez-Aguera 2019, "A Multiple-Scattering Microfacet Model for Real-Time Image-Based Lighting").
 // `lut` is the BRDF LUT (A, B) at (NdotV, roughness). Returns the weights the prefiltered radiance
 // and the irradiance (E/pi) are multiplied by; the diffuse lobe is diffuseColor * dielectric. With
@@ -11,13 +11,13 @@ struct SplitSumWeights {
 };
 
 // f90: Schlick's grazing reflectance, 1 but under KHR_materials_specular (its B term is F90's weight).
-SplitSumWeights splitSumWeights(vec3 f0, vec3 f90, float perceptualRoughness, float NdotV, vec2 lut)
+// The scale and bias are the LUT's integral of Schlick's F0 (1 - Fc) + F90 Fc over the lobe, so
+// F0 A + F90 B is the lobe's albedo as the reference integrates it (CONVENTIONS.md). The Sample
+// Viewer's roughness-aware F0 + (max(1 - r, F0) - F0) (1 - NdotV)^5 in place of F0 counts the grazing
+// Fresnel twice: 18 % too bright a dark dielectric in a white furnace (docs/ibl.md).
+SplitSumWeights splitSumWeights(vec3 f0, vec3 f90, vec2 lut)
 {
-    // Roughness-aware Fresnel (Fdez-Aguera 2019, eq. after Karis): rough surfaces reflect less at grazing.
-    vec3 Fr = max(f90 * (1.0 - perceptualRoughness), f0) - f0;
-    float x = 1.0 - NdotV, x2 = x * x;
-    vec3 kS = f0 + Fr * (x2 * x2 * x); // pow(x, 5) multiplied out: a software GPU's pow is exp2(log2)
-    vec3 FssEss = kS * lut.x + f90 * lut.y;
+    vec3 FssEss = f0 * lut.x + f90 * lut.y;
     SplitSumWeights w;
     w.specular = FssEss;
 #ifdef USE_MULTISCATTER

@@ -169,7 +169,7 @@ void main()
 #ifdef MATERIAL_IRIDESCENCE
     SplitSumWeights w = iridescentSplitSumWeights(m, NdotV, lut);
 #else
-    SplitSumWeights w = splitSumWeights(m.f0, m.f90, m.perceptualRoughness, NdotV, lut);
+    SplitSumWeights w = splitSumWeights(m.f0, m.f90, lut);
 #endif
     vec3 irradiance = iblIrradiance(N);
 #ifdef MATERIAL_ANISOTROPY

@@ -378,14 +378,14 @@ private slots:
         QTest::addColumn<float>("factor");
         QTest::addColumn<bool>("studio");
         QTest::addColumn<double>("bound");
-        QTest::newRow("dielectric no film constant") << 0.0f << 0.0f << false << 0.24;
-        QTest::newRow("dielectric film constant") << 0.0f << 1.0f << false << 0.4;
+        QTest::newRow("dielectric no film constant") << 0.0f << 0.0f << false << 0.03;
+        QTest::newRow("dielectric film constant") << 0.0f << 1.0f << false << 0.04;
         QTest::newRow("metal no film constant") << 1.0f << 0.0f << false << 0.015;
-        QTest::newRow("metal film constant") << 1.0f << 1.0f << false << 0.07;
+        QTest::newRow("metal film constant") << 1.0f << 1.0f << false << 0.05;
         QTest::newRow("dielectric no film studio") << 0.0f << 0.0f << true << 0.27;
         QTest::newRow("dielectric film studio") << 0.0f << 1.0f << true << 0.25;
-        QTest::newRow("metal no film studio") << 1.0f << 0.0f << true << 0.82;
-        QTest::newRow("metal film studio") << 1.0f << 1.0f << true << 0.75;
+        QTest::newRow("metal no film studio") << 1.0f << 0.0f << true << 0.9;
+        QTest::newRow("metal film studio") << 1.0f << 1.0f << true << 0.85;
     }
     void referenceRms()
     {

@@ -355,28 +355,28 @@ private slots:
         // (measured worst 2.1 % at 64 spp, 0.6 % at 512: falling as 1 / sqrt(n), so noise, not bias).
         QVERIFY2(std::abs(signedSum / interior) < 1e-3, qPrintable(QString::number(signedSum / interior)));
         QVERIFY2(worstInterior < 1.5e-2, qPrintable(QString::number(worstInterior)));
-        // What remains is the rim, where the split-sum's roughness-aware Fresnel caps F at
-        // max(1 - r, f0) = 0.97 instead of 1: a few percent over the last pixels before the silhouette.
-        QVERIFY2(st.rmsRelativeDifference < 0.04, qPrintable(QString::number(st.rmsRelativeDifference)));
+        // The rim too: F0 A + F90 B is the LUT's own integral of the reference's Fresnel, so the
+        // whole sphere agrees to the estimator's noise (measured 0.0013 relative RMS).
+        QVERIFY2(st.rmsRelativeDifference < 0.005, qPrintable(QString::number(st.rmsRelativeDifference)));
         // Sky pixels are the same image in both.
         QCOMPARE(pixel(mean, w, 1, 1), pixel(realtime, w, 1, 1));
     }
 
-    void differenceIsLargeForRoughDielectricAtGrazing()
+    // The ground plane seen at grazing, a common look-dev view: a rough, nearly black dielectric
+    // (the diffuse lobe, which both get about right, would hide the specular error) under sunset.exr.
+    void roughDielectricAtGrazingIsNearTheReference()
     {
         HeadlessRenderer gpu;
         gpu.renderer.setEnvironment(bakeShippedHdriSmall(gpu.shaders, "sunset.exr"));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         SceneDescription scene = referenceScene();
         scene.options.multiScatter = true;
-        // Nearly black: the diffuse lobe, which both get about right, would hide the specular error.
         scene.material.baseColor = glm::vec3(0.02f);
         scene.material.roughness = 0.8f;
-        // The ground plane seen at a grazing angle (camera 4 degrees above it).
         scene.objects.showSphere = false;
         scene.objects.showPlane = true;
         scene.objects.planeTransform.scale = glm::vec3(40.0f, 1.0f, 40.0f);
-        scene.camera.pitchDegrees = 4.0f;
+        scene.camera.pitchDegrees = 4.0f; // the camera 0.42 above the plane
         scene.camera.target = glm::vec3(0.0f, -1.0f, 0.0f);
         scene.camera.distance = 6.0f;
         accumulate(reference, scene, 256);
@@ -387,16 +387,19 @@ private slots:
         int w = 0, h = 0;
         const auto mean = reference.readReferencePixels(&w, &h);
         const auto realtime = reference.readRealtimePixels(nullptr, nullptr);
-        // Rows 20..26 are the plane just below the horizon, NdotV ~0.07..0.15: the split-sum (N = V = R
-        // lobe, no stretching toward the horizon) reflects too much of the bright sky there.
+        // Rows 20..26 are the plane just below the horizon, NdotV 0.017..0.11. The split sum's lobe
+        // (N = V = R, no clipping by the horizon) is darker there than the true one: measured -11 %
+        // (a CPU integration of the same lobe over sunset.exr gives -15 % at NdotV 0.03..0.1, and
+        // -34 % looking along R instead of the dominant direction). The roughness-aware Fresnel the
+        // real-time path once had made it +69 %, relative RMS 0.42.
         double sum = 0.0;
         int n = 0;
         for (int y = 20; y <= 26; ++y)
             for (int x = 0; x < w; ++x, ++n)
                 sum += relativeLuminanceError(pixel(realtime, w, x, y), pixel(mean, w, x, y));
         qInfo("mean relative error of the most grazing rows: %+.3f", sum / n);
-        QVERIFY2(sum / n > 0.15, qPrintable(QString::number(sum / n)));
-        QVERIFY2(grazing.rmsRelativeDifference > 0.1, qPrintable(QString::number(grazing.rmsRelativeDifference)));
+        QVERIFY2(sum / n > -0.2 && sum / n < 0.0, qPrintable(QString::number(sum / n)));
+        QVERIFY2(grazing.rmsRelativeDifference < 0.15, qPrintable(QString::number(grazing.rmsRelativeDifference)));
     }
 
     // The editor's default scene (studio HDRI, grey sphere, point light, 4x MSAA): converges to about
