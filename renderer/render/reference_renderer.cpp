@@ -8,6 +8,7 @@
 #include "render/model_rays_job.h"
 #include "render/offscreen_frame.h"
 #include "render/ray_scene.h"
+#include "render/tiled_render.h"
 
 #include <glm/glm.hpp>
 
@@ -27,6 +28,9 @@ constexpr GLuint kRaySceneBinding = 4;          // scene_rays.glsl: ReferenceSce
 constexpr GLuint kBvhNodesBinding = 2;          // scene_rays.glsl: SSBOs
 constexpr GLuint kBvhTrianglesBinding = 3;
 constexpr GLint kAccumulateWeight = 0;         // uWeight's layout(location) in accumulate.comp.glsl
+constexpr GLint kAccumulateOffset = 1;         // uMeanOffset's
+constexpr int kMinBandRows = 8;                // a band of rows under frameBudgetMs, at least
+constexpr int kFirstBandRows = 32;             // before a row's cost is known
 constexpr GLint kDifferenceView = 0;           // uView's layout(location) in difference.frag.glsl
 
 // std140 mirror of ReferenceUniforms.
@@ -185,6 +189,7 @@ void ReferenceRenderer::reset()
 {
     m_scene.reset();
     m_stats = {};
+    m_passRow = 0;
 }
 
 bool ReferenceRenderer::sameFrameContent(const SceneDescription& scene, int width, int height) const
@@ -203,6 +208,7 @@ bool ReferenceRenderer::wantsMoreFrames(const SceneDescription& scene, int width
 void ReferenceRenderer::restart(const SceneDescription& scene, int width, int height)
 {
     m_stats = {};
+    m_passRow = 0;
     m_scene.reset(); // set again only once the restart went through (a throw leaves it restarting)
     if (m_generation != m_renderer.resourceGeneration() || !m_environmentCdf)
         buildEnvironmentSampling();
@@ -232,7 +238,7 @@ void ReferenceRenderer::restart(const SceneDescription& scene, int width, int he
     m_generation = m_renderer.resourceGeneration();
 }
 
-void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int samples)
+void ReferenceRenderer::accumulateRows(const SceneDescription& scene, int rowFromTop, int rows, int samples)
 {
     ReferenceUniforms u;
     u.reference = glm::uvec4(m_frameSeed++, std::uint32_t(samples), std::uint32_t(m_environmentFace), 0u);
@@ -241,20 +247,61 @@ void ReferenceRenderer::accumulateFrame(const SceneDescription& scene, int sampl
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEnvironmentCdfBinding, m_environmentCdf.id());
     glBindTextureUnit(render::kUnitEnvironmentDensity, m_environmentDensity.id());
     bindRayScene();
-    m_renderer.renderHdrOnly(scene, m_width, m_height, true);
+    const bool whole = rowFromTop == 0 && rows == m_height;
+    if (whole) {
+        m_renderer.renderHdrOnly(scene, m_width, m_height, true);
+    } else { // the band as a tile of the image (render/tiled_render.h): the same pixels, fewer of them
+        const ViewWindow shown = m_renderer.viewWindow();
+        m_renderer.setViewWindow(render::tileWindow({0, rowFromTop, m_width, rows}, m_width, m_height));
+        try {
+            m_renderer.renderHdrOnly(scene, m_width, rows, true);
+        } catch (...) {
+            m_renderer.setViewWindow(shown);
+            throw;
+        }
+        m_renderer.setViewWindow(shown);
+    }
 
     const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
     glUseProgram(program);
     const float weight = float(samples) / float(m_stats.samplesPerPixel + samples);
     glProgramUniform1f(program, kAccumulateWeight, weight);
+    glProgramUniform2i(program, kAccumulateOffset, 0, m_height - rowFromTop - rows); // GL rows from the bottom
     glBindTextureUnit(0, m_renderer.hdrTexture());
+    glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(rows, kAccumulateGroup)), 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glUseProgram(0);
+}
+
+void ReferenceRenderer::seedMeanWithRealtime()
+{
+    const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
+    glUseProgram(program);
+    glProgramUniform1f(program, kAccumulateWeight, 1.0f);
+    glProgramUniform2i(program, kAccumulateOffset, 0, 0);
+    glBindTextureUnit(0, m_realtime.id());
     glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
     glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(m_height, kAccumulateGroup)), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
     glUseProgram(0);
-    m_stats.samplesPerPixel += samples;
-    ++m_stats.frames;
+}
+
+int ReferenceRenderer::bandRows() const
+{
+    if (m_settings.frameBudgetMs <= 0.0)
+        return m_height;
+    int rows = kFirstBandRows;
+    if (m_msPerRow > 0.0) {
+        // A power of two, so the band's targets keep their size while the cost drifts.
+        const double fit = m_settings.frameBudgetMs / m_msPerRow;
+        rows = kMinBandRows;
+        while (rows * 2 <= fit && rows < m_height)
+            rows *= 2;
+    }
+    return std::min(rows, m_height);
 }
 
 void ReferenceRenderer::measureDifference()
@@ -298,11 +345,32 @@ void ReferenceRenderer::render(const SceneDescription& asShown, const RenderTarg
     bool added = false;
     if (!sameFrameContent(scene, width, height)) {
         restart(scene, width, height);
+        if (m_settings.frameBudgetMs > 0.0)
+            seedMeanWithRealtime();
         added = true; // the restart's real-time frame counts toward the run time
     }
+    m_stats.lastRows = 0;
     if (m_stats.samplesPerPixel < m_settings.maxSamplesPerPixel) {
-        accumulateFrame(scene, std::min(m_settings.samplesPerFrame, m_settings.maxSamplesPerPixel - m_stats.samplesPerPixel));
-        measureDifference(); // reads back a few floats: the frame is finished after this
+        if (m_passRow == 0)
+            m_passSamples = std::min(m_settings.samplesPerFrame, m_settings.maxSamplesPerPixel - m_stats.samplesPerPixel);
+        const int rows = bandRows();
+        const auto bandStart = std::chrono::steady_clock::now();
+        accumulateRows(scene, m_passRow, rows, m_passSamples);
+        m_passRow += rows;
+        m_stats.lastRows = rows;
+        if (m_passRow >= m_height) {
+            m_passRow = 0;
+            m_stats.samplesPerPixel += m_passSamples;
+            ++m_stats.frames;
+            measureDifference(); // reads back a few floats: the frame is finished after this
+        }
+        m_stats.passProgress = double(m_passRow) / double(m_height);
+        if (m_settings.frameBudgetMs > 0.0) {
+            glFinish();
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - bandStart).count();
+            const double perRow = ms / double(rows);
+            m_msPerRow = m_msPerRow > 0.0 ? 0.5 * (m_msPerRow + perRow) : perRow;
+        }
         added = true;
     }
     m_stats.converged = m_stats.samplesPerPixel >= m_settings.maxSamplesPerPixel;

@@ -8,7 +8,9 @@
 // The accumulation restarts whenever anything a frame is made of changes: the SceneDescription
 // (display and comparison settings excepted: they only re-run the display pass), the renderer's
 // environment / model / OCIO config (SceneRenderer::resourceGeneration) or the size. The real-time
-// frame it is compared with is rendered once per restart.
+// frame it is compared with is rendered once per restart. Under a frame budget (the editor) a pass
+// over the image is split into bands of rows, one per render(), so no frame holds the UI thread for
+// long however costly the scene's samples are.
 //
 // Every environment and light sample is traced against the scene (issue 22): the sphere and the
 // plane as exact shapes, the model's triangles under a BVH (render/ray_scene.h, uploaded here, traced
@@ -43,6 +45,11 @@ enum class ReferenceView {
 struct ReferenceSettings {
     int samplesPerFrame = 8;        // per pixel per frame; each is one specular and one diffuse direction
     int maxSamplesPerPixel = 1024;  // the accumulation stops here: render() then only redisplays
+    // > 0 (the editor): a render() adds samples to as many rows as fit in this time, measured, so a
+    // pass over the image takes several frames and the UI thread is never held for long; rows not
+    // yet in the first pass show the real-time frame. 0: every render() is one whole pass (headless,
+    // tests: the same inputs give the same images).
+    double frameBudgetMs = 0.0;
     ReferenceView view = ReferenceView::Reference;
     float differenceRange = 0.25f;  // relative luminance error shown at full heat-map colour (+-)
     bool operator==(const ReferenceSettings&) const = default;
@@ -58,6 +65,8 @@ struct ReferenceStats {
     double objectPixels = 0.0;    // coverage-weighted count of the pixels the RMS is taken over
     bool converged = false;       // samplesPerPixel reached maxSamplesPerPixel
     bool buildingModelRays = false; // the model's BVH is being built (setBackgroundRays): no samples yet
+    double passProgress = 0.0;    // share of the image's rows done in the pass under way (frameBudgetMs)
+    int lastRows = 0;             // rows the last render() added samples to
 };
 
 class ReferenceRenderer {
@@ -102,7 +111,13 @@ public:
 private:
     bool sameFrameContent(const SceneDescription& scene, int width, int height) const;
     void restart(const SceneDescription& scene, int width, int height);
-    void accumulateFrame(const SceneDescription& scene, int samples);
+    // One pass's samples for rows [rowFromTop, rowFromTop + rows) (past the bottom allowed: a band
+    // keeps its size), the whole image when that is what they are.
+    void accumulateRows(const SceneDescription& scene, int rowFromTop, int rows, int samples);
+    // Rows for the next render() under frameBudgetMs (the image's height without one).
+    int bandRows() const;
+    // Starts the mean as the real-time frame: what a banded first pass shows where it has not been.
+    void seedMeanWithRealtime();
     void measureDifference();
     void drawDifference(const RenderTarget& target);
     // The environment's importance-sampling distribution (math/reference_environment_sampling.h).
@@ -122,6 +137,9 @@ private:
     std::uint64_t m_generation = 0;
     int m_width = 0, m_height = 0;
     std::uint32_t m_frameSeed = 0; // never reused after a restart, so a new mean gets new samples
+    int m_passRow = 0;       // rows from the top done in the pass under way
+    int m_passSamples = 0;   // that pass's samples per pixel
+    double m_msPerRow = 0.0; // measured cost of a row of a pass, kept across restarts (frameBudgetMs)
     gl::Texture m_mean;     // RGBA32F running mean; alpha - 1 = object coverage
     gl::Texture m_realtime; // RGBA16F copy of the real-time frame
     gl::Buffer m_environmentCdf;         // SSBO binding 1

@@ -403,6 +403,11 @@ void SceneRenderer::setViewWindow(const ViewWindow& window)
     m_impl->viewWindow = window;
 }
 
+const ViewWindow& SceneRenderer::viewWindow() const
+{
+    return m_impl->viewWindow;
+}
+
 void SceneRenderer::setModel(std::shared_ptr<const ModelData> model)
 {
     Impl& d = *m_impl;

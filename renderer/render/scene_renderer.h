@@ -121,6 +121,7 @@ public:
     // The part of the view the next frames show (a tile of a larger image: render/tiled_export.h);
     // the whole view by default. Frames keep it until it is set again.
     void setViewWindow(const ViewWindow& window);
+    const ViewWindow& viewWindow() const;
 
     const FrameStats& lastFrame() const { return m_stats; }
     // Texture load failures (naming the file), glTF parts that could not be represented, and display

@@ -83,6 +83,23 @@ private slots:
         QVERIFY2(label->text().contains(QString("%1 / %2 spp").arg(kCap).arg(kCap)), qPrintable(label->text()));
     }
 
+    // The editor splits a pass into bands of rows within a frame budget; the line says how far the
+    // pass under way is.
+    void statsLineShowsThePassUnderWay()
+    {
+        ReferenceSettings settings;
+        settings.maxSamplesPerPixel = 64;
+        ReferenceStats stats;
+        stats.samplesPerPixel = 16;
+        stats.passProgress = 0.375;
+        const QString line = referenceStatsText(stats, settings);
+        QVERIFY2(line.contains("16 / 64 spp (next pass 37 %)"), qPrintable(line));
+        stats.passProgress = 0.0;
+        QVERIFY(!referenceStatsText(stats, settings).contains("next pass"));
+        QVERIFY(reference()->settings().frameBudgetMs == 0.0); // what the panel set ...
+        QVERIFY(reference()->effectiveSettings().frameBudgetMs > 0.0); // ... and what the renderer gets
+    }
+
     void sliderChangeRestartsTheAccumulation()
     {
         QVERIFY(reference()->stats().converged);
@@ -91,7 +108,8 @@ private slots:
                                [&](const ReferenceStats& s) { lowest = std::min(lowest, s.samplesPerPixel); });
         window()->materialPanel()->roughness()->spinBox()->setValue(0.2);
         QCOMPARE(window()->document()->scene().material.roughness, 0.2f);
-        QTRY_VERIFY_WITH_TIMEOUT(lowest == kSamplesPerFrame, 60000); // restarted: one frame's samples
+        // Restarted: back to no samples, or one pass's where a pass fits in one frame's budget.
+        QTRY_VERIFY_WITH_TIMEOUT(lowest <= kSamplesPerFrame, 60000);
         QTRY_VERIFY_WITH_TIMEOUT(reference()->stats().converged, 120000); // and accumulates to the cap again
         QCOMPARE(reference()->stats().samplesPerPixel, kCap);
         disconnect(c);

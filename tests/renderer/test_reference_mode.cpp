@@ -402,6 +402,74 @@ private slots:
         QVERIFY2(grazing.rmsRelativeDifference < 0.15, qPrintable(QString::number(grazing.rmsRelativeDifference)));
     }
 
+    // The editor's frame budget (ReferenceSettings::frameBudgetMs): a pass split into bands of rows,
+    // one per render(), each band a tile of the same image. A budget of almost nothing makes every
+    // band the smallest, 8 rows, after a first of 32; rows no band has reached show the real-time
+    // frame; the passes end where whole frames would (a mirror in a constant environment, where the
+    // split sum is exact: the mean matches the real-time frame to the estimator's noise).
+    void bandsOfRowsUnderAFrameBudget()
+    {
+        HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
+        ReferenceRenderer reference(gpu.shaders, gpu.renderer);
+        SceneDescription scene = referenceScene();
+        scene.options.multiScatter = true;
+        scene.material.metallic = 1.0f;
+        scene.material.roughness = 0.0f;
+        scene.material.baseColor = glm::vec3(0.95f, 0.64f, 0.54f);
+        ReferenceSettings settings;
+        settings.frameBudgetMs = 1e-6;
+        settings.maxSamplesPerPixel = 64; // 8 passes of 8
+        reference.setSettings(settings);
+        const RenderTarget target{0, kSize, kSize};
+        reference.render(scene, target);
+        QCOMPARE(reference.stats().lastRows, 32);
+        QCOMPARE(reference.stats().samplesPerPixel, 0);
+        QCOMPARE(reference.stats().passProgress, 32.0 / kSize);
+        int w = 0, h = 0;
+        auto mean = reference.readReferencePixels(&w, &h);
+        auto realtime = reference.readRealtimePixels(nullptr, nullptr);
+        // Rows from the top: 0..31 have their first samples, 32..47 are still the real-time frame.
+        double bandDifference = 0.0;
+        for (int x = 0; x < w; ++x) {
+            QCOMPARE(pixel(mean, w, x, 40), pixel(realtime, w, x, 40));
+            bandDifference += glm::length(pixel(mean, w, x, 20) - pixel(realtime, w, x, 20));
+        }
+        QVERIFY(bandDifference > 0.0); // sampled, so not the real-time frame bit for bit
+        int calls = 1;
+        while (reference.wantsMoreFrames(scene, kSize, kSize)) {
+            reference.render(scene, target);
+            QCOMPARE(reference.stats().lastRows, 8);
+            ++calls;
+        }
+        // The first pass in 32 + 8 + 8 rows, the other seven in six bands each.
+        QCOMPARE(calls, 3 + 7 * 6);
+        QCOMPARE(reference.stats().samplesPerPixel, 64);
+        QCOMPARE(reference.stats().frames, 8);
+        QCOMPARE(reference.stats().passProgress, 0.0);
+        const double banded = reference.stats().rmsRelativeDifference;
+        // The same samples per pixel in whole frames, for the noise a 64-spp mean has here.
+        settings.frameBudgetMs = 0.0;
+        reference.setSettings(settings);
+        reference.reset();
+        accumulate(reference, scene, 64);
+        const double whole = reference.stats().rmsRelativeDifference;
+        qInfo("mirror, constant environment, 64 spp: relative RMS %.5f in bands of rows, %.5f in whole frames", banded,
+              whole);
+        QVERIFY2(banded < 0.005, qPrintable(QString::number(banded)));
+        QVERIFY2(banded < 2.0 * whole + 1e-3, qPrintable(QString::number(banded)));
+        // A change mid-pass restarts at the top: its first band is the measured size, 8 rows.
+        settings.frameBudgetMs = 1e-6;
+        settings.maxSamplesPerPixel = 128;
+        reference.setSettings(settings);
+        reference.render(scene, target);
+        reference.render(scene, target);
+        QCOMPARE(reference.stats().passProgress, 16.0 / kSize);
+        scene.material.roughness = 0.5f;
+        reference.render(scene, target);
+        QCOMPARE(reference.stats().samplesPerPixel, 0);
+        QCOMPARE(reference.stats().passProgress, 8.0 / kSize);
+    }
+
     // The editor's default scene (studio HDRI, grey sphere, point light, 4x MSAA): converges to about
     // the real-time image, the split-sum's error on a smooth sphere being a few percent.
     void defaultSceneConvergesNearRealTime()

@@ -17,10 +17,14 @@ QString referenceStatsText(const ReferenceStats& stats, const ReferenceSettings&
 {
     if (stats.buildingModelRays)
         return QObject::tr("Reference  building the model's ray hierarchy (BVH)...  the real-time frame meanwhile");
+    // A pass split into bands of rows (ReferenceSettings::frameBudgetMs): how far the next one is.
+    const QString pass = stats.passProgress > 0.0
+                             ? QObject::tr(" (next pass %1 %)").arg(int(stats.passProgress * 100.0))
+                             : QString();
     return QObject::tr("Reference  %1 / %2 spp%3   %4 ms/frame   %5 s   RMS %6 (%7 % luminance)")
         .arg(stats.samplesPerPixel)
         .arg(settings.maxSamplesPerPixel)
-        .arg(stats.converged ? QObject::tr(" (done)") : QString())
+        .arg(stats.converged ? QObject::tr(" (done)") : pass)
         .arg(stats.lastFrameMs, 0, 'f', 1)
         .arg(stats.totalMs / 1000.0, 0, 'f', 2)
         .arg(stats.rmsDifference, 0, 'g', 3)

@@ -9,6 +9,12 @@
 
 namespace lookbench::editor {
 
+namespace {
+// A reference frame adds samples to the rows that fit in this, so orbiting, the menus and Esc stay
+// responsive even where a whole pass takes seconds (a big model on a software GPU).
+constexpr double kFrameBudgetMs = 60.0;
+} // namespace
+
 ReferenceViewController::ReferenceViewController(QWidget* viewport)
     : QObject(viewport), m_overlay(new ReferenceOverlay(viewport)),
       m_referenceAction(new QAction(tr("Reference (&Monte Carlo)"), this)),
@@ -60,6 +66,7 @@ void ReferenceViewController::setSettings(const ReferenceSettings& settings)
 ReferenceSettings ReferenceViewController::effectiveSettings() const
 {
     ReferenceSettings s = m_settings;
+    s.frameBudgetMs = kFrameBudgetMs;
     s.view = m_mode == ReferenceMode::Difference ? ReferenceView::Difference : ReferenceView::Reference;
     return s;
 }

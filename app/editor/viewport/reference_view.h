@@ -37,6 +37,8 @@ public:
     // Samples per frame, cap and heat-map range (the view follows the mode).
     void setSettings(const ReferenceSettings& settings);
     const ReferenceSettings& settings() const { return m_settings; }
+    // What the renderer gets: those, the view the mode shows and the editor's frame budget.
+    ReferenceSettings effectiveSettings() const;
     ReferenceStats stats() const;
     ReferenceOverlay* overlay() const { return m_overlay; }
 
@@ -57,8 +59,6 @@ signals:
     void frameWanted();
 
 private:
-    ReferenceSettings effectiveSettings() const;
-
     ReferenceMode m_mode = ReferenceMode::Off;
     ReferenceSettings m_settings;
     std::unique_ptr<ReferenceRenderer> m_renderer;
