@@ -73,22 +73,40 @@ double sheenBrdfCosine(double r, const glm::dvec3& N, const glm::dvec3& V, const
     return distributionCharlie(NdotH, rc * rc) * visibilityNeubelt(NdotL, NdotV) * NdotL;
 }
 
-double integrateSheenAlbedo(double NdotV, double r, int steps)
+namespace {
+// The midpoint grid over (theta_L, phi_L in [0, pi]) of integrateSheenAlbedo, calling
+// add(L, sheenBrdfCosine * solid angle) for each cell; the mirror half (phi in [pi, 2 pi]) is the
+// caller's to double.
+template <typename Add>
+void forEachSheenCell(double NdotV, double r, int steps, Add&& add)
 {
     const double mu = std::clamp(NdotV, 1e-4, 1.0);
     const glm::dvec3 N(0, 0, 1), V(std::sqrt(1.0 - mu * mu), 0.0, mu);
     steps = std::max(steps, 1);
     const double dTheta = 0.5 * kPi / steps, dPhi = kPi / steps;
-    double sum = 0.0;
     for (int i = 0; i < steps; ++i) {
         const double theta = (i + 0.5) * dTheta;
         for (int j = 0; j < steps; ++j) {
             const double phi = (j + 0.5) * dPhi;
             const glm::dvec3 L(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-            sum += sheenBrdfCosine(r, N, V, L) * std::sin(theta);
+            add(L, sheenBrdfCosine(r, N, V, L) * std::sin(theta) * dTheta * dPhi);
         }
     }
-    return 2.0 * sum * dTheta * dPhi; // the lobe is symmetric about the plane of N and V
+}
+} // namespace
+
+double integrateSheenAlbedo(double NdotV, double r, int steps)
+{
+    double sum = 0.0;
+    forEachSheenCell(NdotV, r, steps, [&](const glm::dvec3&, double w) { sum += w; });
+    return 2.0 * sum; // the lobe is symmetric about the plane of N and V
+}
+
+glm::dvec3 integrateSheenCentroid(double NdotV, double r, int steps)
+{
+    glm::dvec3 sum(0.0);
+    forEachSheenCell(NdotV, r, steps, [&](const glm::dvec3& L, double w) { sum += L * w; });
+    return glm::dvec3(2.0 * sum.x, 0.0, 2.0 * sum.z); // the mirror half cancels y and doubles x and z
 }
 
 std::vector<float> computeSheenLut(int size, int steps)

@@ -53,6 +53,9 @@ double sheenBrdfCosine(double r, const glm::dvec3& N, const glm::dvec3& V, const
 // roughness the lobe is a thin ridge near the horizon, where cosine samples are rare; the grid
 // converges as 1 / steps^2 (docs/lobe-sheen.md gives its error at the 48 steps the table uses).
 double integrateSheenAlbedo(double NdotV, double r, int steps);
+// The same grid's integral of L times sheenBrdfCosine: the lobe's centroid, unnormalised, in the frame
+// N = +Z, V in the xz plane toward +x (y is 0: the lobe is symmetric about that plane).
+glm::dvec3 integrateSheenCentroid(double NdotV, double r, int steps);
 // The sheen lobe's scale 1 / max(E, 1): a lobe whose albedo passes 1 is brought back to 1.
 inline double sheenNormalisation(double sheenAlbedo) { return 1.0 / std::max(sheenAlbedo, 1.0); }
 

@@ -12,7 +12,8 @@
 // renderer/math/layered_brdf.h kMinSheenRoughness: the sheen roughness floor, applied after its texture.
 const float MIN_SHEEN_ROUGHNESS = 0.07;
 
-layout(binding = 13) uniform sampler2D uSheenLut; // E(NdotV, sheen roughness), R32F (renderer/ibl/sheen_lut.h)
+// E(NdotV, sheen roughness) and where its light comes from, RG32F (renderer/ibl/sheen_lut.h)
+layout(binding = 13) uniform sampler2D uSheenLut;
 
 struct LayerInfo {
     float clearcoat;
@@ -26,6 +27,7 @@ struct LayerInfo {
     float sheenAlbedo;        // min(E(NdotV, sheen roughness), 1): the scaled lobe's albedo
     float sheenNormalisation; // 1 / max(E, 1)
     float sheenScaling;       // 1 - max(sheenColor) min(E, 1): what the sheen leaves to the base
+    float sheenDirectionSine; // sheenDominantDirection's s
 };
 
 // uv: where the lobes' factor textures are read (each factor times its texture, glTF's channels).
@@ -43,6 +45,7 @@ LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV, vec2 uv)
     l.sheenAlbedo = 0.0;
     l.sheenNormalisation = 1.0;
     l.sheenScaling = 1.0;
+    l.sheenDirectionSine = 0.0;
 #ifdef MATERIAL_CLEARCOAT
     l.clearcoat = uClearcoat.x * texture(uClearcoatMap, slotUv(UV_CLEARCOAT, uv)).r;
     l.clearcoatRoughness = clamp(uClearcoat.y * texture(uClearcoatRoughnessMap, slotUv(UV_CLEARCOAT_ROUGHNESS, uv)).g,
@@ -55,7 +58,9 @@ LayerInfo layerInfo(vec3 N, vec3 Nc, vec3 V, float NdotV, vec2 uv)
     l.sheenColor = uSheen.rgb * texture(uSheenColorMap, slotUv(UV_SHEEN_COLOR, uv)).rgb;
     l.sheenRoughness = clamp(uSheen.a * texture(uSheenRoughnessMap, slotUv(UV_SHEEN_ROUGHNESS, uv)).a,
                              MIN_SHEEN_ROUGHNESS, 1.0);
-    float E = texture(uSheenLut, vec2(NdotV, l.sheenRoughness)).r;
+    vec2 sheenLut = texture(uSheenLut, vec2(NdotV, l.sheenRoughness)).rg;
+    float E = sheenLut.r;
+    l.sheenDirectionSine = sheenLut.g;
     l.sheenAlbedo = min(E, 1.0);
     l.sheenNormalisation = 1.0 / max(E, 1.0);
     l.sheenScaling = max(1.0 - max(l.sheenColor.r, max(l.sheenColor.g, l.sheenColor.b)) * l.sheenAlbedo, 0.0);
@@ -71,11 +76,23 @@ vec3 clearcoatIbl(LayerInfo l, vec3 V)
     return iblPrefiltered(R, l.clearcoatRoughness) * l.coatAlbedo;
 }
 
-// The sheen's environment light: its albedo times the cosine-weighted mean radiance around N (the
-// irradiance map), as a wide lobe sees it; docs/lobe-sheen.md measures this against the reference.
-vec3 sheenIbl(LayerInfo l, vec3 irradiance)
+// Where the sheen lobe's light comes from: its centroid, s the sine of its angle from N toward V (C++
+// twin and the table: renderer/math/sheen_dominant_direction.h).
+vec3 sheenDominantDirection(vec3 N, vec3 V, float s)
 {
-    return irradiance * l.sheenColor * l.sheenAlbedo;
+    vec3 t = V - dot(N, V) * N;
+    float len = length(t);
+    vec3 T = len > 1e-6 ? t / len : vec3(0.0);
+    s *= min(len / 0.176, 1.0); // kSheenDirectionFadeSine: near N the lobe turns symmetric
+    return normalize(sqrt(max(1.0 - s * s, 0.0)) * N + s * T);
+}
+
+// The sheen's environment light: its albedo times the cosine-weighted mean radiance (the irradiance
+// map) around the lobe's dominant direction, as a wide lobe sees it; docs/lobe-sheen.md measures this
+// against the reference.
+vec3 sheenIbl(LayerInfo l, vec3 N, vec3 V)
+{
+    return iblIrradiance(sheenDominantDirection(N, V, l.sheenDirectionSine)) * l.sheenColor * l.sheenAlbedo;
 }
 #endif
 

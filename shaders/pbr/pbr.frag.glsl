@@ -205,7 +205,7 @@ void main()
     color += diffuse + specular;
 #endif
 #ifdef MATERIAL_SHEEN
-    sheenLight += sheenIbl(layers, irradiance) * m.ao;
+    sheenLight += sheenIbl(layers, N, V) * m.ao;
 #endif
 #ifdef MATERIAL_CLEARCOAT
     coatLight += clearcoatIbl(layers, V) * m.ao;

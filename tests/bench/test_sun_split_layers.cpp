@@ -16,15 +16,15 @@ using namespace lookbench;
 using namespace lookbench::bench;
 
 namespace {
-// Without the reference's noise (measured on llvmpipe, 48 x 48): the split 1.6-2.6 % for the coat and
-// 2.2-6.3 % for the sheen on the synthetic suns (the sheen's environment term at the rim: docs/lobe-sheen.md),
-// unsplit 23-56 %. sunset.exr: the coat 2.1-3.0 %, the sheen 5-20 % with or without the split (the
+// Without the reference's noise (measured on llvmpipe, 48 x 48): the split 1.4-2.8 % for the coat and
+// 1.5-6.0 % for the sheen on the synthetic suns (the sheen's environment term at the rim: docs/lobe-sheen.md),
+// unsplit 27-146 %. sunset.exr: the coat 1.4-2.5 %, the sheen 2.3-8.2 % split, 2.6-9.2 % unsplit (the
 // sheen's irradiance-times-albedo estimate on its horizon band).
 constexpr double kNoiseBound = 0.04;
 constexpr double kSyntheticCoatBound = 0.03;
 constexpr double kSyntheticSheenBound = 0.07;
-constexpr double kSunsetCoatBound = 0.035;
-constexpr double kSunsetSheenBound = 0.22;
+constexpr double kSunsetCoatBound = 0.03;
+constexpr double kSunsetSheenBound = 0.10;
 } // namespace
 
 class SunSplitLayersTest : public QObject {

@@ -5,6 +5,7 @@
 #include "math/brdf_lut_reference.h"
 #include "math/constants.h"
 #include "math/layered_brdf.h"
+#include "math/sheen_dominant_direction.h"
 
 #include <QTest>
 
@@ -85,6 +86,59 @@ private slots:
                  double(table[7 * kSheenLutSize + 5]));
         // Normal incidence, roughness 1: E = integral of D_charlie V cos, 0.1414 (a 2000^2 grid, measured).
         QVERIFY(std::abs(integrateSheenAlbedo(1.0, 1.0, 256) - 0.1414) < 1e-3);
+    }
+
+    // The sheen's environment lookup direction (math/sheen_dominant_direction.h): the table, read
+    // bilinearly between its texels as the GPU does, against the centroid of the lobe from a finer
+    // grid (96 steps) at NdotV and roughness between texel centres, where the lobe reflects anything
+    // (E > 1e-3; not so for a low ridge seen from near N). And what that buys: for linear
+    // environments a + b dot(d, w) with b = 0.9 a, the irradiance read there (a + 2/3 b dot(d, D),
+    // CONVENTIONS.md) against the lobe's own integral, relative to it, compared with reading at N.
+    // The C++ path only: the GLSL twin and the texture's layout are checked on the GPU by
+    // renderer_test_lobes_reference (the sheen in the studio, docs/lobe-sheen.md).
+    void sheenDirectionPointsAtTheLobe()
+    {
+        const int size = kSheenLutSize;
+        const std::vector<float> directions = computeSheenDominantTable(size, kSheenLutSteps);
+        double worst = 0.0, sumSq = 0.0, widest = 0.0, errorAtD = 0.0, errorAtN = 0.0;
+        int n = 0, lit = 0;
+        const glm::dvec3 N(0.0, 0.0, 1.0);
+        for (double NdotV : {0.03, 0.11, 0.26, 0.47, 0.68, 0.85, 0.97})
+            for (double r : {0.13, 0.29, 0.42, 0.61, 0.77, 0.93}) {
+                const glm::dvec3 V(std::sqrt(1.0 - NdotV * NdotV), 0.0, NdotV);
+                const glm::dvec3 m = integrateSheenCentroid(NdotV, r, 96);
+                const double E = integrateSheenAlbedo(NdotV, r, 96);
+                const glm::dvec3 centroid = glm::normalize(m);
+                const glm::dvec3 D = sheenDominantDirection(N, V, sampleSheenLut(directions, size, NdotV, r));
+                if (E < 1e-3) // a low ridge seen from near N sends almost nothing back: no direction to find
+                    continue;
+                const double angle = std::acos(std::clamp(glm::dot(D, centroid), -1.0, 1.0)) * 180.0 / kPi;
+                worst = std::max(worst, angle);
+                sumSq += angle * angle;
+                widest = std::max(widest, std::acos(centroid.z) * 180.0 / kPi);
+                ++n;
+                for (int k = 0; k < 16; ++k) { // directions d around the sphere
+                    const double phi = 2.0 * kPi * (k + 0.5) / 16.0, z = 1.0 - 2.0 * ((k * 7) % 16 + 0.5) / 16.0;
+                    const glm::dvec3 d(std::sqrt(1.0 - z * z) * std::cos(phi), std::sqrt(1.0 - z * z) * std::sin(phi), z);
+                    const double a = 1.0, b = 0.9;
+                    const double truth = a * E + b * glm::dot(d, m);
+                    const auto irradianceAt = [&](const glm::dvec3& w) { return E * (a + 2.0 / 3.0 * b * glm::dot(d, w)); };
+                    errorAtD += std::pow(irradianceAt(D) / truth - 1.0, 2.0);
+                    errorAtN += std::pow(irradianceAt(N) / truth - 1.0, 2.0);
+                    ++lit;
+                }
+            }
+        const double rms = std::sqrt(sumSq / n);
+        errorAtD = std::sqrt(errorAtD / lit);
+        errorAtN = std::sqrt(errorAtN / lit);
+        qInfo("sheen lookup direction against the lobe's centroid: RMS %.2f deg, worst %.2f deg (the centroid up to "
+              "%.1f deg from N); linear environments, b = 0.9 a: relative RMS %.4f at D, %.4f at N",
+              rms, worst, widest, errorAtD, errorAtN);
+        QVERIFY(widest > 60.0); // the lobe does lean far from N: the test is not trivial
+        // Measured 0.45 deg RMS, 1.99 worst; 7.4 % at D against 28 % at N.
+        QVERIFY2(rms < 1.0, qPrintable(QString::number(rms)));
+        QVERIFY2(worst < 4.0, qPrintable(QString::number(worst)));
+        QVERIFY2(errorAtD < 0.5 * errorAtN, qPrintable(QString::number(errorAtD)));
     }
 
     // Charlie's distribution is normalised: integral of D(h) cos(theta_h) over the hemisphere = 1.

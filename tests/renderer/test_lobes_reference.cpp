@@ -81,7 +81,7 @@ private slots:
             double constantBound, studioBound;
         } rows[] = {{BaseOnly, "base", 0.13, 0.45},          {SmoothBase, "base r=0.1", 0.2, 1.3},
                     {Coat, "coat", 0.05, 1.0},               {RoughCoat, "coat r=0.4", 0.08, 0.85},
-                    {Sheen, "sheen", 0.04, 0.35},            {Specular, "specular", 0.09, 0.32},
+                    {Sheen, "sheen", 0.04, 0.22},            {Specular, "specular", 0.09, 0.32},
                     {All, "all", 0.03, 0.45}};
         for (const auto& r : rows) {
             QTest::addRow("%s constant", r.name) << r.lobes << false << r.constantBound;
