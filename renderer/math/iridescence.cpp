@@ -100,11 +100,11 @@ glm::dvec3 evalIridescence(double outsideIor, double filmIor, double cosTheta1, 
     return glm::clamp(result, 0.0, 1.0);
 }
 
-glm::dvec3 schlickToF0(const glm::dvec3& f, double cosTheta)
+glm::dvec3 schlickToF0(const glm::dvec3& f, const glm::dvec3& f90, double cosTheta)
 {
     const double x = std::clamp(1.0 - cosTheta, 0.0, 1.0);
     const double x5 = std::min(x * x * x * x * x, 0.9999);
-    return (f - glm::dvec3(x5)) / (1.0 - x5);
+    return (f - f90 * x5) / (1.0 - x5);
 }
 
 } // namespace lookbench::brdf

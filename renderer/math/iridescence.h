@@ -41,8 +41,8 @@ inline double iridescenceThickness(double minimumNm, double maximumNm, double te
     return minimumNm + (maximumNm - minimumNm) * textureG;
 }
 
-// F0 from a Fresnel value F at cosTheta by inverting Schlick (F = F0 + (1 - F0) (1 - cos)^5): the Sample
-// Viewer's Schlick_to_F0, which gives the split-sum's average Fresnel its iridescent F0.
-glm::dvec3 schlickToF0(const glm::dvec3& f, double cosTheta);
+// F0 from a Fresnel value F at cosTheta by inverting Schlick (F = F0 + (F90 - F0) (1 - cos)^5): the Sample
+// Viewer's Schlick_to_F0 with a free F90, which gives the split sum its iridescent F0.
+glm::dvec3 schlickToF0(const glm::dvec3& f, const glm::dvec3& f90, double cosTheta);
 
 } // namespace lookbench::brdf

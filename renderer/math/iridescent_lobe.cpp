@@ -48,7 +48,7 @@ SplitSumWeights iridescentSplitSumWeights(const IridescentSurface& s, double Ndo
 {
     const double weight = iridescenceWeight(s.factor, s.thicknessNm);
     const glm::dvec3 film = iridescenceFresnel(s.f0, s.f90, s.filmIor, s.thicknessNm, NdotV);
-    const glm::dvec3 mixedF0 = glm::mix(s.f0, glm::clamp(schlickToF0(film, NdotV), 0.0, 1.0), weight);
+    const glm::dvec3 mixedF0 = glm::mix(s.f0, glm::clamp(schlickToF0(film, s.f90, NdotV), 0.0, 1.0), weight);
     const glm::dvec3 fssEss = mixedF0 * lut.x + s.f90 * lut.y;
     SplitSumWeights w;
     w.specular = fssEss;

@@ -85,11 +85,11 @@ vec3 iridescenceFresnel(vec3 f0, vec3 f90, float filmIor, float thicknessNm, flo
     return evalIridescence(1.0, filmIor, cosTheta, thicknessNm, min(f0 / weight, vec3(1.0))) * f90;
 }
 
-// F0 from a Fresnel value at cosTheta by inverting Schlick (the C++ twin's schlickToF0).
-vec3 schlickToF0(vec3 f, float cosTheta)
+// F0 from a Fresnel value at cosTheta by inverting Schlick with this F90 (the C++ twin's schlickToF0).
+vec3 schlickToF0(vec3 f, vec3 f90, float cosTheta)
 {
     float x = clamp(1.0 - cosTheta, 0.0, 1.0);
     float x2 = x * x;
     float x5 = min(x2 * x2 * x, 0.9999);
-    return (f - vec3(x5)) / (1.0 - x5);
+    return (f - f90 * x5) / (1.0 - x5);
 }

@@ -19,7 +19,7 @@ MaterialInfo withIridescence(MaterialInfo m, float NdotV)
 // split sum with iridescence, less its roughness-aware Fresnel: multiscatter.glsl says why).
 SplitSumWeights iridescentSplitSumWeights(MaterialInfo m, float NdotV, vec2 lut)
 {
-    vec3 mixedF0 = mix(m.f0, clamp(schlickToF0(m.iridescenceFresnel, NdotV), 0.0, 1.0), m.iridescenceFactor);
+    vec3 mixedF0 = mix(m.f0, clamp(schlickToF0(m.iridescenceFresnel, m.f90, NdotV), 0.0, 1.0), m.iridescenceFactor);
     vec3 FssEss = mixedF0 * lut.x + m.f90 * lut.y;
     SplitSumWeights w;
     w.specular = FssEss;

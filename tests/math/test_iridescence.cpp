@@ -176,6 +176,21 @@ private slots:
         QVERIFY2(chroma(thick) < 1e-3, qPrintable(QString::number(chroma(thick))));
     }
 
+    // Inverting Schlick gives back the F0 it was made from, with a free F90 (KHR_materials_specular
+    // scales it below 1), at every angle short of grazing.
+    void schlickInversionTakesF90()
+    {
+        for (double f90 : {1.0, 0.5, 0.1})
+            for (double c : {1.0, 0.7, 0.3, 0.05}) {
+                const glm::dvec3 f0(0.04, 0.3, 0.9), F90(f90);
+                const double x5 = std::pow(1.0 - c, 5.0);
+                const glm::dvec3 f = f0 + (F90 - f0) * x5;
+                const glm::dvec3 back = schlickToF0(f, F90, c);
+                QVERIFY2(glm::all(glm::lessThan(glm::abs(back - f0), glm::dvec3(1e-12))),
+                         qPrintable(QString("f90 %1 cos %2").arg(f90).arg(c)));
+            }
+    }
+
     // The split-sum weights with the film keep the white furnace: a white dielectric (diffuse 1)
     // reflects FssEss + FmsEms and diffuses the rest, exactly 1; a white metal's film reflects ~1
     // (F0 = 1 mirrors whatever the film does), so Ess + Ems = 1, less where the F0 that inverting
