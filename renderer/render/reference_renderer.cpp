@@ -252,7 +252,7 @@ void ReferenceRenderer::accumulateRows(const SceneDescription& scene, int rowFro
         m_renderer.renderHdrOnly(scene, m_width, m_height, true);
     } else { // the band as a tile of the image (render/tiled_render.h): the same pixels, fewer of them
         const ViewWindow shown = m_renderer.viewWindow();
-        m_renderer.setViewWindow(render::tileWindow({0, rowFromTop, m_width, rows}, m_width, m_height));
+        m_renderer.setViewWindow(render::subWindow(shown, render::tileWindow({0, rowFromTop, m_width, rows}, m_width, m_height)));
         try {
             m_renderer.renderHdrOnly(scene, m_width, rows, true);
         } catch (...) {

@@ -57,7 +57,7 @@ struct ReferenceSettings {
 
 struct ReferenceStats {
     int samplesPerPixel = 0;      // accumulated so far (0 before the first frame)
-    int frames = 0;               // reference frames in the mean
+    int frames = 0;               // passes in the mean (one per render() without a frame budget)
     double lastFrameMs = 0.0;     // wall clock of the last render() that added samples (GL finished)
     double totalMs = 0.0;         // since the last restart, the real-time frame included
     double rmsDifference = 0.0;   // RMS of real-time - reference over object pixels and RGB, scene-linear

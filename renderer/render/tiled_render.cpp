@@ -29,6 +29,16 @@ ViewWindow tileWindow(const TileRect& tile, int fullWidth, int fullHeight)
     return v;
 }
 
+ViewWindow subWindow(const ViewWindow& outer, const ViewWindow& inner)
+{
+    const glm::vec2 size = outer.ndcMax - outer.ndcMin;
+    ViewWindow v;
+    v.ndcMin = outer.ndcMin + (inner.ndcMin + 1.0f) * 0.5f * size;
+    v.ndcMax = outer.ndcMin + (inner.ndcMax + 1.0f) * 0.5f * size;
+    v.fullAspect = outer.fullAspect > 0.0f ? outer.fullAspect : inner.fullAspect;
+    return v;
+}
+
 glm::mat4 viewWindowCrop(const ViewWindow& window)
 {
     const glm::vec2 size = glm::max(window.ndcMax - window.ndcMin, glm::vec2(1e-12f));

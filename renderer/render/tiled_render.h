@@ -48,6 +48,10 @@ std::vector<TileRect> planTiles(int width, int height, int maxSide);
 // is ndc y = +1).
 ViewWindow tileWindow(const TileRect& tile, int fullWidth, int fullHeight);
 
+// `inner`, a window of a frame, within a frame that is itself the window `outer` of a larger view:
+// the same pixels as one window of that view (the whole view's `outer` gives `inner` back).
+ViewWindow subWindow(const ViewWindow& outer, const ViewWindow& inner);
+
 // The clip-space crop taking the window's NDC rectangle to [-1, 1]^2 (z untouched): applied after
 // the projection it makes the off-centre frustum of the window.
 glm::mat4 viewWindowCrop(const ViewWindow& window);

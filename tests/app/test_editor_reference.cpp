@@ -96,6 +96,10 @@ private slots:
         QVERIFY2(line.contains("16 / 64 spp (next pass 37 %)"), qPrintable(line));
         stats.passProgress = 0.0;
         QVERIFY(!referenceStatsText(stats, settings).contains("next pass"));
+        stats.samplesPerPixel = 0; // the first pass: no RMS yet
+        stats.passProgress = 0.5;
+        const QString first = referenceStatsText(stats, settings);
+        QVERIFY2(first.contains("first pass 50 %") && !first.contains("RMS"), qPrintable(first));
         QVERIFY(reference()->settings().frameBudgetMs == 0.0); // what the panel set ...
         QVERIFY(reference()->effectiveSettings().frameBudgetMs > 0.0); // ... and what the renderer gets
     }

@@ -80,6 +80,22 @@ private slots:
                 QVERIFY(std::abs(wholeAsTile[c][r] - full[c][r]) < 1e-6f);
     }
 
+    // A band of a tile (the reference's rows under a frame budget, drawn while a tiled export has
+    // set its window) is the same pixels as the band of the whole image it covers.
+    void aWindowOfAWindowIsTheSameWindowOfTheView()
+    {
+        const int w = 1920, h = 1080;
+        const TileRect tile{512, 256, 512, 256};
+        const ViewWindow outer = tileWindow(tile, w, h);
+        const ViewWindow band = tileWindow({0, 64, tile.width, 32}, tile.width, tile.height);
+        const ViewWindow composed = subWindow(outer, band);
+        const ViewWindow direct = tileWindow({tile.x, tile.y + 64, tile.width, 32}, w, h);
+        QVERIFY(glm::all(glm::lessThan(glm::abs(composed.ndcMin - direct.ndcMin), glm::vec2(1e-6f))));
+        QVERIFY(glm::all(glm::lessThan(glm::abs(composed.ndcMax - direct.ndcMax), glm::vec2(1e-6f))));
+        QCOMPARE(composed.fullAspect, direct.fullAspect);
+        QCOMPARE(subWindow(ViewWindow{}, band), band); // within the whole view: the band itself
+    }
+
     void outputTilesFitTheLimitAfterSupersampling()
     {
         QCOMPARE(outputTileSide(16384, 1024, 1), 1024);

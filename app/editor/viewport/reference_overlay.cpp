@@ -17,6 +17,13 @@ QString referenceStatsText(const ReferenceStats& stats, const ReferenceSettings&
 {
     if (stats.buildingModelRays)
         return QObject::tr("Reference  building the model's ray hierarchy (BVH)...  the real-time frame meanwhile");
+    // Before the first pass ends there is no difference to measure yet, and rows it has not reached
+    // still show the real-time frame.
+    if (stats.samplesPerPixel == 0 && stats.passProgress > 0.0)
+        return QObject::tr("Reference  first pass %1 %   %2 ms/frame   %3 s   (rows below it: the real-time frame)")
+            .arg(int(stats.passProgress * 100.0))
+            .arg(stats.lastFrameMs, 0, 'f', 1)
+            .arg(stats.totalMs / 1000.0, 0, 'f', 2);
     // A pass split into bands of rows (ReferenceSettings::frameBudgetMs): how far the next one is.
     const QString pass = stats.passProgress > 0.0
                              ? QObject::tr(" (next pass %1 %)").arg(int(stats.passProgress * 100.0))
