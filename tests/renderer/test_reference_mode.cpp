@@ -107,6 +107,17 @@ SceneDescription referenceScene()
     return s;
 }
 
+// A copper mirror with multiple scattering: in a constant environment the split sum is exact for it.
+SceneDescription copperMirrorScene()
+{
+    SceneDescription s = referenceScene();
+    s.options.multiScatter = true;
+    s.material.metallic = 1.0f;
+    s.material.roughness = 0.0f;
+    s.material.baseColor = glm::vec3(0.95f, 0.64f, 0.54f);
+    return s;
+}
+
 // Renders frames until `spp` samples per pixel are in the mean.
 void accumulate(ReferenceRenderer& reference, const SceneDescription& scene, int spp, int size = kSize)
 {
@@ -321,11 +332,7 @@ private slots:
     {
         HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
-        SceneDescription scene = referenceScene();
-        scene.options.multiScatter = true;
-        scene.material.metallic = 1.0f;
-        scene.material.roughness = 0.0f;
-        scene.material.baseColor = glm::vec3(0.95f, 0.64f, 0.54f);
+        SceneDescription scene = copperMirrorScene();
         accumulate(reference, scene, 512);
         const ReferenceStats& st = reference.stats();
         qInfo("mirror, constant environment: RMS %.5f, relative RMS %.5f over %.0f pixels", st.rmsDifference,
@@ -411,11 +418,7 @@ private slots:
     {
         HeadlessRenderer gpu(makeConstantEnvironment(glm::vec3(1.0f)));
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
-        SceneDescription scene = referenceScene();
-        scene.options.multiScatter = true;
-        scene.material.metallic = 1.0f;
-        scene.material.roughness = 0.0f;
-        scene.material.baseColor = glm::vec3(0.95f, 0.64f, 0.54f);
+        SceneDescription scene = copperMirrorScene();
         ReferenceSettings settings;
         settings.frameBudgetMs = 1e-6;
         settings.maxSamplesPerPixel = 64; // 8 passes of 8
