@@ -262,28 +262,19 @@ void ReferenceRenderer::accumulateRows(const SceneDescription& scene, int rowFro
         m_renderer.setViewWindow(shown);
     }
 
-    const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
-    glUseProgram(program);
     const float weight = float(samples) / float(m_stats.samplesPerPixel + samples);
-    glProgramUniform1f(program, kAccumulateWeight, weight);
-    glProgramUniform2i(program, kAccumulateOffset, 0, m_height - rowFromTop - rows); // GL rows from the bottom
-    glBindTextureUnit(0, m_renderer.hdrTexture());
-    glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-    glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(rows, kAccumulateGroup)), 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-    glUseProgram(0);
+    blendIntoMean(m_renderer.hdrTexture(), weight, m_height - rowFromTop - rows, rows); // GL rows from the bottom
 }
 
-void ReferenceRenderer::seedMeanWithRealtime()
+void ReferenceRenderer::blendIntoMean(GLuint frame, float weight, int meanRow, int rows)
 {
     const GLuint program = m_shaders.compute("reference/accumulate.comp.glsl");
     glUseProgram(program);
-    glProgramUniform1f(program, kAccumulateWeight, 1.0f);
-    glProgramUniform2i(program, kAccumulateOffset, 0, 0);
-    glBindTextureUnit(0, m_realtime.id());
+    glProgramUniform1f(program, kAccumulateWeight, weight);
+    glProgramUniform2i(program, kAccumulateOffset, 0, meanRow);
+    glBindTextureUnit(0, frame);
     glBindImageTexture(0, m_mean.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-    glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(m_height, kAccumulateGroup)), 1);
+    glDispatchCompute(GLuint(groups(m_width, kAccumulateGroup)), GLuint(groups(rows, kAccumulateGroup)), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
     glUseProgram(0);
@@ -345,8 +336,8 @@ void ReferenceRenderer::render(const SceneDescription& asShown, const RenderTarg
     bool added = false;
     if (!sameFrameContent(scene, width, height)) {
         restart(scene, width, height);
-        if (m_settings.frameBudgetMs > 0.0)
-            seedMeanWithRealtime();
+        if (m_settings.frameBudgetMs > 0.0) // what a banded first pass shows where it has not been
+            blendIntoMean(m_realtime.id(), 1.0f, 0, m_height);
         added = true; // the restart's real-time frame counts toward the run time
     }
     m_stats.lastRows = 0;

@@ -116,8 +116,9 @@ private:
     void accumulateRows(const SceneDescription& scene, int rowFromTop, int rows, int samples);
     // Rows for the next render() under frameBudgetMs (the image's height without one).
     int bandRows() const;
-    // Starts the mean as the real-time frame: what a banded first pass shows where it has not been.
-    void seedMeanWithRealtime();
+    // mean += (frame - mean) * weight over `rows` of the frame's rows from its bottom, landing at mean
+    // row `meanRow` (GL rows from the bottom; outside the mean is skipped).
+    void blendIntoMean(GLuint frame, float weight, int meanRow, int rows);
     void measureDifference();
     void drawDifference(const RenderTarget& target);
     // The environment's importance-sampling distribution (math/reference_environment_sampling.h).
