@@ -4,7 +4,8 @@
 // draws nothing; destroying the editor while a bake runs returns (the renderer joins its worker).
 // (Cancellation by a newer pose is checked in tests/renderer/test_ground_occlusion_thread.cpp, where the
 // bake can be held; here a re-bake of a moved model can end between two polls.)
-// Measured with events (frames swapped, the renderer's status at each), never with timings.
+// Measured with events (frames swapped, the renderer's status at each, the bake held at a gate), never
+// with timings.
 #include "render/scene_renderer.h"
 
 #include "editor/document/scene_document.h"
@@ -17,6 +18,10 @@
 
 #include <QTest>
 
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 using namespace lookbench;
@@ -29,6 +34,30 @@ std::shared_ptr<ModelData> largeMesh()
 {
     return test::sphereMeshModel(0.5f, glm::vec3(0.0f, 0.8f, 0.0f), kSegments, kRings);
 }
+// A gate the bake thread waits at (60 s at most, so a frame that waits for the bake ends the test
+// with a failure instead of a deadlock); open once released.
+struct Gate {
+    std::mutex mutex;
+    std::condition_variable changed;
+    bool open = false, reached = false;
+    void waitOpen()
+    {
+        std::unique_lock lock(mutex);
+        reached = true;
+        changed.wait_for(lock, std::chrono::seconds(60), [this] { return open; });
+    }
+    bool hasBeenReached()
+    {
+        std::lock_guard lock(mutex);
+        return reached;
+    }
+    void release()
+    {
+        std::lock_guard lock(mutex);
+        open = true;
+        changed.notify_all();
+    }
+};
 } // namespace
 
 class EditorBackgroundBakeTest : public QObject {
@@ -69,15 +98,23 @@ private slots:
         int mostPercent = -1;
         connect(viewport(), &ViewportWidget::backgroundProgress, &scope,
                 [&](const QString&, int percent) { mostPercent = std::max(mostPercent, percent); });
+        // The worker waits at its first note until the edit's frame is checked: however fast the bake
+        // (a few hundred ms here, about two frames), the frame must come while it runs.
+        const auto gate = std::make_shared<Gate>();
+        viewport()->setBackgroundNoteHook([gate] { gate->waitOpen(); });
         viewport()->setModel(largeMesh());
-        QTRY_VERIFY_WITH_TIMEOUT(!framesDuringBake.empty() && framesDuringBake.back(), 60000); // the bake began
+        QTRY_VERIFY_WITH_TIMEOUT(gate->hasBeenReached(), 60000); // the bake began, and is held
+        QTRY_VERIFY_WITH_TIMEOUT(!framesDuringBake.empty(), 60000);
         // An edit while it runs: its frame is presented before the bake ends.
         const size_t before = framesDuringBake.size();
         doc()->edit("exposure", [](SceneDescription& s) { s.display.exposureEV += 0.5f; });
         QTRY_VERIFY_WITH_TIMEOUT(framesDuringBake.size() > before, 60000);
-        QVERIFY2(framesDuringBake[before], "the edit's frame waited for the bake");
-        QVERIFY(viewport()->backgroundWork().running);
-        QVERIFY(!indicator->isHidden());
+        const bool runningAtTheEditsFrame = framesDuringBake[before];
+        const bool indicatorShown = !indicator->isHidden();
+        gate->release();
+        viewport()->setBackgroundNoteHook({});
+        QVERIFY2(runningAtTheEditsFrame, "the edit's frame waited for the bake");
+        QVERIFY(indicatorShown);
         QTRY_VERIFY_WITH_TIMEOUT(!viewport()->backgroundWork().running, 300000);
         // The frame after the bake uploads the map; the status bar says so and hides its bar.
         QTRY_COMPARE_WITH_TIMEOUT(viewport()->backgroundWork().groundOcclusionUploads, 1, 60000);

@@ -18,8 +18,22 @@ void ViewportWidget::startBackgroundWork()
     m_renderer->setBackgroundWork(true);
     // Called on the bake thread; the renderer's destructor joins it before this widget goes, and a
     // queued call still pending then is dropped with its context object (this).
-    m_renderer->setBackgroundListener(
-        [this] { QMetaObject::invokeMethod(this, [this] { onBackgroundWork(); }, Qt::QueuedConnection); });
+    m_renderer->setBackgroundListener([this] {
+        std::function<void()> hook;
+        {
+            std::lock_guard lock(m_noteHookMutex);
+            hook = m_backgroundNoteHook;
+        }
+        if (hook)
+            hook();
+        QMetaObject::invokeMethod(this, [this] { onBackgroundWork(); }, Qt::QueuedConnection);
+    });
+}
+
+void ViewportWidget::setBackgroundNoteHook(std::function<void()> hook)
+{
+    std::lock_guard lock(m_noteHookMutex);
+    m_backgroundNoteHook = std::move(hook);
 }
 
 BackgroundWorkStatus ViewportWidget::backgroundWork() const

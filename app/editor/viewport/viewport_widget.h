@@ -23,8 +23,9 @@
 #include <QTimer>
 
 #include <functional>
-#include <optional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,9 @@ public:
 
     // The renderer's work on its worker thread (issue 22: the ground occlusion bake; viewport_background.cpp).
     BackgroundWorkStatus backgroundWork() const;
+    // Tests: runs on the worker thread at each of its notes, before the UI hears of it, so a test can
+    // hold a bake there and check that frames go on meanwhile (set or clear it at any time).
+    void setBackgroundNoteHook(std::function<void()> hook);
 
 signals:
     // A background bake's progress (percent 0-100) and its end (percent -1); the status bar shows it.
@@ -223,6 +227,8 @@ private:
     std::shared_ptr<const ModelData> m_model;
     std::shared_ptr<const OcioConfig> m_ocio;
     int m_framesRendered = 0;
+    std::mutex m_noteHookMutex; // the hook is called on the worker, set on the UI thread
+    std::function<void()> m_backgroundNoteHook;
     Drag m_drag = Drag::None;
     QPointF m_lastMouse;
     ProbeOverlay* m_probe;
