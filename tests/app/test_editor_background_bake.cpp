@@ -15,13 +15,11 @@
 #include "editor/viewport/viewport_widget.h"
 #include "support/editor/editor_fixture.h"
 #include "support/test_scenes.h"
+#include "support/thread_gate.h"
 
 #include <QTest>
 
-#include <chrono>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 using namespace lookbench;
@@ -34,30 +32,6 @@ std::shared_ptr<ModelData> largeMesh()
 {
     return test::sphereMeshModel(0.5f, glm::vec3(0.0f, 0.8f, 0.0f), kSegments, kRings);
 }
-// A gate the bake thread waits at (60 s at most, so a frame that waits for the bake ends the test
-// with a failure instead of a deadlock); open once released.
-struct Gate {
-    std::mutex mutex;
-    std::condition_variable changed;
-    bool open = false, reached = false;
-    void waitOpen()
-    {
-        std::unique_lock lock(mutex);
-        reached = true;
-        changed.wait_for(lock, std::chrono::seconds(60), [this] { return open; });
-    }
-    bool hasBeenReached()
-    {
-        std::lock_guard lock(mutex);
-        return reached;
-    }
-    void release()
-    {
-        std::lock_guard lock(mutex);
-        open = true;
-        changed.notify_all();
-    }
-};
 } // namespace
 
 class EditorBackgroundBakeTest : public QObject {
@@ -100,7 +74,7 @@ private slots:
                 [&](const QString&, int percent) { mostPercent = std::max(mostPercent, percent); });
         // The worker waits at its first note until the edit's frame is checked: however fast the bake
         // (a few hundred ms here, about two frames), the frame must come while it runs.
-        const auto gate = std::make_shared<Gate>();
+        const auto gate = std::make_shared<test::ThreadGate>();
         viewport()->setBackgroundNoteHook([gate] { gate->waitOpen(); });
         viewport()->setModel(largeMesh());
         QTRY_VERIFY_WITH_TIMEOUT(gate->hasBeenReached(), 60000); // the bake began, and is held

@@ -14,6 +14,7 @@
 #include "support/test_environments.h"
 #include "support/test_scenes.h"
 #include "support/test_support.h"
+#include "support/thread_gate.h"
 
 #include <QTest>
 
@@ -55,27 +56,6 @@ bool sameMap(const render::GroundOcclusionMap& a, const render::GroundOcclusionM
     return a.size == b.size && a.occlusion.size() == b.occlusion.size() && a.uvFromWorld == b.uvFromWorld &&
            std::memcmp(a.occlusion.data(), b.occlusion.data(), a.occlusion.size() * sizeof(float)) == 0;
 }
-
-// A one-shot gate the bake thread waits at (with a limit, so that a frame that waits for the bake
-// ends the test with a failure instead of a deadlock).
-struct Gate {
-    std::mutex mutex;
-    std::condition_variable changed;
-    bool open = false, reached = false;
-    void waitOpen()
-    {
-        std::unique_lock lock(mutex);
-        reached = true;
-        changed.notify_all();
-        changed.wait_for(lock, std::chrono::seconds(60), [this] { return open; });
-    }
-    void release()
-    {
-        std::lock_guard lock(mutex);
-        open = true;
-        changed.notify_all();
-    }
-};
 
 // Waits (events from the bake thread, 5 minutes at most) until `done` holds.
 template <typename F> bool waitFor(std::mutex& mutex, std::condition_variable& cv, F done)
@@ -178,7 +158,7 @@ private slots:
     void destroyedMidBakeCancelsAndJoins()
     {
         const auto model = sphereMeshModel(kRadius, kCentre, kSegments, kRings);
-        Gate gate; // before the job, so a failed check's early return joins the worker first
+        test::ThreadGate gate; // before the job, so a failed check's early return joins the worker first
         std::atomic<int> notes{0};
         auto job = std::make_unique<render::GroundOcclusionJob>();
         job->setListener([&] {
@@ -202,7 +182,7 @@ private slots:
     {
         // What the worker's listener captures comes first, so it outlives the renderers' workers even
         // when a failed check returns early.
-        Gate gate;
+        test::ThreadGate gate;
         std::mutex mutex;
         std::condition_variable noted;
         std::atomic<bool> armed{true};
