@@ -14,7 +14,7 @@ struct SplitSumWeights {
 // The scale and bias are the LUT's integral of Schlick's F0 (1 - Fc) + F90 Fc over the lobe, so
 // F0 A + F90 B is the lobe's albedo as the reference integrates it (CONVENTIONS.md). The Sample
 // Viewer's roughness-aware F0 + (max(1 - r, F0) - F0) (1 - NdotV)^5 in place of F0 counts the grazing
-// Fresnel twice: 18 % too bright a dark dielectric in a white furnace (docs/ibl.md).
+// Fresnel twice (docs/ibl.md, "The scale's Fresnel", measures it).
 SplitSumWeights splitSumWeights(vec3 f0, vec3 f90, vec2 lut)
 {
     vec3 FssEss = f0 * lut.x + f90 * lut.y;
