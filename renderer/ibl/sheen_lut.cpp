@@ -1,30 +1,27 @@
 #include "ibl/sheen_lut.h"
 
 #include "math/layered_brdf.h"
-#include "math/sheen_dominant_direction.h"
 
 namespace lookbench {
 
-const std::vector<float>& SheenLut::table(int* size)
+const brdf::SheenLutTables& SheenLut::tables(int* size)
 {
-    static const std::vector<float> data = brdf::computeSheenLut(brdf::kSheenLutSize, brdf::kSheenLutSteps);
+    static const brdf::SheenLutTables data = brdf::computeSheenLutTables(brdf::kSheenLutSize, brdf::kSheenLutSteps);
     if (size)
         *size = brdf::kSheenLutSize;
     return data;
 }
 
-const std::vector<float>& SheenLut::directionTable(int* size)
+const std::vector<float>& SheenLut::table(int* size)
 {
-    static const std::vector<float> data = brdf::computeSheenDominantTable(brdf::kSheenLutSize, brdf::kSheenLutSteps);
-    if (size)
-        *size = brdf::kSheenLutSize;
-    return data;
+    return tables(size).albedo;
 }
 
 SheenLut::SheenLut() : m_texture(gl::createTexture(GL_TEXTURE_2D))
 {
-    const std::vector<float>& albedo = table(&m_size);
-    const std::vector<float>& direction = directionTable(nullptr);
+    const brdf::SheenLutTables& t = tables(&m_size);
+    const std::vector<float>& albedo = t.albedo;
+    const std::vector<float>& direction = t.directionSine;
     std::vector<float> texels(albedo.size() * 2);
     for (size_t i = 0; i < albedo.size(); ++i) {
         texels[2 * i] = albedo[i];

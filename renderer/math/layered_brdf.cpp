@@ -4,6 +4,7 @@
 #include "math/brdf_lut_reference.h"
 #include "math/constants.h"
 #include "math/sampling.h"
+#include "math/sheen_dominant_direction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -102,21 +103,32 @@ double integrateSheenAlbedo(double NdotV, double r, int steps)
     return 2.0 * sum; // the lobe is symmetric about the plane of N and V
 }
 
-glm::dvec3 integrateSheenCentroid(double NdotV, double r, int steps)
+SheenMoments integrateSheenMoments(double NdotV, double r, int steps)
 {
-    glm::dvec3 sum(0.0);
-    forEachSheenCell(NdotV, r, steps, [&](const glm::dvec3& L, double w) { sum += L * w; });
-    return glm::dvec3(2.0 * sum.x, 0.0, 2.0 * sum.z); // the mirror half cancels y and doubles x and z
+    double albedo = 0.0;
+    glm::dvec3 centroid(0.0);
+    forEachSheenCell(NdotV, r, steps, [&](const glm::dvec3& L, double w) {
+        albedo += w;
+        centroid += L * w;
+    });
+    // The mirror half doubles the albedo and x and z, and cancels y.
+    return {2.0 * albedo, glm::dvec3(2.0 * centroid.x, 0.0, 2.0 * centroid.z)};
 }
 
-std::vector<float> computeSheenLut(int size, int steps)
+SheenLutTables computeSheenLutTables(int size, int steps)
 {
-    std::vector<float> table(size_t(size) * size_t(size));
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x)
-            table[size_t(y) * size_t(size) + size_t(x)] =
-                float(integrateSheenAlbedo(brdfLutNdotV(x, size), brdfLutRoughness(y, size), steps));
-    return table;
+    SheenLutTables t;
+    t.albedo.resize(size_t(size) * size_t(size));
+    t.directionSine.resize(t.albedo.size());
+    forEachLutRowInParallel(size, [&](int y) {
+        for (int x = 0; x < size; ++x) {
+            const SheenMoments m = integrateSheenMoments(brdfLutNdotV(x, size), brdfLutRoughness(y, size), steps);
+            const size_t i = size_t(y) * size_t(size) + size_t(x);
+            t.albedo[i] = float(m.albedo);
+            t.directionSine[i] = float(sheenDominantSine(m.centroid));
+        }
+    });
+    return t;
 }
 
 double sampleSheenLut(const std::vector<float>& table, int size, double NdotV, double r)

@@ -53,17 +53,27 @@ double sheenBrdfCosine(double r, const glm::dvec3& N, const glm::dvec3& V, const
 // roughness the lobe is a thin ridge near the horizon, where cosine samples are rare; the grid
 // converges as 1 / steps^2 (docs/lobe-sheen.md gives its error at the 48 steps the table uses).
 double integrateSheenAlbedo(double NdotV, double r, int steps);
-// The same grid's integral of L times sheenBrdfCosine: the lobe's centroid, unnormalised, in the frame
-// N = +Z, V in the xz plane toward +x (y is 0: the lobe is symmetric about that plane).
-glm::dvec3 integrateSheenCentroid(double NdotV, double r, int steps);
+// One pass of the same grid: the albedo (integrateSheenAlbedo's, the same sum) and the integral of L
+// times sheenBrdfCosine, the lobe's centroid unnormalised, in the frame N = +Z, V in the xz plane
+// toward +x (y is 0: the lobe is symmetric about that plane).
+struct SheenMoments {
+    double albedo = 0.0;
+    glm::dvec3 centroid{0.0};
+};
+SheenMoments integrateSheenMoments(double NdotV, double r, int steps);
 // The sheen lobe's scale 1 / max(E, 1): a lobe whose albedo passes 1 is brought back to 1.
 inline double sheenNormalisation(double sheenAlbedo) { return 1.0 / std::max(sheenAlbedo, 1.0); }
 
-// The sheen albedo table the GPU samples (ibl/sheen_lut.h): size x size, s = NdotV, t = sheen
-// roughness, texel centres as the BRDF LUT (brdfLutNdotV / brdfLutRoughness); index y * size + x.
+// The sheen tables the GPU samples (ibl/sheen_lut.h): size x size, s = NdotV, t = sheen roughness,
+// texel centres as the BRDF LUT (brdfLutNdotV / brdfLutRoughness); index y * size + x. Per texel the
+// albedo E and the sine of the lobe centroid's angle (math/sheen_dominant_direction.h), from one
+// pass of a steps x steps grid, rows on all cores.
 constexpr int kSheenLutSize = 32;
 constexpr int kSheenLutSteps = 48;
-std::vector<float> computeSheenLut(int size, int steps);
+struct SheenLutTables {
+    std::vector<float> albedo, directionSine;
+};
+SheenLutTables computeSheenLutTables(int size, int steps);
 // Bilinear lookup of such a table at (NdotV, r), as the GPU's linear filter with clamp to edge does.
 double sampleSheenLut(const std::vector<float>& table, int size, double NdotV, double r);
 

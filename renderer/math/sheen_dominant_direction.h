@@ -9,16 +9,18 @@
 
 #include <glm/glm.hpp>
 
-#include <vector>
+#include <algorithm>
+#include <cmath>
 
 namespace lookbench::brdf {
 
 // s of a centroid (frame: N = +Z, V in the xz plane toward +x): its x over its length; 0 for none.
-double sheenDominantSine(const glm::dvec3& centroid);
-
-// The table in the sheen LUT's layout (brdfLutNdotV / brdfLutRoughness texel centres, index
-// y * size + x): s per texel from a steps x steps grid.
-std::vector<float> computeSheenDominantTable(int size, int steps);
+// The table of it is math/layered_brdf.h's computeSheenLutTables.
+inline double sheenDominantSine(const glm::dvec3& centroid)
+{
+    const double length = glm::length(centroid);
+    return length > 1e-12 ? std::clamp(centroid.x / length, -1.0, 1.0) : 0.0;
+}
 
 // Below the table's first column (NdotV 0.984, V 10.1 degrees from N) s fades to 0 with the sine of
 // V's angle, as the lobe turns symmetric about N; T is then ill-defined, and a constant s would

@@ -32,7 +32,7 @@ LayeredSurface whiteBase(bool metal, double r, double NdotV)
 
 const std::vector<float>& table()
 {
-    static const std::vector<float> t = computeSheenLut(kSheenLutSize, kSheenLutSteps);
+    static const std::vector<float> t = computeSheenLutTables(kSheenLutSize, kSheenLutSteps).albedo;
     return t;
 }
 
@@ -67,7 +67,7 @@ private slots:
     // which is why the lobe is normalised by 1 / max(E, 1).
     void sheenLutMatchesBruteForce()
     {
-        const std::vector<float> table = computeSheenLut(kSheenLutSize, kSheenLutSteps);
+        const std::vector<float> table = computeSheenLutTables(kSheenLutSize, kSheenLutSteps).albedo;
         double worst = 0.0, largest = 0.0;
         for (int y = 0; y < kSheenLutSize; y += 3)
             for (int x = 0; x < kSheenLutSize; x += 3) {
@@ -99,15 +99,16 @@ private slots:
     void sheenDirectionPointsAtTheLobe()
     {
         const int size = kSheenLutSize;
-        const std::vector<float> directions = computeSheenDominantTable(size, kSheenLutSteps);
+        const std::vector<float> directions = computeSheenLutTables(size, kSheenLutSteps).directionSine;
         double worst = 0.0, sumSq = 0.0, widest = 0.0, errorAtD = 0.0, errorAtN = 0.0;
         int n = 0, lit = 0;
         const glm::dvec3 N(0.0, 0.0, 1.0);
         for (double NdotV : {0.03, 0.11, 0.26, 0.47, 0.68, 0.85, 0.97})
             for (double r : {0.13, 0.29, 0.42, 0.61, 0.77, 0.93}) {
                 const glm::dvec3 V(std::sqrt(1.0 - NdotV * NdotV), 0.0, NdotV);
-                const glm::dvec3 m = integrateSheenCentroid(NdotV, r, 96);
-                const double E = integrateSheenAlbedo(NdotV, r, 96);
+                const SheenMoments moments = integrateSheenMoments(NdotV, r, 96);
+                const glm::dvec3 m = moments.centroid;
+                const double E = moments.albedo;
                 const glm::dvec3 centroid = glm::normalize(m);
                 const glm::dvec3 D = sheenDominantDirection(N, V, sampleSheenLut(directions, size, NdotV, r));
                 if (E < 1e-3) // a low ridge seen from near N sends almost nothing back: no direction to find
