@@ -33,6 +33,10 @@ void addRenderCheckOptions(QCommandLineParser& parser)
     parser.addOption({"contact-occlusion", "The sphere darkens the environment lighting around it (the sky it hides)."});
     parser.addOption({"shadow-catcher", "The ground plane shows only the shadows over the background; with "
                                         "--transparent a PNG keeps only their alpha (needs the ground: --ground)."});
+    parser.addOption({"specular", "How the environment's specular lobe is shaded: split-sum (one prefiltered "
+                                  "lookup) or sampled (64 importance-sampled taps of the true lobe, closer to the "
+                                  "reference; the look's choice, else split-sum).",
+                      "HOW"});
     parser.addOption({"split-sun", "Split the HDRI's sun off as a directional light of its angular size with a shadow "
                                    "map; the rest bakes without it (the reference still sees the whole HDRI)."});
     parser.addOption({"reference", "Render the Monte Carlo reference (environment and lights traced against the "
@@ -59,6 +63,12 @@ std::optional<int> readRenderCheckOptions(const QCommandLineParser& parser, cons
     request.shadows = parser.isSet("shadows");
     request.contactOcclusion = parser.isSet("contact-occlusion");
     request.splitSun = parser.isSet("split-sun");
+    if (parser.isSet("specular")) {
+        const QString how = parser.value("specular");
+        if (how != "split-sum" && how != "sampled")
+            return fail(kCommand, "--specular must be split-sum or sampled, got '" + how + "'");
+        request.sampledSpecular = how == "sampled";
+    }
     if (parser.isSet("light-size")) {
         const auto size = doubleOption(parser, "light-size", 0.05, 0.0, 100.0, kCommand);
         if (!size)

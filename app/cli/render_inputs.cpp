@@ -200,6 +200,8 @@ std::optional<RenderInputs> gatherRenderInputs(const RenderRequest& request, std
     }
     if (request.splitSun)
         scene.environment.splitSun = true;
+    if (request.sampledSpecular)
+        scene.options.sampledSpecular = *request.sampledSpecular;
 
     // The look's OCIO config, loaded now (its LUTs checked with it).
     if (!ocioConfigPath.empty()) {

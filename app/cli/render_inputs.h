@@ -33,6 +33,7 @@ struct RenderRequest {
     bool contactOcclusion = false;    // --contact-occlusion
     bool shadowCatcher = false;       // --shadow-catcher: the ground shows only its shadows
     bool splitSun = false;            // --split-sun: the HDRI's sun as a directional light (docs/hdri-sun.md)
+    std::optional<bool> sampledSpecular; // --specular sampled / split-sum (RenderOptions::sampledSpecular)
     float aspect = 4.0f / 3.0f; // of the output, for framing a scene that has no look
 };
 

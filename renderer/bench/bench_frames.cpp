@@ -276,6 +276,10 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
              s.material.anisotropy = 0.8f;
              s.material.anisotropyRotation = 0.5f;
          }},
+        // The specular lobe by 64 importance-sampled taps (RenderOptions::sampledSpecular, docs/ibl.md)
+        // against the split sum's one lookup: a render option, so "zero" is the option on.
+        {"sampled_specular", BenchScene::Sphere, [](SceneDescription& s) { s.options.sampledSpecular = false; },
+         [](SceneDescription& s) { s.options.sampledSpecular = true; }},
         // The thin film (docs/lobe-iridescence.md): the same key off, on a metal so the film shows.
         {"iridescence", BenchScene::Sphere, [](SceneDescription& s) { s.material.iridescence = 0.0f; },
          [](SceneDescription& s) {

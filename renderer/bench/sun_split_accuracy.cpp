@@ -83,6 +83,11 @@ double SunSplitRow::splitDenoised() const
     return std::sqrt(std::max(split * split - referenceNoise * referenceNoise, 0.0));
 }
 
+double SunSplitRow::splitSampledDenoised() const
+{
+    return std::sqrt(std::max(splitSampled * splitSampled - referenceNoise * referenceNoise, 0.0));
+}
+
 std::vector<SunSplitEnvironment> sunSplitEnvironments(const std::string& name, HdrImage sunHdri)
 {
     std::vector<SunSplitEnvironment> out;
@@ -91,7 +96,8 @@ std::vector<SunSplitEnvironment> sunSplitEnvironments(const std::string& name, H
         SunSky sky;
         sky.sunRadiusDegrees = radius;
         const double e = 35.0 * kPi / 180.0, a = 20.0 * kPi / 180.0;
-        sky.sunDirection = glm::vec3(float(std::cos(e) * std::cos(a)), float(std::sin(e)), float(std::cos(e) * std::sin(a)));
+        sky.sunDirection =
+            glm::vec3(float(std::cos(e) * std::cos(a)), float(std::sin(e)), float(std::cos(e) * std::sin(a)));
         char label[64];
         std::snprintf(label, sizeof label, "synthetic sun %.1f deg", double(radius));
         out.push_back({label, makeSunSky(sky, 1024, 512)});
@@ -238,6 +244,10 @@ SunSplitReport measureSunSplit(ShaderLibrary& shaders, const std::vector<SunSpli
                 renderer.setEnvironment(split.maps);
                 renderer.renderHdrOnly(scene, size, size, false);
                 const std::vector<float> realtimeSplit = renderer.readHdrPixels(nullptr, nullptr);
+                SceneDescription sampledScene = scene;
+                sampledScene.options.sampledSpecular = true;
+                renderer.renderHdrOnly(sampledScene, size, size, false);
+                const std::vector<float> realtimeSplitSampled = renderer.readHdrPixels(nullptr, nullptr);
                 std::vector<float> restA, restB, realtimeRest;
                 if (sunless) {
                     split.maps->sun.present = false; // the split's maps without their sun light
@@ -254,13 +264,15 @@ SunSplitReport measureSunSplit(ShaderLibrary& shaders, const std::vector<SunSpli
                 row.roughness = roughness;
                 row.hasBreakdown = bool(sunless);
                 const SphereMask mask = sphereMask(a, b, size);
-                RmsSum unsplitSum, splitSum, noiseSum, vsSum, restSum, sunSum, rimSum, centreSum, restNoiseSum;
+                RmsSum unsplitSum, splitSum, sampledSum, noiseSum, vsSum, restSum, sunSum, rimSum, centreSum,
+                    restNoiseSum;
                 for (size_t k = 0; k < mask.pixels.size(); ++k) {
                     const size_t i = mask.pixels[k];
                     const double la = luminance(a, i), lb = luminance(b, i), ref = 0.5 * (la + lb);
                     const double splitValue = luminance(realtimeSplit, i), unsplitValue = luminance(realtimeUnsplit, i);
                     unsplitSum.add((unsplitValue - ref) / ref);
                     splitSum.add((splitValue - ref) / ref);
+                    sampledSum.add((luminance(realtimeSplitSampled, i) - ref) / ref);
                     // The mean of two independent halves: its noise is half their difference.
                     noiseSum.add(0.5 * (la - lb) / ref);
                     vsSum.add((splitValue - unsplitValue) / std::max(unsplitValue, 1e-6));
@@ -276,6 +288,7 @@ SunSplitReport measureSunSplit(ShaderLibrary& shaders, const std::vector<SunSpli
                 row.pixels = int(mask.pixels.size());
                 row.unsplit = unsplitSum.rms();
                 row.split = splitSum.rms();
+                row.splitSampled = sampledSum.rms();
                 row.referenceNoise = noiseSum.rms();
                 row.splitVsUnsplit = vsSum.rms();
                 row.breakdown.rim = rimSum.rms();
@@ -313,6 +326,7 @@ nlohmann::json toJson(const SunSplitReport& report)
                         {"referenceNoise", r.referenceNoise},
                         {"rmsRelativeUnsplitDenoised", r.unsplitDenoised()},
                         {"rmsRelativeSplitDenoised", r.splitDenoised()},
+                        {"rmsRelativeSplitSampledDenoised", r.splitSampledDenoised()},
                         {"splitVsUnsplit", r.splitVsUnsplit},
                         {"rmsRelativeRim", r.breakdown.rim},
                         {"rmsRelativeCentre", r.breakdown.centre},

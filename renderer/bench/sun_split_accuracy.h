@@ -68,11 +68,14 @@ struct SunSplitRow {
     double unsplit = 0.0, split = 0.0; // RMS relative luminance difference to the reference
     double referenceNoise = 0.0;       // the reference's own RMS relative noise (estimated from its halves)
     double splitVsUnsplit = 0.0;       // RMS relative difference of the split real-time image to the unsplit one
+    // The split with RenderOptions::sampledSpecular (the lobe by 64 importance-sampled taps), same reference.
+    double splitSampled = 0.0;
     bool hasBreakdown = false;
     SunSplitBreakdown breakdown;
     // The real-time error without the reference's noise: sqrt(rms^2 - noise^2) (the two are independent).
     double unsplitDenoised() const;
     double splitDenoised() const;
+    double splitSampledDenoised() const;
     int pixels = 0;
 };
 

@@ -28,7 +28,7 @@ glm::dvec2 integrateBrdfLut(double NdotV, double roughness, unsigned samples,
 // GLSL twin: sampleGgxVisibleNormal() in shaders/common/sampling.glsl.
 glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& V, double alpha, const glm::dvec2& xi);
 // Exact Smith G1 of GGX, the normalisation of the visible-normal distribution.
-// GLSL twin: smithG1Ggx() in shaders/reference/environment_estimator.glsl.
+// GLSL twin: smithG1Ggx() in shaders/common/brdf.glsl.
 double smithG1Ggx(double NdotV, double alpha);
 
 // Texel centre coordinates of a size x size LUT in GPU layout (s = NdotV, t = roughness).

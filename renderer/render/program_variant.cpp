@@ -23,6 +23,7 @@ ProgramVariant canonical(const ProgramVariant& v)
         c.features = v.features.normalised();
         c.extraPointLights = c.features.has(ShaderFeature::UsePunctualLight) ? v.extraPointLights : 0;
         c.referenceIbl = v.referenceIbl;
+        c.sampledSpecular = v.sampledSpecular && !v.referenceIbl && c.features.has(ShaderFeature::UseIbl);
     } else if (isSkyPass(v.pass)) {
         c.features.set(ShaderFeature::UseIbl, v.features.has(ShaderFeature::UseIbl));
         c.background = v.background;
@@ -49,8 +50,8 @@ std::uint64_t ProgramVariant::packed() const
     const ProgramVariant c = canonical(*this);
     const std::uint64_t output = c.directDisplay ? 1u + unsigned(*c.directDisplay) : 0u;
     return (std::uint64_t(c.features.bits()) << kFeatures) | (std::uint64_t(c.extraPointLights) << kExtraLights) |
-           (std::uint64_t(c.referenceIbl) << kReferenceIbl) | (output << kOutput) |
-           (std::uint64_t(c.pass) << kPass) | (std::uint64_t(c.background) << kBackground) |
+           (std::uint64_t(c.referenceIbl) << kReferenceIbl) | (std::uint64_t(c.sampledSpecular) << kSampledSpecular) |
+           (output << kOutput) | (std::uint64_t(c.pass) << kPass) | (std::uint64_t(c.background) << kBackground) |
            (std::uint64_t(c.resolveSamples) << kResolveSamples);
 }
 
@@ -62,6 +63,8 @@ ShaderDefines ProgramVariant::defines() const
         d = c.features.defines();
         if (c.referenceIbl)
             d.emplace("REFERENCE_IBL", "1");
+        if (c.sampledSpecular)
+            d.emplace("SAMPLED_SPECULAR_IBL", "1");
         if (c.extraPointLights > 0)
             d.emplace("EXTRA_POINT_LIGHTS", std::to_string(c.extraPointLights));
     } else if (isSkyPass(c.pass)) {

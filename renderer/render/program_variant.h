@@ -7,6 +7,8 @@
 //               sky passes keep USE_IBL (bit 7) only
 //   bits 32-33  EXTRA_POINT_LIGHTS = 0..3 (only with USE_PUNCTUAL_LIGHT)              PBR
 //   bit  34     REFERENCE_IBL: the reference mode's Monte Carlo environment term      PBR
+//   bit  35     SAMPLED_SPECULAR_IBL: the specular lobe by filtered importance        PBR with
+//               sampling (RenderOptions::sampledSpecular)                              USE_IBL
 //   bits 36-39  output: 0 scene-linear HDR, 1 + Tonemapper for DIRECT_DISPLAY with
 //               its TONEMAP_* (the display folded into the pass)                       every pass
 //   bits 40-42  ProgramPass
@@ -39,6 +41,7 @@ struct ProgramVariant {
     ShaderKey features;
     int extraPointLights = 0;
     bool referenceIbl = false;
+    bool sampledSpecular = false; // dropped under REFERENCE_IBL or without USE_IBL
     std::optional<Tonemapper> directDisplay; // set: the pass writes display-encoded colour
     BackgroundMode background = BackgroundMode::Environment;
     int resolveSamples = 0;
@@ -53,6 +56,7 @@ namespace variant_bits {
 constexpr int kFeatures = 0, kFeatureWidth = 32;
 constexpr int kExtraLights = 32, kExtraLightWidth = 2;
 constexpr int kReferenceIbl = 34;
+constexpr int kSampledSpecular = 35;
 constexpr int kOutput = 36, kOutputWidth = 4;
 constexpr int kPass = 40, kPassWidth = 3;
 constexpr int kBackground = 43, kBackgroundWidth = 2;
@@ -62,6 +66,7 @@ constexpr int kResolveSamples = 45, kResolveSampleWidth = 4;
 static_assert(kShaderFeatureBits <= variant_bits::kFeatureWidth);
 static_assert(kMaxExtraPointLights < (1 << variant_bits::kExtraLightWidth));
 static_assert(variant_bits::kExtraLights + variant_bits::kExtraLightWidth <= variant_bits::kReferenceIbl);
+static_assert(variant_bits::kSampledSpecular < variant_bits::kOutput);
 static_assert(1 + int(Tonemapper::Hable) < (1 << variant_bits::kOutputWidth));
 static_assert(kProgramPassCount <= (1 << variant_bits::kPassWidth));
 static_assert(int(BackgroundMode::SolidColor) < (1 << variant_bits::kBackgroundWidth));

@@ -78,9 +78,11 @@ struct SceneRenderer::Impl {
     bool editedTexturesValid = false;
     std::string lastKey;
     std::uint32_t lastKeyBits = 0;
+    bool lastKeySampled = false;
     int drawCalls = 0;
     int culledDraws = 0;     // draws of this frame outside the view frustum (not issued)
     int extraLightCount = 0; // enabled SceneDescription::extraLights, as the frame uniforms count them
+    bool sampledSpecular = false; // RenderOptions::sampledSpecular of the frame being drawn
     std::string lastDisplayError;
     std::vector<std::string> displayErrors;
     bool referenceIbl = false; // renderHdrOnly(..., true): REFERENCE_IBL programs
@@ -115,6 +117,7 @@ struct SceneRenderer::Impl {
         v.features = key;
         v.extraPointLights = extraLightCount;
         v.referenceIbl = referenceIbl;
+        v.sampledSpecular = sampledSpecular;
         v.directDisplay = directTonemapper;
         return programs.get(v);
     }
@@ -161,6 +164,7 @@ void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const Fram
     const ShaderKey sceneKey =
         withSunFeatures(sceneFeatures(scene, environmentValid()), environment.get(), scene.environment, referenceIbl);
     extraLightCount = enabledExtraLights(scene);
+    sampledSpecular = scene.options.sampledSpecular;
     // The edited material: shared by the sphere, the plane and (when applied) the model.
     // Texture look-ups build cache keys (strings): only redo them when the material's maps changed.
     if (!editedTexturesValid || editedTextureRefs != scene.material.textures) {
@@ -175,9 +179,12 @@ void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const Fram
                 [this](const ShaderKey& k) { return pbrProgram(k); });
     culledDraws = int(list.culled.size());
     coverage = list.coverage;
-    if (list.shownKey.bits() != lastKeyBits || lastKey.empty()) {
-        lastKey = list.shownKey.toString();
+    // The frame-wide variant bit the material key lacks is named with it (program_variant.h).
+    const bool sampled = sampledSpecular && !referenceIbl && list.shownKey.has(ShaderFeature::UseIbl);
+    if (list.shownKey.bits() != lastKeyBits || sampled != lastKeySampled || lastKey.empty()) {
+        lastKey = list.shownKey.toString() + (sampled ? "|SAMPLED_SPECULAR_IBL" : "");
         lastKeyBits = list.shownKey.bits();
+        lastKeySampled = sampled;
     }
 }
 

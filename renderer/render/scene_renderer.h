@@ -59,6 +59,7 @@ struct FrameStats {
     int culledDraws = 0;           // material draws skipped as outside the view frustum
     int programsCompiledThisFrame = 0;
     std::string shaderKey;         // permutation of the main material program, for the UI and tests
+                                   // (with |SAMPLED_SPECULAR_IBL when RenderOptions::sampledSpecular draws)
     bool directDisplay = false;    // the frame took the direct display path (see the file comment)
     bool displayResolved = false;  // the MSAA resolve wrote the displayed picture (no display pass)
     double coveredFraction = 1.0;  // share of the frame's pixels inside its coverage rectangle

@@ -258,6 +258,7 @@ void readOptions(ObjectReader& r, RenderOptions& o)
         throw FieldError{r.field("msaaSamples"), "must be 1, 2, 4 or 8, got " + std::to_string(o.msaaSamples)};
     r.boolean("multiScatter", o.multiScatter);
     r.boolean("contactOcclusion", o.contactOcclusion); // issue 22
+    r.boolean("sampledSpecular", o.sampledSpecular);
 }
 
 void readHeader(const json& root, json& rest)
@@ -478,6 +479,7 @@ std::string lookToJson(const LookDocument& document, const fs::path& folder)
     options["msaaSamples"] = s.options.msaaSamples;
     options["multiScatter"] = s.options.multiScatter;
     options["contactOcclusion"] = s.options.contactOcclusion; // issue 22
+    options["sampledSpecular"] = s.options.sampledSpecular;
     return out.dump(2) + "\n";
 }
 

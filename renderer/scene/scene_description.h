@@ -82,6 +82,11 @@ struct RenderOptions {
     // Issue 22: the preview sphere occludes the environment of what is around it (the ground), by the
     // exact cosine-weighted fraction of the sky it hides (render/contact_occlusion.h).
     bool contactOcclusion = false;
+    // The environment's specular lobe by filtered importance sampling (64 taps of the prefiltered map
+    // along the true lobe, shaders/pbr/sampled_specular.glsl) instead of the split sum's one lookup:
+    // the lobe's stretch at grazing angles and its multiple scattering shaped as the reference shapes
+    // them (docs/ibl.md). Frames drawn at a reduced size while the user interacts keep the split sum.
+    bool sampledSpecular = false;
     bool operator==(const RenderOptions&) const = default;
 };
 

@@ -20,6 +20,14 @@ float geometrySmith(float NdotV, float NdotL, float k)
     return geometrySchlickGgx(NdotV, k) * geometrySchlickGgx(NdotL, k);
 }
 
+// Exact Smith G1 of GGX: the masking the visible-normal pdf carries (not the Schlick fit).
+// C++ twin: smithG1Ggx() in renderer/math/brdf_lut_reference.h.
+float smithG1Ggx(float NdotV, float alpha)
+{
+    float a2 = alpha * alpha;
+    return 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
+}
+
 float smithKIbl(float roughness) { return roughness * roughness * 0.5; }
 float smithKDirect(float roughness) { return (roughness + 1.0) * (roughness + 1.0) / 8.0; }
 

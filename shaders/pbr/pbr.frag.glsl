@@ -34,6 +34,9 @@
 #ifdef HEIGHT_AS_BUMP
 #include "pbr/bump.glsl"
 #endif
+// Unconditionally (its functions are compiled under SAMPLED_SPECULAR_IBL only): an include in a
+// disabled block would swallow the reference estimator's includes of the same files.
+#include "pbr/sampled_specular.glsl"
 #ifdef REFERENCE_IBL
 // Last, and only here: files are included once per program, so an include inside a disabled block
 // would swallow a later file's include of the same dependency.
@@ -177,8 +180,26 @@ void main()
 #else
     vec3 R = reflect(-V, N);
 #endif
+#if defined(SAMPLED_SPECULAR_IBL) && !defined(MATERIAL_IRIDESCENCE)
+    // The lobe by its own samples; the multiple scattering scales it as the reference does, in its
+    // shape (the split sum's irradiance-shaped term was 10 % off on a rough metal: docs/ibl.md).
+#ifdef MATERIAL_ANISOTROPY
+    vec2 lobeAlphas = anisotropicAlphas(m.alphaRoughness, m.anisotropyStrength);
+    SampledSpecular lobe = sampledSpecularIbl(N, m.anisotropicT, m.anisotropicB, V, NdotV, m.perceptualRoughness,
+                                              lobeAlphas.x, lobeAlphas.y, m.f0, m.f90);
+    vec3 compensation = directEnergyCompensation(m.f0, vec2(lobe.albedo, 0.0));
+#else
+    vec3 lobeT, lobeB;
+    sampledSpecularViewFrame(N, V, lobeT, lobeB);
+    SampledSpecular lobe = sampledSpecularIbl(N, lobeT, lobeB, V, NdotV, m.perceptualRoughness, m.alphaRoughness,
+                                              m.alphaRoughness, m.f0, m.f90);
+    vec3 compensation = directEnergyCompensation(m.f0, lut);
+#endif
+    vec3 specular = lobe.radiance * compensation;
+#else
     R = specularDominantDirection(N, R, NdotV, m.perceptualRoughness, m.f0, m.f90);
     vec3 specular = iblPrefiltered(R, m.perceptualRoughness) * w.specular + irradiance * w.multiScatter;
+#endif
     vec3 diffuse = irradiance * m.diffuseColor;
 #ifdef MATERIAL_TRANSMISSION
     // Refraction through the environment (single interface, thin-walled): the transmitted lobe

@@ -45,14 +45,6 @@ vec3 referenceEnvironmentRadiance(vec3 worldDirection)
     return textureLod(uEnvironmentMap, environmentDirection(worldDirection), 0.0).rgb * uEnvironment.x;
 }
 
-// Exact Smith G1 of GGX: the masking the visible-normal pdf carries (not the Schlick fit).
-// C++ twin: smithG1Ggx() in renderer/math/brdf_lut_reference.h.
-float smithG1Ggx(float NdotV, float alpha)
-{
-    float a2 = alpha * alpha;
-    return 2.0 * NdotV / (NdotV + sqrt(a2 + (1.0 - a2) * NdotV * NdotV));
-}
-
 // C++ twin: reference::cosineSampleHemisphere() in renderer/math/reference_sampling.h.
 vec3 cosineSampleHemisphere(vec2 xi)
 {

@@ -10,6 +10,7 @@
 #include "editor/document/scene_document.h"
 #include "editor/editor_main.h"
 #include "editor/main_window.h"
+#include "editor/panels/environment_panel.h"
 #include "editor/viewport/false_colour_legend.h"
 #include "editor/viewport/pixel_probe.h"
 #include "editor/viewport/viewport_widget.h"
@@ -19,6 +20,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QMouseEvent>
 #include <QTest>
 #include <QUndoStack>
@@ -195,6 +197,41 @@ private slots:
         }
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(24, 0));
         QCOMPARE(view()->reducedFrames(), reduced);
+    }
+
+    // The sampled specular lobe (Environment panel): the frame drawn when input stops samples, the
+    // frames drawn during a drag keep the split sum's lookup, whatever their size.
+    void sampledSpecularWaitsForTheDragToEnd()
+    {
+        QCheckBox* box = m_editor.window()->environmentPanel()->sampledSpecularBox();
+        QVERIFY(!box->isChecked() && !doc()->scene().options.sampledSpecular);
+        QVERIFY(QTest::qWaitFor([&] { return !view()->interacting(); }, 3000)); // the last test's drag settled
+        QVERIFY(waitForFrame());
+        QVERIFY(!view()->lastFrameSampledSpecular());
+        box->click();
+        QVERIFY(doc()->scene().options.sampledSpecular);
+        QVERIFY(waitForFrame());
+        QVERIFY(view()->lastFrameSampledSpecular());
+        QTest::qWait(render::InteractiveResolution::kSettleMs + 100);
+        view()->interactiveResolution().setBudgetMs(1e9); // full-size frames during the drag too
+        const QPoint c = view()->rect().center();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, c);
+        int fastFrames = 0;
+        for (int i = 1; i <= 3; ++i) {
+            sendMove(view(), c + QPoint(8 * i, 0), Qt::LeftButton, Qt::NoModifier);
+            QVERIFY(waitForFrame());
+            if (view()->interacting()) { // a frame drawn while input continues
+                QVERIFY(!view()->lastFrameSampledSpecular());
+                ++fastFrames;
+            }
+        }
+        QVERIFY(fastFrames > 0);
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(24, 0));
+        QVERIFY(QTest::qWaitFor([&] { return !view()->interacting() && view()->lastFrameSampledSpecular(); }, 3000));
+        box->click();
+        QVERIFY(!doc()->scene().options.sampledSpecular);
+        QVERIFY(waitForFrame());
+        QVERIFY(!view()->lastFrameSampledSpecular());
     }
 
     void exports4096SquarePngInTiles()

@@ -30,6 +30,9 @@ constexpr double kSyntheticDielectricBound = 0.04;
 constexpr double kSyntheticMetalBound = 0.052;
 constexpr double kSunsetDielectricBound = 0.04;
 constexpr double kSunsetMetalBound = 0.10;
+// With the sampled specular lobe (RenderOptions::sampledSpecular, docs/ibl.md): sunset.exr's metals
+// 2.2-3.6 %, the synthetic skies' 0.8-3.5 %; the dielectrics as the split sum's (their specular is small).
+constexpr double kSampledBound = 0.04;
 } // namespace
 
 class SunSplitAccuracyTest : public QObject {
@@ -49,9 +52,10 @@ class SunSplitAccuracyTest : public QObject {
                   e.bakeMsSplit);
         for (const SunSplitRow& r : report.rows)
             qInfo("%-24s %-10s roughness %.1f: unsplit %6.2f %%, split %6.2f %% (reference noise %.2f %%; without it "
-                  "%.2f %% and %.2f %%; %d pixels)",
+                  "%.2f %% and %.2f %%, sampled specular %.2f %%; %d pixels)",
                   r.environment.c_str(), r.material.c_str(), double(r.roughness), 100.0 * r.unsplit, 100.0 * r.split,
-                  100.0 * r.referenceNoise, 100.0 * r.unsplitDenoised(), 100.0 * r.splitDenoised(), r.pixels);
+                  100.0 * r.referenceNoise, 100.0 * r.unsplitDenoised(), 100.0 * r.splitDenoised(),
+                  100.0 * r.splitSampledDenoised(), r.pixels);
         for (const SunSplitRow& r : report.rows)
             qInfo(
                 "%-24s %-10s roughness %.1f: the split's error from its remaining environment %.2f %% (noise %.2f %%), "
@@ -72,6 +76,13 @@ class SunSplitAccuracyTest : public QObject {
             const double bound = sunset ? (metal ? kSunsetMetalBound : kSunsetDielectricBound)
                                         : (metal ? kSyntheticMetalBound : kSyntheticDielectricBound);
             QVERIFY2(r.splitDenoised() < bound, what);
+            // The sampled lobe is never worse than the split sum's lookup (within the reference's noise),
+            // and on sunset.exr's metals, where the lookup's N = V = R lobe and its irradiance-shaped
+            // multiple scattering were 6-9 % off, it takes most of the error away.
+            QVERIFY2(r.splitSampledDenoised() < kSampledBound, what);
+            QVERIFY2(r.splitSampledDenoised() <= r.splitDenoised() + 0.5 * r.referenceNoise, what);
+            if (sunset && metal)
+                QVERIFY2(r.splitSampledDenoised() < 0.5 * r.splitDenoised(), what);
             // The split never makes the image worse (within the reference's noise).
             QVERIFY2(r.splitDenoised() <= r.unsplitDenoised() + 0.5 * r.referenceNoise, what);
             if (!sunset) // a dominant sun: the split is what brings the error down, by far

@@ -41,10 +41,10 @@ class SunSplitLayersTest : public QObject {
         const SunSplitReport report = measureSunSplit(shaders, {m_environments[index]}, settings);
         for (const SunSplitRow& r : report.rows)
             qInfo("%-24s %-10s roughness %.1f: unsplit %6.2f %%, split %6.2f %% (reference noise %.2f %%; without it "
-                  "%.2f %% and %.2f %%; split vs unsplit real-time %.2f %%; %d pixels)",
+                  "%.2f %% and %.2f %%, sampled specular %.2f %%; split vs unsplit real-time %.2f %%; %d pixels)",
                   r.environment.c_str(), r.material.c_str(), double(r.roughness), 100.0 * r.unsplit, 100.0 * r.split,
                   100.0 * r.referenceNoise, 100.0 * r.unsplitDenoised(), 100.0 * r.splitDenoised(),
-                  100.0 * r.splitVsUnsplit, r.pixels);
+                  100.0 * r.splitSampledDenoised(), 100.0 * r.splitVsUnsplit, r.pixels);
         for (const SunSplitEnvironmentReport& e : report.environments)
             QVERIFY2(e.found, e.name.c_str());
         for (const SunSplitRow& r : report.rows) {
@@ -58,6 +58,8 @@ class SunSplitLayersTest : public QObject {
                                         : (coat ? kSyntheticCoatBound : kSyntheticSheenBound);
             QVERIFY2(r.splitDenoised() < bound, what);
             QVERIFY2(r.splitDenoised() <= r.unsplitDenoised() + 0.5 * r.referenceNoise, what);
+            // The base's lobe sampled (docs/ibl.md) leaves the layers as they were, within the noise.
+            QVERIFY2(r.splitSampledDenoised() <= r.splitDenoised() + 0.5 * r.referenceNoise, what);
             if (!sunset)
                 QVERIFY2(r.splitDenoised() < 0.3 * r.unsplitDenoised(), what);
         }

@@ -208,6 +208,10 @@ private slots:
                 QVERIFY(absent.find("MATERIAL_VOLUME") == std::string::npos);
                 QVERIFY(zero.find("MATERIAL_VOLUME") != std::string::npos);
             }
+            if (name == "sampled_specular") { // the same material key, the frame's variant bit added
+                QVERIFY(absent.find("SAMPLED_SPECULAR_IBL") == std::string::npos);
+                QVERIFY(zero.find("SAMPLED_SPECULAR_IBL") != std::string::npos);
+            }
             if (name == "blend") {
                 QVERIFY(absent.find("ALPHA_BLEND") == std::string::npos);
                 QVERIFY(zero.find("ALPHA_BLEND") != std::string::npos);
@@ -216,7 +220,8 @@ private slots:
         QCOMPARE(features, (std::set<std::string>{"height_map", "normal_map", "point_light", "transmission",
                                                   "point_shadows", "clearcoat", "sheen", "specular", "volume",
                                                   "blend", "lobe_textures", "anisotropy", "contact_occlusion",
-                                                  "model_occlusion", "shadow_catcher", "iridescence"}));
+                                                  "model_occlusion", "shadow_catcher", "iridescence",
+                                                  "sampled_specular"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));

@@ -1,5 +1,5 @@
-// `lookbench render --aov / --ground / --light-position / --reference` (issue 22) as a user runs it:
-// AOV values against analytic geometry (sphere pixels lie on the sphere, normals are (p - c) / R,
+// `lookbench render --aov / --ground / --light-position / --reference / --specular` (issue 22) as a user
+// runs it: AOV values against analytic geometry (sphere pixels lie on the sphere, normals are (p - c) / R,
 // depth is the distance to the eye, the ground is the plane y = -1), a reference still with its
 // numbers printed, and bad values refused with a message.
 #include "render/aov_image.h"
@@ -124,6 +124,35 @@ private slots:
         QVERIFY(a.px != b.px);
     }
 
+    // --specular sampled shades a metal's reflections with the sampled lobe: a frame of its own,
+    // finite; split-sum is the default.
+    void specularChoosesTheLobe()
+    {
+        TempDir dir;
+        TempDir materials;
+        const std::string metal = materials.file("metal.json");
+        QVERIFY(writeTextFile(metal, R"({"schemaVersion": 1, "name": "metal", "baseColor": [0.9, 0.6, 0.5], "metallic": 1,
+                           "roughness": 0.5})"));
+        const QStringList scene = {"render",     "--size",     "32x32", "--samples", "1", "--no-light",
+                                   "--material", QString::fromStdString(metal)};
+        Image frames[3];
+        const QStringList choices[3] = {{}, {"--specular", "split-sum"}, {"--specular", "sampled"}};
+        for (int i = 0; i < 3; ++i) {
+            const QString out = QString::fromStdString(dir.file("f" + std::to_string(i) + ".exr"));
+            const auto r = runLookbench(scene + choices[i] + QStringList{"--out", out});
+            QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+            frames[i] = readImageFloat(out.toStdString());
+            QCOMPARE(frames[i].width, 32);
+            for (float v : frames[i].px)
+                QVERIFY(std::isfinite(v));
+        }
+        QVERIFY(frames[0].px == frames[1].px);
+        double diff = 0.0;
+        for (size_t k = 0; k < frames[0].px.size(); ++k)
+            diff = std::max(diff, double(std::abs(frames[2].px[k] - frames[0].px[k])));
+        QVERIFY2(diff > 0.01, qPrintable(QString::number(diff)));
+    }
+
     void badValuesAreRefused()
     {
         TempDir dir;
@@ -143,6 +172,7 @@ private slots:
             {{"--reference", "--transparent", "--out", png}, "do not apply"},
             {{"--reference", "--supersample", "2", "--out", png}, "do not apply"},
             {{"--aov", "depth", "--size", "5000x64", "--out", exr}, "at most 4096x4096"},
+            {{"--specular", "ggx", "--out", exr}, "--specular must be split-sum or sampled"},
         };
         for (const auto& c : cases) {
             const auto r = runLookbench(QStringList{"render", "--size", "8x8"} + c.args);

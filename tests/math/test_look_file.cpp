@@ -71,7 +71,7 @@ LookDocument fullLook(const fs::path& folder)
     s.compare.otherPanes = {paneSettings(-1.0f, Tonemapper::Linear, DisplayView::Clipping),
                             paneSettings(2.0f, Tonemapper::Hable, DisplayView::FalseColour),
                             paneSettings(0.5f, Tonemapper::AcesHill, DisplayView::Clipping)};
-    s.options = {2, false, true};
+    s.options = {2, false, true, true};
     return doc;
 }
 

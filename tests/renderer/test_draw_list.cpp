@@ -309,6 +309,19 @@ private slots:
         QVERIFY(!v.defines().count("EXTRA_POINT_LIGHTS"));
         QCOMPARE((v.packed() >> 32) & 3u, std::uint64_t(0));
 
+        // The sampled specular lobe: bit 35 with the environment, never with the reference's estimator.
+        ProgramVariant sampled;
+        sampled.features.set(ShaderFeature::UseIbl);
+        sampled.sampledSpecular = true;
+        QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(1));
+        QVERIFY(sampled.defines().count("SAMPLED_SPECULAR_IBL"));
+        sampled.referenceIbl = true;
+        QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(0));
+        QVERIFY(!sampled.defines().count("SAMPLED_SPECULAR_IBL"));
+        sampled.referenceIbl = false;
+        sampled.features.set(ShaderFeature::UseIbl, false);
+        QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(0));
+
         ProgramVariant sky;
         sky.pass = ProgramPass::SkyResolve;
         sky.features.set(ShaderFeature::UseIbl);
@@ -348,6 +361,7 @@ private slots:
                                              std::uint32_t((std::uint64_t(1) << kShaderFeatureBits) - 1u));
             v.extraPointLights = int(rng() % 4);
             v.referenceIbl = rng() % 2;
+            v.sampledSpecular = rng() % 2;
             if (rng() % 2)
                 v.directDisplay = Tonemapper(rng() % (1 + int(Tonemapper::Hable)));
             v.background = BackgroundMode(rng() % 3);

@@ -45,7 +45,7 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
       m_intensity(new FloatControl(0, 10, 3, this)), m_blur(new FloatControl(0, 1, 2, this)),
       m_backgroundColor(new ColorButton(this)), m_progress(new QProgressBar(this)), m_status(new QLabel(this)),
       m_splitSun(new QCheckBox(tr("Split sun"), this)), m_sunShadows(new QCheckBox(tr("Sun shadows"), this)),
-      m_sun(new QLabel(this))
+      m_sun(new QLabel(this)), m_sampledSpecular(new QCheckBox(tr("Sampled specular"), this))
 {
     auto* form = new QFormLayout(this);
     for (const QString& path : builtInHdris())
@@ -76,6 +76,11 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     form->addRow(m_splitSun);
     form->addRow(m_sunShadows);
     form->addRow(m_sun);
+    m_sampledSpecular->setObjectName("sampledSpecular");
+    m_sampledSpecular->setToolTip(tr("Shade the environment's reflections with 64 samples of the true lobe instead of "
+                                     "one prefiltered lookup: closer to the reference at grazing angles and on rough "
+                                     "metals, slower (frames drawn while you drag keep the fast lookup)"));
+    form->addRow(m_sampledSpecular);
     m_progress->setRange(0, 100);
     m_progress->hide();
     m_status->setWordWrap(true);
@@ -111,6 +116,10 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     });
     connect(m_sunShadows, &QCheckBox::toggled, this, [this](bool on) {
         m_document->edit(tr("Sun shadows"), [&](SceneDescription& d) { d.environment.sunShadows = on; });
+    });
+    connect(m_sampledSpecular, &QCheckBox::toggled, this, [this](bool on) {
+        m_document->edit(on ? tr("Sampled specular") : tr("Split-sum specular"),
+                         [&](SceneDescription& d) { d.options.sampledSpecular = on; });
     });
     const EnvironmentSettings defaults;
     m_rotation->setDefaultValue(double(defaults.rotationDegrees));
@@ -181,6 +190,10 @@ QString EnvironmentPanel::sunText() const
 
 void EnvironmentPanel::refresh(SceneParts parts)
 {
+    if (parts & ScenePart::Options) {
+        const QSignalBlocker block(m_sampledSpecular);
+        m_sampledSpecular->setChecked(m_document->scene().options.sampledSpecular);
+    }
     if (!(parts & ScenePart::Environment))
         return;
     const EnvironmentSettings& env = m_document->scene().environment;

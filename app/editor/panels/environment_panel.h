@@ -48,6 +48,7 @@ public:
     QString statusText() const;
     QCheckBox* splitSunBox() const { return m_splitSun; }
     QCheckBox* sunShadowsBox() const { return m_sunShadows; }
+    QCheckBox* sampledSpecularBox() const { return m_sampledSpecular; }
     QString sunText() const;
 
 signals:
@@ -69,6 +70,7 @@ private:
     QCheckBox* m_splitSun;   // issue 22: EnvironmentSettings::splitSun
     QCheckBox* m_sunShadows; // EnvironmentSettings::sunShadows
     QLabel* m_sun;           // the detection's result
+    QCheckBox* m_sampledSpecular; // RenderOptions::sampledSpecular
 };
 
 } // namespace lookbench::editor

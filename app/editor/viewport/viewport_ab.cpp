@@ -23,9 +23,8 @@ int ViewportWidget::abFramesOfA() const
     return m_abRenderer ? m_abRenderer->framesOfA() : 0;
 }
 
-void ViewportWidget::renderScene(const RenderTarget& target)
+void ViewportWidget::renderScene(const SceneDescription& b, const RenderTarget& target)
 {
-    const SceneDescription& b = m_document->scene();
     if (!abActive()) {
         m_renderer->render(b, target);
         return;

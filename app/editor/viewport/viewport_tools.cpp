@@ -30,8 +30,10 @@ void ViewportWidget::noteInput()
 void ViewportWidget::onSettled()
 {
     m_interacting = false;
-    if (m_lastFrameScale < 1.0)
-        update(); // the one full-resolution frame; then nothing until the next change
+    // The one full frame (full resolution, the sampled specular lobe if asked); then nothing until the
+    // next change.
+    if (m_lastFrameScale < 1.0 || (m_document->scene().options.sampledSpecular && !m_lastFrameSampled))
+        update();
 }
 
 void ViewportWidget::autoRotateStep()

@@ -151,10 +151,19 @@ void ViewportWidget::paintGL()
         const double scale = m_reference->active() || abActive() ? 1.0 : m_resolution->scaleFor(interacting());
         QElapsedTimer clock;
         clock.start();
+        // While the user drags, the specular lobe takes the split sum's one lookup; the frame that
+        // follows when input stops samples it, as the document asks.
+        const bool fastSpecular = interacting() && m_document->scene().options.sampledSpecular;
+        std::optional<SceneDescription> interactive;
+        if (fastSpecular) {
+            interactive = m_document->scene();
+            interactive->options.sampledSpecular = false;
+        }
+        const SceneDescription& scene = interactive ? *interactive : m_document->scene();
         if (scale < 1.0) {
-            render::renderReducedFrame(*m_renderer, m_document->scene(), target, scale, &m_hdrWidth, &m_hdrHeight);
+            render::renderReducedFrame(*m_renderer, scene, target, scale, &m_hdrWidth, &m_hdrHeight);
         } else if (!m_reference->active()) {
-            renderScene(target);
+            renderScene(scene, target);
             m_hdrWidth = target.width;
             m_hdrHeight = target.height;
         } else {
@@ -172,6 +181,7 @@ void ViewportWidget::paintGL()
             else
                 m_resolution->recordFullFrame(ms);
             m_lastFrameScale = scale;
+            m_lastFrameSampled = m_renderer->lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") != std::string::npos;
             ++(scale < 1.0 ? m_reducedFrames : m_fullFrames);
         }
     } catch (const std::exception& e) {
@@ -331,7 +341,7 @@ QImage ViewportWidget::renderDisplayImage(int width, int height)
     {
         // Qt's own FBO wrapper: the app never issues GL calls itself.
         QOpenGLFramebufferObject fbo(width, height, QOpenGLFramebufferObject::NoAttachment);
-        renderScene(RenderTarget{fbo.handle(), width, height});
+        renderScene(m_document->scene(), RenderTarget{fbo.handle(), width, height});
         // The renderer binds framebuffers behind Qt's back, so Qt's idea of the bound one is stale:
         // bind ours through Qt before reading it back.
         fbo.bind();

@@ -143,6 +143,8 @@ public:
     int reducedFrames() const { return m_reducedFrames; }
     int fullFrames() const { return m_fullFrames; }
     double lastFrameScale() const { return m_lastFrameScale; }
+    // The last real-time frame's key named SAMPLED_SPECULAR_IBL (RenderOptions::sampledSpecular drew).
+    bool lastFrameSampledSpecular() const { return m_lastFrameSampled; }
     render::InteractiveResolution& interactiveResolution() { return *m_resolution; }
     bool interacting() const { return m_interacting; }
 
@@ -184,9 +186,9 @@ private:
     void autoRotateStep();
     void releaseRenderer();
     bool abActive() const;
-    // The document's scene into `target`: the A/B split while a snapshot is taken, else the plain frame
-    // (viewport_ab.cpp).
-    void renderScene(const RenderTarget& target);
+    // `scene` (the document's, or its copy for a frame drawn while the user drags) into `target`: the
+    // A/B split while a snapshot is taken, else the plain frame (viewport_ab.cpp).
+    void renderScene(const SceneDescription& scene, const RenderTarget& target);
     void refreshAbOverlay();
     void onDocumentChanged(SceneParts parts);
 
@@ -246,6 +248,7 @@ private:
     int m_reducedFrames = 0;
     int m_fullFrames = 0;
     double m_lastFrameScale = 1.0;
+    bool m_lastFrameSampled = false;
 };
 
 } // namespace lookbench::editor

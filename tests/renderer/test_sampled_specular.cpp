@@ -1,0 +1,191 @@
+// The specular lobe by filtered importance sampling (RenderOptions::sampledSpecular, docs/ibl.md): the
+// GPU's taps against the C++ twin (math/sampled_specular.h) on the sphere's pixels in a six-colour
+// environment whose prefiltered mips are known exactly (each face one colour, mixed toward the mean by
+// mip), so every tap's direction, footprint and weight is checked; the white furnace (the lobe and its
+// compensation keep a white metal at 1); and the option reaching the frame only as a permutation.
+#include "math/cube_map.h"
+#include "math/ibl_reference.h"
+#include "math/sampled_specular.h"
+#include "render/aov_image.h"
+#include "render/ray_scene.h"
+#include "scene/camera.h"
+#include "support/brdf_lut_lookup.h"
+#include "support/headless_renderer.h"
+#include "support/test_environments.h"
+#include "support/test_scenes.h"
+#include "support/test_support.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace lookbench;
+using namespace lookbench::test;
+
+namespace {
+constexpr int kSize = 80;
+constexpr int kFaceSize = 16; // makeFaceEnvironment's prefiltered cube
+
+SceneDescription metalSphere(float roughness, bool sampled)
+{
+    SceneDescription s = bareScene();
+    s.options.msaaSamples = 1;
+    s.options.multiScatter = true;
+    s.options.sampledSpecular = sampled;
+    s.environment.background = BackgroundMode::SolidColor;
+    s.environment.backgroundColor = glm::vec3(0.0f);
+    s.material.baseColor = glm::vec3(0.9f, 0.6f, 0.5f);
+    s.material.metallic = 1.0f;
+    s.material.roughness = roughness;
+    return s;
+}
+
+// The GPU's seamless bilinear lookup of one mip of the face cube: texels past a face's edge are the
+// neighbouring face's (found through the texel centre's direction).
+glm::dvec3 faceCubeLevel(const FaceColours& colours, const glm::dvec3& direction, int level)
+{
+    const glm::dvec3 mean(averageColour(colours));
+    const double blend = std::min(1.0, double(level) / double(kTestPrefilterLevels - 1));
+    const int n = std::max(kFaceSize >> level, 1);
+    int face = 0;
+    double s = 0.0, t = 0.0;
+    cubeFaceFromDirection(direction, &face, &s, &t);
+    const double x = s * n - 0.5, y = t * n - 0.5;
+    const double x0 = std::floor(x), y0 = std::floor(y), fx = x - x0, fy = y - y0;
+    glm::dvec3 sum(0.0);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const int xi = int(x0) + i, yi = int(y0) + j;
+            int texelFace = face;
+            if (xi < 0 || xi >= n || yi < 0 || yi >= n) {
+                double ts = 0.0, tt = 0.0;
+                cubeFaceFromDirection(cubeFaceDirection(face, (xi + 0.5) / n, (yi + 0.5) / n), &texelFace, &ts, &tt);
+            }
+            const double w = (i ? fx : 1.0 - fx) * (j ? fy : 1.0 - fy);
+            sum += w * glm::mix(glm::dvec3(colours[size_t(texelFace)]), mean, blend);
+        }
+    return sum;
+}
+
+// iblPrefiltered() of shaders/pbr/ibl.glsl on the face cube: the alpha^2 blend's lod, then trilinear.
+glm::dvec3 faceCubePrefiltered(const FaceColours& colours, const glm::dvec3& direction, double roughness)
+{
+    const double lod = std::clamp(prefilterLod(roughness, kTestPrefilterLevels), 0.0, double(kTestPrefilterLevels - 1));
+    const int m = std::min(int(lod), kTestPrefilterLevels - 2);
+    const double f = lod - m;
+    return glm::mix(faceCubeLevel(colours, direction, m), faceCubeLevel(colours, direction, m + 1), f);
+}
+
+struct PixelComparison {
+    double rms = 0.0, worst = 0.0;
+    int pixels = 0;
+};
+
+} // namespace
+
+class SampledSpecularTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<HeadlessContext> m_context;
+
+  private slots:
+    void initTestCase() { m_context = requireContext(); }
+
+    // Measured (llvmpipe, 80 x 80), roughness 0.2 / 0.5 / 0.9: RMS 0.70 / 0.14 / 0.09 %, worst 8.0 / 1.1 /
+    // 0.7 % (a narrow lobe across a face's edge, where the tessellated sphere's interpolated normal
+    // moves the taps over the colour step); the split sum's frames are 18-26 % RMS from the twin (so
+    // the sampled path is what draws).
+    void matchesTheCppTwin()
+    {
+        const FaceColours colours = sixColours();
+        HeadlessRenderer h(makeFaceEnvironment(colours));
+        for (const float roughness : {0.2f, 0.5f, 0.9f}) {
+            const SceneDescription s = metalSphere(roughness, true);
+            const HdrFrame frame = h.renderHdr(s, kSize, kSize);
+            QVERIFY(h.renderer.lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") != std::string::npos);
+            const HdrFrame splitSum = h.renderHdr(metalSphere(roughness, false), kSize, kSize);
+            QVERIFY(h.renderer.lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") == std::string::npos);
+            const render::RayScene rays(s, nullptr);
+            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
+            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
+            const glm::dvec3 eye(cameraPosition(s.camera)), f0(s.material.baseColor), f90(1.0);
+            const double alpha = double(roughness) * double(roughness);
+            const PrefilteredLookup lookup = [&](const glm::dvec3& d, double r) {
+                return faceCubePrefiltered(colours, d, r);
+            };
+            PixelComparison sampled, split;
+            double sq = 0.0, sqSplit = 0.0;
+            for (int i = 0; i < kSize * kSize; ++i) {
+                if (pos[size_t(i) * 4 + 3] == 0.0f)
+                    continue;
+                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+                const glm::dvec3 N =
+                    glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
+                const glm::dvec3 V = glm::normalize(eye - p);
+                const double NdotV = glm::dot(N, V);
+                if (NdotV < 0.2)
+                    continue; // the silhouette: the tessellation's normals, not the shading
+                glm::dvec3 t, b;
+                sampledSpecularViewFrame(N, V, &t, &b);
+                const SampledSpecular lobe =
+                    sampledSpecularIbl(N, t, b, V, NdotV, roughness, alpha, alpha, f0, f90, lookup);
+                const glm::dvec2 lut = brdfLutAt(NdotV, roughness);
+                const glm::dvec3 expected = lobe.radiance * (1.0 + f0 * (1.0 / std::max(lut.x + lut.y, 1e-4) - 1.0));
+                const double want = luminance(glm::vec3(expected));
+                const double rel = (luminance(frame.at(i % kSize, i / kSize)) - want) / want;
+                const double relSplit = (luminance(splitSum.at(i % kSize, i / kSize)) - want) / want;
+                sq += rel * rel;
+                sqSplit += relSplit * relSplit;
+                sampled.worst = std::max(sampled.worst, std::abs(rel));
+                ++sampled.pixels;
+            }
+            sampled.rms = std::sqrt(sq / std::max(sampled.pixels, 1));
+            split.rms = std::sqrt(sqSplit / std::max(sampled.pixels, 1));
+            qInfo("roughness %.1f: GPU sampled vs C++ twin over %d pixels: RMS %.4f, worst %.4f (the split sum's "
+                  "frame vs the twin: RMS %.4f)",
+                  double(roughness), sampled.pixels, sampled.rms, sampled.worst, split.rms);
+            QVERIFY(sampled.pixels > 2500);
+            QVERIFY2(sampled.rms < 0.01, qPrintable(QString::number(sampled.rms)));
+            QVERIFY2(sampled.worst < 0.12, qPrintable(QString::number(sampled.worst)));
+            QVERIFY2(split.rms > 4.0 * sampled.rms, qPrintable(QString::number(split.rms))); // the option draws
+        }
+    }
+
+    // A white metal in a white environment reflects it all: the taps' albedo times the compensation
+    // 1 / E of the LUT. Measured 0.978-1.004 over the sphere (N.V >= 0.1, roughness 0.05 to 1: the 64
+    // taps' albedo against the LUT's, worst at roughness 1 near the silhouette).
+    void whiteFurnace()
+    {
+        HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        for (const float roughness : {0.05f, 0.3f, 0.6f, 1.0f}) {
+            SceneDescription s = metalSphere(roughness, true);
+            s.material.baseColor = glm::vec3(1.0f);
+            const HdrFrame frame = h.renderHdr(s, kSize, kSize);
+            const render::RayScene rays(s, nullptr);
+            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
+            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
+            const glm::dvec3 eye(cameraPosition(s.camera));
+            double lo = 1e9, hi = -1e9;
+            int pixels = 0;
+            for (int i = 0; i < kSize * kSize; ++i) {
+                if (pos[size_t(i) * 4 + 3] == 0.0f)
+                    continue;
+                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+                const glm::dvec3 N(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]);
+                if (glm::dot(glm::normalize(N), glm::normalize(eye - p)) < 0.1)
+                    continue; // the analytic silhouette lies outside the tessellated one
+                const double v = luminance(frame.at(i % kSize, i / kSize));
+                QVERIFY(std::isfinite(v));
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+                ++pixels;
+            }
+            qInfo("roughness %.2f: white furnace over %d pixels: %.4f to %.4f", double(roughness), pixels, lo, hi);
+            QVERIFY(pixels > 3000);
+            QVERIFY2(lo > 0.97 && hi < 1.01, qPrintable(QString("%1 %2").arg(lo).arg(hi)));
+        }
+    }
+};
+
+QTEST_MAIN(SampledSpecularTest)
+#include "test_sampled_specular.moc"
