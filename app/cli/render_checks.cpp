@@ -35,7 +35,8 @@ void addRenderCheckOptions(QCommandLineParser& parser)
                                         "--transparent a PNG keeps only their alpha (needs the ground: --ground)."});
     parser.addOption({"specular", "How the environment's specular lobe is shaded: split-sum (one prefiltered "
                                   "lookup) or sampled (64 importance-sampled taps of the true lobe, closer to the "
-                                  "reference; the look's choice, else split-sum).",
+                                  "reference; with a sun, add --split-sun). Default: the look's choice, else "
+                                  "split-sum.",
                       "HOW"});
     parser.addOption({"split-sun", "Split the HDRI's sun off as a directional light of its angular size with a shadow "
                                    "map; the rest bakes without it (the reference still sees the whole HDRI)."});

@@ -22,7 +22,8 @@ SampledSpecular sampledSpecularIbl(const glm::dvec3& N, const glm::dvec3& t, con
                                    double NdotV, double perceptualRoughness, double at, double ab, const glm::dvec3& f0,
                                    const glm::dvec3& f90, const PrefilteredLookup& prefiltered)
 {
-    const glm::dvec3 ve(glm::dot(V, t), glm::dot(V, b), NdotV);
+    // Unit even where N.V was clamped (a normal map turning N away from V).
+    const glm::dvec3 ve = glm::normalize(glm::dvec3(glm::dot(V, t), glm::dot(V, b), NdotV));
     const bool isotropic = at == ab;
     const double k = brdf::smithKIbl(perceptualRoughness);
     const double g1 = isotropic ? smithG1Ggx(NdotV, at) : brdf::smithG1GgxAnisotropic(NdotV, ve.x, ve.y, at, ab);
@@ -50,7 +51,7 @@ SampledSpecular sampledSpecularIbl(const glm::dvec3& N, const glm::dvec3& t, con
 void sampledSpecularViewFrame(const glm::dvec3& N, const glm::dvec3& V, glm::dvec3* t, glm::dvec3* b)
 {
     const glm::dvec3 tangent = V - N * glm::dot(N, V);
-    if (glm::dot(tangent, tangent) > 1e-10) {
+    if (glm::dot(tangent, tangent) > 1e-8) {
         *t = glm::normalize(tangent);
         *b = glm::cross(N, *t);
     } else {

@@ -23,7 +23,9 @@ ProgramVariant canonical(const ProgramVariant& v)
         c.features = v.features.normalised();
         c.extraPointLights = c.features.has(ShaderFeature::UsePunctualLight) ? v.extraPointLights : 0;
         c.referenceIbl = v.referenceIbl;
-        c.sampledSpecular = v.sampledSpecular && !v.referenceIbl && c.features.has(ShaderFeature::UseIbl);
+        // The iridescent lobe keeps the split sum (pbr.frag.glsl): the bit would only build a copy.
+        c.sampledSpecular = v.sampledSpecular && !v.referenceIbl && c.features.has(ShaderFeature::UseIbl) &&
+                            !c.features.has(ShaderFeature::MaterialIridescence);
     } else if (isSkyPass(v.pass)) {
         c.features.set(ShaderFeature::UseIbl, v.features.has(ShaderFeature::UseIbl));
         c.background = v.background;

@@ -8,7 +8,8 @@
 //   bits 32-33  EXTRA_POINT_LIGHTS = 0..3 (only with USE_PUNCTUAL_LIGHT)              PBR
 //   bit  34     REFERENCE_IBL: the reference mode's Monte Carlo environment term      PBR
 //   bit  35     SAMPLED_SPECULAR_IBL: the specular lobe by filtered importance        PBR with
-//               sampling (RenderOptions::sampledSpecular)                              USE_IBL
+//               sampling (RenderOptions::sampledSpecular)                              USE_IBL, not
+//                                                                                      iridescent
 //   bits 36-39  output: 0 scene-linear HDR, 1 + Tonemapper for DIRECT_DISPLAY with
 //               its TONEMAP_* (the display folded into the pass)                       every pass
 //   bits 40-42  ProgramPass
@@ -41,7 +42,7 @@ struct ProgramVariant {
     ShaderKey features;
     int extraPointLights = 0;
     bool referenceIbl = false;
-    bool sampledSpecular = false; // dropped under REFERENCE_IBL or without USE_IBL
+    bool sampledSpecular = false; // dropped under REFERENCE_IBL, without USE_IBL, with MATERIAL_IRIDESCENCE
     std::optional<Tonemapper> directDisplay; // set: the pass writes display-encoded colour
     BackgroundMode background = BackgroundMode::Environment;
     int resolveSamples = 0;

@@ -180,7 +180,8 @@ void SceneRenderer::Impl::prepareDraws(const SceneDescription& scene, const Fram
     culledDraws = int(list.culled.size());
     coverage = list.coverage;
     // The frame-wide variant bit the material key lacks is named with it (program_variant.h).
-    const bool sampled = sampledSpecular && !referenceIbl && list.shownKey.has(ShaderFeature::UseIbl);
+    const bool sampled = sampledSpecular && !referenceIbl && list.shownKey.has(ShaderFeature::UseIbl) &&
+                         !list.shownKey.has(ShaderFeature::MaterialIridescence);
     if (list.shownKey.bits() != lastKeyBits || sampled != lastKeySampled || lastKey.empty()) {
         lastKey = list.shownKey.toString() + (sampled ? "|SAMPLED_SPECULAR_IBL" : "");
         lastKeyBits = list.shownKey.bits();

@@ -85,7 +85,8 @@ struct RenderOptions {
     // The environment's specular lobe by filtered importance sampling (64 taps of the prefiltered map
     // along the true lobe, shaders/pbr/sampled_specular.glsl) instead of the split sum's one lookup:
     // the lobe's stretch at grazing angles and its multiple scattering shaped as the reference shapes
-    // them (docs/ibl.md). Frames drawn at a reduced size while the user interacts keep the split sum.
+    // them (docs/ibl.md). The editor draws the frames of a drag (any size) with the split sum and samples
+    // the frame after it; the renderer itself draws what the option says.
     bool sampledSpecular = false;
     bool operator==(const RenderOptions&) const = default;
 };

@@ -36,7 +36,8 @@ float sampledSpecularTapRoughness(vec3 h, float at, float ab, float NdotV, float
 SampledSpecular sampledSpecularIbl(vec3 N, vec3 t, vec3 b, vec3 V, float NdotV, float perceptualRoughness, float at,
                                    float ab, vec3 f0, vec3 f90)
 {
-    vec3 ve = vec3(dot(V, t), dot(V, b), NdotV);
+    // Unit even where N.V was clamped (a normal map turning N away from V).
+    vec3 ve = normalize(vec3(dot(V, t), dot(V, b), NdotV));
     bool isotropic = at == ab;
     float k = smithKIbl(perceptualRoughness);
     float g1 = isotropic ? smithG1Ggx(NdotV, at) : smithG1GgxAnisotropic(NdotV, ve.x, ve.y, at, ab);
@@ -68,7 +69,7 @@ SampledSpecular sampledSpecularIbl(vec3 N, vec3 t, vec3 b, vec3 V, float NdotV, 
 void sampledSpecularViewFrame(vec3 N, vec3 V, out vec3 t, out vec3 b)
 {
     t = V - N * dot(N, V);
-    if (dot(t, t) > 1e-10) {
+    if (dot(t, t) > 1e-8) {
         t = normalize(t);
         b = cross(N, t);
     } else {

@@ -200,7 +200,8 @@ private slots:
     }
 
     // The sampled specular lobe (Environment panel): the frame drawn when input stops samples, the
-    // frames drawn during a drag keep the split sum's lookup, whatever their size.
+    // full-size frames drawn during a drag keep the split sum's lookup (the reduced ones draw the scene
+    // the same way, through renderReducedFrame).
     void sampledSpecularWaitsForTheDragToEnd()
     {
         QCheckBox* box = m_editor.window()->environmentPanel()->sampledSpecularBox();
@@ -220,10 +221,8 @@ private slots:
         for (int i = 1; i <= 3; ++i) {
             sendMove(view(), c + QPoint(8 * i, 0), Qt::LeftButton, Qt::NoModifier);
             QVERIFY(waitForFrame());
-            if (view()->interacting()) { // a frame drawn while input continues
-                QVERIFY(!view()->lastFrameSampledSpecular());
-                ++fastFrames;
-            }
+            QCOMPARE(view()->lastFrameSampledSpecular(), !view()->lastFrameDuringInteraction());
+            fastFrames += view()->lastFrameDuringInteraction() ? 1 : 0;
         }
         QVERIFY(fastFrames > 0);
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, c + QPoint(24, 0));

@@ -336,26 +336,34 @@ private slots:
     // environment the bound is on the relative RMS (the bent normal changes nothing there: what is left
     // is the LUT stand-in's albedo); in the studio HDRI on the absolute RMS, because a metal mirrors
     // the studio's near-black walls, where a relative error means nothing (5.3 for the isotropic one).
+    // The sampled rows shade the lobe by its own visible normals (RenderOptions::sampledSpecular): measured
+    // 0.0143, 0.207, 0.464 and 0.078 against the bent normal's 0.0391, 0.519, 1.059 and 0.098.
     void referenceRms_data()
     {
         QTest::addColumn<float>("strength");
         QTest::addColumn<float>("roughness");
         QTest::addColumn<bool>("studio");
+        QTest::addColumn<bool>("sampled"); // RenderOptions::sampledSpecular: the lobe's own visible normals
         QTest::addColumn<double>("bound");
-        QTest::newRow("isotropic r=0.3 constant") << 0.0f << 0.3f << false << 0.015;
-        QTest::newRow("s=0.8 r=0.3 constant") << 0.8f << 0.3f << false << 0.05;
-        QTest::newRow("isotropic r=0.3 studio") << 0.0f << 0.3f << true << 0.82;
-        QTest::newRow("s=0.8 r=0.3 studio") << 0.8f << 0.3f << true << 0.7;
-        QTest::newRow("isotropic r=0.1 studio") << 0.0f << 0.1f << true << 0.96;
-        QTest::newRow("s=1 r=0.1 studio") << 1.0f << 0.1f << true << 1.4;
-        QTest::newRow("isotropic r=0.7 studio") << 0.0f << 0.7f << true << 0.09;
-        QTest::newRow("s=0.8 r=0.7 studio") << 0.8f << 0.7f << true << 0.13;
+        QTest::newRow("isotropic r=0.3 constant") << 0.0f << 0.3f << false << false << 0.015;
+        QTest::newRow("s=0.8 r=0.3 constant") << 0.8f << 0.3f << false << false << 0.05;
+        QTest::newRow("isotropic r=0.3 studio") << 0.0f << 0.3f << true << false << 0.82;
+        QTest::newRow("s=0.8 r=0.3 studio") << 0.8f << 0.3f << true << false << 0.7;
+        QTest::newRow("isotropic r=0.1 studio") << 0.0f << 0.1f << true << false << 0.96;
+        QTest::newRow("s=1 r=0.1 studio") << 1.0f << 0.1f << true << false << 1.4;
+        QTest::newRow("isotropic r=0.7 studio") << 0.0f << 0.7f << true << false << 0.09;
+        QTest::newRow("s=0.8 r=0.7 studio") << 0.8f << 0.7f << true << false << 0.13;
+        QTest::newRow("s=0.8 r=0.3 constant sampled") << 0.8f << 0.3f << false << true << 0.019;
+        QTest::newRow("s=0.8 r=0.3 studio sampled") << 0.8f << 0.3f << true << true << 0.27;
+        QTest::newRow("s=1 r=0.1 studio sampled") << 1.0f << 0.1f << true << true << 0.6;
+        QTest::newRow("s=0.8 r=0.7 studio sampled") << 0.8f << 0.7f << true << true << 0.10;
     }
     void referenceRms()
     {
         QFETCH(float, strength);
         QFETCH(float, roughness);
         QFETCH(bool, studio);
+        QFETCH(bool, sampled);
         QFETCH(double, bound);
         HeadlessRenderer gpu(studio ? nullptr : makeConstantEnvironment(glm::vec3(1.0f)));
         if (studio)
@@ -367,6 +375,7 @@ private slots:
         s.material.metallic = 1.0f;
         s.material.roughness = roughness;
         s.material.anisotropy = strength;
+        s.options.sampledSpecular = sampled;
         ReferenceRenderer reference(gpu.shaders, gpu.renderer);
         ReferenceSettings settings = reference.settings();
         settings.maxSamplesPerPixel = 256;
@@ -374,9 +383,9 @@ private slots:
         while (reference.wantsMoreFrames(s, kSize, kSize))
             reference.render(s, RenderTarget{0, kSize, kSize});
         const ReferenceStats st = reference.stats();
-        qInfo("anisotropy %.1f roughness %.1f, %s: RMS %.5f, relative RMS %.4f over %.0f px (%d spp)", double(strength),
-              double(roughness), studio ? "studio" : "constant", st.rmsDifference, st.rmsRelativeDifference,
-              st.objectPixels, st.samplesPerPixel);
+        qInfo("anisotropy %.1f roughness %.1f, %s%s: RMS %.5f, relative RMS %.4f over %.0f px (%d spp)",
+              double(strength), double(roughness), studio ? "studio" : "constant", sampled ? ", sampled" : "",
+              st.rmsDifference, st.rmsRelativeDifference, st.objectPixels, st.samplesPerPixel);
         QVERIFY(st.objectPixels > 0.1 * kSize * kSize);
         QVERIFY(std::isfinite(st.rmsDifference));
         const double measured = studio ? st.rmsDifference : st.rmsRelativeDifference;

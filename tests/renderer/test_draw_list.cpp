@@ -319,6 +319,9 @@ private slots:
         QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(0));
         QVERIFY(!sampled.defines().count("SAMPLED_SPECULAR_IBL"));
         sampled.referenceIbl = false;
+        sampled.features.set(ShaderFeature::MaterialIridescence); // keeps the split sum
+        QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(0));
+        sampled.features.set(ShaderFeature::MaterialIridescence, false);
         sampled.features.set(ShaderFeature::UseIbl, false);
         QCOMPARE((sampled.packed() >> 35) & 1u, std::uint64_t(0));
 

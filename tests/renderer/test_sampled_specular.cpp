@@ -153,13 +153,16 @@ class SampledSpecularTest : public QObject {
 
     // A white metal in a white environment reflects it all: the taps' albedo times the compensation
     // 1 / E of the LUT. Measured 0.978-1.004 over the sphere (N.V >= 0.1, roughness 0.05 to 1: the 64
-    // taps' albedo against the LUT's, worst at roughness 1 near the silhouette).
+    // taps' albedo against the LUT's, worst at roughness 1 near the silhouette); the anisotropic lobe's
+    // compensation is the same taps' albedo, so it is 1 to rounding.
     void whiteFurnace()
     {
         HeadlessRenderer h(makeConstantEnvironment(glm::vec3(1.0f)));
+        for (const float anisotropy : {0.0f, 0.9f})
         for (const float roughness : {0.05f, 0.3f, 0.6f, 1.0f}) {
             SceneDescription s = metalSphere(roughness, true);
             s.material.baseColor = glm::vec3(1.0f);
+            s.material.anisotropy = anisotropy; // its compensation: the same taps' albedo
             const HdrFrame frame = h.renderHdr(s, kSize, kSize);
             const render::RayScene rays(s, nullptr);
             const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
@@ -180,7 +183,8 @@ class SampledSpecularTest : public QObject {
                 hi = std::max(hi, v);
                 ++pixels;
             }
-            qInfo("roughness %.2f: white furnace over %d pixels: %.4f to %.4f", double(roughness), pixels, lo, hi);
+            qInfo("anisotropy %.1f, roughness %.2f: white furnace over %d pixels: %.4f to %.4f", double(anisotropy),
+                  double(roughness), pixels, lo, hi);
             QVERIFY(pixels > 3000);
             QVERIFY2(lo > 0.97 && hi < 1.01, qPrintable(QString("%1 %2").arg(lo).arg(hi)));
         }

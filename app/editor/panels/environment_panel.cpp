@@ -79,7 +79,8 @@ EnvironmentPanel::EnvironmentPanel(SceneDocument* document, QWidget* parent)
     m_sampledSpecular->setObjectName("sampledSpecular");
     m_sampledSpecular->setToolTip(tr("Shade the environment's reflections with 64 samples of the true lobe instead of "
                                      "one prefiltered lookup: closer to the reference at grazing angles and on rough "
-                                     "metals, slower (frames drawn while you drag keep the fast lookup)"));
+                                     "metals (with a sun, split it too), slower (frames drawn while you drag keep "
+                                     "the fast lookup)"));
     form->addRow(m_sampledSpecular);
     m_progress->setRange(0, 100);
     m_progress->hide();

@@ -176,12 +176,14 @@ void ViewportWidget::paintGL()
             render::finishGpuWork(); // input to pixels: the frame's time includes the GPU's work
             const double ms = double(clock.nsecsElapsed()) * 1e-6;
             m_lastFrameMs = ms;
+            m_lastFrameSampled = m_renderer->lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") != std::string::npos;
+            m_lastFrameInteracting = interacting();
+            // Only frames drawn as a drag draws them (with the lookup) size the next drag's frames.
             if (scale < 1.0)
                 m_resolution->recordReducedFrame(ms, scale);
-            else
+            else if (!m_lastFrameSampled)
                 m_resolution->recordFullFrame(ms);
             m_lastFrameScale = scale;
-            m_lastFrameSampled = m_renderer->lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") != std::string::npos;
             ++(scale < 1.0 ? m_reducedFrames : m_fullFrames);
         }
     } catch (const std::exception& e) {
@@ -407,8 +409,9 @@ std::vector<float> ViewportWidget::lastHdrFrame(int* width, int* height)
     if (!m_renderer)
         return {};
     makeCurrent();
-    if (m_lastFrameScale < 1.0) {
-        // A reduced interactive frame: the frame at the widget's size is the one it stands for.
+    if (m_lastFrameScale < 1.0 || (m_document->scene().options.sampledSpecular && !m_lastFrameSampled)) {
+        // A reduced interactive frame, or one drawn with the lookup during a drag: the settled frame at
+        // the widget's size is the one it stands for.
         const qreal dpr = devicePixelRatioF();
         m_hdrWidth = int(std::lround(this->width() * dpr));
         m_hdrHeight = int(std::lround(this->height() * dpr));

@@ -143,8 +143,10 @@ public:
     int reducedFrames() const { return m_reducedFrames; }
     int fullFrames() const { return m_fullFrames; }
     double lastFrameScale() const { return m_lastFrameScale; }
-    // The last real-time frame's key named SAMPLED_SPECULAR_IBL (RenderOptions::sampledSpecular drew).
+    // The last real-time frame's key named SAMPLED_SPECULAR_IBL (RenderOptions::sampledSpecular drew),
+    // and whether that frame was drawn while input continued.
     bool lastFrameSampledSpecular() const { return m_lastFrameSampled; }
+    bool lastFrameDuringInteraction() const { return m_lastFrameInteracting; }
     render::InteractiveResolution& interactiveResolution() { return *m_resolution; }
     bool interacting() const { return m_interacting; }
 
@@ -249,6 +251,7 @@ private:
     int m_fullFrames = 0;
     double m_lastFrameScale = 1.0;
     bool m_lastFrameSampled = false;
+    bool m_lastFrameInteracting = false;
 };
 
 } // namespace lookbench::editor
