@@ -6,11 +6,9 @@
 #include "math/cube_map.h"
 #include "math/ibl_reference.h"
 #include "math/sampled_specular.h"
-#include "render/aov_image.h"
-#include "render/ray_scene.h"
-#include "scene/camera.h"
 #include "support/brdf_lut_lookup.h"
 #include "support/headless_renderer.h"
+#include "support/surface_pixels.h"
 #include "support/test_environments.h"
 #include "support/test_scenes.h"
 #include "support/test_support.h"
@@ -105,24 +103,16 @@ class SampledSpecularTest : public QObject {
             QVERIFY(h.renderer.lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") != std::string::npos);
             const HdrFrame splitSum = h.renderHdr(metalSphere(roughness, false), kSize, kSize);
             QVERIFY(h.renderer.lastFrame().shaderKey.find("SAMPLED_SPECULAR_IBL") == std::string::npos);
-            const render::RayScene rays(s, nullptr);
-            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
-            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
-            const glm::dvec3 eye(cameraPosition(s.camera)), f0(s.material.baseColor), f90(1.0);
+            const glm::dvec3 f0(s.material.baseColor), f90(1.0);
             const double alpha = double(roughness) * double(roughness);
             const PrefilteredLookup lookup = [&](const glm::dvec3& d, double r) {
                 return faceCubePrefiltered(colours, d, r);
             };
             PixelComparison sampled, split;
             double sq = 0.0, sqSplit = 0.0;
-            for (int i = 0; i < kSize * kSize; ++i) {
-                if (pos[size_t(i) * 4 + 3] == 0.0f)
-                    continue;
-                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
-                const glm::dvec3 N =
-                    glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
-                const glm::dvec3 V = glm::normalize(eye - p);
-                const double NdotV = glm::dot(N, V);
+            for (const SurfacePixel& px : surfacePixels(s, kSize, kSize)) {
+                const glm::dvec3 &N = px.N, &V = px.V;
+                const double NdotV = px.NdotV;
                 if (NdotV < 0.2)
                     continue; // the silhouette: the tessellation's normals, not the shading
                 glm::dvec3 t, b;
@@ -132,8 +122,8 @@ class SampledSpecularTest : public QObject {
                 const glm::dvec2 lut = brdfLutAt(NdotV, roughness);
                 const glm::dvec3 expected = lobe.radiance * (1.0 + f0 * (1.0 / std::max(lut.x + lut.y, 1e-4) - 1.0));
                 const double want = luminance(glm::vec3(expected));
-                const double rel = (luminance(frame.at(i % kSize, i / kSize)) - want) / want;
-                const double relSplit = (luminance(splitSum.at(i % kSize, i / kSize)) - want) / want;
+                const double rel = (luminance(frame.at(px.x, px.y)) - want) / want;
+                const double relSplit = (luminance(splitSum.at(px.x, px.y)) - want) / want;
                 sq += rel * rel;
                 sqSplit += relSplit * relSplit;
                 sampled.worst = std::max(sampled.worst, std::abs(rel));
@@ -164,20 +154,12 @@ class SampledSpecularTest : public QObject {
             s.material.baseColor = glm::vec3(1.0f);
             s.material.anisotropy = anisotropy; // its compensation: the same taps' albedo
             const HdrFrame frame = h.renderHdr(s, kSize, kSize);
-            const render::RayScene rays(s, nullptr);
-            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
-            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
-            const glm::dvec3 eye(cameraPosition(s.camera));
             double lo = 1e9, hi = -1e9;
             int pixels = 0;
-            for (int i = 0; i < kSize * kSize; ++i) {
-                if (pos[size_t(i) * 4 + 3] == 0.0f)
-                    continue;
-                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
-                const glm::dvec3 N(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]);
-                if (glm::dot(glm::normalize(N), glm::normalize(eye - p)) < 0.1)
+            for (const SurfacePixel& px : surfacePixels(s, kSize, kSize)) {
+                if (px.NdotV < 0.1)
                     continue; // the analytic silhouette lies outside the tessellated one
-                const double v = luminance(frame.at(i % kSize, i / kSize));
+                const double v = luminance(frame.at(px.x, px.y));
                 QVERIFY(std::isfinite(v));
                 lo = std::min(lo, v);
                 hi = std::max(hi, v);

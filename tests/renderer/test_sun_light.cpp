@@ -11,6 +11,7 @@
 #include "scene/camera.h"
 #include "support/brdf_lut_lookup.h"
 #include "support/headless_renderer.h"
+#include "support/surface_pixels.h"
 #include "support/test_environments.h"
 #include "support/test_scenes.h"
 #include "support/test_support.h"
@@ -112,23 +113,16 @@ private slots:
                 s.environment.sunShadows = false;
                 s.material.metallic = metallic;
                 const HdrFrame frame = h.renderHdr(s, kSize, kSize);
-                const render::RayScene rays(s, nullptr);
-                const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
-                const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
-                const glm::dvec3 eye(cameraPosition(s.camera));
                 // The sun turns with the environment (+rotation about +Y).
                 const double turn = glm::radians(double(rotation));
                 const glm::dvec3 d(sunAt(35, 50));
                 const glm::dvec3 L(d.x * std::cos(turn) + d.z * std::sin(turn), d.y, -d.x * std::sin(turn) + d.z * std::cos(turn));
                 double sq = 0.0, worst = 0.0;
                 int count = 0;
-                for (int i = 0; i < kSize * kSize; ++i) {
-                    if (pos[size_t(i) * 4 + 3] == 0.0f)
-                        continue;
-                    const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
+                for (const SurfacePixel& px : surfacePixels(s, kSize, kSize)) {
                     sun::SunSurface surface;
-                    surface.N = glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
-                    surface.V = glm::normalize(eye - p);
+                    surface.N = px.N;
+                    surface.V = px.V;
                     if (glm::dot(surface.N, L) < 0.15 || glm::dot(surface.N, surface.V) < 0.2)
                         continue; // the terminator and the silhouette: tessellation, not shading
                     surface.perceptualRoughness = s.material.roughness;
@@ -136,7 +130,7 @@ private slots:
                     surface.f0 = glm::mix(glm::dvec3(0.04), base, double(metallic));
                     surface.diffuseColor = base * (1.0 - metallic);
                     const glm::dvec3 expected = sun::sunLightBrdfCosine(surface, L, glm::radians(1.0)) * glm::dvec3(irradiance);
-                    const glm::vec3 got = frame.at(i % kSize, i / kSize);
+                    const glm::vec3 got = frame.at(px.x, px.y);
                     const double e = luminance(glm::vec3(expected)), g = luminance(got);
                     const double rel = (g - e) / std::max(e, 1e-3);
                     sq += rel * rel;
@@ -180,19 +174,11 @@ private slots:
             const HdrFrame frame = h.renderHdr(s, kSize, kSize);
             QVERIFY(h.renderer.lastFrame().shaderKey.find(coat ? "MATERIAL_CLEARCOAT" : "MATERIAL_SHEEN") !=
                     std::string::npos);
-            const render::RayScene rays(s, nullptr);
-            const auto pos = render::renderAov(s, rays, render::AovKind::Position, kSize, kSize);
-            const auto nrm = render::renderAov(s, rays, render::AovKind::Normal, kSize, kSize);
-            const glm::dvec3 eye(cameraPosition(s.camera)), L(sunAt(35, 50));
+            const glm::dvec3 L(sunAt(35, 50));
             double sq = 0.0, sqDark = 0.0, peakGain = 0.0;
             int count = 0;
-            for (int i = 0; i < kSize * kSize; ++i) {
-                if (pos[size_t(i) * 4 + 3] == 0.0f)
-                    continue;
-                const glm::dvec3 p(pos[size_t(i) * 4], pos[size_t(i) * 4 + 1], pos[size_t(i) * 4 + 2]);
-                const glm::dvec3 N =
-                    glm::normalize(glm::dvec3(nrm[size_t(i) * 4], nrm[size_t(i) * 4 + 1], nrm[size_t(i) * 4 + 2]));
-                const glm::dvec3 V = glm::normalize(eye - p);
+            for (const SurfacePixel& px : surfacePixels(s, kSize, kSize)) {
+                const glm::dvec3 &N = px.N, &V = px.V;
                 if (glm::dot(N, L) < 0.15 || glm::dot(N, V) < 0.2)
                     continue; // the terminator and the silhouette: tessellation, not shading
                 const double NdotV = glm::dot(N, V);
@@ -206,7 +192,7 @@ private slots:
                 const glm::dvec3 dark =
                     sun::sunLayeredBrdfCosine(layered, sheenAlbedo, coatAlbedo, N, N, V, L, radius, false) *
                     glm::dvec3(irradiance);
-                const double expected = luminance(glm::vec3(e)), got = luminance(frame.at(i % kSize, i / kSize));
+                const double expected = luminance(glm::vec3(e)), got = luminance(frame.at(px.x, px.y));
                 const double rel = (got - expected) / std::max(expected, 1e-3);
                 const double lumDark = luminance(glm::vec3(dark));
                 const double relDark = (got - lumDark) / std::max(lumDark, 1e-3);
