@@ -280,6 +280,18 @@ nlohmann::json benchFeatures(ShaderLibrary& shaders, std::shared_ptr<const Envir
         // against the split sum's one lookup: a render option, so "zero" is the option on.
         {"sampled_specular", BenchScene::Sphere, [](SceneDescription& s) { s.options.sampledSpecular = false; },
          [](SceneDescription& s) { s.options.sampledSpecular = true; }},
+        // The same on a sheen material, whose Charlie lobe then takes 64 taps of its own.
+        {"sampled_sheen", BenchScene::Sphere,
+         [](SceneDescription& s) {
+             s.material.sheenColor = glm::vec3(1.0f);
+             s.material.sheenRoughness = 0.5f;
+             s.options.sampledSpecular = false;
+         },
+         [](SceneDescription& s) {
+             s.material.sheenColor = glm::vec3(1.0f);
+             s.material.sheenRoughness = 0.5f;
+             s.options.sampledSpecular = true;
+         }},
         // The thin film (docs/lobe-iridescence.md): the same key off, on a metal so the film shows.
         {"iridescence", BenchScene::Sphere, [](SceneDescription& s) { s.material.iridescence = 0.0f; },
          [](SceneDescription& s) {

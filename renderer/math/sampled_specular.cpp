@@ -3,6 +3,7 @@
 #include "math/anisotropic_brdf.h"
 #include "math/brdf.h"
 #include "math/brdf_lut_reference.h"
+#include "math/constants.h"
 #include "math/layered_brdf.h"
 #include "math/sampling.h"
 
@@ -46,6 +47,24 @@ SampledSpecular sampledSpecularIbl(const glm::dvec3& N, const glm::dvec3& t, con
     s.radiance /= double(kSampledSpecularTaps);
     s.albedo /= double(kSampledSpecularTaps);
     return s;
+}
+
+glm::dvec3 sampledSheenIbl(const glm::dvec3& N, const glm::dvec3& t, const glm::dvec3& b, const glm::dvec3& V,
+                           double sheenRoughness, const PrefilteredLookup& prefiltered)
+{
+    glm::dvec3 sum(0.0);
+    for (unsigned i = 0; i < kSampledSpecularTaps; ++i) {
+        const glm::dvec2 xi = sampling::hammersley(i, kSampledSpecularTaps);
+        const double r = std::sqrt(xi.x), phi = kTwoPi * xi.y;
+        const glm::dvec3 l(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(1.0 - xi.x, 0.0)));
+        if (l.z <= 0.0)
+            continue;
+        const glm::dvec3 L = l.x * t + l.y * b + l.z * N;
+        const double footprintA2 = 1.0 / (4.0 * double(kSampledSpecularTaps) * l.z);
+        sum += prefiltered(L, std::clamp(std::sqrt(std::sqrt(footprintA2)), 0.0, 1.0)) *
+               (brdf::sheenBrdfCosine(sheenRoughness, N, V, L) * kPi / l.z);
+    }
+    return sum / double(kSampledSpecularTaps);
 }
 
 void sampledSpecularViewFrame(const glm::dvec3& N, const glm::dvec3& V, glm::dvec3* t, glm::dvec3* b)

@@ -32,6 +32,12 @@ SampledSpecular sampledSpecularIbl(const glm::dvec3& N, const glm::dvec3& t, con
                                    double NdotV, double perceptualRoughness, double at, double ab, const glm::dvec3& f0,
                                    const glm::dvec3& f90, const PrefilteredLookup& prefiltered);
 
+// The white sheen lobe's reflected radiance (the Charlie lobe times NdotL, before its 1 / max(E, 1)) by
+// kSampledSpecularTaps cosine-distributed taps in the frame N, t, b, each read at the roughness covering
+// 1 / (taps pdf), pdf = NdotL / pi.
+glm::dvec3 sampledSheenIbl(const glm::dvec3& N, const glm::dvec3& t, const glm::dvec3& b, const glm::dvec3& V,
+                           double sheenRoughness, const PrefilteredLookup& prefiltered);
+
 // An isotropic lobe's frame: its tangent toward V (any basis where V is along N).
 void sampledSpecularViewFrame(const glm::dvec3& N, const glm::dvec3& V, glm::dvec3* t, glm::dvec3* b);
 

@@ -15,6 +15,9 @@
 #endif
 // Plain functions (the reference estimator evaluates the thin film per sample).
 #include "common/iridescence.glsl"
+// Unconditionally and before the blocks below (its functions are compiled under SAMPLED_SPECULAR_IBL
+// only): an include in a disabled block would swallow the later includes of the same files.
+#include "pbr/sampled_specular.glsl"
 #ifdef MATERIAL_IRIDESCENCE
 #include "pbr/iridescence.glsl"
 #endif
@@ -34,9 +37,6 @@
 #ifdef HEIGHT_AS_BUMP
 #include "pbr/bump.glsl"
 #endif
-// Unconditionally (its functions are compiled under SAMPLED_SPECULAR_IBL only): an include in a
-// disabled block would swallow the reference estimator's includes of the same files.
-#include "pbr/sampled_specular.glsl"
 #ifdef REFERENCE_IBL
 // Last, and only here: files are included once per program, so an include inside a disabled block
 // would swallow a later file's include of the same dependency.
@@ -226,7 +226,19 @@ void main()
     color += diffuse + specular;
 #endif
 #ifdef MATERIAL_SHEEN
-    sheenLight += sheenIbl(layers, N, V) * m.ao;
+    vec3 sheenEnvironment = sheenIbl(layers, N, V);
+#ifdef SAMPLED_SPECULAR_IBL
+    // A smooth sheen's lobe lies at grazing half vectors, where cosine-distributed taps are few: there
+    // the dominant direction's estimate stays (docs/lobe-sheen.md measures both).
+    float sheenSampled = smoothstep(0.2, 0.4, layers.sheenRoughness);
+    if (sheenSampled > 0.0) {
+        vec3 sheenT, sheenB;
+        sampledSpecularViewFrame(N, V, sheenT, sheenB);
+        sheenEnvironment = mix(sheenEnvironment, sampledSheenIbl(N, sheenT, sheenB, V, layers.sheenRoughness) *
+                                                     layers.sheenColor * layers.sheenNormalisation, sheenSampled);
+    }
+#endif
+    sheenLight += sheenEnvironment * m.ao;
 #endif
 #ifdef MATERIAL_CLEARCOAT
     coatLight += clearcoatIbl(layers, V) * m.ao;

@@ -64,6 +64,27 @@ SampledSpecular sampledSpecularIbl(vec3 N, vec3 t, vec3 b, vec3 V, float NdotV, 
     return s;
 }
 
+// The white sheen lobe's reflected radiance (KHR_materials_sheen's Charlie lobe, times NdotL, before its
+// 1 / max(E, 1)) by the same 64 taps, cosine-distributed over the hemisphere (the lobe spans it), each
+// read at the roughness covering 1 / (64 pdf), pdf = NdotL / pi. In place of the irradiance around the
+// lobe's dominant direction times its albedo.
+vec3 sampledSheenIbl(vec3 N, vec3 t, vec3 b, vec3 V, float sheenRoughness)
+{
+    vec3 sum = vec3(0.0);
+    for (uint i = 0u; i < SAMPLED_SPECULAR_TAPS; ++i) {
+        vec2 xi = hammersley(i, SAMPLED_SPECULAR_TAPS);
+        float r = sqrt(xi.x), phi = TWO_PI * xi.y;
+        vec3 l = vec3(r * cos(phi), r * sin(phi), sqrt(max(1.0 - xi.x, 0.0)));
+        if (l.z <= 0.0)
+            continue;
+        vec3 L = l.x * t + l.y * b + l.z * N;
+        float footprintA2 = 1.0 / (4.0 * float(SAMPLED_SPECULAR_TAPS) * l.z);
+        sum += iblPrefiltered(L, clamp(sqrt(sqrt(footprintA2)), 0.0, 1.0)) *
+               (sheenBrdfCosine(sheenRoughness, N, V, L) * PI / l.z);
+    }
+    return sum / float(SAMPLED_SPECULAR_TAPS);
+}
+
 // An isotropic lobe's frame: its tangent toward V, so every pixel sees the sample set the same way
 // round its view and the image has no seams where a fixed basis would turn.
 void sampledSpecularViewFrame(vec3 N, vec3 V, out vec3 t, out vec3 b)

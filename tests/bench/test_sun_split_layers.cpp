@@ -58,8 +58,11 @@ class SunSplitLayersTest : public QObject {
                                         : (coat ? kSyntheticCoatBound : kSyntheticSheenBound);
             QVERIFY2(r.splitDenoised() < bound, what);
             QVERIFY2(r.splitDenoised() <= r.unsplitDenoised() + 0.5 * r.referenceNoise, what);
-            // The base's lobe sampled (docs/ibl.md) leaves the layers as they were, within the noise.
+            // The base's lobe and the sheen sampled (docs/ibl.md): never worse, within the noise, and
+            // every sunset.exr row under 3 % (measured 1.0-2.2 %; the lookup's sheen 6.7-8.2 % there).
             QVERIFY2(r.splitSampledDenoised() <= r.splitDenoised() + 0.5 * r.referenceNoise, what);
+            if (r.environment == "sunset.exr")
+                QVERIFY2(r.splitSampledDenoised() < 0.03, what);
             if (!sunset)
                 QVERIFY2(r.splitDenoised() < 0.3 * r.unsplitDenoised(), what);
         }

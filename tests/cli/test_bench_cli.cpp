@@ -208,7 +208,7 @@ private slots:
                 QVERIFY(absent.find("MATERIAL_VOLUME") == std::string::npos);
                 QVERIFY(zero.find("MATERIAL_VOLUME") != std::string::npos);
             }
-            if (name == "sampled_specular") { // the same material key, the frame's variant bit added
+            if (name == "sampled_specular" || name == "sampled_sheen") { // the frame's variant bit added
                 QVERIFY(absent.find("SAMPLED_SPECULAR_IBL") == std::string::npos);
                 QVERIFY(zero.find("SAMPLED_SPECULAR_IBL") != std::string::npos);
             }
@@ -221,7 +221,7 @@ private slots:
                                                   "point_shadows", "clearcoat", "sheen", "specular", "volume",
                                                   "blend", "lobe_textures", "anisotropy", "contact_occlusion",
                                                   "model_occlusion", "shadow_catcher", "iridescence",
-                                                  "sampled_specular"}));
+                                                  "sampled_specular", "sampled_sheen"}));
 
         // Edits: a material slider, a colour or the environment rotation compile nothing.
         QCOMPARE(j["invalidation"]["changes"].size(), size_t(4));

@@ -1,9 +1,12 @@
-// The specular lobe by filtered importance sampling (RenderOptions::sampledSpecular, docs/ibl.md): the
-// GPU's taps against the C++ twin (math/sampled_specular.h) on the sphere's pixels in a six-colour
-// environment whose prefiltered mips are known exactly (each face one colour, mixed toward the mean by
-// mip), so every tap's direction, footprint and weight is checked; the white furnace (the lobe and its
-// compensation keep a white metal at 1); and the option reaching the frame only as a permutation.
+// The specular and sheen lobes by filtered importance sampling (RenderOptions::sampledSpecular,
+// docs/ibl.md): the GPU's taps against the C++ twins (math/sampled_specular.h) on the sphere's pixels in
+// a six-colour environment whose prefiltered mips are known exactly (each face one colour, mixed toward
+// the mean by mip), so every tap's direction, footprint and weight is checked; the white furnace (the
+// lobe and its compensation keep a white metal at 1); and the option reaching the frame only as a
+// permutation.
+#include "ibl/sheen_lut.h"
 #include "math/cube_map.h"
+#include "math/layered_brdf.h"
 #include "math/ibl_reference.h"
 #include "math/sampled_specular.h"
 #include "support/brdf_lut_lookup.h"
@@ -138,6 +141,64 @@ class SampledSpecularTest : public QObject {
             QVERIFY2(sampled.rms < 0.01, qPrintable(QString::number(sampled.rms)));
             QVERIFY2(sampled.worst < 0.12, qPrintable(QString::number(sampled.worst)));
             QVERIFY2(split.rms > 4.0 * sampled.rms, qPrintable(QString::number(split.rms))); // the option draws
+        }
+    }
+
+    // A black dielectric under a white sheen (roughness 0.5 and 0.9, where the sheen is wholly sampled):
+    // the base's sampled lobe scaled by the sheen's 1 - E, plus the sheen's taps, against the C++ twins
+    // with the GPU's sheen LUT. Measured RMS 0.29 / 0.21 %, worst 1.7 / 1.4 %; the lookup's frames (the
+    // split sum and the sheen's irradiance about its dominant direction) are 43-48 % RMS from the twins.
+    void sheenMatchesTheCppTwin()
+    {
+        const FaceColours colours = sixColours();
+        HeadlessRenderer h(makeFaceEnvironment(colours));
+        int lutSize = 0;
+        const std::vector<float>& sheenTable = SheenLut::table(&lutSize);
+        const PrefilteredLookup lookup = [&](const glm::dvec3& d, double r) {
+            return faceCubePrefiltered(colours, d, r);
+        };
+        for (const float sheenRoughness : {0.5f, 0.9f}) {
+            SceneDescription s = metalSphere(0.4f, true);
+            s.material.metallic = 0.0f;
+            s.material.baseColor = glm::vec3(0.0f);
+            s.material.sheenColor = glm::vec3(1.0f);
+            s.material.sheenRoughness = sheenRoughness;
+            const HdrFrame frame = h.renderHdr(s, kSize, kSize);
+            QVERIFY(h.renderer.lastFrame().shaderKey.find("MATERIAL_SHEEN") != std::string::npos);
+            s.options.sampledSpecular = false;
+            const HdrFrame lookupFrame = h.renderHdr(s, kSize, kSize);
+            const double alpha = 0.4 * 0.4;
+            double sq = 0.0, sqLookup = 0.0, worst = 0.0;
+            int pixels = 0;
+            for (const SurfacePixel& px : surfacePixels(s, kSize, kSize)) {
+                if (px.NdotV < 0.2)
+                    continue; // the silhouette: the tessellation's normals, not the shading
+                glm::dvec3 t, b;
+                sampledSpecularViewFrame(px.N, px.V, &t, &b);
+                const glm::dvec3 f0(0.04);
+                const SampledSpecular base =
+                    sampledSpecularIbl(px.N, t, b, px.V, px.NdotV, 0.4, alpha, alpha, f0, glm::dvec3(1.0), lookup);
+                const glm::dvec2 lut = brdfLutAt(px.NdotV, 0.4);
+                const glm::dvec3 specular = base.radiance * (1.0 + f0 * (1.0 / (lut.x + lut.y) - 1.0));
+                const double E = brdf::sampleSheenLut(sheenTable, lutSize, px.NdotV, sheenRoughness);
+                const glm::dvec3 sheen = sampledSheenIbl(px.N, t, b, px.V, sheenRoughness, lookup) / std::max(E, 1.0);
+                const glm::dvec3 expected = specular * std::max(1.0 - std::min(E, 1.0), 0.0) + sheen;
+                const double want = luminance(glm::vec3(expected));
+                const double rel = (luminance(frame.at(px.x, px.y)) - want) / want;
+                const double relLookup = (luminance(lookupFrame.at(px.x, px.y)) - want) / want;
+                sq += rel * rel;
+                sqLookup += relLookup * relLookup;
+                worst = std::max(worst, std::abs(rel));
+                ++pixels;
+            }
+            const double rms = std::sqrt(sq / std::max(pixels, 1)), rmsLookup = std::sqrt(sqLookup / std::max(pixels, 1));
+            qInfo("sheen roughness %.1f: GPU sampled vs C++ twins over %d pixels: RMS %.4f, worst %.4f (the lookup's "
+                  "frame: RMS %.4f)",
+                  double(sheenRoughness), pixels, rms, worst, rmsLookup);
+            QVERIFY(pixels > 2500);
+            QVERIFY2(rms < 0.01, qPrintable(QString::number(rms)));
+            QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+            QVERIFY2(rmsLookup > 3.0 * rms, qPrintable(QString::number(rmsLookup)));
         }
     }
 
