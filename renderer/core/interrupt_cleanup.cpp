@@ -1,5 +1,6 @@
 #include "core/interrupt_cleanup.h"
 
+#include <chrono>
 #include <csignal>
 #include <mutex>
 #include <pthread.h>
@@ -50,13 +51,30 @@ CleanupOnInterrupt::~CleanupOnInterrupt()
         registry().erase(it);
 }
 
+namespace {
+// With the registry locked: a writer that registered before the lock may still create a file in a
+// folder being removed (remove_all then fails, the folder not empty), so each path is tried again
+// until it is gone. New writers wait at their registration.
+void removeRegisteredLocked()
+{
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        bool left = false;
+        for (const auto& [path, count] : registry()) {
+            std::error_code ec;
+            fs::remove_all(path, ec);
+            left = left || fs::exists(path, ec);
+        }
+        if (!left)
+            return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+}
+} // namespace
+
 void removeRegisteredForInterrupt()
 {
     std::lock_guard lock(registryMutex());
-    for (const auto& [path, count] : registry()) {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
+    removeRegisteredLocked();
 }
 
 void installInterruptCleanup()
@@ -69,7 +87,10 @@ void installInterruptCleanup()
             int signal = 0;
             if (sigwait(&set, &signal) != 0)
                 return;
-            removeRegisteredForInterrupt();
+            // The registry stays locked until the process ends: no writer registers (and so creates)
+            // a file after its folder is gone.
+            registryMutex().lock();
+            removeRegisteredLocked();
             // End as the signal would have: default action, unblocked, raised again.
             std::signal(signal, SIG_DFL);
             sigset_t one;

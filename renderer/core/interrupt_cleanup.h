@@ -3,7 +3,8 @@
 // a bake's staging folder. installInterruptCleanup(), called first thing in main() before any thread
 // starts, blocks SIGINT, SIGTERM and SIGHUP in every thread and waits for them on a thread of its
 // own; that thread removes whatever is registered at that moment (in an ordinary context, not a
-// signal handler) and then ends the process as the signal would have.
+// signal handler), keeping the registry locked so that no writer starts a new file, and then ends the
+// process as the signal would have.
 
 #include <filesystem>
 
