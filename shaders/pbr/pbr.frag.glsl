@@ -180,6 +180,11 @@ void main()
 #else
     vec3 R = reflect(-V, N);
 #endif
+#ifdef SAMPLED_SPECULAR_IBL
+    // The taps' frame, its tangent toward V: the isotropic lobe's and the sheen's.
+    vec3 viewT, viewB;
+    sampledSpecularViewFrame(N, V, viewT, viewB);
+#endif
 #if defined(SAMPLED_SPECULAR_IBL) && !defined(MATERIAL_IRIDESCENCE)
     // The lobe by its own samples; the multiple scattering scales it as the reference does, in its
     // shape (the split sum's irradiance-shaped term was 10 % off on a rough metal: docs/ibl.md).
@@ -189,9 +194,7 @@ void main()
                                               lobeAlphas.x, lobeAlphas.y, m.f0, m.f90);
     vec3 compensation = directEnergyCompensation(m.f0, vec2(lobe.albedo, 0.0));
 #else
-    vec3 lobeT, lobeB;
-    sampledSpecularViewFrame(N, V, lobeT, lobeB);
-    SampledSpecular lobe = sampledSpecularIbl(N, lobeT, lobeB, V, NdotV, m.perceptualRoughness, m.alphaRoughness,
+    SampledSpecular lobe = sampledSpecularIbl(N, viewT, viewB, V, NdotV, m.perceptualRoughness, m.alphaRoughness,
                                               m.alphaRoughness, m.f0, m.f90);
     vec3 compensation = directEnergyCompensation(m.f0, lut);
 #endif
@@ -226,17 +229,17 @@ void main()
     color += diffuse + specular;
 #endif
 #ifdef MATERIAL_SHEEN
-    vec3 sheenEnvironment = sheenIbl(layers, N, V);
 #ifdef SAMPLED_SPECULAR_IBL
     // A smooth sheen's lobe lies at grazing half vectors, where cosine-distributed taps are few: there
-    // the dominant direction's estimate stays (docs/lobe-sheen.md measures both).
+    // the dominant direction's estimate stays (docs/lobe-sheen.md measures both). Each estimate only
+    // where it has weight.
     float sheenSampled = smoothstep(0.2, 0.4, layers.sheenRoughness);
-    if (sheenSampled > 0.0) {
-        vec3 sheenT, sheenB;
-        sampledSpecularViewFrame(N, V, sheenT, sheenB);
-        sheenEnvironment = mix(sheenEnvironment, sampledSheenIbl(N, sheenT, sheenB, V, layers.sheenRoughness) *
+    vec3 sheenEnvironment = sheenSampled < 1.0 ? sheenIbl(layers, N, V) : vec3(0.0);
+    if (sheenSampled > 0.0)
+        sheenEnvironment = mix(sheenEnvironment, sampledSheenIbl(N, viewT, viewB, V, layers.sheenRoughness) *
                                                      layers.sheenColor * layers.sheenNormalisation, sheenSampled);
-    }
+#else
+    vec3 sheenEnvironment = sheenIbl(layers, N, V);
 #endif
     sheenLight += sheenEnvironment * m.ao;
 #endif
